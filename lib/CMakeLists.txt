@@ -1,0 +1,29 @@
+# One static library per module, linking only downward (../shared/STYLE.md):
+#   core <- geometry <- pu <- space <- assembly <- io
+#                    <- quadrature <-/
+#   core <- solvers;  space <- post
+# A module's sources are every .cpp in its folder; a wrong include arrow is a link error.
+function(pum_module name)
+  cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  if(sources)
+    add_library(pum_${name} STATIC ${sources})
+    target_include_directories(pum_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(pum_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  else()
+    add_library(pum_${name} INTERFACE)
+    target_include_directories(pum_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(pum_${name} INTERFACE ${ARG_DEPS})
+  endif()
+endfunction()
+
+pum_module(core DEPS Eigen3::Eigen)
+pum_module(geometry DEPS pum_core Boost::boost)
+find_package(CGAL 5.5 REQUIRED)
+pum_module(pu DEPS pum_geometry PRIVATE_DEPS CGAL::CGAL)  # CGAL only inside the natural-neighbour files
+pum_module(quadrature DEPS pum_geometry)
+pum_module(space DEPS pum_pu)
+pum_module(solvers DEPS pum_core pum_suitesparse)
+pum_module(post DEPS pum_space pum_quadrature)
+pum_module(assembly DEPS pum_space pum_quadrature pum_solvers pum_post)
+pum_module(io DEPS pum_assembly nlohmann_json::nlohmann_json)

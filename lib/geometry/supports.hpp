@@ -1,0 +1,54 @@
+#pragma once
+// Node supports Ω̃_i (Fries & Matthies 2004, §4.5): a centre x_i, a dilatation ρ_i and a shape,
+// and the rtree search for all supports that contain a point.
+#include <memory>
+#include <vector>
+
+#include "geometry/node_cloud.hpp"
+
+namespace pum {
+
+/// circle: {x : |x − x_i| < ρ_i}; rectangle: the tensor-product square {x : |x − x_i|_∞ < ρ_i}.
+enum class SupportShape { circle, rectangle };
+
+/// ρ_i = factor · h for every node (h: nodal spacing).
+std::vector<double> dilatation_from_spacing(const NodeCloud& nodes, double factor, double spacing);
+
+/// ρ_i = factor · (distance from x_i to its m-th nearest neighbour) (Fries & Matthies §4.5, §6.5).
+std::vector<double> dilatation_from_neighbour(const NodeCloud& nodes, double factor, Index m);
+
+/// The supports of a node cloud: centres, radii (N values, same length unit as the nodes), shape.
+struct Supports {
+  NodeCloud nodes;
+  std::vector<double> radius;
+  SupportShape shape = SupportShape::circle;
+
+  Index size() const { return nodes.size(); }
+  /// q = |x − x_i| / ρ_i (circle) or the pair of |Δx|/ρ_i, |Δy|/ρ_i (rectangle) is the pum::pu's
+  /// business; this only answers whether x lies strictly inside support i.
+  bool contains(Index i, const Vec2& x) const;
+  Box bounding_box(Index i) const;
+};
+
+/// Finds every node whose (variable-size) support contains a point, in O(log N + k) with a
+/// Boost.Geometry rtree of the support boxes; never an O(N) scan per point.
+class NeighbourSearch {
+ public:
+  explicit NeighbourSearch(const Supports& supports);
+  ~NeighbourSearch();
+  NeighbourSearch(NeighbourSearch&&) noexcept;
+  NeighbourSearch& operator=(NeighbourSearch&&) noexcept;
+
+  /// Appends to `out` (cleared first) the indices i with x strictly inside support i, ascending.
+  void find(const Vec2& x, std::vector<Index>& out) const;
+  /// Indices whose support box intersects the box (for cell-wise work), ascending.
+  void find_intersecting(const Box& box, std::vector<Index>& out) const;
+  const Supports& supports() const { return *supports_; }
+
+ private:
+  struct Tree;
+  const Supports* supports_;
+  std::unique_ptr<Tree> tree_;
+};
+
+}  // namespace pum

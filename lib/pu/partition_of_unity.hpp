@@ -1,0 +1,50 @@
+#pragma once
+// The one contract every partition of unity fulfils (Shepard, MLS, FE hats, Sibson, Laplace):
+// evaluate at a point x, get the nodes whose functions are non-zero there, their values and,
+// on request, gradients and Hessians. Everything above (spaces, assembly, enrichment) sees
+// only this interface, so any PU combines with any local basis.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/types.hpp"
+
+namespace pum {
+
+/// The non-zero PU functions at one point. Shapes: n = nodes.size();
+/// values n, gradients n×2 (∂x, ∂y), hessians n×3 (∂xx, ∂xy, ∂yy).
+/// Only what was asked for (Derivatives) is filled in; the rest is left sized 0.
+struct PuEvaluation {
+  std::vector<Index> nodes;
+  Eigen::VectorXd values;
+  Eigen::MatrixX2d gradients;
+  Eigen::MatrixX3d hessians;
+  Index size() const { return static_cast<Index>(nodes.size()); }
+};
+
+class PartitionOfUnity {
+ public:
+  virtual ~PartitionOfUnity() = default;
+
+  /// Evaluates all PU functions that are non-zero at x. `out` is overwritten (its storage is
+  /// reused, so pass the same object in a loop). Throws PartitionOfUnityError where the PU
+  /// cannot be formed at x (too few neighbours, singular moment matrix, outside the mesh).
+  /// Thread-safe: const and without shared scratch.
+  virtual void evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const = 0;
+
+  virtual Index node_count() const = 0;
+  virtual const Vec2& node(Index i) const = 0;
+  /// A box that contains the support of node i (for integration and enrichment Gram matrices).
+  virtual Box support_box(Index i) const = 0;
+  /// Kronecker-delta property φ_i(x_j) = δ_ij: essential BCs may be imposed directly.
+  virtual bool is_interpolating() const = 0;
+  /// Highest derivative the functions have almost everywhere (FE P1 hats: 1 with zero Hessian).
+  virtual Derivatives smoothness() const { return Derivatives::hessians; }
+  /// Polynomial degree the PU reproduces exactly (Shepard 0, MLS n, P1/Q1 1, Sibson/Laplace 1).
+  virtual int consistency_order() const = 0;
+  /// A short name for reports, e.g. "mls(order=2, weight=cubic_spline)".
+  virtual std::string name() const = 0;
+};
+
+}  // namespace pum

@@ -1,0 +1,32 @@
+# One Catch2 main, compiled once; one test program per lib/ module (tests/<module>/*.cpp).
+# Each program is registered twice with CTest: its quick cases (label "quick") and the cases
+# tagged [slow] (label "slow"). The sanitizer build runs the quick label only.
+find_package(Catch2 2.13 REQUIRED)
+add_library(pum_catch_main OBJECT catch_main.cpp)
+target_link_libraries(pum_catch_main PUBLIC Catch2::Catch2)
+
+function(pum_test module)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${module} ${sources} $<TARGET_OBJECTS:pum_catch_main>)
+  target_link_libraries(test_${module} PRIVATE ${ARG_LIBS} Catch2::Catch2)
+  target_include_directories(test_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_${module} PRIVATE PUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME ${module}.quick COMMAND test_${module} "~[slow]" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${module}.quick PROPERTIES LABELS quick)
+  add_test(NAME ${module}.slow COMMAND test_${module} "[slow]" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${module}.slow PROPERTIES LABELS slow)
+endfunction()
+
+pum_test(core LIBS pum_core)
+pum_test(geometry LIBS pum_geometry)
+pum_test(pu LIBS pum_pu)
+pum_test(quadrature LIBS pum_quadrature)
+pum_test(space LIBS pum_space)
+pum_test(solvers LIBS pum_solvers)
+pum_test(post LIBS pum_post)
+pum_test(assembly LIBS pum_assembly)
+pum_test(io LIBS pum_io)
