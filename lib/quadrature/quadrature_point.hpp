@@ -28,3 +28,19 @@ struct QuadratureCell {
 };
 
 }  // namespace pum
+
+namespace pum {
+
+/// Background-cell integration (§6.2): cells_x × cells_y cells over the domain's bounding box,
+/// a Gauss rule exact for polynomials of degree `degree` on each cell (tensor Gauss–Legendre on
+/// whole cells, symmetric triangle rules on the sub-triangles of cut cells), and
+/// `boundary_degree` for the 1D Gauss rules on boundary segments, each segment split in
+/// `boundary_subdivisions` pieces per background cell it crosses (at least 1).
+struct IntegrationOptions {
+  Index cells_x = 0;  ///< 0: sized to the PU by the caller
+  Index cells_y = 0;
+  int degree = 0;     ///< 0: chosen from the PU by the caller
+  int boundary_degree = 0;
+};
+
+}  // namespace pum
