@@ -1,5 +1,5 @@
 # One static library per module, linking only downward (../shared/STYLE.md):
-#   core <- geometry <- pu <- space <- assembly <- io
+#   core <- geometry <- pu <- enrichment <- space <- assembly <- io
 #                    <- quadrature <-/
 #   core <- solvers;  space <- post
 # A module's sources are every .cpp in its folder; a wrong include arrow is a link error.
@@ -22,7 +22,8 @@ pum_module(geometry DEPS pum_core Boost::boost)
 find_package(CGAL 5.5 REQUIRED)
 pum_module(pu DEPS pum_geometry PRIVATE_DEPS CGAL::CGAL)  # CGAL only inside the natural-neighbour files
 pum_module(quadrature DEPS pum_geometry)
-pum_module(space DEPS pum_pu)
+pum_module(enrichment DEPS pum_pu)
+pum_module(space DEPS pum_pu pum_enrichment)
 pum_module(solvers DEPS pum_core pum_suitesparse)
 pum_module(post DEPS pum_space pum_quadrature)
 pum_module(assembly DEPS pum_space pum_quadrature pum_solvers pum_post)

@@ -28,4 +28,13 @@ struct FieldValue {
   double laplacian() const { return hessian[0] + hessian[2]; }
 };
 
+/// Throws InputError("exact.degree" | "exact.a" | "exact.centre" | "exact.c0".., ...) unless
+/// 0 ≤ degree ≤ 20 (polynomial), a > 0 and finite (exponential), centre and c0..c2 finite.
+void validate(const AnalyticFieldParams& params);
+
+/// Value, gradient and Hessian of the field at x (2-vector, same length unit as the domain).
+/// Validates params; throws InputError("x", ...) for a non-finite point or a value that
+/// overflows there (sin_sinh far outside the unit square).
+FieldValue evaluate(const AnalyticFieldParams& params, const Vec2& x);
+
 }  // namespace pum

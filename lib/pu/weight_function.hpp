@@ -1,6 +1,8 @@
 #pragma once
 // Weight (window) functions of Fries & Matthies 2004, §4.5, as functions of q = |x − x_i|/ρ_i,
 // and their d-dimensional forms on circular and tensor-product supports.
+#include <string>
+
 #include "core/types.hpp"
 #include "geometry/supports.hpp"
 
@@ -26,6 +28,78 @@ struct WeightParams {
 /// w(q), w'(q), w''(q) for q ≥ 0 (zero for q ≥ 1).
 struct WeightValue {
   double w = 0.0, dw = 0.0, d2w = 0.0;
+};
+
+/// Throws InputError("pu.weight.k", ...) unless k ≥ 1 for the kinds that use k (spline_2k,
+/// singular, exponential1/2), and InputError("pu.weight.c", ...) unless c is positive and finite
+/// for exponential1/2. Parameters a kind does not use are not checked.
+void validate(const WeightParams& params);
+
+/// w(q), w'(q), w''(q) at q ≥ 0 (dimensionless). Zero for q ≥ 1 (the support is open).
+/// singular at q = 0 returns w = +inf, w' = −inf, w'' = +inf (never NaN): callers treat a point
+/// on the node as the Kronecker-delta limit. Does not validate (call validate() once up front).
+WeightValue evaluate_weight(const WeightParams& params, double q);
+
+/// w'(q)/q, with its limit w''(0) at q = 0 for the kinds with w'(0) = 0 (all but singular).
+/// Evaluated from closed forms, so there is no cancellation for small q.
+double weight_slope_over_q(const WeightParams& params, double q);
+
+/// l such that w ∈ C^l on [0, ∞) including the support boundary q = 1 (−1: discontinuous).
+/// The PU built from w has the same continuity (Fries & Matthies 2004, §4.5).
+int weight_continuity(const WeightParams& params);
+
+/// The highest derivative of a PU built from this weight that is continuous across support
+/// boundaries: values (C^{-1}), gradients (C^0), hessians (C^1 or smoother).
+Derivatives weight_smoothness(const WeightParams& params);
+
+/// "cubic_spline", "quartic_spline", "spline_2k", "singular", "exponential1", ...
+std::string to_string(WeightKind kind);
+
+/// A node's weight w_i(x) as a function of x, with its gradient and Hessian in x.
+/// Shapes: gradient (∂x, ∂y), hessian (∂xx, ∂xy, ∂yy), units 1/length and 1/length².
+struct NodeWeight {
+  double value = 0.0;
+  Vec2 gradient = Vec2::Zero();
+  Eigen::Vector3d hessian = Eigen::Vector3d::Zero();
+};
+
+/// The 2D weight of one node on its support (Fries & Matthies 2004, §4.5):
+///   circle:    w_i(x) = w(|x − x_i| / ρ_i),
+///   rectangle: w_i(x) = w(|x − x_i|_x / ρ_i) · w(|x − x_i|_y / ρ_i)  (tensor product).
+/// Both are smooth through x = x_i and through Δx = 0 because w'(0) = 0 for every kind but
+/// singular; singular is accepted on circles only (its tensor product is infinite along the
+/// whole lines Δx = 0 and Δy = 0, so it would not give the Kronecker delta).
+class WeightFunction {
+ public:
+  /// Validates the parameters (InputError "pu.weight.k", "pu.weight.c", "pu.weight.kind").
+  WeightFunction(WeightParams params, SupportShape shape);
+
+  /// `offset` = x − x_i (length), `radius` = ρ_i > 0 (length). Fills what is asked for; the rest
+  /// stays zero. Outside the open support everything is zero. At offset 0 the singular weight is
+  /// +inf (never NaN); use is_at_node() first.
+  NodeWeight evaluate(const Vec2& offset, double radius, Derivatives what) const;
+
+  /// True where the singular weight makes the node dominate every other weight to machine
+  /// precision, q^k ≤ ε (q = |x − x_i|/ρ_i): there a PU returns the Kronecker-delta limit.
+  /// Always false for the other kinds.
+  bool is_at_node(const Vec2& offset, double radius) const;
+
+  /// The weight times a common factor for all nodes at x: for the singular weight
+  /// c(x) = q_m(x)^k of a reference node m (the PUs pass the neighbour with the smallest q), so
+  /// that w̃_m = 1 − q_m^k and w̃_i = q_m^k w_i stay bounded near x_m; for every other kind c = 1,
+  /// i.e. evaluate(offset, radius, what). Shepard and MLS functions are unchanged by a common
+  /// positive factor, and with it their derivatives near a singular node do not come from
+  /// cancelling terms of size q^{−k−2}. `reference_offset` = x − x_m, `reference_radius` = ρ_m;
+  /// `is_reference`: this node is m.
+  NodeWeight evaluate_relative(const Vec2& offset, double radius, const Vec2& reference_offset,
+                               double reference_radius, bool is_reference, Derivatives what) const;
+
+  const WeightParams& params() const { return params_; }
+  SupportShape shape() const { return shape_; }
+
+ private:
+  WeightParams params_;
+  SupportShape shape_;
 };
 
 }  // namespace pum

@@ -41,6 +41,7 @@ struct IntegrationOptions {
   Index cells_y = 0;
   int degree = 0;     ///< 0: chosen from the PU by the caller
   int boundary_degree = 0;
+  Index boundary_subdivisions = 1;  ///< pieces per part of a segment inside one background cell
 };
 
 }  // namespace pum

@@ -1,10 +1,12 @@
 #pragma once
 // Sparse direct solvers through Eigen's SuiteSparse modules.
 #include <complex>
+#include <limits>
 #include <string>
 
 #include <Eigen/SparseCore>
 
+#include "core/errors.hpp"
 #include "core/types.hpp"
 
 namespace pum {
@@ -20,6 +22,17 @@ struct SolverOptions {
   SolverKind kind = SolverKind::automatic;
   /// SPQR rank tolerance; negative selects SuiteSparse's default (20·(m+n)·eps·max column norm).
   double spqr_tolerance = -1.0;
+  /// A is taken as symmetric (Hermitian) when max|A − Aᴴ| ≤ symmetry_tolerance · max|A|.
+  double symmetry_tolerance = 1e-12;
+  /// A factorisation whose pivot-based reciprocal condition estimate (CHOLMOD:
+  /// (min L_jj / max L_jj)², UMFPACK: min|U_jj| / max|U_jj|) is below this counts as singular.
+  double singular_rcond = 1e-14;
+  /// CHOLMOD and UMFPACK results with ‖Ax − b‖/‖b‖ above this count as failed.
+  double residual_tolerance = 1e-8;
+  /// SPQR on a rank-deficient matrix: the basic solution is projected onto the complement of the
+  /// numerical null space (giving the minimum-norm least-squares solution) when the nullity is at
+  /// most this; the projection costs O(n · nullity²).
+  Index minimum_norm_max_nullity = 64;
 };
 
 /// What a solve did and what it cost.
@@ -32,10 +45,47 @@ struct SolveReport {
   Index rank = -1;              ///< numerical rank from SPQR; −1 where not computed
   double factor_seconds = 0.0;
   double solve_seconds = 0.0;
-  double relative_residual = 0.0;  ///< ‖Ax − b‖ / ‖b‖
+  double relative_residual = 0.0;  ///< ‖Ax − b‖ / ‖b‖ (‖Ax − b‖ when b = 0)
+  /// Pivot-based reciprocal condition estimate of the factorisation that produced x (see
+  /// SolverOptions::singular_rcond); NaN for SPQR.
+  double rcond = std::numeric_limits<double>::quiet_NaN();
+  bool symmetric = false;       ///< A passed the symmetry (Hermitian) test
+  /// automatic: seconds spent in the attempts that were rejected (not in factor/solve_seconds).
+  double fallback_seconds = 0.0;
+  bool minimum_norm = false;    ///< SPQR: x is the minimum-norm least-squares solution
+  /// automatic: why the solvers tried before `solver` were rejected ("" if the first one worked).
+  std::string fallback_reason;
 };
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 using ComplexSparseMatrix = Eigen::SparseMatrix<std::complex<double>, Eigen::ColMajor, int>;
+
+/// A sparse direct solve failed, or its input holds NaN/Inf.
+class SolverError : public NumericalError {
+ public:
+  SolverError(const std::string& reason, std::string solver, Index unknowns, Index nonzeros,
+              Index rank);
+  std::string solver;  ///< "cholmod", "umfpack", "spqr", "automatic", ...
+  Index unknowns;
+  Index nonzeros;      ///< nnz(A)
+  Index rank;          ///< numerical rank if known, else −1
+  std::string reason;
+};
+
+/// Solves A x = b (least squares for SPQR) with the solver chosen by `options.kind`.
+/// A: m × n sparse (square unless SPQR), b: length m; x is resized to n.
+/// automatic: symmetric A -> CHOLMOD; not positive definite -> UMFPACK; singular, rcond below
+/// options.singular_rcond or residual above options.residual_tolerance -> SPQR (rank reported).
+/// Throws SolverError when the chosen solver fails or A, b hold NaN/Inf; InputError on
+/// mismatched sizes.
+SolveReport solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                  const SolverOptions& options = {});
+
+/// Complex version: CHOLMOD for Hermitian positive definite A, UMFPACK otherwise, SPQR last.
+SolveReport solve(const ComplexSparseMatrix& A, const Eigen::VectorXcd& b, Eigen::VectorXcd& x,
+                  const SolverOptions& options = {});
+
+/// "automatic", "cholmod", "umfpack" or "spqr".
+std::string to_string(SolverKind kind);
 
 }  // namespace pum

@@ -1,0 +1,128 @@
+// pum — the command-line driver.
+//
+// Sample runs:
+//   pum run                                   # the bundled default problem (problems/default.json)
+//   pum run problems/mls_patch_test.json --out out/patch
+//   pum study problems/mls_h_convergence.json --out out/mls-h
+//
+// Description: `run` parses a problem file (docs/problem-format.md), solves it and writes
+// DIR/result.json and DIR/solution.vtu; `study` runs a base problem under sweeps and writes
+// results.csv, rates.md and convergence.png. Bad input: a message naming the JSON path, exit
+// code 2, nothing written. Numerical failure: a message with its context, exit code 3.
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "io/problem_parser.hpp"
+#include "io/runner.hpp"
+#include "io/study.hpp"
+
+namespace {
+
+constexpr const char* main_help = R"(usage: pum <command> [options]
+
+commands:
+  run [FILE.json] [--out DIR]    solve one problem (default: problems/default.json)
+  study FILE.json [--out DIR]    run a convergence study (a base problem plus sweeps)
+  help [command]                 this text, or a command's help
+
+Problem files: docs/problem-format.md. Exit codes: 0 success, 2 bad input, 3 numerical failure.
+)";
+
+constexpr const char* run_help = R"(usage: pum run [FILE.json] [--out DIR]
+
+Parses FILE.json (default problems/default.json), fills in defaults, solves, and prints a
+one-line summary. With --out, writes DIR/result.json (nodes, dofs, nonzeros, relative errors
+{l2, h1, energy}, timings per stage in seconds, solver, condition estimate, resolved problem)
+and DIR/solution.vtu (ParaView: u_h, grad u_h, exact solution, error). Without --out nothing
+is written. --print-problem prints the resolved problem (all defaults) and exits.
+)";
+
+constexpr const char* study_help = R"(usage: pum study FILE.json [--out DIR]
+
+A study file holds a base problem, series of overrides addressed by JSON path and a list of
+refinements (docs/problem-format.md, "Studies"). Prints one progress line per run and writes
+DIR/results.csv, DIR/rates.md (fitted convergence rates) and DIR/convergence.png.
+Default DIR: out/<study file name without .json>.
+)";
+
+struct Arguments {
+  std::string command, file, out;
+  bool print_problem = false, help = false;
+};
+
+Arguments parse_arguments(int argc, char** argv) {
+  Arguments a;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    const std::string& s = args[k];
+    if (s == "--help" || s == "-h") a.help = true;
+    else if (s == "--out") {
+      if (k + 1 >= args.size()) throw pum::InputError("--out", "expected a directory after --out");
+      a.out = args[++k];
+    } else if (s == "--print-problem") a.print_problem = true;
+    else if (!s.empty() && s[0] == '-') throw pum::InputError(s, "unknown option (see pum --help)");
+    else if (a.command.empty()) a.command = s;
+    else if (a.file.empty()) a.file = s;
+    else throw pum::InputError(s, "unexpected argument (see pum --help)");
+  }
+  return a;
+}
+
+int run(const Arguments& a) {
+  const std::string file = a.file.empty() ? std::string(PUM_SOURCE_DIR) + "/problems/default.json" : a.file;
+  const pum::ProblemSpec spec = pum::parse_problem(pum::load_json_file(file));
+  if (a.print_problem) {
+    std::cout << pum::to_json(spec).dump(2) << "\n";
+    return 0;
+  }
+  const nlohmann::json result = pum::run_problem(spec, a.out);
+  std::cout << pum::summary_line(result) << "\n";
+  if (!a.out.empty()) std::cout << "wrote " << a.out << "/result.json" << (spec.output.vtu ? " and solution.vtu" : "") << "\n";
+  return 0;
+}
+
+int study(const Arguments& a) {
+  if (a.file.empty()) throw pum::InputError("study", "expected a study file (see pum study --help)");
+  const std::filesystem::path path(a.file);
+  const pum::StudySpec spec = pum::parse_study(pum::load_json_file(a.file), path.parent_path().string());
+  const std::string out = a.out.empty() ? "out/" + path.stem().string() : a.out;
+  const pum::StudyResult result = pum::run_study(
+      spec, [](const nlohmann::json& problem) { return pum::run_problem(pum::parse_problem(problem)); }, std::cout);
+  pum::write_study_outputs(result, out);
+  std::cout << "wrote " << out << "/results.csv, rates.md, convergence.png\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Arguments a = parse_arguments(argc, argv);
+    if (a.command.empty() || a.command == "help") {
+      const std::string& topic = a.file;
+      std::cout << (topic == "run" ? run_help : topic == "study" ? study_help : main_help);
+      return 0;
+    }
+    if (a.command == "run") {
+      if (a.help) return std::cout << run_help, 0;
+      return run(a);
+    }
+    if (a.command == "study") {
+      if (a.help) return std::cout << study_help, 0;
+      return study(a);
+    }
+    throw pum::InputError(a.command, "unknown command; expected run, study or help");
+  } catch (const pum::InputError& e) {
+    std::cerr << "pum: error: " << e.what() << "\n";
+    return 2;
+  } catch (const pum::NumericalError& e) {
+    std::cerr << "pum: numerical failure: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "pum: internal error: " << e.what() << "\n";
+    return 4;
+  }
+}

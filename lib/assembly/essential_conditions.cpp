@@ -1,0 +1,100 @@
+#include "assembly/essential_conditions.hpp"
+
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "quadrature/boundary_quadrature.hpp"
+
+namespace pum {
+
+Index multiplier_count(const std::vector<Index>& pieces_per_segment) {
+  Index n = 0;
+  for (Index p : pieces_per_segment) n += p + 1;
+  return n;
+}
+
+std::vector<Index> multiplier_pieces(const Domain& domain, const std::vector<Index>& segments, double spacing) {
+  std::vector<Index> pieces;
+  for (Index s : segments) {
+    const auto& seg = domain.segments()[static_cast<std::size_t>(s)];
+    pieces.push_back(std::max<Index>(1, static_cast<Index>(std::lround((seg.b - seg.a).norm() / spacing))));
+  }
+  return pieces;
+}
+
+void add_lagrange_multipliers(Assembler& assembler, const ApproximationSpace& space,
+                              const Domain& domain, const std::vector<Index>& segments,
+                              const std::vector<Index>& pieces_per_segment, const ScalarFunction& g,
+                              const std::vector<BoundaryQuadraturePoint>& points) {
+  // First multiplier of each constrained segment: each segment has pieces + 1 hat functions.
+  std::vector<Index> first(domain.segments().size(), -1), pieces(domain.segments().size(), 0);
+  Index next = space.dof_count();
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    first[static_cast<std::size_t>(segments[k])] = next;
+    pieces[static_cast<std::size_t>(segments[k])] = pieces_per_segment[k];
+    next += pieces_per_segment[k] + 1;
+  }
+  ShapeEvaluation s;
+  for (const BoundaryQuadraturePoint& q : points) {
+    const auto segment = static_cast<std::size_t>(q.segment);
+    if (first[segment] < 0) throw InputError("boundary", "a boundary point lies on a segment without multipliers");
+    const auto& seg = domain.segments()[segment];
+    const Vec2 d = seg.b - seg.a;
+    // Parameter t ∈ [0, 1] along the segment, the piece holding it and its two hat values.
+    const double t = std::clamp((q.x - seg.a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    const Index n = pieces[segment];
+    const Index piece = std::min<Index>(n - 1, static_cast<Index>(t * double(n)));
+    const double local = t * double(n) - double(piece);
+    const double mu[2] = {1.0 - local, local};
+    space.evaluate(q.x, Derivatives::values, s);
+    const double gq = g(q.x);
+    for (int m = 0; m < 2; ++m) {
+      const Index row = first[segment] + piece + m;
+      assembler.add_rhs(row, q.weight * gq * mu[m]);
+      for (Index a = 0; a < s.size(); ++a) {
+        const double v = q.weight * mu[m] * s.values[a];
+        assembler.add(row, s.dofs[static_cast<std::size_t>(a)], v);
+        assembler.add(s.dofs[static_cast<std::size_t>(a)], row, v);
+      }
+    }
+  }
+}
+
+std::vector<Index> nodes_on_segments(const PartitionOfUnity& pu, const Domain& domain,
+                                     const std::vector<Index>& segments, double tolerance) {
+  const Box box = domain.bounding_box();
+  const double tol = tolerance * std::hypot(box.width(), box.height());
+  std::vector<Index> nodes;
+  for (Index i = 0; i < pu.node_count(); ++i) {
+    const Vec2& x = pu.node(i);
+    for (Index s : segments) {
+      const auto& seg = domain.segments()[static_cast<std::size_t>(s)];
+      const Vec2 d = seg.b - seg.a;
+      const double t = std::clamp((x - seg.a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      if ((seg.a + t * d - x).norm() <= tol) {
+        nodes.push_back(i);
+        break;
+      }
+    }
+  }
+  return nodes;
+}
+
+void impose_nodal_values(SparseMatrix& k, Eigen::VectorXd& f, const std::vector<Index>& dofs,
+                         const Eigen::VectorXd& values) {
+  std::vector<char> fixed(static_cast<std::size_t>(k.rows()), 0);
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(k.rows());
+  for (std::size_t a = 0; a < dofs.size(); ++a) {
+    fixed[static_cast<std::size_t>(dofs[a])] = 1;
+    g[dofs[a]] = values[static_cast<Index>(a)];
+  }
+  f -= k * g;
+  for (int col = 0; col < k.outerSize(); ++col)
+    for (SparseMatrix::InnerIterator it(k, col); it; ++it)
+      if (fixed[static_cast<std::size_t>(it.row())] || fixed[static_cast<std::size_t>(col)])
+        it.valueRef() = it.row() == col ? 1.0 : 0.0;
+  for (Index d : dofs) f[d] = g[d];
+  k.prune(0.0);
+}
+
+}  // namespace pum

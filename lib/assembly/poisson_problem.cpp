@@ -1,0 +1,116 @@
+#include "assembly/poisson_problem.hpp"
+
+#include "assembly/essential_conditions.hpp"
+#include "assembly/poisson.hpp"
+#include "core/errors.hpp"
+#include "quadrature/boundary_quadrature.hpp"
+#include "solvers/condition_estimate.hpp"
+
+namespace pum {
+
+namespace {
+
+std::vector<Index> segments_of(const PoissonProblem& p, BoundaryKind kind) {
+  std::vector<Index> segments;
+  for (const BoundaryCondition& c : p.conditions)
+    if (c.kind == kind) segments.insert(segments.end(), c.segments.begin(), c.segments.end());
+  std::sort(segments.begin(), segments.end());
+  segments.erase(std::unique(segments.begin(), segments.end()), segments.end());
+  return segments;
+}
+
+}  // namespace
+
+PoissonSolution solve_poisson(const PoissonProblem& p) {
+  if (!p.space) throw InputError("pu", "no approximation space");
+  const ApproximationSpace& space = *p.space;
+  const AnalyticFieldParams exact = p.exact;
+  const ScalarFunction source = [exact](const Vec2& x) { return -evaluate(exact, x).laplacian(); };
+  const ScalarFunction dirichlet = [exact](const Vec2& x) { return evaluate(exact, x).value; };
+  const std::vector<Index> dirichlet_segments = segments_of(p, BoundaryKind::dirichlet);
+  const std::vector<Index> neumann_segments = segments_of(p, BoundaryKind::neumann);
+  const EssentialMethod method = p.essential.method;
+  if (method == EssentialMethod::direct && (!space.pu().is_interpolating() || !space.is_plain_pu()))
+    throw InputError("essential.method",
+                     "direct imposition needs an interpolating PU without enrichment (Kronecker delta); " +
+                         space.pu().name() + " is not: use nitsche, penalty or lagrange");
+
+  PoissonSolution out;
+  out.dofs = space.dof_count();
+  std::vector<Index> pieces;
+  if (method == EssentialMethod::lagrange) {
+    double mean_scale = 0.0;
+    for (Index i = 0; i < space.node_count(); ++i) mean_scale += space.node_scale(i);
+    mean_scale /= double(space.node_count());
+    pieces = multiplier_pieces(p.domain, dirichlet_segments, mean_scale);
+  }
+  const Index multipliers = multiplier_count(pieces);
+  out.unknowns = out.dofs + multipliers;
+
+  Stopwatch watch;
+  Assembler assembler(space, out.unknowns);
+  const DiffusionIntegrand diffusion;
+  const LoadIntegrand load(source);
+  const Integrand* domain_terms[] = {&diffusion, &load};
+  assembler.integrate(p.cells, domain_terms);
+
+  if (!neumann_segments.empty()) {
+    const NeumannIntegrand neumann([exact](const Vec2& x, const Vec2& n) { return evaluate(exact, x).gradient.dot(n); });
+    const Integrand* terms[] = {&neumann};
+    assembler.integrate(boundary_quadrature(p.domain, neumann_segments, p.boundary_integration), terms);
+  }
+
+  if (!dirichlet_segments.empty()) {
+    if (method == EssentialMethod::nitsche) {
+      const NitscheIntegrand nitsche(space, dirichlet, p.essential.nitsche_beta);
+      const Integrand* terms[] = {&nitsche};
+      assembler.integrate(boundary_quadrature(p.domain, dirichlet_segments, p.boundary_integration), terms);
+    } else if (method == EssentialMethod::penalty) {
+      const PenaltyIntegrand penalty(space, dirichlet, p.essential.penalty);
+      const Integrand* terms[] = {&penalty};
+      assembler.integrate(boundary_quadrature(p.domain, dirichlet_segments, p.boundary_integration), terms);
+    } else if (method == EssentialMethod::lagrange) {
+      add_lagrange_multipliers(assembler, space, p.domain, dirichlet_segments, pieces, dirichlet,
+                               boundary_quadrature(p.domain, dirichlet_segments, p.boundary_integration));
+    }
+  }
+  SparseMatrix k = assembler.matrix();
+  Eigen::VectorXd f = assembler.rhs();
+  out.quadrature_points = assembler.points();
+  out.timings.add("pu_eval", assembler.evaluation_seconds());
+  out.timings.add("assembly", watch.seconds() - assembler.evaluation_seconds());
+
+  if (method == EssentialMethod::direct && !dirichlet_segments.empty()) {
+    const std::vector<Index> nodes = nodes_on_segments(space.pu(), p.domain, dirichlet_segments);
+    Eigen::VectorXd values(static_cast<Index>(nodes.size()));
+    for (std::size_t a = 0; a < nodes.size(); ++a) values[static_cast<Index>(a)] = dirichlet(space.pu().node(nodes[a]));
+    impose_nodal_values(k, f, nodes, values);
+    out.constrained_dofs = static_cast<Index>(nodes.size());
+  }
+  out.nonzeros = k.nonZeros();
+
+  watch.restart();
+  Eigen::VectorXd x;
+  out.solve = solve(k, f, x, p.solver);
+  out.timings.add("solve", watch.seconds());
+  out.coefficients = x.head(out.dofs);
+  out.multipliers = x.tail(multipliers);
+
+  if (p.condition != ConditionMode::none && multipliers == 0) {
+    watch.restart();
+    ConditionOptions options;
+    if (p.condition == ConditionMode::dense) options.dense_limit = k.rows();
+    if (p.condition == ConditionMode::lanczos) options.dense_limit = 0;
+    const ConditionEstimate c = estimate_condition(k, options);
+    out.condition = c.condition;
+    out.condition_method = c.method;
+    out.timings.add("condition", watch.seconds());
+  }
+
+  watch.restart();
+  out.errors = error_norms(space, out.coefficients, p.error_cells.empty() ? p.cells : p.error_cells, exact);
+  out.timings.add("post", watch.seconds());
+  return out;
+}
+
+}  // namespace pum

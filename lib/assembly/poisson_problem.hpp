@@ -1,0 +1,56 @@
+#pragma once
+// A complete Poisson solve on typed inputs: assemble −Δu = f with the chosen boundary
+// treatment, solve, and measure errors and cost. The io layer builds a PoissonProblem from a
+// problem file; tests build it directly.
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "assembly/boundary_conditions.hpp"
+#include "core/timer.hpp"
+#include "geometry/domain.hpp"
+#include "post/analytic_field.hpp"
+#include "post/error_norms.hpp"
+#include "quadrature/quadrature_point.hpp"
+#include "solvers/condition_mode.hpp"
+#include "solvers/linear_solver.hpp"
+#include "space/approximation_space.hpp"
+
+namespace pum {
+
+
+struct PoissonProblem {
+  Domain domain = Domain::rectangle(Box{});
+  std::shared_ptr<const ApproximationSpace> space;
+  AnalyticFieldParams exact;  ///< u; f = −Δu, g = u on Γ_D, h = ∂u/∂n on Γ_N
+  std::vector<BoundaryCondition> conditions;
+  EssentialOptions essential;
+  std::vector<QuadratureCell> cells;        ///< domain rule
+  std::vector<QuadratureCell> error_cells;  ///< rule for the error norms (empty: `cells`)
+  /// Boundary rules: segments cut at the lines of the cells_x × cells_y background grid, then
+  /// into boundary_subdivisions pieces, Gauss rules of boundary_degree.
+  IntegrationOptions boundary_integration;
+  SolverOptions solver;
+  ConditionMode condition = ConditionMode::automatic;
+};
+
+struct PoissonSolution {
+  Eigen::VectorXd coefficients;  ///< one per DOF of the space (multipliers dropped)
+  Eigen::VectorXd multipliers;   ///< Lagrange multipliers, if any
+  SolveReport solve;
+  ErrorNorms errors;
+  Index dofs = 0;
+  Index unknowns = 0;  ///< dofs + multipliers
+  Index nonzeros = 0;
+  Index quadrature_points = 0;
+  Index constrained_dofs = 0;  ///< direct imposition
+  std::optional<double> condition;  ///< of D^-1/2 K D^-1/2; empty when not estimated
+  std::string condition_method;
+  StageTimings timings;  ///< pu_eval, assembly, solve, condition, post (seconds)
+};
+
+/// Throws InputError for inconsistent inputs (direct imposition with a non-interpolating PU or
+/// an enriched space), the PU's PartitionOfUnityError, and SolverError from the solve.
+PoissonSolution solve_poisson(const PoissonProblem& problem);
+
+}  // namespace pum

@@ -1,0 +1,107 @@
+#pragma once
+// The computational domain Ω ⊂ R²: a polygon with holes (rectangles are the common special case),
+// its boundary split into straight segments, and named boundary parts that boundary conditions
+// refer to. Boost.Geometry does the geometry; its types stay in geometry/domain_geometry.hpp.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace pum {
+
+struct DomainGeometry;
+
+/// One straight piece of ∂Ω, directed so that Ω lies on its left (outer ring counter-clockwise,
+/// holes clockwise). `ring` 0 is the outer ring, ring k ≥ 1 is hole k − 1; `edge` is K for the
+/// edge from vertex K to vertex K + 1 of that ring in the order the caller gave the vertices
+/// (the direction a → b may be the reverse of the caller's if the ring was oriented the other way).
+struct BoundarySegment {
+  Vec2 a;
+  Vec2 b;
+  Index ring = 0;
+  Index edge = 0;
+
+  double length() const { return (b - a).norm(); }
+  /// Unit tangent a → b.
+  Vec2 tangent() const { return (b - a) / length(); }
+  /// Unit normal pointing out of Ω: the right-hand normal of a → b.
+  Vec2 outward_normal() const {
+    const Vec2 t = tangent();
+    return Vec2(t.y(), -t.x());
+  }
+  /// a + s (b − a), s ∈ [0, 1].
+  Vec2 point(double s) const { return a + s * (b - a); }
+};
+
+/// A polygonal domain with holes. Immutable after construction; cheap to copy (shared geometry).
+class Domain {
+ public:
+  /// The closed box; its boundary parts additionally carry the names left, right, bottom, top.
+  /// Throws InputError("domain") unless lo < hi componentwise and finite.
+  static Domain rectangle(const Box& box);
+
+  /// A polygon from its outer ring and holes, each ring a list of ≥ 3 vertices (x, y), open
+  /// (the first vertex is not repeated; a repeated closing vertex and consecutive duplicates
+  /// are dropped), in either orientation. Orientation is corrected with bg::correct; the result
+  /// must pass bg::is_valid (no self-intersections, spikes, holes outside or nested, no
+  /// disconnected interior), else InputError("domain", reason) is thrown.
+  static Domain polygon(std::vector<Vec2> outer, std::vector<std::vector<Vec2>> holes = {});
+
+  Box bounding_box() const;
+  double area() const;
+  /// True for x in the closed domain (boundary included).
+  bool contains(const Vec2& x) const;
+  /// Outer ring convex (collinear vertices allowed) and no holes.
+  bool is_convex() const;
+  bool is_rectangle() const { return is_rectangle_; }
+  /// Index (into outer()) of the first outer-ring vertex with an interior angle > π, if any.
+  /// Corners of holes are not reported (every convex hole corner is re-entrant for Ω).
+  std::optional<Index> first_reentrant_vertex() const;
+
+  /// Rings as given (duplicates removed), in the caller's vertex order.
+  const std::vector<Vec2>& outer() const { return rings_[0]; }
+  Index hole_count() const { return static_cast<Index>(rings_.size()) - 1; }
+  const std::vector<Vec2>& hole(Index k) const { return rings_.at(static_cast<size_t>(k + 1)); }
+  const std::vector<std::vector<Vec2>>& rings() const { return rings_; }
+
+  /// All boundary segments: ring 0 first (edge 0, 1, ...), then hole 0, hole 1, ...
+  const std::vector<BoundarySegment>& segments() const { return segments_; }
+  double perimeter() const;
+
+  /// Segment indices (ascending) of a named boundary part:
+  ///   "all"            every segment
+  ///   "outer"          ring 0
+  ///   "hole:K"         every edge of hole K (K = 0, 1, ...), i.e. ring K + 1
+  ///   "edge:K"         outer-ring edge K (from vertex K to vertex K + 1)
+  ///   "edge:K-L"       outer-ring edges K..L (inclusive, K ≤ L)
+  ///   "ring:R"         every edge of ring R;  "ring:R/edge:K" edge K of ring R
+  ///   "left" "right" "bottom" "top"   the sides of a rectangle (rectangle() domains only)
+  /// Unknown or out-of-range names throw InputError(path, message listing the available parts);
+  /// `path` is the JSON path of the string for the message (e.g. "boundary[0].part").
+  std::vector<Index> boundary_part(const std::string& name, const std::string& path = "boundary") const;
+  /// Union of several parts, ascending and without repeats.
+  std::vector<Index> boundary_parts(const std::vector<std::string>& names,
+                                    const std::string& path = "boundary") const;
+  /// Human-readable list of the names boundary_part() accepts for this domain.
+  std::string available_parts() const;
+
+  /// Boost.Geometry view (include geometry/domain_geometry.hpp to use it).
+  const DomainGeometry& geometry() const { return *geometry_; }
+
+ private:
+  Domain() = default;
+  void build_segments();
+
+  std::vector<std::vector<Vec2>> rings_;
+  std::vector<bool> reversed_;  ///< ring given in the wrong orientation for its role
+  std::vector<BoundarySegment> segments_;
+  std::vector<Index> ring_first_segment_;  ///< rings_.size() + 1 offsets into segments_
+  std::shared_ptr<const DomainGeometry> geometry_;
+  Box bbox_;
+  bool is_rectangle_ = false;
+  double area_ = 0.0;
+};
+
+}  // namespace pum

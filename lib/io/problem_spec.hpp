@@ -1,0 +1,128 @@
+#pragma once
+// A problem as typed data: what parse_problem() makes of a JSON problem file (docs/problem-format.md).
+// Every choice is an enum class and every default is already resolved, so nothing below io ever
+// sees a string key or a JSON object. The only strings left are the description, the CSV file name
+// and the boundary part names, which Domain::boundary_part() resolves against the built domain.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "assembly/boundary_conditions.hpp"
+#include "core/types.hpp"
+#include "geometry/supports.hpp"
+#include "post/analytic_field.hpp"
+#include "pu/fe_element.hpp"
+#include "pu/weight_function.hpp"
+#include "quadrature/quadrature_point.hpp"
+#include "solvers/condition_mode.hpp"
+#include "solvers/linear_solver.hpp"
+
+namespace pum {
+
+enum class DomainKind { rectangle, polygon };
+
+/// rectangle: `box`; polygon: `outer` ring (≥ 3 vertices, either orientation, not closed) and
+/// `holes` (each ≥ 3 vertices). Lengths in the problem's unit.
+struct DomainSpec {
+  DomainKind kind = DomainKind::rectangle;
+  Box box;                                 ///< rectangle only
+  std::vector<Vec2> outer;                 ///< polygon only
+  std::vector<std::vector<Vec2>> holes;    ///< polygon only
+};
+
+enum class NodesKind { grid, perturbed, halton, csv };
+
+/// How the nodes are made (geometry/node_cloud.hpp), always in the domain's bounding box.
+struct NodesSpec {
+  NodesKind kind = NodesKind::grid;
+  std::array<Index, 2> n{11, 11};  ///< grid, perturbed: nodes per direction (≥ 2 each)
+  double fraction = 0.3;           ///< perturbed: offset ≤ fraction · spacing, 0 ≤ fraction < 0.5
+  unsigned seed = 1;               ///< perturbed
+  Index count = 0;                 ///< halton: interior points (≥ 1)
+  Index boundary_per_edge = 0;     ///< halton: boundary-grid intervals per box edge (0: none)
+  std::string file;                ///< csv: "x,y" lines, relative to the working directory
+};
+
+enum class PuKind { shepard, mls, fe_hats, sibson, laplace };
+
+enum class DilatationKind { spacing, neighbour };
+
+/// ρ_i = factor · h (spacing: h the nodal spacing) or factor · (distance to the m-th nearest
+/// node) (neighbour), see geometry/supports.hpp. Meaningful for shepard and mls only.
+struct DilatationSpec {
+  DilatationKind kind = DilatationKind::spacing;
+  double factor = 0.0;  ///< resolved by the parser: default_dilatation_factor()
+  Index m = 4;          ///< neighbour only
+};
+
+struct PuSpec {
+  PuKind kind = PuKind::mls;
+  int order = 1;                       ///< mls: 0..3; 0 for shepard; the PU's order otherwise
+  WeightParams weight;                 ///< shepard, mls
+  SupportShape support = SupportShape::circle;  ///< shepard, mls
+  DilatationSpec dilatation;           ///< shepard, mls
+  FeElement element = FeElement::p1_triangle;   ///< fe_hats
+};
+
+enum class PdeKind { poisson };  ///< −Δu = f, f = −Δu_exact
+
+struct PdeSpec {
+  PdeKind kind = PdeKind::poisson;
+};
+
+/// One boundary condition: the data (g or ∂u/∂n) come from the exact solution. `part` is a name
+/// that Domain::boundary_part() accepts ("all", "left", "edge:3", "hole:0", ...); it has been
+/// checked against the domain by the parser. Later entries override earlier ones on shared segments.
+struct BoundarySpec {
+  std::string part = "all";
+  BoundaryKind kind = BoundaryKind::dirichlet;
+};
+
+
+struct OutputSpec {
+  bool vtu = true;
+  std::array<Index, 2> resolution{101, 101};  ///< evaluation grid of solution.vtu, ≥ 2 each
+  ConditionMode condition = ConditionMode::automatic;
+};
+
+struct ProblemSpec {
+  std::string description;
+  DomainSpec domain;
+  NodesSpec nodes;
+  PuSpec pu;
+  PdeSpec pde;
+  AnalyticFieldParams exact;
+  std::vector<BoundarySpec> boundary{BoundarySpec{}};
+  EssentialOptions essential;
+  /// cells_x/cells_y are 0 only for csv nodes, whose count the parser does not know: the runner
+  /// fills them in with default_integration() once the nodes are read.
+  IntegrationOptions integration;
+  SolverOptions solver;
+  OutputSpec output;
+};
+
+/// φ_i(x_j) = δ_ij: essential conditions may be imposed directly (fe_hats, sibson, laplace).
+bool is_interpolating(PuKind kind);
+
+/// Default dilatation factor of a shepard / mls PU of the given order (0 for the others, which
+/// have no dilatation): larger orders need more neighbours in every support for a regular
+/// moment matrix (Fries & Matthies 2004, §4.6). Order 0 (and shepard) 1.5, 1 → 2.0, 2 → 2.8,
+/// 3 → 3.6, in units of the nodal spacing (or of the m-th neighbour distance).
+double default_dilatation_factor(PuKind kind, int order);
+
+/// Node intervals per direction of a node set in `box` with `node_count` nodes: n − 1 for grids,
+/// √(count·w/h) − 1 and √(count·h/w) − 1 (at least 1) for scattered nodes.
+std::array<Index, 2> node_intervals(const NodesSpec& nodes, const Box& box, Index node_count);
+
+/// Default integration, sized to the PU: cells = node intervals per direction; degree
+/// max(4, 2·order + 2) for shepard/mls, 2 for fe_hats P1, 3 for Q1, 4 for sibson/laplace;
+/// boundary_degree = degree.
+IntegrationOptions default_integration(const PuSpec& pu, const std::array<Index, 2>& intervals);
+
+/// The bounding box of the domain (the box itself for rectangles).
+Box bounding_box(const DomainSpec& domain);
+
+/// Area of the domain (outer ring minus holes).
+double domain_area(const DomainSpec& domain);
+
+}  // namespace pum

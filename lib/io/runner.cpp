@@ -1,0 +1,191 @@
+#include "io/runner.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "io/problem_parser.hpp"
+#include "io/vtu_writer.hpp"
+#include "pu/fe_hats.hpp"
+#include "pu/moving_least_squares.hpp"
+#include "pu/natural_neighbour.hpp"
+#include "pu/shepard.hpp"
+#include "quadrature/cell_quadrature.hpp"
+
+namespace pum {
+
+namespace {
+
+NodeCloud make_nodes(const NodesSpec& n, const Box& box) {
+  switch (n.kind) {
+    case NodesKind::grid: return regular_grid(box, n.n[0], n.n[1]);
+    case NodesKind::perturbed: return perturbed_grid(box, n.n[0], n.n[1], n.fraction, n.seed);
+    case NodesKind::halton: return halton_points(box, n.count, n.boundary_per_edge);
+    case NodesKind::csv: return read_nodes_csv(n.file);
+  }
+  throw InputError("nodes.kind", "unknown node kind");
+}
+
+/// Nodes outside a polygonal domain carry no information about it: drop them.
+NodeCloud nodes_in_domain(NodeCloud nodes, const Domain& domain) {
+  if (domain.is_rectangle()) return nodes;
+  NodeCloud kept;
+  for (const Vec2& x : nodes.points)
+    if (domain.contains(x)) kept.points.push_back(x);
+  return kept;
+}
+
+std::shared_ptr<const PartitionOfUnity> make_pu(const ProblemSpec& spec, const Domain& domain, NodeCloud nodes,
+                                                const std::array<Index, 2>& intervals) {
+  const PuSpec& pu = spec.pu;
+  const Box box = domain.bounding_box();
+  if (pu.kind == PuKind::fe_hats) {
+    if (!domain.is_rectangle() || spec.nodes.kind != NodesKind::grid)
+      throw InputError("pu.kind", "fe_hats needs a rectangle domain and grid nodes (the mesh vertices)");
+    return std::make_shared<FiniteElementHats>(box, spec.nodes.n[0] - 1, spec.nodes.n[1] - 1, pu.element);
+  }
+  if (pu.kind == PuKind::sibson || pu.kind == PuKind::laplace) {
+    require_convex_domain_for_natural_neighbours(domain.outer());
+    if (domain.hole_count() > 0)
+      throw InputError("pu.kind", "natural-neighbour PUs need a convex domain without holes");
+    return std::make_shared<NaturalNeighbour>(std::move(nodes), pu.kind == PuKind::sibson
+                                                                    ? NaturalNeighbourKind::sibson
+                                                                    : NaturalNeighbourKind::laplace);
+  }
+  Supports supports{std::move(nodes), {}, pu.support};
+  if (pu.dilatation.kind == DilatationKind::spacing) {
+    const double h = std::max(box.width() / double(intervals[0]), box.height() / double(intervals[1]));
+    supports.radius = dilatation_from_spacing(supports.nodes, pu.dilatation.factor, h);
+  } else {
+    supports.radius = dilatation_from_neighbour(supports.nodes, pu.dilatation.factor, pu.dilatation.m);
+  }
+  if (pu.kind == PuKind::shepard) return std::make_shared<Shepard>(std::move(supports), pu.weight);
+  return std::make_shared<MovingLeastSquares>(std::move(supports), pu.weight, pu.order);
+}
+
+std::vector<QuadratureCell> fe_cells(const FiniteElementHats& fe, int degree) {
+  std::vector<std::array<Vec2, 3>> triangles;
+  std::vector<std::array<Vec2, 4>> quads;
+  for (Index e = 0; e < fe.element_count(); ++e) {
+    const auto v = fe.element_vertices(e);
+    if (v.size() == 3) triangles.push_back({fe.node(v[0]), fe.node(v[1]), fe.node(v[2])});
+    else quads.push_back({fe.node(v[0]), fe.node(v[1]), fe.node(v[2]), fe.node(v[3])});
+  }
+  return triangles.empty() ? quadrilateral_quadrature(quads, degree) : triangle_quadrature(triangles, degree);
+}
+
+}  // namespace
+
+BuiltProblem build_problem(const ProblemSpec& spec) {
+  Stopwatch watch;
+  BuiltProblem built;
+  PoissonProblem& p = built.problem;
+  p.domain = make_domain(spec.domain);
+  NodeCloud nodes = nodes_in_domain(make_nodes(spec.nodes, p.domain.bounding_box()), p.domain);
+  built.nodes = nodes.size();
+  const std::array<Index, 2> intervals = node_intervals(spec.nodes, p.domain.bounding_box(), nodes.size());
+  IntegrationOptions integration = spec.integration;
+  if (integration.cells_x == 0 || integration.degree == 0) {
+    const IntegrationOptions d = default_integration(spec.pu, intervals);
+    if (integration.cells_x == 0) integration.cells_x = d.cells_x, integration.cells_y = d.cells_y;
+    if (integration.degree == 0) integration.degree = d.degree;
+    if (integration.boundary_degree == 0) integration.boundary_degree = d.boundary_degree;
+  }
+  const auto pu = make_pu(spec, p.domain, std::move(nodes), intervals);
+  p.space = std::make_shared<ApproximationSpace>(pu);
+  p.exact = spec.exact;
+  for (std::size_t k = 0; k < spec.boundary.size(); ++k) {
+    const auto segments = p.domain.boundary_part(spec.boundary[k].part, "boundary[" + std::to_string(k) + "].part");
+    // Later entries override earlier ones on shared segments.
+    for (auto& c : p.conditions)
+      std::erase_if(c.segments, [&](Index s) { return std::find(segments.begin(), segments.end(), s) != segments.end(); });
+    p.conditions.push_back({spec.boundary[k].kind, segments});
+  }
+  p.essential = spec.essential;
+  // Error norms on a rule two degrees higher than the assembly rule.
+  if (const auto* fe = dynamic_cast<const FiniteElementHats*>(pu.get())) {
+    p.cells = fe_cells(*fe, integration.degree);
+    p.error_cells = fe_cells(*fe, integration.degree + 2);
+  } else {
+    p.cells = background_cell_quadrature(p.domain, integration);
+    IntegrationOptions finer = integration;
+    finer.degree += 2;
+    p.error_cells = background_cell_quadrature(p.domain, finer);
+  }
+  p.boundary_integration = integration;
+  p.solver = spec.solver;
+  p.condition = spec.output.condition;
+  built.setup_seconds = watch.seconds();
+  return built;
+}
+
+nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir) {
+  Stopwatch total;
+  const BuiltProblem built = build_problem(spec);
+  const PoissonSolution s = solve_poisson(built.problem);
+  nlohmann::json r;
+  r["pu"] = built.problem.space->pu().name();
+  r["nodes"] = built.nodes;
+  r["dofs"] = s.dofs;
+  r["unknowns"] = s.unknowns;
+  r["nonzeros"] = s.nonzeros;
+  r["quadrature_points"] = s.quadrature_points;
+  r["constrained_dofs"] = s.constrained_dofs;
+  r["errors"] = {{"l2", s.errors.l2}, {"h1", s.errors.h1}, {"energy", s.errors.energy}};
+  r["absolute_errors"] = {{"l2", s.errors.l2_absolute}, {"h1", s.errors.h1_absolute}, {"energy", s.errors.energy_absolute}};
+  r["condition"] = s.condition ? nlohmann::json(*s.condition) : nlohmann::json(nullptr);
+  r["condition_method"] = s.condition_method;
+  r["solver"] = {{"name", s.solve.solver},           {"unknowns", s.solve.unknowns},
+                 {"matrix_nonzeros", s.solve.matrix_nonzeros}, {"factor_nonzeros", s.solve.factor_nonzeros},
+                 {"fill_ratio", s.solve.fill_ratio}, {"rank", s.solve.rank},
+                 {"factor_seconds", s.solve.factor_seconds}, {"solve_seconds", s.solve.solve_seconds},
+                 {"relative_residual", s.solve.relative_residual}};
+  std::string vtu;
+  if (!out_dir.empty() && spec.output.vtu) {
+    Stopwatch watch;
+    vtu = solution_vtu(*built.problem.space, s.coefficients, built.problem.domain, &spec.exact,
+                       spec.output.resolution[0], spec.output.resolution[1]);
+    r["vtu_seconds"] = watch.seconds();
+  }
+  nlohmann::json t = {{"setup", built.setup_seconds}};
+  for (const auto& [stage, seconds] : s.timings.all()) t[stage] = seconds;
+  for (const char* stage : {"pu_eval", "assembly", "solve", "condition", "post"})
+    if (!t.contains(stage)) t[stage] = 0.0;
+  t["total"] = total.seconds();
+  r["timings"] = t;
+  r["problem"] = to_json(spec);
+  if (!out_dir.empty()) {
+    std::filesystem::create_directories(out_dir);
+    if (!vtu.empty()) write_file_atomically(out_dir + "/solution.vtu", vtu);
+    write_file_atomically(out_dir + "/result.json", r.dump(2) + "\n");
+  }
+  return r;
+}
+
+std::string summary_line(const nlohmann::json& r) {
+  std::ostringstream s;
+  s.precision(3);
+  s << r.value("pu", std::string("?")) << "  dofs=" << r["dofs"].get<Index>() << "  nnz=" << r["nonzeros"].get<Index>()
+    << std::scientific << "  l2=" << r["errors"]["l2"].get<double>() << "  h1=" << r["errors"]["h1"].get<double>();
+  if (!r["condition"].is_null()) s << "  cond=" << r["condition"].get<double>();
+  s << std::defaultfloat << "  solver=" << r["solver"]["name"].get<std::string>()
+    << "  total=" << r["timings"]["total"].get<double>() << " s";
+  return s.str();
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string partial = path + ".partial";
+  {
+    std::ofstream out(partial, std::ios::binary);
+    out << text;
+    if (!out) throw InputError(path, "cannot write the output file");
+  }
+  std::error_code ec;
+  std::filesystem::rename(partial, path, ec);
+  if (ec) throw InputError(path, "cannot rename the output file: " + ec.message());
+}
+
+}  // namespace pum

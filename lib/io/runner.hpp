@@ -1,0 +1,39 @@
+#pragma once
+// Runs one typed problem end to end: nodes, PU, space, integration, assembly, solve, errors,
+// and reports its cost next to its error (result.json, docs/problem-format.md).
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "assembly/poisson_problem.hpp"
+#include "io/problem_spec.hpp"
+
+namespace pum {
+
+/// Everything built from a spec, before the solve (exposed for tests and the VTU writer).
+struct BuiltProblem {
+  PoissonProblem problem;
+  Index nodes = 0;
+  double setup_seconds = 0.0;
+};
+
+/// Nodes, PU, space and integration rules for a spec. Throws InputError for inconsistent input
+/// (e.g. fe_hats on a polygon domain) and PartitionOfUnityError where the PU cannot be built.
+BuiltProblem build_problem(const ProblemSpec& spec);
+
+/// Solves and returns the result document: nodes, dofs, nonzeros, errors {l2, h1, energy},
+/// timings {setup, pu_eval, assembly, solve, condition, post, total}, solver, condition,
+/// quadrature points and the resolved problem. If `out_dir` is not empty, writes
+/// out_dir/result.json and (if spec.output.vtu) out_dir/solution.vtu, each atomically
+/// (written to a temporary name, renamed when complete).
+nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir = "");
+
+/// One-line summary of a result document, e.g.
+///   mls(order=1) dofs=121 l2=1.2e-3 h1=3.4e-2 total=0.05 s
+std::string summary_line(const nlohmann::json& result);
+
+/// Writes `text` to `path` atomically (path.partial, then rename). Throws InputError on failure.
+void write_file_atomically(const std::string& path, const std::string& text);
+
+}  // namespace pum

@@ -1,0 +1,122 @@
+#include "post/analytic_field.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "core/errors.hpp"
+
+namespace pum {
+
+namespace {
+
+constexpr int max_degree = 20;
+
+// t^k and its first two derivatives for k = 0..degree.
+struct Powers {
+  double value[max_degree + 1];
+  double first[max_degree + 1];
+  double second[max_degree + 1];
+  Powers(double t, int degree) {
+    double p[max_degree + 1];
+    p[0] = 1.0;
+    for (int k = 1; k <= degree; ++k) p[k] = p[k - 1] * t;
+    for (int k = 0; k <= degree; ++k) {
+      value[k] = p[k];
+      first[k] = k >= 1 ? k * p[k - 1] : 0.0;
+      second[k] = k >= 2 ? k * (k - 1) * p[k - 2] : 0.0;
+    }
+  }
+};
+
+FieldValue polynomial(int degree, const Vec2& x) {
+  const Powers px(x.x(), degree), py(x.y(), degree);
+  FieldValue f;
+  for (int a = 0; a <= degree; ++a)
+    for (int b = 0; a + b <= degree; ++b) {
+      const double c = 1.0 / (1.0 + a + b);
+      f.value += c * px.value[a] * py.value[b];
+      f.gradient += c * Vec2(px.first[a] * py.value[b], px.value[a] * py.first[b]);
+      f.hessian += c * Eigen::Vector3d(px.second[a] * py.value[b], px.first[a] * py.first[b],
+                                       px.value[a] * py.second[b]);
+    }
+  return f;
+}
+
+FieldValue sin_sinh(const Vec2& x) {
+  constexpr double pi = std::numbers::pi;
+  const double s = std::sin(pi * x.x()), c = std::cos(pi * x.x());
+  const double norm = std::sinh(pi);
+  const double sh = std::sinh(pi * x.y()) / norm, ch = std::cosh(pi * x.y()) / norm;
+  FieldValue f;
+  f.value = s * sh;
+  f.gradient = Vec2(pi * c * sh, pi * s * ch);
+  // u_xx = −π² u and u_yy = +π² u: harmonic by construction.
+  f.hessian = Eigen::Vector3d(-pi * pi * s * sh, pi * pi * c * ch, pi * pi * s * sh);
+  return f;
+}
+
+FieldValue exponential(double a, const Vec2& centre, const Vec2& x) {
+  const Vec2 d = x - centre;
+  const double u = std::exp(-a * d.squaredNorm());
+  FieldValue f;
+  f.value = u;
+  f.gradient = -2.0 * a * u * d;
+  // ∂²u/∂x_i∂x_j = (4a² d_i d_j − 2a δ_ij) u
+  f.hessian = Eigen::Vector3d((4.0 * a * a * d.x() * d.x() - 2.0 * a) * u, 4.0 * a * a * d.x() * d.y() * u,
+                              (4.0 * a * a * d.y() * d.y() - 2.0 * a) * u);
+  return f;
+}
+
+void require_finite(double v, const std::string& path) {
+  if (!std::isfinite(v)) throw InputError(path, "expected a finite number, got " + std::to_string(v));
+}
+
+}  // namespace
+
+void validate(const AnalyticFieldParams& params) {
+  switch (params.kind) {
+    case AnalyticFieldKind::polynomial:
+      if (params.degree < 0 || params.degree > max_degree) {
+        throw InputError("exact.degree", "expected an integer 0.." + std::to_string(max_degree) +
+                                             ", got " + std::to_string(params.degree));
+      }
+      break;
+    case AnalyticFieldKind::exponential:
+      if (!(params.a > 0.0) || !std::isfinite(params.a)) {
+        throw InputError("exact.a", "expected a positive finite sharpness, got " + std::to_string(params.a));
+      }
+      require_finite(params.centre.x(), "exact.centre[0]");
+      require_finite(params.centre.y(), "exact.centre[1]");
+      break;
+    case AnalyticFieldKind::linear:
+      require_finite(params.c0, "exact.c0");
+      require_finite(params.c1, "exact.c1");
+      require_finite(params.c2, "exact.c2");
+      break;
+    case AnalyticFieldKind::sin_sinh:
+      break;
+  }
+}
+
+FieldValue evaluate(const AnalyticFieldParams& params, const Vec2& x) {
+  validate(params);
+  if (!x.allFinite()) throw InputError("x", "evaluation point is not finite");
+  FieldValue f;
+  switch (params.kind) {
+    case AnalyticFieldKind::polynomial: f = polynomial(params.degree, x); break;
+    case AnalyticFieldKind::sin_sinh: f = sin_sinh(x); break;
+    case AnalyticFieldKind::exponential: f = exponential(params.a, params.centre, x); break;
+    case AnalyticFieldKind::linear:
+      f.value = params.c0 + params.c1 * x.x() + params.c2 * x.y();
+      f.gradient = Vec2(params.c1, params.c2);
+      break;
+  }
+  if (!std::isfinite(f.value) || !f.gradient.allFinite() || !f.hessian.allFinite()) {
+    throw InputError("x", "the field overflows at (" + std::to_string(x.x()) + ", " +
+                              std::to_string(x.y()) + ")");
+  }
+  return f;
+}
+
+}  // namespace pum

@@ -1,0 +1,67 @@
+#pragma once
+// Moving least-squares partition of unity of order n = 0..3 in 2D (Fries & Matthies 2004, §4.2.1,
+// §4.6): φ_i(x) = pᵀ(x) M(x)⁻¹ w_i(x) p(x_i), M(x) = Σ_j w_j(x) p(x_j) pᵀ(x_j).
+#include <memory>
+
+#include "geometry/supports.hpp"
+#include "pu/partition_of_unity.hpp"
+#include "pu/weight_function.hpp"
+
+namespace pum {
+
+/// The checks made at every evaluation (Fries & Matthies 2004, §4.6). Both are dimensionless:
+/// the basis is the complete monomial basis in ξ = (y − x)/s (centre frozen at the evaluation
+/// point x, s = mean ρ of the neighbours), and M is Jacobi-equilibrated (D M D, D = diag(M)^{-1/2})
+/// before it is factorised, so neither check depends on the length unit or on the basis scaling.
+struct MlsTolerances {
+  /// Smallest accepted reciprocal condition estimate (1-norm, LAPACK-style) of D M D.
+  /// Collinear or too few neighbours give rcond ≈ 1e-17 or a failed factorisation; φ and its
+  /// derivatives lose roughly log10(1/rcond) digits (n = 3 with ρ = 3h at a corner: rcond ≈ 4e-7,
+  /// PU to ~1e-12), which the consistency check below bounds.
+  double min_rcond = 1e-12;
+  /// Largest accepted consistency residual (Fries & Matthies 2004, eqs. 2.2–2.3): the max over
+  /// the basis p_k of |Σ_i φ_i p_k(ξ_i) − p_k(0)| and, where derivatives are requested, of
+  /// |Σ_i φ_i,l p_k(ξ_i) − p_k,l(0)| / max(1/s, Σ_i |φ_i,l|) (Hessians alike with 1/s²), i.e. the
+  /// derivative conditions relative to the size of their terms.
+  double max_consistency_residual = 1e-8;
+};
+
+class MovingLeastSquares final : public PartitionOfUnity {
+ public:
+  /// `supports`: N nodes, N radii ρ_i (length), one shape; the PU owns them and builds the rtree.
+  /// `weight`: validated (InputError "pu.weight.*"). `order`: n ∈ {0, 1, 2, 3}, basis size
+  /// k = (n+1)(n+2)/2 (InputError "pu.order"). `tol`: see MlsTolerances (InputError "pu.mls.*").
+  MovingLeastSquares(Supports supports, WeightParams weight, int order, MlsTolerances tol = {});
+
+  /// Throws PartitionOfUnityError (point, neighbour count, order, rcond, residual) where fewer
+  /// than k supports hold x, where D M D is not positive definite or rcond < min_rcond, and where
+  /// the consistency residual exceeds max_consistency_residual. Derivatives by the product rule,
+  /// eqs. 4.2–4.3, with one Cholesky factorisation of D M D. With the singular weight, within
+  /// q^k ≤ ε of a node the Kronecker-delta limit is returned (values e_j, zero derivatives).
+  void evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const override;
+
+  Index node_count() const override { return supports_->size(); }
+  const Vec2& node(Index i) const override { return supports_->nodes.points[static_cast<std::size_t>(i)]; }
+  Box support_box(Index i) const override { return supports_->bounding_box(i); }
+  bool is_interpolating() const override { return weight_.params().kind == WeightKind::singular; }
+  Derivatives smoothness() const override { return weight_smoothness(weight_.params()); }
+  int consistency_order() const override { return order_; }
+  std::string name() const override;
+
+  /// k = (n+1)(n+2)/2: the number of monomials of degree ≤ n in 2D.
+  static int basis_size(int order) { return (order + 1) * (order + 2) / 2; }
+  int order() const { return order_; }
+  const MlsTolerances& tolerances() const { return tol_; }
+  const Supports& supports() const { return *supports_; }
+  const WeightFunction& weight() const { return weight_; }
+  const NeighbourSearch& search() const { return search_; }
+
+ private:
+  std::unique_ptr<const Supports> supports_;  // heap-held: search_ keeps a pointer to it
+  NeighbourSearch search_;
+  WeightFunction weight_;
+  int order_;
+  MlsTolerances tol_;
+};
+
+}  // namespace pum

@@ -1,0 +1,433 @@
+#include "pu/natural_neighbour.hpp"
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
+#include <CGAL/Triangulation_hierarchy_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/natural_neighbor_coordinates_2.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <numeric>
+#include <sstream>
+#include <utility>
+
+#include "core/errors.hpp"
+
+namespace pum {
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_2;
+using VertexBase = CGAL::Triangulation_hierarchy_vertex_base_2<
+    CGAL::Triangulation_vertex_base_with_info_2<Index, Kernel>>;
+using Tds = CGAL::Triangulation_data_structure_2<VertexBase, CGAL::Triangulation_face_base_2<Kernel>>;
+// The hierarchy makes point location O(log N) without a hint; its locate() is const and keeps
+// its walk state on the stack, so concurrent evaluations only read the triangulation.
+using Delaunay = CGAL::Triangulation_hierarchy_2<CGAL::Delaunay_triangulation_2<Kernel, Tds>>;
+using VertexHandle = Delaunay::Vertex_handle;
+using FaceHandle = Delaunay::Face_handle;
+using Edge = Delaunay::Edge;
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+Vec2 perp(const Vec2& a) { return Vec2(-a.y(), a.x()); }
+Vec2 to_vec(const Point& p) { return Vec2(p.x(), p.y()); }
+
+std::string format_point(const Vec2& p) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "(" << p.x() << ", " << p.y() << ")";
+  return s.str();
+}
+
+std::string format_double(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << v;
+  return s.str();
+}
+
+// One natural neighbour while an evaluation is assembled; sorted by node at the end.
+struct Entry {
+  Index node;
+  double value;
+  Vec2 gradient;
+};
+
+// Per-thread work space of evaluate(), reused across calls so that the hot path does not allocate;
+// thread_local, so concurrent evaluations share nothing.
+struct Scratch {
+  std::vector<Edge> hole;
+  std::vector<Entry> entries;
+  std::vector<Index> ring;
+  std::vector<Vec2> u, grad_cot_this, grad_cot_next, centre, grad_w, grad_area;
+  std::vector<double> cot_this, cot_next, w, area;
+  void resize(size_t m) {
+    for (auto* v : {&u, &grad_cot_this, &grad_cot_next, &centre, &grad_w, &grad_area}) v->resize(m);
+    for (auto* v : {&cot_this, &cot_next, &w}) v->resize(m);
+    area.assign(m, 0.0);
+    ring.resize(m);
+    entries.resize(m);
+  }
+};
+
+Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
+
+void write(std::vector<Entry>& entries, Derivatives what, PuEvaluation& out) {
+  std::sort(entries.begin(), entries.end(),
+            [](const Entry& a, const Entry& b) { return a.node < b.node; });
+  const Index n = static_cast<Index>(entries.size());
+  out.nodes.resize(entries.size());
+  out.values.resize(n);
+  out.gradients.resize(wants(what, Derivatives::gradients) ? n : 0, 2);
+  out.hessians.resize(0, 3);
+  for (Index k = 0; k < n; ++k) {
+    const Entry& e = entries[static_cast<size_t>(k)];
+    out.nodes[static_cast<size_t>(k)] = e.node;
+    out.values[k] = e.value;
+    if (wants(what, Derivatives::gradients)) out.gradients.row(k) = e.gradient.transpose();
+  }
+}
+
+}  // namespace
+
+struct NaturalNeighbour::Triangulation {
+  Delaunay dt;
+  std::vector<VertexHandle> vertex;                // by node index
+  // Counter-clockwise successor and predecessor of a hull node on the hull; -1 for interior nodes.
+  std::vector<Index> hull_next, hull_prev;
+  Index hull_size = 0;
+};
+
+NaturalNeighbour::NaturalNeighbour(NodeCloud nodes, NaturalNeighbourKind kind)
+    : nodes_(std::move(nodes)), kind_(kind), dt_(std::make_unique<Triangulation>()) {
+  const Index n = nodes_.size();
+  if (n < 3)
+    throw InputError("nodes", "natural-neighbour PUs need at least 3 nodes, got " + std::to_string(n));
+  Box bounds{nodes_.points[0], nodes_.points[0]};
+  for (Index i = 0; i < n; ++i) {
+    const Vec2& p = nodes_.points[static_cast<size_t>(i)];
+    if (!p.allFinite()) throw InputError("nodes", "node " + std::to_string(i) + " is not finite");
+    bounds.lo = bounds.lo.cwiseMin(p);
+    bounds.hi = bounds.hi.cwiseMax(p);
+  }
+  hull_tolerance_ = 1e-12 * (bounds.hi - bounds.lo).norm();
+
+  // Spatially sorted insertion with the previous vertex as hint: O(N log N) overall.
+  const std::vector<Point> points = [&] {
+    std::vector<Point> v;
+    v.reserve(static_cast<size_t>(n));
+    for (const Vec2& q : nodes_.points) v.emplace_back(q.x(), q.y());
+    return v;
+  }();
+  std::vector<std::size_t> order(static_cast<size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  using SortTraits = CGAL::Spatial_sort_traits_adapter_2<
+      Kernel, CGAL::Pointer_property_map<Point>::const_type>;
+  CGAL::spatial_sort(order.begin(), order.end(), SortTraits(CGAL::make_property_map(points)));
+
+  Delaunay& dt = dt_->dt;
+  dt_->vertex.assign(static_cast<size_t>(n), VertexHandle());
+  FaceHandle hint;
+  for (std::size_t i : order) {
+    const auto before = dt.number_of_vertices();
+    const VertexHandle v = dt.insert(points[i], hint);
+    if (dt.number_of_vertices() == before)
+      throw InputError("nodes", "node " + std::to_string(i) + " coincides with node " +
+                                    std::to_string(v->info()) + " at " +
+                                    format_point(nodes_.points[i]));
+    v->info() = static_cast<Index>(i);
+    dt_->vertex[i] = v;
+    hint = v->face();
+  }
+  if (dt.dimension() < 2) throw InputError("nodes", "all nodes are collinear: no triangulation");
+
+  // Hull edges: an infinite face (∞, a, b) is counter-clockwise, so the hull runs b -> a.
+  dt_->hull_next.assign(static_cast<size_t>(n), -1);
+  dt_->hull_prev.assign(static_cast<size_t>(n), -1);
+  Delaunay::Face_circulator fc = dt.incident_faces(dt.infinite_vertex()), done(fc);
+  do {
+    const int inf = fc->index(dt.infinite_vertex());
+    const Index a = fc->vertex(Delaunay::ccw(inf))->info();
+    const Index b = fc->vertex(Delaunay::cw(inf))->info();
+    dt_->hull_next[static_cast<size_t>(b)] = a;
+    dt_->hull_prev[static_cast<size_t>(a)] = b;
+    ++dt_->hull_size;
+  } while (++fc != done);
+
+  // Support of φ_i: the union of the circumcircles of the triangles incident to i (a point is a
+  // natural neighbour of i iff it lies in the circumcircle of such a triangle), within the hull.
+  support_boxes_.assign(static_cast<size_t>(n), Box{bounds.hi, bounds.lo});
+  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
+    const Vec2 p0 = to_vec(f->vertex(0)->point());
+    const Vec2 u = to_vec(f->vertex(1)->point()) - p0, w = to_vec(f->vertex(2)->point()) - p0;
+    const Vec2 c = (u.squaredNorm() * perp(w) - w.squaredNorm() * perp(u)) / (-2.0 * cross(u, w));
+    const double r = c.norm() * (1.0 + 1e-14);
+    for (int k = 0; k < 3; ++k) {
+      Box& b = support_boxes_[static_cast<size_t>(f->vertex(k)->info())];
+      b.lo = b.lo.cwiseMin(p0 + c - Vec2(r, r));
+      b.hi = b.hi.cwiseMax(p0 + c + Vec2(r, r));
+    }
+  }
+  for (Box& b : support_boxes_) {
+    b.lo = b.lo.cwiseMax(bounds.lo);
+    b.hi = b.hi.cwiseMin(bounds.hi);
+  }
+}
+
+NaturalNeighbour::~NaturalNeighbour() = default;
+NaturalNeighbour::NaturalNeighbour(NaturalNeighbour&&) noexcept = default;
+NaturalNeighbour& NaturalNeighbour::operator=(NaturalNeighbour&&) noexcept = default;
+
+std::string NaturalNeighbour::name() const {
+  return kind_ == NaturalNeighbourKind::sibson ? "natural_neighbour(kind=sibson)"
+                                               : "natural_neighbour(kind=laplace)";
+}
+
+std::vector<std::array<Index, 3>> NaturalNeighbour::delaunay_triangles() const {
+  std::vector<std::array<Index, 3>> out;
+  out.reserve(dt_->dt.number_of_faces());
+  for (auto f = dt_->dt.finite_faces_begin(); f != dt_->dt.finite_faces_end(); ++f)
+    out.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+  return out;
+}
+
+void NaturalNeighbour::evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const {
+  if (wants(what, Derivatives::hessians))
+    throw InputError("what", name() + " has no Hessians: it is only C0 at the nodes "
+                                      "(smoothness() == gradients)");
+  if (!x.allFinite()) throw PartitionOfUnityError("non-finite evaluation point", x, 0, 1, nan, nan);
+  const Delaunay& dt = dt_->dt;
+  const Point p(x.x(), x.y());
+  Delaunay::Locate_type lt;
+  int li = 0;
+  const FaceHandle fh = dt.locate(p, lt, li);
+  Scratch& work = scratch();
+  std::vector<Entry>& entries = work.entries;
+  entries.clear();
+
+  if (lt == Delaunay::VERTEX) {
+    // No gradient exists at a node (C0); return the one of the linear interpolant on an incident
+    // triangle, which is finite and keeps Σ∇φ = 0 and Σ∇φ_j x_j = I.
+    const VertexHandle v = fh->vertex(li);
+    Delaunay::Face_circulator fc = dt.incident_faces(v);
+    while (dt.is_infinite(fc)) ++fc;
+    const int iv = fc->index(v);
+    const Vec2 p0 = to_vec(fc->vertex(0)->point()), p1 = to_vec(fc->vertex(1)->point()),
+               p2 = to_vec(fc->vertex(2)->point());
+    const double area2 = cross(p1 - p0, p2 - p0);
+    const Vec2 g[3] = {perp(p1 - p2) / area2, perp(p2 - p0) / area2, perp(p0 - p1) / area2};
+    for (int k = 0; k < 3; ++k)
+      entries.push_back({fc->vertex(k)->info(), k == iv ? 1.0 : 0.0, -g[k]});
+    write(entries, what, out);
+    return;
+  }
+
+  // On (or within hull_tolerance_ of) the hull both coordinates are the 1D linear interpolant
+  // along the nearest hull edge. Start from the hull edges at the located face's vertices and walk
+  // along the hull while the distance decreases (outside, CGAL may return any visible hull edge;
+  // the distance along a convex hull is unimodal).
+  {
+    double best = std::numeric_limits<double>::infinity();
+    Index best_a = -1;
+    double best_t = 0.0;
+    auto try_edge = [&](Index a) {
+      const Vec2& pa = node(a);
+      const Vec2 e = node(dt_->hull_next[static_cast<size_t>(a)]) - pa;
+      const double t = std::clamp((x - pa).dot(e) / e.squaredNorm(), 0.0, 1.0);
+      const double d = (x - pa - t * e).norm();
+      if (!(d < best)) return false;
+      best = d;
+      best_a = a;
+      best_t = t;
+      return true;
+    };
+    const std::vector<Index>& next = dt_->hull_next;
+    const std::vector<Index>& prev = dt_->hull_prev;
+    for (int k = 0; k < 3; ++k) {
+      const VertexHandle v = fh->vertex(k);
+      if (dt.is_infinite(v) || next[static_cast<size_t>(v->info())] < 0) continue;
+      try_edge(v->info());
+      try_edge(prev[static_cast<size_t>(v->info())]);
+    }
+    if (best_a >= 0 && (lt == Delaunay::OUTSIDE_CONVEX_HULL || dt.is_infinite(fh))) {
+      for (Index steps = 0; steps < dt_->hull_size; ++steps)
+        if (!try_edge(next[static_cast<size_t>(best_a)])) break;
+      for (Index steps = 0; steps < dt_->hull_size; ++steps)
+        if (!try_edge(prev[static_cast<size_t>(best_a)])) break;
+    }
+    const Index best_b = best_a >= 0 ? dt_->hull_next[static_cast<size_t>(best_a)] : -1;
+    if (best <= hull_tolerance_) {
+      const Vec2 g = (node(best_b) - node(best_a)) / (node(best_b) - node(best_a)).squaredNorm();
+      entries.push_back({best_a, 1.0 - best_t, -g});
+      entries.push_back({best_b, best_t, g});
+      write(entries, what, out);
+      return;
+    }
+    if (lt == Delaunay::OUTSIDE_CONVEX_HULL || lt == Delaunay::OUTSIDE_AFFINE_HULL || dt.is_infinite(fh))
+      throw PartitionOfUnityError(
+          name() + ": point outside the convex hull of the nodes (distance " + format_double(best) +
+              "); natural-neighbour PUs are defined on the hull only",
+          x, 0, 1, nan, nan);
+  }
+
+  // Strictly inside the hull: the conflict zone (triangles whose circumcircle contains x) is
+  // star-shaped around x; its boundary, counter-clockwise, is the ring v_0 .. v_{m−1} of natural
+  // neighbours. Inserting x would create the triangles T_k = (x, v_k, v_{k+1}); the Voronoi cell
+  // of x has the circumcentres c_k of T_k as vertices, and its edge shared with v_k runs from
+  // c_{k−1} to c_k. Nothing is inserted: the triangulation is only read.
+  std::vector<Edge>& hole = work.hole;
+  hole.clear();
+  dt.get_boundary_of_conflicts(p, std::back_inserter(hole), fh);
+  const size_t m = hole.size();
+  work.resize(m);
+  std::vector<Vec2>& u = work.u;  // v_k − x: local coordinates keep the small triangles accurate
+  std::vector<Index>& ring = work.ring;
+  for (size_t k = 0; k < m; ++k) {
+    const VertexHandle a = hole[k].first->vertex(Delaunay::cw(hole[k].second));
+    const VertexHandle b = hole[(k + 1) % m].first->vertex(Delaunay::cw(hole[(k + 1) % m].second));
+    if (m < 3 || hole[k].first->vertex(Delaunay::ccw(hole[k].second)) != b || dt.is_infinite(a))
+      throw PartitionOfUnityError(name() + ": conflict-zone boundary is not a closed ring", x,
+                                  static_cast<Index>(m), 1, nan, nan);
+    ring[k] = a->info();
+    u[k] = to_vec(a->point()) - x;
+  }
+
+  // Per triangle T_k: twice its area C_k = u_k × u_{k+1}, and the cotangents of its angles at v_k
+  // and at v_{k+1} with their gradients in x (∂u/∂x = −I, so ∇N and ∇C follow from d = u_{k+1} − u_k).
+  std::vector<double>& cot_this = work.cot_this;
+  std::vector<double>& cot_next = work.cot_next;
+  std::vector<Vec2>& grad_cot_this = work.grad_cot_this;
+  std::vector<Vec2>& grad_cot_next = work.grad_cot_next;
+  std::vector<Vec2>& centre = work.centre;
+  for (size_t k = 0; k < m; ++k) {
+    const Vec2& a = u[k];
+    const Vec2& b = u[(k + 1) % m];
+    const Vec2 d = b - a;
+    const double c = cross(a, b);
+    if (!(c > 0.0))
+      throw PartitionOfUnityError(name() + ": degenerate triangle in the conflict zone", x,
+                                  static_cast<Index>(m), 1, nan, nan);
+    const Vec2 grad_c = perp(d);
+    cot_this[k] = -a.dot(d) / c;  // angle at v_k, opposite the edge x–v_{k+1}
+    cot_next[k] = b.dot(d) / c;   // angle at v_{k+1}, opposite the edge x–v_k
+    grad_cot_this[k] = (d - cot_this[k] * grad_c) / c;
+    grad_cot_next[k] = (-d - cot_next[k] * grad_c) / c;
+    centre[k] = (a.squaredNorm() * perp(b) - b.squaredNorm() * perp(a)) / (-2.0 * c);
+  }
+  // Laplace weight of v_k: s_k/h_k with h_k = |x − v_k|/2 and s_k = |c_k − c_{k−1}|. The distance
+  // of a circumcentre from the midpoint of x–v_k is (|x − v_k|/2)·cot(opposite angle), so
+  // s_k/h_k = cot β_k + cot γ_k (the cotangent form; Hiyoshi & Sugihara 1999, Sukumar et al. 2001),
+  // which is ≥ 0 by the Delaunay property and stays accurate where circumcentres do not.
+  std::vector<double>& w = work.w;
+  std::vector<Vec2>& grad_w = work.grad_w;
+  double w_sum = 0.0;
+  Vec2 grad_w_sum = Vec2::Zero();
+  for (size_t k = 0; k < m; ++k) {
+    const size_t prev = (k + m - 1) % m;
+    w[k] = cot_next[k] + cot_this[prev];
+    grad_w[k] = grad_cot_next[k] + grad_cot_this[prev];
+    w_sum += w[k];
+    grad_w_sum += grad_w[k];
+  }
+
+  if (kind_ == NaturalNeighbourKind::laplace) {
+    // Fries & Matthies 2004, §5.9 / Sukumar et al. 2001: φ_k = (s_k/h_k) / Σ_j (s_j/h_j).
+    if (!(w_sum > 0.0) || !std::isfinite(w_sum))
+      throw PartitionOfUnityError(name() + ": Laplace weights do not sum to a positive number", x,
+                                  static_cast<Index>(m), 1, nan, nan);
+    for (size_t k = 0; k < m; ++k) {
+      const double phi = w[k] / w_sum;
+      entries[k] = {ring[k], phi, (grad_w[k] - phi * grad_w_sum) / w_sum};
+    }
+    write(entries, what, out);
+    return;
+  }
+
+  // Sibson: stolen areas A_k from CGAL (same conflict zone, so the same ring and order; it omits
+  // zero areas, i.e. x exactly on a Delaunay circle).
+  std::vector<double>& area = work.area;
+  size_t next = 0;
+  const auto result = CGAL::natural_neighbor_coordinates_2(
+      dt, p, CGAL::Emptyset_iterator(),
+      [&](const std::pair<VertexHandle, double>& va) {
+        const Index node_index = va.first->info();
+        while (next < m && ring[next] != node_index) ++next;
+        if (next < m) area[next] = va.second;
+        return 0;
+      },
+      hole.begin(), hole.end());
+  const double area_sum = result.second;
+  if (next >= m || !(area_sum > 0.0) || !std::isfinite(area_sum))
+    throw PartitionOfUnityError(name() + ": Voronoi cell of the point has no positive area", x,
+                                static_cast<Index>(m), 1, nan, nan);
+  // Piper 1993, Sukumar, Moran & Belytschko 1998: only the bisector of x and v_k moves with x,
+  // so ∇A_k = s_k (m_k − x) / |x − v_k|, m_k the midpoint of that Voronoi edge. With
+  // s_k / |x − v_k| = w_k / 2 and m_k − x = (c_{k−1} + c_k)/2 in local coordinates:
+  std::vector<Vec2>& grad_area = work.grad_area;
+  Vec2 grad_area_sum = Vec2::Zero();
+  for (size_t k = 0; k < m; ++k) {
+    grad_area[k] = 0.25 * w[k] * (centre[(k + m - 1) % m] + centre[k]);
+    grad_area_sum += grad_area[k];
+  }
+  for (size_t k = 0; k < m; ++k) {
+    const double phi = area[k] / area_sum;
+    entries[k] = {ring[k], phi, (grad_area[k] - phi * grad_area_sum) / area_sum};
+  }
+  write(entries, what, out);
+}
+
+void require_convex_domain_for_natural_neighbours(const std::vector<Vec2>& outer_ring) {
+  std::vector<Vec2> p;
+  std::vector<size_t> original;  // index in outer_ring, for the message
+  for (size_t i = 0; i < outer_ring.size(); ++i) {
+    if (!outer_ring[i].allFinite())
+      throw InputError("domain", "outer ring vertex " + std::to_string(i) + " is not finite");
+    if (p.empty() || outer_ring[i] != p.back()) {
+      p.push_back(outer_ring[i]);
+      original.push_back(i);
+    }
+  }
+  while (p.size() > 1 && p.front() == p.back()) {
+    p.pop_back();
+    original.pop_back();
+  }
+  const size_t m = p.size();
+  if (m < 3) throw InputError("domain", "outer ring has fewer than 3 distinct vertices");
+  double area2 = 0.0, scale = 0.0;
+  for (size_t k = 0; k < m; ++k) {
+    area2 += cross(p[k], p[(k + 1) % m]);
+    scale = std::max(scale, (p[(k + 1) % m] - p[k]).norm());
+  }
+  if (!(std::abs(area2) > 1e-14 * scale * scale))
+    throw InputError("domain", "outer ring has zero area");
+  const double orientation = area2 > 0.0 ? 1.0 : -1.0;
+  double turning = 0.0;
+  for (size_t k = 0; k < m; ++k) {
+    const Vec2 e1 = p[k] - p[(k + m - 1) % m], e2 = p[(k + 1) % m] - p[k];
+    const double c = orientation * cross(e1, e2);
+    if (c < -1e-12 * e1.norm() * e2.norm()) {
+      throw InputError(
+          "pu.kind",
+          "natural-neighbour PUs are defined on the convex hull of the nodes, but the domain is "
+          "not convex: re-entrant vertex " + std::to_string(original[k]) + " at " +
+              format_point(p[k]) + " (use Shepard, MLS or FE hats on non-convex domains)");
+    }
+    turning += std::atan2(c, e1.dot(e2));
+  }
+  if (std::abs(turning - 2.0 * std::numbers::pi) > 1e-6)
+    throw InputError("domain", "outer ring winds more than once (self-intersecting)");
+}
+
+}  // namespace pum

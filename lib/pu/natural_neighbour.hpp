@@ -1,0 +1,104 @@
+#pragma once
+// Natural-neighbour partitions of unity of the Natural Element Method (Fries & Matthies 2004, §5.9):
+// Sibson coordinates (area-stealing) and non-Sibsonian Laplace (Belikov) coordinates, both on the
+// Delaunay triangulation of the nodes (CGAL 5.5, built once per node set, used read-only by every
+// evaluation, so evaluate() is thread-safe). CGAL stays inside natural_neighbour.cpp (pimpl).
+//
+// Properties: φ_i ≥ 0, Σφ_i = 1, Σφ_i x_i = x (linear precision), φ_i(x_j) = δ_ij, so essential
+// boundary conditions may be imposed directly. Support of φ_i: the union of the circumcircles of
+// the Delaunay triangles incident to node i (intersected with the convex hull).
+// Smoothness: Sibson is C^∞ away from the nodes and the Delaunay circles, C¹ across the circles and
+// only C⁰ at the nodes; Laplace is C⁰ at the nodes and on the Delaunay circles. Hence
+// smoothness() == Derivatives::gradients, and asking evaluate() for Hessians throws InputError
+// (zeros would silently give wrong second-order terms). Integrate on the Delaunay triangles (see
+// delaunay_triangles()) or on background cells; the functions are not polynomials inside a
+// triangle, so no Gauss rule is exact and the rule order is the integrator's business.
+//
+// Where the functions are defined, and what evaluate() returns there:
+// - strictly inside the convex hull: the natural-neighbour coordinates with analytic gradients;
+//   the neighbours are the vertices of the boundary of the conflict zone (the Delaunay triangles
+//   whose circumcircle contains x), reported in ascending node order; an entry may be 0 where x
+//   lies exactly on a Delaunay circle. Cocircular nodes (regular grids) are handled exactly:
+//   the result does not depend on how CGAL split the degenerate cell.
+// - exactly at node i: values δ_ij. The gradient does not exist there (C⁰); pum returns the
+//   gradient of the linear interpolant on one Delaunay triangle incident to i (deterministic,
+//   finite, satisfies Σ∇φ_j = 0 and Σ∇φ_j x_j = I). The nodes are i and that triangle's others.
+// - on the convex hull (within hull_tolerance() = 1e-12 · diameter of the node set, on either side):
+//   both coordinates reduce to 1D linear interpolation between the two endpoints of the nearest
+//   hull edge. The normal derivative has no one-sided limit that pum can form cheaply, so the
+//   gradient returned is the tangential one of that 1D interpolant (normal component 0:
+//   Σ∇φ_j x_j = t tᵀ there, not I). Quadrature points are never on the hull.
+// - outside the hull: PartitionOfUnityError (with the point).
+// Conditioning: at distance δ from the hull the cell of x reaches ~h²/δ outwards. The values stay
+// accurate (PU and linear precision ~1e-16 down to δ = 1e-12·diameter), but the gradients are
+// differences of terms ~1/δ: their reproduction residuals grow like 1e-16·h/δ (1e-11 at
+// δ = 1e-5·h). Gauss points of the Delaunay triangles or background cells are far from that.
+// Evaluation cost: one O(log N) hierarchy locate plus O(k) work for k natural neighbours.
+//
+// Non-convex domains: the natural neighbours of a point near a re-entrant corner can lie across
+// the corner (§5.9), and the hull fills in the notch. pum's decision: natural-neighbour PUs are
+// defined on the convex hull of the nodes only; a non-convex domain with them is an input error,
+// checked by require_convex_domain_for_natural_neighbours() (a constrained or α-shape variant
+// would be a new PU, not an option of this one).
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geometry/node_cloud.hpp"
+#include "pu/partition_of_unity.hpp"
+
+namespace pum {
+
+enum class NaturalNeighbourKind {
+  sibson,   ///< φ_i = A_i / A, A_i: area the cell of x steals from the cell of node i
+  laplace,  ///< φ_i = (s_i / h_i) / Σ_j (s_j / h_j), non-Sibsonian (Belikov et al. 1997)
+};
+
+class NaturalNeighbour final : public PartitionOfUnity {
+ public:
+  /// nodes: N ≥ 3 distinct points, not all collinear (else InputError "nodes"). Builds the
+  /// Delaunay triangulation (O(N log N)); cocircular subsets are fine.
+  NaturalNeighbour(NodeCloud nodes, NaturalNeighbourKind kind);
+  ~NaturalNeighbour() override;
+  NaturalNeighbour(NaturalNeighbour&&) noexcept;
+  NaturalNeighbour& operator=(NaturalNeighbour&&) noexcept;
+
+  /// x: point (same length unit as the nodes). what ≤ gradients (hessians: InputError "what").
+  /// out: nodes ascending, values (n), gradients (n×2, 1/length). See the file comment for
+  /// nodes, hull and outside.
+  void evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const override;
+
+  Index node_count() const override { return nodes_.size(); }
+  const Vec2& node(Index i) const override { return nodes_.points[static_cast<size_t>(i)]; }
+  /// Bounding box of the union of the circumcircles of the Delaunay triangles incident to node i,
+  /// clipped to the bounding box of the nodes.
+  Box support_box(Index i) const override { return support_boxes_[static_cast<size_t>(i)]; }
+  bool is_interpolating() const override { return true; }
+  Derivatives smoothness() const override { return Derivatives::gradients; }
+  int consistency_order() const override { return 1; }
+  std::string name() const override;
+
+  NaturalNeighbourKind kind() const { return kind_; }
+  /// Points closer than this to the hull are evaluated as on the hull (1e-12 · diameter).
+  double hull_tolerance() const { return hull_tolerance_; }
+  /// The finite Delaunay triangles as node-index triples, counter-clockwise (for integration).
+  std::vector<std::array<Index, 3>> delaunay_triangles() const;
+
+ private:
+  struct Triangulation;
+  NodeCloud nodes_;
+  NaturalNeighbourKind kind_;
+  double hull_tolerance_ = 0.0;
+  std::vector<Box> support_boxes_;
+  std::unique_ptr<Triangulation> dt_;
+};
+
+/// outer_ring: the domain's outer boundary, M ≥ 3 vertices in either orientation (a closing copy
+/// of the first vertex is allowed). Throws InputError("pu.kind", ...) naming the first re-entrant
+/// vertex (index and coordinates) if the polygon is not convex: natural-neighbour PUs in pum live
+/// on the convex hull of the nodes (see the file comment). Collinear vertices are allowed.
+/// Throws InputError("domain", ...) for fewer than 3 distinct vertices or zero area.
+void require_convex_domain_for_natural_neighbours(const std::vector<Vec2>& outer_ring);
+
+}  // namespace pum

@@ -1,0 +1,96 @@
+#include "quadrature/boundary_quadrature.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/errors.hpp"
+#include "quadrature/cell_quadrature.hpp"
+#include "quadrature/gauss_legendre.hpp"
+
+namespace pum {
+
+namespace {
+
+void check_segments(const Domain& domain, const std::vector<Index>& segments) {
+  const Index n = static_cast<Index>(domain.segments().size());
+  for (Index s : segments) {
+    if (s < 0 || s >= n) {
+      throw InputError("boundary.segments", "segment index " + std::to_string(s) +
+                                                " out of range, the domain has " + std::to_string(n) +
+                                                " segments");
+    }
+  }
+}
+
+// Appends the rule on the parameter range [t0, t1] of segment s, cut in `pieces` parts.
+void append_pieces(const BoundarySegment& seg, Index s, double t0, double t1, Index pieces,
+                   const GaussRule1D& rule, std::vector<BoundaryQuadraturePoint>& out) {
+  const Vec2 normal = seg.outward_normal();
+  std::vector<QuadraturePoint> pts;
+  for (Index k = 0; k < pieces; ++k) {
+    const double s0 = t0 + (t1 - t0) * double(k) / double(pieces);
+    const double s1 = k + 1 == pieces ? t1 : t0 + (t1 - t0) * double(k + 1) / double(pieces);
+    pts.clear();
+    append_segment_rule(seg.point(s0), seg.point(s1), rule, pts);
+    for (const auto& q : pts) out.push_back({q.x, q.weight, normal, s});
+  }
+}
+
+}  // namespace
+
+std::vector<BoundaryQuadraturePoint> boundary_quadrature(const Domain& domain,
+                                                         const std::vector<Index>& segments,
+                                                         int degree, Index pieces_per_segment) {
+  if (degree < 1 || degree > 30) {
+    throw InputError("integration.boundary_degree",
+                     "expected an integer 1..30, got " + std::to_string(degree));
+  }
+  if (pieces_per_segment < 1) {
+    throw InputError("integration.boundary_subdivisions",
+                     "expected an integer >= 1, got " + std::to_string(pieces_per_segment));
+  }
+  check_segments(domain, segments);
+  const GaussRule1D rule = gauss_legendre(gauss_points_for_degree(degree));
+  std::vector<BoundaryQuadraturePoint> out;
+  out.reserve(segments.size() * static_cast<size_t>(pieces_per_segment * rule.size()));
+  for (Index s : segments) {
+    append_pieces(domain.segments()[static_cast<size_t>(s)], s, 0.0, 1.0, pieces_per_segment, rule, out);
+  }
+  return out;
+}
+
+std::vector<BoundaryQuadraturePoint> boundary_quadrature(const Domain& domain,
+                                                         const std::vector<Index>& segments,
+                                                         const IntegrationOptions& options) {
+  validate_integration_options(options);
+  check_segments(domain, segments);
+  const int degree = options.boundary_degree == 0 ? options.degree : options.boundary_degree;
+  const GaussRule1D rule = gauss_legendre(gauss_points_for_degree(degree));
+  const Box bb = domain.bounding_box();
+  const Index n[2] = {options.cells_x, options.cells_y};
+  std::vector<BoundaryQuadraturePoint> out;
+  std::vector<double> cuts;
+  for (Index s : segments) {
+    const BoundarySegment& seg = domain.segments()[static_cast<size_t>(s)];
+    // Parameters t ∈ (0, 1) where the segment crosses a grid line x = x_k or y = y_k.
+    cuts.assign({0.0, 1.0});
+    for (int axis = 0; axis < 2; ++axis) {
+      const double a = seg.a[axis], d = seg.b[axis] - seg.a[axis];
+      if (d == 0.0) continue;
+      const double lo = bb.lo[axis], len = bb.hi[axis] - bb.lo[axis];
+      for (Index k = 1; k < n[axis]; ++k) {
+        const double t = (lo + len * double(k) / double(n[axis]) - a) / d;
+        if (t > 1e-12 && t < 1.0 - 1e-12) cuts.push_back(t);
+      }
+    }
+    std::sort(cuts.begin(), cuts.end());
+    for (size_t c = 0; c + 1 < cuts.size(); ++c) {
+      if (cuts[c + 1] - cuts[c] <= 1e-14) continue;  // a grid corner crossed by both lines
+      append_pieces(seg, s, cuts[c], cuts[c + 1], options.boundary_subdivisions, rule, out);
+    }
+  }
+  return out;
+}
+
+}  // namespace pum

@@ -1,0 +1,249 @@
+#include "quadrature/cell_quadrature.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/errors.hpp"
+#include "geometry/domain_geometry.hpp"
+#include "quadrature/gauss_legendre.hpp"
+#include "quadrature/polygon_triangulation.hpp"
+#include "quadrature/triangle_rule.hpp"
+
+namespace pum {
+
+namespace {
+
+void check_degree(int degree, const std::string& path, int min = 1) {
+  if (degree < min || degree > 30) {
+    throw InputError(path, "expected an integer " + std::to_string(min) + "..30, got " +
+                               std::to_string(degree));
+  }
+}
+
+void check_count(Index n, const std::string& path) {
+  if (n < 1) throw InputError(path, "expected an integer >= 1, got " + std::to_string(n));
+}
+
+// Does the segment a → b meet the closed box? (Liang–Barsky clipping of the parameter range.)
+bool segment_meets_box(const Vec2& a, const Vec2& b, const Box& box) {
+  double t0 = 0.0, t1 = 1.0;
+  const Vec2 d = b - a;
+  for (int k = 0; k < 2; ++k) {
+    if (d[k] == 0.0) {
+      if (a[k] < box.lo[k] || a[k] > box.hi[k]) return false;
+      continue;
+    }
+    double ta = (box.lo[k] - a[k]) / d[k];
+    double tb = (box.hi[k] - a[k]) / d[k];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+BgPolygon box_polygon(const Box& box) {
+  BgPolygon p;
+  bg::convert(to_bg(box), p);
+  return p;
+}
+
+Box envelope(const BgMultiPolygon& pieces) {
+  BgBox e;
+  bg::envelope(pieces, e);
+  return Box{to_vec(e.min_corner()), to_vec(e.max_corner())};
+}
+
+std::vector<Vec2> open_ring(const BgPolygon::ring_type& ring) {
+  std::vector<Vec2> out;
+  out.reserve(ring.size());
+  for (const auto& p : ring) out.push_back(to_vec(p));
+  if (out.size() > 1 && out.front() == out.back()) out.pop_back();
+  return out;
+}
+
+// Integrates the pieces (all inside `box`): simple pieces are triangulated; a piece with holes is
+// split by the vertical (or, for a degenerate width, horizontal) line through the middle of the
+// bounding box of its first hole, which crosses that hole, so each split removes one hole from
+// the interior and the recursion ends after at most (number of holes) levels.
+void integrate_pieces(const BgMultiPolygon& pieces, const Box& box, const TriangleRule& rule,
+                      std::vector<QuadraturePoint>& out, int depth) {
+  if (depth > 64) {
+    throw NumericalError("background_cell_quadrature: could not split a cut cell with holes into "
+                         "simple pieces (64 levels)");
+  }
+  for (const BgPolygon& piece : pieces) {
+    if (piece.inners().empty()) {
+      for (const auto& t : triangulate_simple_polygon(open_ring(piece.outer()))) {
+        append_triangle_rule(rule, t, out);
+      }
+      continue;
+    }
+    BgBox hole;
+    bg::envelope(piece.inners().front(), hole);
+    const int axis = (hole.max_corner().x() - hole.min_corner().x() >=
+                      hole.max_corner().y() - hole.min_corner().y())
+                         ? 0
+                         : 1;
+    const double cut = axis == 0 ? 0.5 * (hole.min_corner().x() + hole.max_corner().x())
+                                 : 0.5 * (hole.min_corner().y() + hole.max_corner().y());
+    Box lower = box, upper = box;
+    lower.hi[axis] = cut;
+    upper.lo[axis] = cut;
+    for (const Box& half : {lower, upper}) {
+      BgMultiPolygon sub;
+      intersect(box_polygon(half), piece, sub);
+      integrate_pieces(sub, half, rule, out, depth + 1);
+    }
+  }
+}
+
+}  // namespace
+
+void validate_integration_options(const IntegrationOptions& options) {
+  check_count(options.cells_x, "integration.cells_x");
+  check_count(options.cells_y, "integration.cells_y");
+  check_degree(options.degree, "integration.degree");
+  check_degree(options.boundary_degree, "integration.boundary_degree", 0);
+  check_count(options.boundary_subdivisions, "integration.boundary_subdivisions");
+}
+
+std::vector<QuadratureCell> background_cell_quadrature(const Domain& domain,
+                                                       const IntegrationOptions& options) {
+  validate_integration_options(options);
+  const Index nx = options.cells_x, ny = options.cells_y;
+  const Box bb = domain.bounding_box();
+  auto cell_box = [&](Index i, Index j) {
+    // Edges from the same formula on both sides, so neighbouring cells share them exactly.
+    auto gx = [&](Index k) { return k == nx ? bb.hi.x() : bb.lo.x() + bb.width() * double(k) / double(nx); };
+    auto gy = [&](Index k) { return k == ny ? bb.hi.y() : bb.lo.y() + bb.height() * double(k) / double(ny); };
+    return Box{Vec2(gx(i), gy(j)), Vec2(gx(i + 1), gy(j + 1))};
+  };
+
+  // Cells that a boundary segment touches are candidates for clipping; the others lie wholly
+  // inside or outside and are classified by their centre.
+  std::vector<char> touched(static_cast<size_t>(nx * ny), 0);
+  const double hx = bb.width() / double(nx), hy = bb.height() / double(ny);
+  for (const BoundarySegment& s : domain.segments()) {
+    const Vec2 lo = s.a.cwiseMin(s.b), hi = s.a.cwiseMax(s.b);
+    auto range = [](double v, double origin, double h, Index n) {
+      return std::clamp<Index>(static_cast<Index>(std::floor((v - origin) / h)), 0, n - 1);
+    };
+    const Index i0 = range(lo.x(), bb.lo.x(), hx, nx) - 1, i1 = range(hi.x(), bb.lo.x(), hx, nx) + 1;
+    const Index j0 = range(lo.y(), bb.lo.y(), hy, ny) - 1, j1 = range(hi.y(), bb.lo.y(), hy, ny) + 1;
+    for (Index j = std::max<Index>(j0, 0); j <= std::min(j1, ny - 1); ++j) {
+      for (Index i = std::max<Index>(i0, 0); i <= std::min(i1, nx - 1); ++i) {
+        Box b = cell_box(i, j);
+        const Vec2 pad(1e-12 * hx, 1e-12 * hy);
+        b.lo -= pad;
+        b.hi += pad;
+        if (segment_meets_box(s.a, s.b, b)) touched[static_cast<size_t>(j * nx + i)] = 1;
+      }
+    }
+  }
+
+  const GaussRule1D gauss = gauss_legendre(gauss_points_for_degree(options.degree));
+  const TriangleRule& tri = triangle_rule(options.degree);
+  const BgPolygon& polygon = domain.geometry().polygon;
+  std::vector<QuadratureCell> cells;
+  for (Index j = 0; j < ny; ++j) {
+    for (Index i = 0; i < nx; ++i) {
+      const Box box = cell_box(i, j);
+      const double box_area = box.width() * box.height();
+      QuadratureCell cell;
+      if (!touched[static_cast<size_t>(j * nx + i)]) {
+        if (!domain.contains(0.5 * (box.lo + box.hi))) continue;
+        cell.bounds = box;
+        append_tensor_rule(box, gauss, cell.points);
+      } else {
+        BgMultiPolygon pieces;
+        intersect(box_polygon(box), polygon, pieces);
+        const double area = bg::area(pieces);
+        if (area <= 1e-14 * box_area) continue;  // the boundary only touches this cell
+        if (pieces.size() == 1 && pieces[0].inners().empty() &&
+            std::abs(area - box_area) <= 1e-13 * box_area) {
+          cell.bounds = box;  // boundary along the cell's edges: the cell is whole
+          append_tensor_rule(box, gauss, cell.points);
+        } else {
+          cell.bounds = envelope(pieces);
+          integrate_pieces(pieces, box, tri, cell.points, 0);
+        }
+      }
+      if (!cell.points.empty()) cells.push_back(std::move(cell));
+    }
+  }
+  return cells;
+}
+
+std::vector<QuadratureCell> triangle_quadrature(const std::vector<std::array<Vec2, 3>>& triangles,
+                                                int degree) {
+  check_degree(degree, "integration.degree");
+  const TriangleRule& rule = triangle_rule(degree);
+  std::vector<QuadratureCell> cells(triangles.size());
+  for (size_t e = 0; e < triangles.size(); ++e) {
+    const auto& t = triangles[e];
+    cells[e].bounds = Box{t[0].cwiseMin(t[1]).cwiseMin(t[2]), t[0].cwiseMax(t[1]).cwiseMax(t[2])};
+    cells[e].points.reserve(static_cast<size_t>(rule.size()));
+    append_triangle_rule(rule, t, cells[e].points);
+  }
+  return cells;
+}
+
+std::vector<QuadratureCell> quadrilateral_quadrature(
+    const std::vector<std::array<Vec2, 4>>& quadrilaterals, int degree) {
+  check_degree(degree, "integration.degree");
+  const GaussRule1D g = gauss_legendre(gauss_points_for_degree(degree + 1));
+  std::vector<QuadratureCell> cells(quadrilaterals.size());
+  for (size_t e = 0; e < quadrilaterals.size(); ++e) {
+    const auto& v = quadrilaterals[e];
+    // Corner cross products: all of one sign iff the element is convex and non-degenerate.
+    double diameter = std::max((v[2] - v[0]).norm(), (v[3] - v[1]).norm());
+    int positive = 0, negative = 0;
+    for (int k = 0; k < 4; ++k) {
+      const Vec2 e1 = v[(k + 1) % 4] - v[k];
+      const Vec2 e2 = v[(k + 3) % 4] - v[k];
+      const double c = e1.x() * e2.y() - e1.y() * e2.x();
+      if (c > 1e-14 * diameter * diameter) ++positive;
+      if (c < -1e-14 * diameter * diameter) ++negative;
+    }
+    if (!(positive == 4 || negative == 4) || !std::isfinite(diameter)) {
+      throw InputError("quadrilaterals[" + std::to_string(e) + "]",
+                       "expected a convex, non-degenerate quadrilateral with vertices in order");
+    }
+    QuadratureCell& cell = cells[e];
+    cell.bounds = Box{v[0].cwiseMin(v[1]).cwiseMin(v[2]).cwiseMin(v[3]),
+                      v[0].cwiseMax(v[1]).cwiseMax(v[2]).cwiseMax(v[3])};
+    cell.points.reserve(static_cast<size_t>(g.size() * g.size()));
+    for (Index j = 0; j < g.size(); ++j) {
+      const double eta = g.nodes[j];
+      for (Index i = 0; i < g.size(); ++i) {
+        const double xi = g.nodes[i];
+        const double n0 = 0.25 * (1 - xi) * (1 - eta), n1 = 0.25 * (1 + xi) * (1 - eta);
+        const double n2 = 0.25 * (1 + xi) * (1 + eta), n3 = 0.25 * (1 - xi) * (1 + eta);
+        const Vec2 dxi = 0.25 * ((1 - eta) * (v[1] - v[0]) + (1 + eta) * (v[2] - v[3]));
+        const Vec2 deta = 0.25 * ((1 - xi) * (v[3] - v[0]) + (1 + xi) * (v[2] - v[1]));
+        const double det = dxi.x() * deta.y() - dxi.y() * deta.x();
+        cell.points.push_back({n0 * v[0] + n1 * v[1] + n2 * v[2] + n3 * v[3],
+                               std::abs(det) * g.weights[i] * g.weights[j]});
+      }
+    }
+  }
+  return cells;
+}
+
+double total_weight(const std::vector<QuadratureCell>& cells) {
+  double sum = 0.0;
+  for (const auto& c : cells)
+    for (const auto& q : c.points) sum += q.weight;
+  return sum;
+}
+
+Index total_points(const std::vector<QuadratureCell>& cells) {
+  Index n = 0;
+  for (const auto& c : cells) n += static_cast<Index>(c.points.size());
+  return n;
+}
+
+}  // namespace pum

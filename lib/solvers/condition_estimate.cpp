@@ -1,0 +1,201 @@
+#include "solvers/condition_estimate.hpp"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <functional>
+#include <random>
+
+namespace pum {
+
+namespace {
+
+SolverError condition_error(const std::string& reason, const SparseMatrix& K) {
+  return SolverError(reason, "condition_estimate", K.cols(), K.nonZeros(), -1);
+}
+
+struct RitzValue {
+  double theta = 0.0;
+  double error_bound = 0.0;
+  Index steps = 0;
+};
+
+// Largest eigenvalue of a symmetric positive semi-definite operator by the Lanczos process
+// without reorthogonalisation: the extreme Ritz value converges first and loss of orthogonality
+// only produces copies of converged values (Paige 1980), so three vectors suffice.
+RitzValue lanczos_largest(const std::function<void(const Eigen::VectorXd&, Eigen::VectorXd&)>& apply,
+                          Index n, Index max_steps, double tolerance) {
+  std::mt19937_64 generator(20001);  // fixed seed: reproducible estimates
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  Eigen::VectorXd v(n);
+  for (Index i = 0; i < n; ++i) v[i] = uniform(generator);
+  v.normalize();
+  Eigen::VectorXd v_previous = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd w(n);
+  std::vector<double> alpha, beta;  // T_k: diagonal alpha, off-diagonal beta
+  double beta_previous = 0.0;
+  RitzValue result;
+  const Index steps = std::min(max_steps, n);
+  for (Index k = 0; k < steps; ++k) {
+    apply(v, w);
+    const double a = v.dot(w);
+    w -= a * v + beta_previous * v_previous;
+    const double b = w.norm();
+    alpha.push_back(a);
+    beta.push_back(b);
+    const bool last = k + 1 == steps;
+    const double scale = std::abs(a) + b + beta_previous;
+    const bool breakdown = b <= 1e-14 * scale;
+    if (last || breakdown || (k + 1) % 10 == 0) {
+      const Index m = static_cast<Index>(alpha.size());
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> tridiagonal;
+      Eigen::VectorXd diagonal = Eigen::Map<Eigen::VectorXd>(alpha.data(), m);
+      Eigen::VectorXd off_diagonal = Eigen::Map<Eigen::VectorXd>(beta.data(), m - 1);
+      tridiagonal.computeFromTridiagonal(diagonal, off_diagonal, Eigen::ComputeEigenvectors);
+      result.theta = tridiagonal.eigenvalues()[m - 1];
+      // |λ − θ| ≤ β_k |s_k|: the residual of the Ritz pair (last component of T's eigenvector).
+      result.error_bound = breakdown ? 0.0 : b * std::abs(tridiagonal.eigenvectors()(m - 1, m - 1));
+      result.steps = m;
+      if (breakdown || result.error_bound <= tolerance * std::abs(result.theta)) break;
+    }
+    v_previous.swap(v);
+    v = w / b;
+    beta_previous = b;
+  }
+  return result;
+}
+
+}  // namespace
+
+ConditionEstimate estimate_condition(const SparseMatrix& K, const ConditionOptions& options) {
+  if (K.rows() != K.cols()) {
+    throw InputError("K", "condition estimate needs a square matrix, got " +
+                              std::to_string(K.rows()) + " × " + std::to_string(K.cols()));
+  }
+  const Index n = K.cols();
+  ConditionEstimate estimate;
+  if (n == 0) throw condition_error("empty matrix", K);
+
+  double max_entry = 0.0;
+  for (Index j = 0; j < K.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(K, j); it; ++it) {
+      if (!std::isfinite(it.value())) throw condition_error("matrix holds NaN or Inf", K);
+      max_entry = std::max(max_entry, std::abs(it.value()));
+    }
+  const SparseMatrix transpose = K.transpose();
+  const SparseMatrix difference = K - transpose;
+  double asymmetry = 0.0;
+  for (Index j = 0; j < difference.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(difference, j); it; ++it)
+      asymmetry = std::max(asymmetry, std::abs(it.value()));
+  if (asymmetry > options.symmetry_tolerance * max_entry) {
+    throw condition_error("matrix is not symmetric (max|K − Kᵀ| = " + std::to_string(asymmetry) +
+                              ")", K);
+  }
+  const Eigen::VectorXd diagonal = K.diagonal();
+  for (Index i = 0; i < n; ++i)
+    if (!(diagonal[i] > 0.0)) {
+      throw condition_error("diagonal entry K(" + std::to_string(i) + ", " + std::to_string(i) +
+                                ") = " + std::to_string(diagonal[i]) +
+                                " is not positive: D^-1/2 K D^-1/2 is undefined",
+                            K);
+    }
+  const Eigen::VectorXd inverse_root = diagonal.cwiseSqrt().cwiseInverse();
+  const SparseMatrix scaled = inverse_root.asDiagonal() * K * inverse_root.asDiagonal();
+
+  if (n <= options.dense_limit) {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(Eigen::MatrixXd(scaled),
+                                                         Eigen::EigenvaluesOnly);
+    if (eigen.info() != Eigen::Success) throw condition_error("dense eigensolver did not converge", K);
+    const Eigen::VectorXd& lambda = eigen.eigenvalues();  // ascending
+    estimate.method = "dense";
+    estimate.lambda_max = lambda[n - 1];
+    const double zero = options.zero_threshold * estimate.lambda_max;
+    if (lambda[0] < -zero) {
+      throw condition_error("scaled matrix is indefinite (λ_min = " + std::to_string(lambda[0]) +
+                                ", λ_max = " + std::to_string(lambda[n - 1]) + ")",
+                            K);
+    }
+    estimate.near_zero_eigenvalues = (lambda.array().abs() <= zero).count();
+    if (estimate.near_zero_eigenvalues > 0) {
+      estimate.lambda_min = 0.0;
+      estimate.condition = std::numeric_limits<double>::infinity();
+    } else {
+      estimate.lambda_min = lambda[0];
+      estimate.condition = estimate.lambda_max / estimate.lambda_min;
+    }
+    return estimate;
+  }
+
+  // λ_max: the top of a stiffness spectrum is clustered (gaps ~ 1/n² for Laplacians), where
+  // plain Lanczos converges only like 1/k². A short plain run brackets λ_max from below (Ritz
+  // values never exceed it); then Lanczos on (σI − S)⁻¹ with σ just above λ_max separates the
+  // top eigenvalue. CHOLMOD succeeding on σI − S proves σ > λ_max (Sylvester's inertia).
+  RitzValue largest = lanczos_largest(
+      [&](const Eigen::VectorXd& v, Eigen::VectorXd& w) { w.noalias() = scaled * v; }, n,
+      std::min(options.max_lanczos_steps, options.lanczos_steps_before_shift),
+      options.lanczos_tolerance);
+  estimate.lanczos_steps = largest.steps;
+  estimate.lambda_max = largest.theta;
+  estimate.lambda_max_error_bound = largest.error_bound;
+  if (largest.error_bound > options.lanczos_tolerance * largest.theta) {
+    double gershgorin = 0.0;  // upper bound on λ_max
+    for (Index j = 0; j < scaled.outerSize(); ++j) {
+      double column = 0.0;
+      for (SparseMatrix::InnerIterator it(scaled, j); it; ++it) column += std::abs(it.value());
+      gershgorin = std::max(gershgorin, column);
+    }
+    const SparseMatrix identity = [&] {
+      SparseMatrix I(n, n);
+      I.setIdentity();
+      return I;
+    }();
+    double offset = std::max(largest.error_bound, 1e-12 * largest.theta);
+    for (int attempt = 0; attempt < 60; ++attempt, offset *= 4.0) {
+      const double sigma = std::min(largest.theta + offset, gershgorin * (1.0 + 1e-12));
+      const SparseMatrix shifted = sigma * identity - scaled;
+      Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> shifted_factor;
+      shifted_factor.cholmod().print = 0;  // an expected failure, not worth a message
+      shifted_factor.compute(shifted);
+      if (shifted_factor.info() != Eigen::Success) continue;  // σ below λ_max: shift further up
+      const RitzValue inverse = lanczos_largest(
+          [&](const Eigen::VectorXd& v, Eigen::VectorXd& w) { w = shifted_factor.solve(v); }, n,
+          options.max_lanczos_steps, options.lanczos_tolerance);
+      estimate.lanczos_steps += inverse.steps;
+      // μ = 1/(σ − λ): λ = σ − 1/μ, |δλ| ≈ |δμ|/μ².
+      const double lambda = sigma - 1.0 / inverse.theta;
+      const double bound = inverse.error_bound / (inverse.theta * inverse.theta);
+      if (bound < estimate.lambda_max_error_bound) {
+        estimate.lambda_max = std::max(lambda, largest.theta);
+        estimate.lambda_max_error_bound = bound;
+      }
+      break;
+    }
+  }
+
+  // λ_min(S) = 1/λ_max(S⁻¹): Lanczos on the inverse converges in a few steps because the small
+  // eigenvalues of S are well separated after inversion.
+  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> factor;
+  factor.cholmod().print = 0;
+  factor.compute(scaled);
+  if (factor.info() != Eigen::Success) {
+    estimate.method = "lanczos (not positive definite)";
+    estimate.lambda_min = 0.0;
+    estimate.condition = std::numeric_limits<double>::infinity();
+    return estimate;
+  }
+  const RitzValue inverse = lanczos_largest(
+      [&](const Eigen::VectorXd& v, Eigen::VectorXd& w) { w = factor.solve(v); }, n,
+      options.max_lanczos_steps, options.lanczos_tolerance);
+  estimate.method = "lanczos";
+  estimate.lanczos_steps += inverse.steps;
+  estimate.lambda_min = 1.0 / inverse.theta;
+  estimate.lambda_min_error_bound =
+      inverse.theta > inverse.error_bound
+          ? inverse.error_bound / (inverse.theta * (inverse.theta - inverse.error_bound))
+          : std::numeric_limits<double>::infinity();
+  estimate.condition = estimate.lambda_max / estimate.lambda_min;
+  return estimate;
+}
+
+}  // namespace pum

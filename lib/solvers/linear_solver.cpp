@@ -1,0 +1,316 @@
+#include "solvers/linear_solver.hpp"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/Dense>
+#include <Eigen/SPQRSupport>
+#include <Eigen/UmfPackSupport>
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+#include "core/timer.hpp"
+
+namespace pum {
+
+namespace {
+
+std::string describe(const std::string& reason, const std::string& solver, Index unknowns,
+                     Index nonzeros, Index rank) {
+  std::ostringstream s;
+  s << "sparse solve failed (" << solver << "): " << reason << " [" << unknowns << " unknowns, "
+    << nonzeros << " nonzeros";
+  if (rank >= 0) s << ", rank " << rank;
+  s << "]";
+  return s.str();
+}
+
+bool is_finite(double v) { return std::isfinite(v); }
+bool is_finite(const std::complex<double>& v) {
+  return std::isfinite(v.real()) && std::isfinite(v.imag());
+}
+
+template <class Scalar>
+using Matrix = Eigen::SparseMatrix<Scalar, Eigen::ColMajor, int>;
+template <class Scalar>
+using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+
+// Eigen keeps the CHOLMOD factor and the UMFPACK Info array protected; these expose the numbers
+// the report needs (fill-in, pivot-based rcond) without copying the factors.
+template <class Scalar>
+class CholmodFactor : public Eigen::CholmodSupernodalLLT<Matrix<Scalar>, Eigen::Lower> {
+ public:
+  CholmodFactor() { this->cholmod().print = 0; }  // failures are reported, not printed
+  Index factor_nonzeros() { return static_cast<Index>(this->cholmod().lnz); }
+  Index failed_column() const { return static_cast<Index>(this->m_cholmodFactor->minor); }
+  double rcond() { return cholmod_rcond(this->m_cholmodFactor, &this->cholmod()); }
+};
+
+template <class Scalar>
+class UmfpackFactor : public Eigen::UmfPackLU<Matrix<Scalar>> {
+ public:
+  double info_entry(int i) const { return this->m_umfpackInfo[i]; }
+  int status() const { return this->m_fact_errorCode; }
+};
+
+template <class Scalar>
+double max_abs(const Matrix<Scalar>& A) {
+  double m = 0.0;
+  for (Index j = 0; j < A.outerSize(); ++j)
+    for (typename Matrix<Scalar>::InnerIterator it(A, j); it; ++it) m = std::max(m, std::abs(it.value()));
+  return m;
+}
+
+template <class Scalar>
+bool is_symmetric(const Matrix<Scalar>& A, double tolerance) {
+  if (A.rows() != A.cols()) return false;
+  const Matrix<Scalar> adjoint = A.adjoint();
+  const Matrix<Scalar> difference = A - adjoint;
+  return max_abs(difference) <= tolerance * max_abs(A);
+}
+
+template <class Scalar>
+double relative_residual(const Matrix<Scalar>& A, const Vector<Scalar>& b, const Vector<Scalar>& x) {
+  const double r = (A * x - b).norm();
+  const double nb = b.norm();
+  return nb > 0.0 ? r / nb : r;
+}
+
+// One attempt: fills x and the solver-specific report fields, or returns why it failed.
+template <class Scalar>
+std::optional<std::string> run_cholmod(const Matrix<Scalar>& A, const Vector<Scalar>& b,
+                                       Vector<Scalar>& x, const SolverOptions& options,
+                                       SolveReport& report) {
+  Stopwatch watch;
+  CholmodFactor<Scalar> factor;
+  factor.compute(A);
+  report.factor_seconds = watch.seconds();
+  if (factor.info() != Eigen::Success) {
+    return "not positive definite (factorisation stopped at column " +
+           std::to_string(factor.failed_column()) + ")";
+  }
+  report.factor_nonzeros = factor.factor_nonzeros();
+  report.rcond = factor.rcond();
+  if (!(report.rcond >= options.singular_rcond)) {
+    return "numerically singular (rcond = " + std::to_string(report.rcond) + ")";
+  }
+  watch.restart();
+  x = factor.solve(b);
+  report.solve_seconds = watch.seconds();
+  if (factor.info() != Eigen::Success || !x.allFinite()) return "solve phase failed";
+  report.relative_residual = relative_residual(A, b, x);
+  if (!(report.relative_residual <= options.residual_tolerance)) {
+    return "relative residual " + std::to_string(report.relative_residual) + " above tolerance";
+  }
+  report.solver = "cholmod";
+  return std::nullopt;
+}
+
+template <class Scalar>
+std::optional<std::string> run_umfpack(const Matrix<Scalar>& A, const Vector<Scalar>& b,
+                                       Vector<Scalar>& x, const SolverOptions& options,
+                                       SolveReport& report) {
+  Stopwatch watch;
+  UmfpackFactor<Scalar> factor;
+  factor.compute(A);
+  report.factor_seconds = watch.seconds();
+  if (factor.info() != Eigen::Success) {
+    return factor.status() == UMFPACK_WARNING_singular_matrix
+               ? std::string("singular matrix")
+               : "factorisation failed (UMFPACK status " + std::to_string(factor.status()) + ")";
+  }
+  report.factor_nonzeros = static_cast<Index>(factor.info_entry(UMFPACK_LNZ) +
+                                              factor.info_entry(UMFPACK_UNZ));
+  report.rcond = factor.info_entry(UMFPACK_RCOND);
+  if (!(report.rcond >= options.singular_rcond)) {
+    return "numerically singular (rcond = " + std::to_string(report.rcond) + ")";
+  }
+  watch.restart();
+  x = factor.solve(b);
+  report.solve_seconds = watch.seconds();
+  if (factor.info() != Eigen::Success || !x.allFinite()) return "solve phase failed";
+  report.relative_residual = relative_residual(A, b, x);
+  if (!(report.relative_residual <= options.residual_tolerance)) {
+    return "relative residual " + std::to_string(report.relative_residual) + " above tolerance";
+  }
+  report.solver = "umfpack";
+  return std::nullopt;
+}
+
+// Removes from x its component in the numerical null space of A. With A E = Q [R11 R12; 0 0]
+// (E the column permutation, R11 rank × rank), the columns of E [−R11⁻¹ R12; I] span null(A);
+// every least-squares solution is x_basic + null(A), and the minimum-norm one is orthogonal to it.
+template <class Scalar>
+void project_out_null_space(const Eigen::SPQR<Matrix<Scalar>>& qr, Vector<Scalar>& x) {
+  using Dense = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  const Index n = qr.cols();
+  const Index r = qr.rank();
+  const Index p = n - r;
+  const auto R = qr.matrixR();
+  const Dense r12 = Dense(R.block(0, r, r, p));
+  const Dense z = R.topLeftCorner(r, r).template triangularView<Eigen::Upper>().solve(r12);
+  const auto permutation = qr.colsPermutation();
+  Dense basis(n, p);
+  for (Index i = 0; i < n; ++i) {
+    const Index row = permutation.indices()[i];
+    if (i < r) {
+      basis.row(row) = -z.row(i);
+    } else {
+      basis.row(row).setZero();
+      basis(row, i - r) = Scalar(1);
+    }
+  }
+  const Eigen::HouseholderQR<Dense> orthonormal(basis);
+  const Dense q = orthonormal.householderQ() * Dense::Identity(n, p);
+  x -= q * (q.adjoint() * x);
+}
+
+template <class Scalar>
+std::optional<std::string> run_spqr(const Matrix<Scalar>& A, const Vector<Scalar>& b,
+                                    Vector<Scalar>& x, const SolverOptions& options,
+                                    SolveReport& report) {
+  Stopwatch watch;
+  Eigen::SPQR<Matrix<Scalar>> qr;
+  if (options.spqr_tolerance >= 0.0) qr.setPivotThreshold(options.spqr_tolerance);
+  qr.compute(A);
+  report.factor_seconds = watch.seconds();
+  if (qr.info() != Eigen::Success) return std::string("QR factorisation failed");
+  report.rank = qr.rank();
+  report.factor_nonzeros = qr.matrixR().nonZeros();
+  report.rcond = std::numeric_limits<double>::quiet_NaN();
+  watch.restart();
+  x = qr.solve(b);
+  report.minimum_norm = report.rank == A.cols();
+  const Index nullity = A.cols() - report.rank;
+  if (nullity > 0 && nullity <= options.minimum_norm_max_nullity) {
+    project_out_null_space(qr, x);
+    report.minimum_norm = true;
+  }
+  report.solve_seconds = watch.seconds();
+  if (qr.info() != Eigen::Success || !x.allFinite()) return std::string("solve phase failed");
+  report.relative_residual = relative_residual(A, b, x);
+  report.solver = "spqr";
+  return std::nullopt;
+}
+
+template <class Scalar>
+SolveReport solve_impl(const Matrix<Scalar>& A, const Vector<Scalar>& b, Vector<Scalar>& x,
+                       const SolverOptions& options) {
+  SolveReport report;
+  report.unknowns = A.cols();
+  report.matrix_nonzeros = A.nonZeros();
+  const std::string requested = to_string(options.kind);
+  auto fail = [&](const std::string& solver, const std::string& reason) {
+    return SolverError(reason, solver, report.unknowns, report.matrix_nonzeros, report.rank);
+  };
+
+  if (b.size() != A.rows()) {
+    throw InputError("b", "right-hand side has " + std::to_string(b.size()) +
+                              " entries, the matrix has " + std::to_string(A.rows()) + " rows");
+  }
+  const bool square = A.rows() == A.cols();
+  if (!square && options.kind != SolverKind::spqr && options.kind != SolverKind::automatic) {
+    throw InputError("A", requested + " needs a square matrix, got " + std::to_string(A.rows()) +
+                              " × " + std::to_string(A.cols()));
+  }
+  for (Index j = 0; j < A.outerSize(); ++j)
+    for (typename Matrix<Scalar>::InnerIterator it(A, j); it; ++it)
+      if (!is_finite(it.value())) {
+        throw fail(requested, "matrix entry (" + std::to_string(it.row()) + ", " +
+                                  std::to_string(it.col()) + ") is not finite");
+      }
+  for (Index i = 0; i < b.size(); ++i)
+    if (!is_finite(b[i])) throw fail(requested, "right-hand side entry " + std::to_string(i) + " is not finite");
+
+  if (A.cols() == 0) {
+    x.resize(0);
+    report.solver = "none";
+    return report;
+  }
+  report.symmetric = is_symmetric(A, options.symmetry_tolerance);
+
+  auto finish = [&](SolveReport& r) {
+    r.fill_ratio = r.matrix_nonzeros > 0
+                       ? static_cast<double>(r.factor_nonzeros) / static_cast<double>(r.matrix_nonzeros)
+                       : 0.0;
+    return r;
+  };
+  switch (options.kind) {
+    case SolverKind::cholmod:
+      if (!report.symmetric) throw fail("cholmod", "matrix is not symmetric (Hermitian)");
+      if (auto why = run_cholmod(A, b, x, options, report)) throw fail("cholmod", *why);
+      return finish(report);
+    case SolverKind::umfpack:
+      if (auto why = run_umfpack(A, b, x, options, report)) throw fail("umfpack", *why);
+      return finish(report);
+    case SolverKind::spqr:
+      if (auto why = run_spqr(A, b, x, options, report)) throw fail("spqr", *why);
+      return finish(report);
+    case SolverKind::automatic:
+      break;
+  }
+
+  // automatic: cheapest first; each rejection is recorded.
+  Stopwatch rejected;
+  double fallback_seconds = 0.0;
+  std::string reasons;
+  bool skip_lu = false;
+  if (report.symmetric) {
+    SolveReport attempt = report;
+    const auto why = run_cholmod(A, b, x, options, attempt);
+    if (!why) return finish(attempt);
+    reasons = "cholmod: " + *why;
+    // A successful Cholesky with a tiny pivot means symmetric semi-definite: LU cannot do better.
+    skip_lu = why->rfind("numerically singular", 0) == 0;
+  }
+  if (square && !skip_lu) {
+    SolveReport attempt = report;
+    const auto why = run_umfpack(A, b, x, options, attempt);
+    if (!why) {
+      attempt.fallback_reason = reasons;
+      attempt.fallback_seconds = rejected.seconds() - attempt.factor_seconds - attempt.solve_seconds;
+      return finish(attempt);
+    }
+    reasons += (reasons.empty() ? "" : "; ") + std::string("umfpack: ") + *why;
+  }
+  fallback_seconds = rejected.seconds();
+  SolveReport attempt = report;
+  if (auto why = run_spqr(A, b, x, options, attempt)) {
+    throw fail("automatic", reasons + "; spqr: " + *why);
+  }
+  attempt.fallback_reason = reasons;
+  attempt.fallback_seconds = fallback_seconds;
+  return finish(attempt);
+}
+
+}  // namespace
+
+SolverError::SolverError(const std::string& reason_, std::string solver_, Index unknowns_,
+                         Index nonzeros_, Index rank_)
+    : NumericalError(describe(reason_, solver_, unknowns_, nonzeros_, rank_)),
+      solver(std::move(solver_)),
+      unknowns(unknowns_),
+      nonzeros(nonzeros_),
+      rank(rank_),
+      reason(reason_) {}
+
+SolveReport solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                  const SolverOptions& options) {
+  return solve_impl<double>(A, b, x, options);
+}
+
+SolveReport solve(const ComplexSparseMatrix& A, const Eigen::VectorXcd& b, Eigen::VectorXcd& x,
+                  const SolverOptions& options) {
+  return solve_impl<std::complex<double>>(A, b, x, options);
+}
+
+std::string to_string(SolverKind kind) {
+  switch (kind) {
+    case SolverKind::automatic: return "automatic";
+    case SolverKind::cholmod: return "cholmod";
+    case SolverKind::umfpack: return "umfpack";
+    case SolverKind::spqr: return "spqr";
+  }
+  return "unknown";
+}
+
+}  // namespace pum

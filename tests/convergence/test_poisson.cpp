@@ -1,0 +1,105 @@
+// Patch tests and h-convergence rates of the Galerkin pipeline (issue 3), built from typed
+// problems through the same path as `pum run`.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "io/problem_parser.hpp"
+#include "io/runner.hpp"
+#include "post/convergence_rate.hpp"
+
+using namespace pum;
+using nlohmann::json;
+
+namespace {
+
+json solve(json problem) {
+  problem["output"] = {{"vtu", false}, {"condition", "none"}};
+  return run_problem(parse_problem(problem));
+}
+
+const json linear_exact = {{"kind", "linear"}, {"c0", 0.5}, {"c1", 2.0}, {"c2", -3.0}};
+
+/// Fitted rates of L2 and H1 errors against h = 1/(n − 1) over the given node counts.
+std::pair<double, double> rates(json problem, const std::vector<Index>& per_side) {
+  std::vector<double> h, l2, h1;
+  for (Index n : per_side) {
+    problem["nodes"] = {{"kind", "grid"}, {"n", {n, n}}};
+    const json r = solve(problem);
+    h.push_back(1.0 / double(n - 1));
+    l2.push_back(r["errors"]["l2"].get<double>());
+    h1.push_back(r["errors"]["h1"].get<double>());
+    INFO("n = " << n << " l2 = " << l2.back() << " h1 = " << h1.back());
+  }
+  const double rl2 = fit_rate(h, l2), rh1 = fit_rate(h, h1);
+  INFO("rates: l2 " << rl2 << ", h1 " << rh1);
+  return {rl2, rh1};
+}
+
+}  // namespace
+
+TEST_CASE("patch test: MLS n = 1 reproduces a linear solution", "[convergence]") {
+  // Tensor-product supports of ρ = 2h on a grid align every kink of the cubic-spline weights
+  // with the cell edges, so the rational MLS functions are smooth on each cell and the Gauss
+  // rule converges to round-off: the test then checks the discretisation, not the quadrature.
+  const std::string method = GENERATE("nitsche", "lagrange");
+  json problem = {{"domain", {{"kind", "rectangle"}, {"box", {{0, 0}, {2, 1}}}}},
+                  {"nodes", {{"kind", "grid"}, {"n", {9, 5}}}},
+                  {"pu", {{"kind", "mls"}, {"order", 1}, {"support", "rectangle"}, {"dilatation", {{"kind", "spacing"}, {"factor", 2.0}}}}},
+                  {"exact", linear_exact},
+                  {"essential", {{"method", method}}},
+                  {"integration", {{"degree", 20}}}};
+  const json r = solve(problem);
+  INFO(method << ": " << r["errors"].dump());
+  CHECK(r["errors"]["l2"].get<double>() < 1e-10);
+  CHECK(r["errors"]["h1"].get<double>() < 1e-10);
+}
+
+// Penalty is inconsistent: the error vanishes only as α → ∞. With a non-interpolating MLS trace
+// space the approach is slower than 1/α (traces with tiny boundary mass converge late), so the
+// test checks a strict decrease and the level reached, not the rate.
+TEST_CASE("patch test: the penalty error falls as the penalty grows", "[convergence]") {
+  json problem = {{"domain", {{"kind", "rectangle"}, {"box", {{0, 0}, {2, 1}}}}},
+                  {"nodes", {{"kind", "grid"}, {"n", {9, 5}}}},
+                  {"pu", {{"kind", "mls"}, {"order", 1}, {"support", "rectangle"}, {"dilatation", {{"kind", "spacing"}, {"factor", 2.0}}}}},
+                  {"exact", linear_exact},
+                  {"integration", {{"degree", 20}}}};
+  std::vector<double> h1;
+  for (double alpha : {1e4, 1e6, 1e8}) {
+    problem["essential"] = {{"method", "penalty"}, {"penalty", alpha}};
+    h1.push_back(solve(problem)["errors"]["h1"].get<double>());
+  }
+  INFO("H1 errors at α = 1e4, 1e6, 1e8: " << h1[0] << ", " << h1[1] << ", " << h1[2]);
+  CHECK(h1[1] < 0.5 * h1[0]);
+  CHECK(h1[2] < 0.5 * h1[1]);
+  CHECK(h1[2] < 1e-5);
+}
+
+TEST_CASE("patch test: FE hats with direct imposition reproduce a linear solution", "[convergence]") {
+  const std::string element = GENERATE("p1_triangle", "q1_quadrilateral");
+  json problem = {{"nodes", {{"kind", "grid"}, {"n", {7, 6}}}},
+                  {"pu", {{"kind", "fe_hats"}, {"element", element}}},
+                  {"exact", linear_exact},
+                  {"essential", {{"method", "direct"}}}};
+  const json r = solve(problem);
+  CHECK(r["errors"]["l2"].get<double>() < 1e-12);
+  CHECK(r["errors"]["h1"].get<double>() < 1e-12);
+}
+
+TEST_CASE("h-convergence of MLS n = 1 and FE P1 on the unit square", "[convergence][slow]") {
+  SECTION("MLS n = 1, Nitsche") {
+    const auto [l2, h1] = rates({{"pu", {{"kind", "mls"}, {"order", 1}}}}, {5, 9, 17, 33});
+    CHECK(l2 >= 1.8);
+    CHECK(h1 >= 0.9);
+  }
+  SECTION("FE P1, direct") {
+    const auto [l2, h1] = rates({{"pu", {{"kind", "fe_hats"}, {"element", "p1_triangle"}}}}, {5, 9, 17, 33, 65});
+    CHECK(l2 >= 1.9);
+    CHECK(h1 >= 0.95);
+  }
+}
+
+TEST_CASE("h-convergence of MLS n = 2 on the unit square", "[convergence][slow]") {
+  const auto [l2, h1] = rates({{"pu", {{"kind", "mls"}, {"order", 2}}}}, {5, 9, 17, 33});
+  CHECK(l2 >= 2.7);
+  CHECK(h1 >= 1.8);
+}

@@ -1,0 +1,211 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "core/errors.hpp"
+#include "geometry/domain.hpp"
+
+using namespace pum;
+
+namespace {
+
+// Every segment: a point just off its midpoint along the outward normal is outside Ω, just
+// inside is in Ω (checks the orientation on the outer ring and on holes).
+void check_outward_normals(const Domain& d) {
+  const double eps = 1e-6 * std::max(d.bounding_box().width(), d.bounding_box().height());
+  for (const auto& s : d.segments()) {
+    const Vec2 m = s.point(0.5);
+    const Vec2 n = s.outward_normal();
+    INFO("ring " << s.ring << " edge " << s.edge);
+    CHECK(std::abs(n.norm() - 1.0) < 1e-15);
+    CHECK(std::abs(n.dot(s.b - s.a)) < 1e-14 * s.length());
+    CHECK_FALSE(d.contains(m + eps * n));
+    CHECK(d.contains(m - eps * n));
+  }
+}
+
+std::string input_error_message(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "<no InputError>";
+}
+
+}  // namespace
+
+TEST_CASE("rectangle domain: geometry, named sides, normals", "[domain]") {
+  const Domain d = Domain::rectangle(Box{{-1.0, 0.5}, {2.0, 1.5}});
+  CHECK(d.is_rectangle());
+  CHECK(d.is_convex());
+  CHECK_FALSE(d.first_reentrant_vertex().has_value());
+  CHECK(d.area() == Approx(3.0).epsilon(1e-15));
+  CHECK(d.perimeter() == Approx(8.0).epsilon(1e-15));
+  CHECK(d.bounding_box().lo == Vec2(-1.0, 0.5));
+  CHECK(d.bounding_box().hi == Vec2(2.0, 1.5));
+  REQUIRE(d.segments().size() == 4);
+  CHECK(d.contains({0.0, 1.0}));
+  CHECK(d.contains({-1.0, 1.0}));  // closed
+  CHECK_FALSE(d.contains({-1.1, 1.0}));
+  check_outward_normals(d);
+
+  struct Side {
+    const char* name;
+    Vec2 normal;
+    double coordinate;  // x for left/right, y for bottom/top
+  };
+  for (const Side& side : {Side{"left", {-1, 0}, -1.0}, Side{"right", {1, 0}, 2.0},
+                           Side{"bottom", {0, -1}, 0.5}, Side{"top", {0, 1}, 1.5}}) {
+    INFO(side.name);
+    const auto part = d.boundary_part(side.name);
+    REQUIRE(part.size() == 1);
+    const auto& s = d.segments()[static_cast<size_t>(part[0])];
+    CHECK((s.outward_normal() - side.normal).norm() < 1e-15);
+    const int axis = side.normal.x() != 0 ? 0 : 1;
+    CHECK(s.a[axis] == side.coordinate);
+    CHECK(s.b[axis] == side.coordinate);
+  }
+  CHECK(d.boundary_part("all") == std::vector<Index>{0, 1, 2, 3});
+  CHECK(d.boundary_parts({"left", "bottom", "left"}) == std::vector<Index>{0, 3});
+}
+
+TEST_CASE("polygon orientation is corrected and edge numbers follow the caller", "[domain]") {
+  // The unit square given clockwise.
+  const std::vector<Vec2> cw{{0, 0}, {0, 1}, {1, 1}, {1, 0}};
+  const Domain d = Domain::polygon(cw);
+  CHECK(d.area() == Approx(1.0).epsilon(1e-15));
+  CHECK_FALSE(d.is_rectangle());  // "left" etc. only for rectangle()
+  check_outward_normals(d);
+  for (size_t k = 0; k < 4; ++k) {
+    const auto& s = d.segments()[k];
+    CHECK(s.edge == Index(k));
+    CHECK(s.ring == 0);
+    // Same edge as given, traversed in the corrected direction.
+    CHECK(s.b == cw[k]);
+    CHECK(s.a == cw[(k + 1) % 4]);
+  }
+  // The edge from (0,0) to (0,1) is the left side: normal (−1, 0).
+  CHECK((d.segments()[0].outward_normal() - Vec2(-1, 0)).norm() < 1e-15);
+
+  // A closed ring (first vertex repeated) and a duplicate vertex are accepted.
+  const Domain closed = Domain::polygon({{0, 0}, {2, 0}, {2, 0}, {2, 1}, {0, 1}, {0, 0}});
+  CHECK(closed.outer().size() == 4);
+  CHECK(closed.area() == Approx(2.0).epsilon(1e-15));
+}
+
+TEST_CASE("L-shape: re-entrant corner and convexity", "[domain]") {
+  const Domain d = Domain::polygon({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
+  CHECK_FALSE(d.is_convex());
+  REQUIRE(d.first_reentrant_vertex().has_value());
+  CHECK(*d.first_reentrant_vertex() == 3);
+  CHECK(d.area() == Approx(3.0).epsilon(1e-15));
+  CHECK(d.contains({0.5, 1.5}));
+  CHECK_FALSE(d.contains({1.5, 1.5}));
+  check_outward_normals(d);
+
+  // The same shape clockwise: the same vertex is re-entrant.
+  const Domain r = Domain::polygon({{0, 2}, {1, 2}, {1, 1}, {2, 1}, {2, 0}, {0, 0}});
+  REQUIRE(r.first_reentrant_vertex().has_value());
+  CHECK(r.outer()[static_cast<size_t>(*r.first_reentrant_vertex())] == Vec2(1, 1));
+
+  // Collinear vertices are not corners.
+  const Domain c = Domain::polygon({{0, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}});
+  CHECK(c.is_convex());
+}
+
+TEST_CASE("square with a rotated square hole: parts and normals", "[domain]") {
+  const std::vector<Vec2> outer{{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+  const std::vector<Vec2> hole{{2, 1}, {3, 2}, {2, 3}, {1, 2}};  // counter-clockwise: gets reversed
+  const Domain d = Domain::polygon(outer, {hole});
+  CHECK(d.hole_count() == 1);
+  CHECK_FALSE(d.is_convex());
+  CHECK(d.area() == Approx(16.0 - 2.0).epsilon(1e-15));
+  CHECK(d.perimeter() == Approx(16.0 + 4.0 * std::sqrt(2.0)).epsilon(1e-15));
+  CHECK_FALSE(d.contains({2, 2}));
+  CHECK(d.contains({0.5, 2}));
+  check_outward_normals(d);
+
+  // Outward from Ω on the hole means into the hole: towards its centre.
+  for (Index s : d.boundary_part("hole:0")) {
+    const auto& seg = d.segments()[static_cast<size_t>(s)];
+    CHECK(seg.outward_normal().dot(Vec2(2, 2) - seg.point(0.5)) > 0.0);
+  }
+  CHECK(d.boundary_part("outer") == std::vector<Index>{0, 1, 2, 3});
+  CHECK(d.boundary_part("hole:0") == std::vector<Index>{4, 5, 6, 7});
+  CHECK(d.boundary_part("ring:1") == std::vector<Index>{4, 5, 6, 7});
+  CHECK(d.boundary_part("ring:1/edge:2") == std::vector<Index>{6});
+  CHECK(d.boundary_part("edge:1") == std::vector<Index>{1});
+  CHECK(d.boundary_part("edge:1-3") == std::vector<Index>{1, 2, 3});
+  CHECK(d.boundary_part("all").size() == 8);
+  const auto& e = d.segments()[6];
+  CHECK(e.ring == 1);
+  CHECK(e.edge == 2);
+}
+
+TEST_CASE("unknown boundary parts name the available ones", "[domain]") {
+  const Domain d = Domain::polygon({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{{1, 1}, {2, 1}, {1, 2}}});
+  for (const char* bad : {"hole:1", "edge:4", "edge:2-7", "edge:3-1", "ring:2", "ring:1/edge:3",
+                          "left", "side", "edge:", "edge:x", "hole:-1", ""}) {
+    INFO(bad);
+    const std::string msg = input_error_message([&] { d.boundary_part(bad, "boundary[2].part"); });
+    CHECK(msg.find("boundary[2].part: ") == 0);
+    CHECK(msg.find("available: all, outer, edge:0..3") != std::string::npos);
+    CHECK(msg.find("hole:0..0") != std::string::npos);
+  }
+  const std::string msg = input_error_message([&] { d.boundary_parts({"all", "nope"}, "bc"); });
+  CHECK(msg.find("bc[1]: unknown boundary part \"nope\"") == 0);
+}
+
+TEST_CASE("invalid domains are rejected with the reason", "[domain]") {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  struct Case {
+    const char* what;
+    std::vector<Vec2> outer;
+    std::vector<std::vector<Vec2>> holes;
+    const char* reason;
+  };
+  const std::vector<Vec2> square{{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+  const std::vector<Case> cases{
+      {"bow tie", {{0, 0}, {1, 1}, {1, 0}, {0, 1}}, {}, "outer ring intersects itself"},
+      {"lopsided bow tie", {{0, 0}, {2, 2}, {2, 0}, {0, 3}}, {}, "outer ring intersects itself"},
+      {"two points", {{0, 0}, {1, 1}}, {}, "at least 3 distinct vertices"},
+      {"collinear", {{0, 0}, {1, 0}, {2, 0}}, {}, "invalid polygon"},
+      {"NaN", {{0, 0}, {1, nan}, {0, 1}}, {}, "non-finite"},
+      {"hole outside", square, {{{5, 5}, {6, 5}, {6, 6}}}, "invalid polygon"},
+      {"hole crossing the outer ring", square, {{{3, 1}, {5, 1}, {5, 2}, {3, 2}}}, "invalid polygon"},
+      {"nested holes", square,
+       {{{1, 1}, {3, 1}, {3, 3}, {1, 3}}, {{1.5, 1.5}, {2.5, 1.5}, {2.5, 2.5}, {1.5, 2.5}}},
+       "invalid polygon"},
+      {"overlapping holes", square,
+       {{{1, 1}, {2.5, 1}, {2.5, 2.5}, {1, 2.5}}, {{2, 2}, {3, 2}, {3, 3}, {2, 3}}},
+       "invalid polygon"},
+      {"hole of two points", square, {{{1, 1}, {2, 2}}}, "hole 0: expected at least 3"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.what);
+    const std::string msg = input_error_message([&] { Domain::polygon(c.outer, c.holes); });
+    CHECK(msg.find("domain: ") == 0);
+    CHECK(msg.find(c.reason) != std::string::npos);
+  }
+  CHECK_THROWS_AS(Domain::rectangle(Box{{0, 0}, {0, 1}}), InputError);
+  CHECK_THROWS_AS(Domain::rectangle(Box{{1, 0}, {0, 1}}), InputError);
+  CHECK_THROWS_AS(Domain::rectangle(Box{{0, 0}, {std::numeric_limits<double>::infinity(), 1}}),
+                  InputError);
+}
+
+TEST_CASE("domain geometry is invariant under scaling by 1e-6 and 1e6", "[domain]") {
+  for (double scale : {1e-6, 1.0, 1e6}) {
+    INFO(scale);
+    std::vector<Vec2> outer{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
+    std::vector<Vec2> hole{{0.25, 0.25}, {0.75, 0.25}, {0.5, 0.75}};
+    for (auto& p : outer) p *= scale;
+    for (auto& p : hole) p *= scale;
+    const Domain d = Domain::polygon(outer, {hole});
+    CHECK(d.area() == Approx((3.0 - 0.125) * scale * scale).epsilon(1e-14));
+    REQUIRE(d.first_reentrant_vertex().has_value());
+    CHECK(*d.first_reentrant_vertex() == 3);
+    check_outward_normals(d);
+  }
+}

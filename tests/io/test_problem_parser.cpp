@@ -1,0 +1,331 @@
+// The problem-file parser: malformed files are rejected with their JSON path, defaults are
+// resolved as documented, and to_json/parse_problem round-trip exactly.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "core/errors.hpp"
+#include "io/json_path.hpp"
+#include "io/problem_parser.hpp"
+
+using namespace pum;
+using nlohmann::json;
+
+namespace {
+
+const std::string source_dir = PUM_SOURCE_DIR;
+
+/// Expected InputError::path() and a piece of the message for each file in tests/io/malformed/.
+struct Malformed {
+  std::string path;
+  std::string message;
+};
+
+const std::map<std::string, Malformed> malformed_files = {
+    {"unknown_top_key", {"nodez", "unknown key; allowed keys: description, domain, nodes, pu"}},
+    {"order_string", {"pu.order", "expected an integer 0..3, got \"two\""}},
+    {"order_out_of_range", {"pu.order", "expected an integer 0..3, got 5"}},
+    {"order_for_shepard", {"pu.order", "only meaningful for kind mls (kind is \"shepard\")"}},
+    {"unknown_pu_kind", {"pu.kind", "expected \"shepard\", \"mls\", \"fe_hats\", \"sibson\" or \"laplace\", got \"kriging\""}},
+    {"direct_with_mls", {"essential.method", "needs an interpolating PU"}},
+    {"degenerate_box", {"domain.box", "x0 < x1 and y0 < y1"}},
+    {"self_intersecting_polygon", {"domain", ""}},
+    {"polygon_without_outer", {"domain.outer", "required for kind \"polygon\""}},
+    {"hole_outside", {"domain", ""}},
+    {"nodes_n_scalar", {"nodes.n", "expected [nx, ny], each an integer 2..100000, got 11"}},
+    {"halton_without_count", {"nodes.count", "required for kind \"halton\""}},
+    {"perturbed_fraction", {"nodes.fraction", "expected a number in [0, 0.5), got 0.6"}},
+    {"csv_missing_file", {"nodes.file", "cannot open \"data/no-such-nodes.csv\""}},
+    {"boundary_unknown_part", {"boundary.0.part", "lefty"}},
+    {"boundary_all_neumann", {"boundary", "make at least one part dirichlet"}},
+    {"boundary_missing_part", {"boundary.1.part", "required"}},
+    {"weight_k_for_cubic", {"pu.weight.k", "only meaningful for kind spline_2k, singular, exponential1 or exponential2"}},
+    {"dilatation_negative", {"pu.dilatation.factor", "expected a number > 0, got -1.0"}},
+    {"element_for_mls", {"pu.element", "only meaningful for kind fe_hats"}},
+    {"fe_hats_halton", {"pu.kind", "nodes.kind \"halton\""}},
+    {"exact_degree_for_sin_sinh", {"exact.degree", "only meaningful for kind polynomial"}},
+    {"integration_degree_range", {"integration.degree", "expected an integer 1..30, got 40"}},
+    {"solver_tolerance_for_cholmod", {"solver.spqr_tolerance", "only meaningful for kind automatic or spqr"}},
+    {"output_vtu_string", {"output.vtu", "expected true or false, got \"yes\""}},
+    {"output_resolution_small", {"output.resolution", "each an integer 2..10000"}},
+    {"pde_unknown_kind", {"pde.kind", "expected \"poisson\", got \"helmholtz\""}},
+    {"syntax_error", {"", "JSON syntax error at line 4, column 9: syntax error while parsing object - unexpected string literal"}},
+};
+
+/// Runs load + parse on a file and returns the InputError (fails the test if none is thrown).
+InputError error_of(const std::string& file) {
+  try {
+    parse_problem(load_json_file(file));
+  } catch (const InputError& e) {
+    return e;
+  }
+  FAIL("no InputError for " << file);
+  return InputError("", "");
+}
+
+json resolved(const json& problem) { return to_json(parse_problem(problem)); }
+
+}  // namespace
+
+TEST_CASE("every malformed problem file is rejected with its JSON path", "[io][parser]") {
+  const std::string dir = source_dir + "/tests/io/malformed";
+  std::set<std::string> on_disk;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().extension() == ".json") on_disk.insert(entry.path().stem().string());
+  // The table and the folder agree, so no file goes untested.
+  std::set<std::string> in_table;
+  for (const auto& [name, expected] : malformed_files) in_table.insert(name);
+  CHECK(on_disk == in_table);
+  REQUIRE(on_disk.size() >= 12);
+
+  for (const auto& [name, expected] : malformed_files) {
+    const std::string file = dir + "/" + name + ".json";
+    const InputError e = error_of(file);
+    INFO(name << ": " << e.what());
+    if (name == "syntax_error") {
+      CHECK(e.path() == file);  // a syntax error names the file and the position
+    } else {
+      CHECK(e.path() == expected.path);
+      // what() starts with the path, so the message printed by the driver names it
+      CHECK(std::string(e.what()).rfind(expected.path + ": ", 0) == 0);
+    }
+    CHECK_THAT(e.what(), Catch::Contains(expected.message));
+  }
+}
+
+TEST_CASE("the message format says what was expected and what was got", "[io][parser]") {
+  try {
+    parse_problem(json::parse(R"({"pu": {"kind": "mls", "order": "two"}})"));
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()) == "pu.order: expected an integer 0..3, got \"two\"");
+  }
+  try {
+    parse_problem(json::parse(R"({"pu": {"kind": "mls", "ordre": 2}})"));
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(e.path() == "pu.ordre");
+    CHECK(std::string(e.what()) ==
+          "pu.ordre: unknown key; allowed keys for kind \"mls\": kind, order, weight, support, dilatation");
+  }
+  // A float with an integral value is an integer; 2.5 is not.
+  CHECK(parse_problem(json::parse(R"({"pu": {"order": 2.0}})")).pu.order == 2);
+  CHECK_THROWS_AS(parse_problem(json::parse(R"({"pu": {"order": 2.5}})")), InputError);
+  CHECK_THROWS_AS(parse_problem(json::parse("[1, 2]")), InputError);
+  CHECK_THROWS_AS(parse_problem(json::parse(R"({"pu": 3})")), InputError);
+}
+
+TEST_CASE("an empty problem resolves to the documented defaults", "[io][parser]") {
+  const ProblemSpec spec = parse_problem(json::object());
+  CHECK(spec.domain.kind == DomainKind::rectangle);
+  CHECK(spec.domain.box.lo == Vec2(0.0, 0.0));
+  CHECK(spec.domain.box.hi == Vec2(1.0, 1.0));
+  CHECK(spec.nodes.kind == NodesKind::grid);
+  CHECK(spec.nodes.n == std::array<Index, 2>{11, 11});
+  CHECK(spec.pu.kind == PuKind::mls);
+  CHECK(spec.pu.order == 1);
+  CHECK(spec.pu.weight.kind == WeightKind::cubic_spline);
+  CHECK(spec.pu.support == SupportShape::circle);
+  CHECK(spec.pu.dilatation.kind == DilatationKind::spacing);
+  CHECK(spec.pu.dilatation.factor == 2.0);
+  CHECK(spec.exact.kind == AnalyticFieldKind::sin_sinh);
+  REQUIRE(spec.boundary.size() == 1);
+  CHECK(spec.boundary[0].part == "all");
+  CHECK(spec.boundary[0].kind == BoundaryKind::dirichlet);
+  CHECK(spec.essential.method == EssentialMethod::nitsche);
+  CHECK(spec.essential.nitsche_beta == 10.0);
+  CHECK(spec.integration.cells_x == 10);
+  CHECK(spec.integration.cells_y == 10);
+  CHECK(spec.integration.degree == 4);
+  CHECK(spec.integration.boundary_degree == 4);
+  CHECK(spec.solver.kind == SolverKind::automatic);
+  CHECK(spec.output.vtu);
+  CHECK(spec.output.resolution == std::array<Index, 2>{101, 101});
+  CHECK(spec.output.condition == ConditionMode::automatic);
+}
+
+TEST_CASE("defaults sized to the PU", "[io][parser]") {
+  CHECK(default_dilatation_factor(PuKind::mls, 0) == 1.5);
+  CHECK(default_dilatation_factor(PuKind::mls, 1) == 2.0);
+  CHECK(default_dilatation_factor(PuKind::mls, 2) == 2.8);
+  CHECK(default_dilatation_factor(PuKind::mls, 3) == 3.6);
+  CHECK(default_dilatation_factor(PuKind::shepard, 0) == 1.5);
+  CHECK(default_dilatation_factor(PuKind::fe_hats, 1) == 0.0);
+
+  const ProblemSpec mls3 = parse_problem(json::parse(R"({"pu": {"order": 3}, "nodes": {"n": [9, 5]}})"));
+  CHECK(mls3.pu.dilatation.factor == 3.6);
+  CHECK(mls3.integration.degree == 8);
+  CHECK(mls3.integration.cells_x == 8);
+  CHECK(mls3.integration.cells_y == 4);
+
+  const ProblemSpec q1 = parse_problem(json::parse(R"({"pu": {"kind": "fe_hats", "element": "q1_quadrilateral"}})"));
+  CHECK(q1.essential.method == EssentialMethod::direct);  // interpolating PU
+  CHECK(q1.integration.degree == 3);
+  CHECK(q1.pu.dilatation.factor == 0.0);
+  CHECK(parse_problem(json::parse(R"({"pu": {"kind": "fe_hats"}})")).integration.degree == 2);
+
+  const ProblemSpec sibson = parse_problem(json::parse(R"({"pu": {"kind": "sibson"}, "nodes": {"kind": "halton", "count": 400}})"));
+  CHECK(sibson.essential.method == EssentialMethod::direct);
+  CHECK(sibson.integration.degree == 4);
+  CHECK(sibson.nodes.boundary_per_edge == 20);
+  // 400 + 80 boundary nodes on the unit square: round(√480) − 1 = 21 intervals per direction.
+  CHECK(sibson.integration.cells_x == 21);
+  CHECK(sibson.integration.cells_y == 21);
+
+  // An explicit degree carries over to the boundary unless that is given too.
+  const ProblemSpec deg = parse_problem(json::parse(R"({"integration": {"degree": 7}})"));
+  CHECK(deg.integration.boundary_degree == 7);
+  CHECK(parse_problem(json::parse(R"({"integration": {"degree": 7, "boundary_degree": 3}})")).integration.boundary_degree == 3);
+
+  // The neighbour dilatation defaults to m = 4 (distance h on a grid) and the order's factor.
+  const ProblemSpec nb = parse_problem(json::parse(R"({"pu": {"order": 2, "dilatation": {"kind": "neighbour"}}})"));
+  CHECK(nb.pu.dilatation.m == 4);
+  CHECK(nb.pu.dilatation.factor == 2.8);
+}
+
+TEST_CASE("to_json echoes every default and round-trips exactly", "[io][parser]") {
+  const std::vector<std::string> problems = {
+      "{}",
+      R"({"description": "shepard", "pu": {"kind": "shepard", "weight": {"kind": "exponential2", "k": 2, "c": 0.3},
+          "support": "rectangle", "dilatation": {"kind": "neighbour", "m": 6, "factor": 1.7}}})",
+      R"({"pu": {"kind": "fe_hats", "element": "q1_quadrilateral"}, "nodes": {"n": [7, 4]},
+          "domain": {"box": [[-1.5, 1.0e-3], [2.0, 0.25]]}})",
+      R"({"pu": {"kind": "laplace"}, "nodes": {"kind": "halton", "count": 333, "boundary_per_edge": 0},
+          "essential": {"method": "lagrange"}, "solver": {"kind": "spqr", "spqr_tolerance": 1e-12}})",
+      R"({"domain": {"kind": "polygon", "outer": [[0, 0], [3, 0], [3, 2], [0, 2]],
+                     "holes": [[[1, 0.5], [2, 0.5], [2, 1.5], [1, 1.5]]]},
+          "nodes": {"kind": "perturbed", "n": [31, 21], "fraction": 0.123456789, "seed": 42},
+          "pu": {"order": 2, "weight": {"kind": "singular", "k": 3}},
+          "boundary": [{"part": "all", "kind": "dirichlet"}, {"part": "hole:0", "kind": "neumann"}],
+          "essential": {"method": "penalty", "penalty": 1e8},
+          "exact": {"kind": "exponential", "a": 25.5, "centre": [0.1, 0.7]},
+          "integration": {"cells": [40, 30], "degree": 9, "boundary_degree": 12},
+          "output": {"vtu": false, "resolution": [11, 21], "condition": "lanczos"}})",
+      R"({"exact": {"kind": "linear", "c0": 0.1, "c1": -0.2, "c2": 1e-17}, "pu": {"order": 0},
+          "boundary": [{"part": "left"}, {"part": "edge:1", "kind": "neumann"}]})",
+      R"({"exact": {"kind": "polynomial", "degree": 4}, "solver": {"kind": "cholmod"}})",
+  };
+  for (const std::string& text : problems) {
+    INFO(text);
+    const ProblemSpec spec = parse_problem(json::parse(text));
+    const json once = to_json(spec);
+    // Every section is echoed, resolved.
+    for (const char* key : {"description", "domain", "nodes", "pu", "pde", "exact", "boundary",
+                            "essential", "integration", "solver", "output"})
+      CHECK(once.contains(key));
+    const ProblemSpec again = parse_problem(once);
+    CHECK(to_json(again) == once);
+    // And the typed values themselves, where doubles could drift through text.
+    CHECK(again.nodes.fraction == spec.nodes.fraction);
+    CHECK(again.pu.dilatation.factor == spec.pu.dilatation.factor);
+    CHECK(again.pu.weight.c == spec.pu.weight.c);
+    CHECK(again.exact.c2 == spec.exact.c2);
+    CHECK(again.domain.box.lo == spec.domain.box.lo);
+    CHECK(again.domain.box.hi == spec.domain.box.hi);
+    CHECK(again.domain.holes.size() == spec.domain.holes.size());
+    CHECK(again.integration.cells_x == spec.integration.cells_x);
+    CHECK(again.integration.degree == spec.integration.degree);
+    CHECK(again.essential.penalty == spec.essential.penalty);
+    CHECK(again.solver.spqr_tolerance == spec.solver.spqr_tolerance);
+    // Through text as well: what result.json will hold.
+    CHECK(to_json(parse_problem(json::parse(once.dump()))) == once);
+  }
+  // Keys that do not apply to the chosen kind are not echoed.
+  const json fe = resolved(json::parse(R"({"pu": {"kind": "fe_hats"}})"));
+  CHECK(fe["pu"] == json::parse(R"({"kind": "fe_hats", "element": "p1_triangle"})"));
+  CHECK(fe["essential"] == json::parse(R"({"method": "direct"})"));
+}
+
+TEST_CASE("csv nodes: the file must exist, cells are left to the runner", "[io][parser]") {
+  const std::string file = source_dir + "/tests/io/valid/nodes.csv";
+  const ProblemSpec spec = parse_problem({{"nodes", {{"kind", "csv"}, {"file", file}}}});
+  CHECK(spec.nodes.file == file);
+  CHECK(spec.integration.cells_x == 0);
+  CHECK(spec.integration.degree == 4);
+  const json once = to_json(spec);
+  CHECK_FALSE(once["integration"].contains("cells"));
+  CHECK(to_json(parse_problem(once)) == once);
+  // The runner fills the cells in once it knows the node count (5 nodes on the unit square).
+  const IntegrationOptions o = default_integration(spec.pu, node_intervals(spec.nodes, Box{}, 5));
+  CHECK(o.cells_x == 1);
+  CHECK(o.cells_y == 1);
+}
+
+TEST_CASE("boundary part names are checked against the domain", "[io][parser]") {
+  CHECK_NOTHROW(parse_problem(json::parse(R"({"boundary": [{"part": "edge:3"}, {"part": "top", "kind": "neumann"}]})")));
+  // A polygon has no "left"; its holes are named hole:K.
+  const std::string polygon = R"("domain": {"kind": "polygon", "outer": [[0,0],[2,0],[2,2],[0,2]], "holes": [[[0.5,0.5],[1,0.5],[1,1]]]})";
+  CHECK_NOTHROW(parse_problem(json::parse("{" + polygon + R"(, "boundary": [{"part": "outer"}, {"part": "hole:0", "kind": "neumann"}]})")));
+  try {
+    parse_problem(json::parse("{" + polygon + R"(, "boundary": [{"part": "outer"}, {"part": "hole:1"}]})"));
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(e.path() == "boundary.1.part");
+  }
+  CHECK(domain_area(parse_problem(json::parse("{" + polygon + "}")).domain) == Approx(4.0 - 0.125).epsilon(1e-15));
+}
+
+TEST_CASE("load_json_file accepts comments and names the file on errors", "[io][parser]") {
+  const ProblemSpec spec = parse_problem(load_json_file(source_dir + "/tests/io/valid/commented.json"));
+  CHECK(spec.description == "MLS order 2 on a perturbed grid");
+  CHECK(spec.nodes.kind == NodesKind::perturbed);
+  CHECK(spec.nodes.n == std::array<Index, 2>{9, 7});
+  CHECK(spec.nodes.fraction == 0.25);
+  CHECK(spec.nodes.seed == 7u);
+  CHECK(spec.pu.order == 2);
+  CHECK(spec.pu.weight.kind == WeightKind::spline_2k);
+  CHECK(spec.pu.weight.k == 3);
+  CHECK(spec.pu.dilatation.factor == 2.8);
+  try {
+    load_json_file(source_dir + "/tests/io/no-such-file.json");
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("no-such-file.json: cannot open"));
+  }
+}
+
+TEST_CASE("spec names are the file's names", "[io][parser]") {
+  CHECK(spec_name(PuKind::fe_hats) == "fe_hats");
+  CHECK(spec_name(WeightKind::exponential3) == "exponential3");
+  CHECK(spec_name(ConditionMode::automatic) == "auto");
+  CHECK(spec_name(EssentialMethod::lagrange) == "lagrange");
+}
+
+TEST_CASE("dotted JSON paths: find, set, remove", "[io][json_path]") {
+  json j = json::parse(R"({"pu": {"order": 1}, "boundary": [{"part": "all", "kind": "dirichlet"}]})");
+  REQUIRE(find_json_path(j, "pu.order") != nullptr);
+  CHECK(*find_json_path(j, "pu.order") == 1);
+  CHECK(*find_json_path(j, "boundary.0.kind") == "dirichlet");
+  CHECK(find_json_path(j, "boundary.1.kind") == nullptr);
+  CHECK(find_json_path(j, "pu.order.x") == nullptr);
+  CHECK(find_json_path(j, "nodes.n") == nullptr);
+
+  set_json_path(j, "pu.order", 2);
+  set_json_path(j, "nodes.n", json::array({5, 5}));  // creates "nodes"
+  set_json_path(j, "boundary.0.kind", "neumann");
+  set_json_path(j, "boundary.1", {{"part", "left"}});  // appends
+  set_json_path(j, "boundary.1.kind", "dirichlet");
+  CHECK(j == json::parse(R"({"pu": {"order": 2}, "nodes": {"n": [5, 5]},
+      "boundary": [{"part": "all", "kind": "neumann"}, {"part": "left", "kind": "dirichlet"}]})"));
+  set_json_path(j, "pu.order", nullptr);  // removes
+  CHECK(j["pu"] == json::object());
+  set_json_path(j, "essential.beta", nullptr);  // removing what is not there is a no-op
+  CHECK_FALSE(j.contains("essential"));
+
+  const auto path_of = [&](const std::string& path) {
+    try {
+      set_json_path(j, path, 1);
+    } catch (const InputError& e) {
+      return e.path();
+    }
+    return std::string("no error");
+  };
+  CHECK(path_of("boundary.5.kind") == "boundary.5.kind");
+  CHECK(path_of("boundary.kind") == "boundary.kind");
+  CHECK(path_of("nodes.n.0.x") == "nodes.n.0.x");  // crosses the number 5
+  CHECK(path_of("pu..order") == "pu..order");
+  CHECK_THROWS_AS(split_json_path(""), InputError);
+  CHECK(split_json_path("boundary.0.kind") == std::vector<std::string>{"boundary", "0", "kind"});
+}

@@ -1,0 +1,110 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "quadrature/boundary_quadrature.hpp"
+#include "quadrature/exact_moments.hpp"
+
+using namespace pum;
+
+namespace {
+
+Domain square_with_diamond_hole() {
+  return Domain::polygon({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{{2, 0.7}, {3.3, 2}, {2, 3.3}, {0.7, 2}}});
+}
+
+}  // namespace
+
+TEST_CASE("boundary rule: perimeter and the divergence theorem", "[quadrature][boundary]") {
+  const Domain l_shape = Domain::polygon({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}},
+                                         {{{0.2, 0.2}, {0.6, 0.3}, {0.3, 0.7}}});
+  for (const Domain& d : {square_with_diamond_hole(), l_shape}) {
+    const auto all = d.boundary_part("all");
+    for (int degree : {1, 3, 6}) {
+      for (Index pieces : {1, 3}) {
+        INFO("degree " << degree << ", pieces " << pieces);
+        const auto pts = boundary_quadrature(d, all, degree, pieces);
+        double length = 0.0, flux = 0.0;
+        Vec2 normal_sum = Vec2::Zero();
+        for (const auto& q : pts) {
+          length += q.weight;
+          flux += q.weight * q.x.dot(q.normal);  // ∮ x·n ds = ∫ div x dA = 2 |Ω|
+          normal_sum += q.weight * q.normal;    // ∮ n ds = 0
+        }
+        CHECK(std::abs(length - d.perimeter()) < 1e-13 * d.perimeter());
+        CHECK(std::abs(flux - 2.0 * d.area()) < 1e-12 * 2.0 * d.area());
+        CHECK(normal_sum.norm() < 1e-13 * d.perimeter());
+        // ∮ x^a y^b n_x ds = ∫ a x^(a−1) y^b dA for a + b ≤ degree (exact along each edge).
+        for (int a = 1; a <= degree; ++a) {
+          for (int b = 0; a + b <= degree; ++b) {
+            double s = 0.0;
+            for (const auto& q : pts) s += q.weight * std::pow(q.x.x(), a) * std::pow(q.x.y(), b) * q.normal.x();
+            const double exact = a * test::domain_moment(d, a - 1, b);
+            CHECK(std::abs(s - exact) < 1e-12 * std::max(1.0, std::abs(exact)) * std::pow(4.0, a + b));
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("boundary rule: points, normals and segment indices", "[quadrature][boundary]") {
+  const Domain d = square_with_diamond_hole();
+  const auto hole = d.boundary_part("hole:0");
+  const auto pts = boundary_quadrature(d, hole, 4, 2);
+  REQUIRE(pts.size() == hole.size() * 2 * 3);
+  for (const auto& q : pts) {
+    const auto& s = d.segments()[static_cast<size_t>(q.segment)];
+    CHECK(s.ring == 1);
+    CHECK((q.normal - s.outward_normal()).norm() < 1e-15);
+    // On the segment, and the normal points out of Ω (into the hole).
+    const Vec2 t = s.tangent();
+    CHECK(std::abs((q.x - s.a).dot(Vec2(-t.y(), t.x()))) < 1e-14);
+    CHECK(d.contains(q.x - 1e-6 * q.normal));
+    CHECK_FALSE(d.contains(q.x + 1e-6 * q.normal));
+  }
+  CHECK_THROWS_AS(boundary_quadrature(d, {8}, 2, 1), InputError);
+  CHECK_THROWS_AS(boundary_quadrature(d, {-1}, 2, 1), InputError);
+  CHECK_THROWS_AS(boundary_quadrature(d, hole, 0, 1), InputError);
+  CHECK_THROWS_AS(boundary_quadrature(d, hole, 2, 0), InputError);
+}
+
+TEST_CASE("boundary rule split at background grid lines", "[quadrature][boundary]") {
+  const Domain d = Domain::rectangle(Box{{0, 0}, {1, 1}});
+  IntegrationOptions o;
+  o.cells_x = 4;
+  o.cells_y = 4;
+  o.degree = 1;
+  // f = column index of the background cell (piecewise constant): exact only if no Gauss piece
+  // straddles a grid line. Bottom and top give (0+1+2+3)/4 each, the right side 3, the left 0.
+  auto column = [](const Vec2& x) { return std::min(std::floor(4.0 * x.x()), 3.0); };
+  auto integral = [&](const std::vector<BoundaryQuadraturePoint>& pts) {
+    double s = 0.0;
+    for (const auto& q : pts) s += q.weight * column(q.x);
+    return s;
+  };
+  const auto aligned = boundary_quadrature(d, d.boundary_part("all"), o);
+  CHECK(aligned.size() == 16);
+  CHECK(std::abs(integral(aligned) - 6.0) < 1e-14);
+  // Unaligned, one midpoint per edge: x = 0.5 on bottom and top, so the result is off.
+  CHECK(std::abs(integral(boundary_quadrature(d, d.boundary_part("all"), 1, 1)) - 6.0) > 0.5);
+
+  // A diagonal edge crossing grid corners and lines: still the exact length and flux.
+  const Domain tri = Domain::polygon({{0, 0}, {1, 0}, {0, 1}});
+  o.cells_x = 3;
+  o.cells_y = 5;
+  o.boundary_degree = 3;
+  o.boundary_subdivisions = 2;
+  const auto pts = boundary_quadrature(tri, tri.boundary_part("all"), o);
+  double length = 0.0, flux = 0.0;
+  for (const auto& q : pts) {
+    length += q.weight;
+    flux += q.weight * q.x.dot(q.normal);
+  }
+  CHECK(std::abs(length - (2.0 + std::sqrt(2.0))) < 1e-14);
+  CHECK(std::abs(flux - 1.0) < 1e-14);
+  // The hypotenuse is cut at x = 1/3, 2/3 and y = 1/5 .. 4/5: 7 parts × 2 pieces × 2 points.
+  Index on_hypotenuse = 0;
+  for (const auto& q : pts) on_hypotenuse += q.segment == 1;
+  CHECK(on_hypotenuse == 7 * 2 * 2);
+}
