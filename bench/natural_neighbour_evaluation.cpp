@@ -4,6 +4,7 @@
 // Run: build/bench/bench_natural_neighbour_evaluation [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -38,15 +39,19 @@ const std::vector<Vec2>& points() {
 void run(benchmark::State& state, const PartitionOfUnity& pu, Derivatives what) {
   PuEvaluation e;
   double checksum = 0.0;
+  int64_t neighbours = 0;
   for (auto _ : state) {
     for (const Vec2& x : points()) {
       pu.evaluate(x, what, e);
       checksum += e.values[0];
+      neighbours += e.size();
     }
   }
   benchmark::DoNotOptimize(checksum);
-  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(points().size()));
-  state.counters["neighbours"] = static_cast<double>(e.size());
+  const int64_t evaluations = state.iterations() * static_cast<int64_t>(points().size());
+  state.SetItemsProcessed(evaluations);
+  state.counters["neighbours/point"] =
+      static_cast<double>(neighbours) / static_cast<double>(evaluations);
 }
 
 void sibson(benchmark::State& state) {

@@ -80,6 +80,7 @@ int run(const Arguments& a) {
   }
   const nlohmann::json result = pum::run_problem(spec, a.out);
   std::cout << pum::summary_line(result) << "\n";
+  for (const auto& w : result["warnings"]) std::cerr << "pum: warning: " << w.get<std::string>() << "\n";
   if (!a.out.empty()) std::cout << "wrote " << a.out << "/result.json" << (spec.output.vtu ? " and solution.vtu" : "") << "\n";
   return 0;
 }
@@ -91,7 +92,10 @@ int study(const Arguments& a) {
   const std::string out = a.out.empty() ? "out/" + path.stem().string() : a.out;
   const pum::StudyResult result = pum::run_study(
       spec, [](const nlohmann::json& problem) { return pum::run_problem(pum::parse_problem(problem)); }, std::cout);
-  pum::write_study_outputs(result, out);
+  pum::PlotOptions plot;
+  plot.python = PUM_PYTHON;
+  plot.script = std::string(PUM_SOURCE_DIR) + "/scripts/plot_study.py";
+  pum::write_study_outputs(result, out, plot);
   std::cout << "wrote " << out << "/results.csv, rates.md, convergence.png\n";
   return 0;
 }

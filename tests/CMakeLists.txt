@@ -33,3 +33,29 @@ pum_test(assembly LIBS pum_assembly)
 pum_test(io LIBS pum_io)
 # End-to-end Galerkin checks (patch tests, fitted convergence rates) through the io layer.
 pum_test(convergence LIBS pum_io)
+
+# Driver tests. Every problems/*.json runs as a smoke test (label "smoke"; studies, recognised
+# by their "series"/"refine" keys, run with `pum study` and are labelled "slow" too), and every
+# malformed problem file must give exit code 2, a message and no output (label "quick").
+if(TARGET pum)
+  file(GLOB problem_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/problems/*.json)
+  foreach(f ${problem_files})
+    get_filename_component(name ${f} NAME_WE)
+    file(READ ${f} content)
+    if(content MATCHES "\"series\"|\"refine\"")
+      add_test(NAME smoke.${name} COMMAND pum study ${f} --out ${CMAKE_BINARY_DIR}/smoke/${name})
+      set_tests_properties(smoke.${name} PROPERTIES LABELS "smoke;slow")
+    else()
+      add_test(NAME smoke.${name} COMMAND pum run ${f} --out ${CMAKE_BINARY_DIR}/smoke/${name})
+      set_tests_properties(smoke.${name} PROPERTIES LABELS "smoke;quick")
+    endif()
+  endforeach()
+  file(GLOB malformed_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/malformed/*.json)
+  foreach(f ${malformed_files})
+    get_filename_component(name ${f} NAME_WE)
+    add_test(NAME cli.malformed.${name}
+             COMMAND ${CMAKE_COMMAND} -DPUM=$<TARGET_FILE:pum> -DFILE=${f}
+                     -DOUT=${CMAKE_BINARY_DIR}/cli/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_input_error.cmake)
+    set_tests_properties(cli.malformed.${name} PROPERTIES LABELS quick)
+  endforeach()
+endif()

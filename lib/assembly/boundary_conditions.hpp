@@ -15,9 +15,17 @@ enum class EssentialMethod {
   direct,    ///< nodal values; only for interpolating PUs (Kronecker delta)
 };
 
+/// Default Nitsche stabilisation β for a PU reproducing polynomials of degree `order`, with
+/// the default dilatations (docs/problem-format.md). Coercivity needs β above the constant of
+/// the inverse estimate ‖∂v/∂n‖²_Γ ≤ (C/ρ)‖∇v‖²_Ω, which grows with the order; measured on
+/// the unit square (MLS, cubic spline, circular supports, 9² to 33² nodes) K stops being
+/// positive definite below β ≈ 5 (order 1), 10–20 (order 2) and 20–40 (order 3). The defaults
+/// keep a factor of about four: 40, 40, 80, 160 for orders 0, 1, 2, 3 (and 160 above).
+double default_nitsche_beta(int order);
+
 struct EssentialOptions {
   EssentialMethod method = EssentialMethod::nitsche;
-  double nitsche_beta = 10.0;  ///< dimensionless; scaled by 1/ρ of the supports at the point
+  double nitsche_beta = 0.0;   ///< dimensionless, scaled by 1/ρ at the point; ≤ 0: default_nitsche_beta
   double penalty = 1e6;        ///< dimensionless; scaled by 1/ρ like Nitsche's parameter
 };
 

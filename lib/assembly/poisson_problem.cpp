@@ -62,7 +62,9 @@ PoissonSolution solve_poisson(const PoissonProblem& p) {
 
   if (!dirichlet_segments.empty()) {
     if (method == EssentialMethod::nitsche) {
-      const NitscheIntegrand nitsche(space, dirichlet, p.essential.nitsche_beta);
+      out.nitsche_beta = p.essential.nitsche_beta > 0 ? p.essential.nitsche_beta
+                                                      : default_nitsche_beta(space.pu().consistency_order());
+      const NitscheIntegrand nitsche(space, dirichlet, out.nitsche_beta);
       const Integrand* terms[] = {&nitsche};
       assembler.integrate(boundary_quadrature(p.domain, dirichlet_segments, p.boundary_integration), terms);
     } else if (method == EssentialMethod::penalty) {
@@ -93,6 +95,10 @@ PoissonSolution solve_poisson(const PoissonProblem& p) {
   Eigen::VectorXd x;
   out.solve = solve(k, f, x, p.solver);
   out.timings.add("solve", watch.seconds());
+  if (method == EssentialMethod::nitsche && out.solve.solver != "cholmod" && p.solver.kind == SolverKind::automatic)
+    out.warnings.push_back("the Nitsche system is not positive definite (" + out.solve.fallback_reason +
+                           "): essential.beta = " + std::to_string(out.nitsche_beta) +
+                           " is below the coercivity bound of this space; raise it");
   out.coefficients = x.head(out.dofs);
   out.multipliers = x.tail(multipliers);
 
@@ -101,9 +107,14 @@ PoissonSolution solve_poisson(const PoissonProblem& p) {
     ConditionOptions options;
     if (p.condition == ConditionMode::dense) options.dense_limit = k.rows();
     if (p.condition == ConditionMode::lanczos) options.dense_limit = 0;
-    const ConditionEstimate c = estimate_condition(k, options);
-    out.condition = c.condition;
-    out.condition_method = c.method;
+    try {
+      const ConditionEstimate c = estimate_condition(k, options);
+      out.condition = c.condition;
+      out.condition_method = c.method;
+    } catch (const NumericalError& e) {
+      out.condition_method = "failed";
+      out.warnings.push_back(std::string("condition estimate failed: ") + e.what());
+    }
     out.timings.add("condition", watch.seconds());
   }
 

@@ -46,6 +46,10 @@ struct PoissonSolution {
   Index constrained_dofs = 0;  ///< direct imposition
   std::optional<double> condition;  ///< of D^-1/2 K D^-1/2; empty when not estimated
   std::string condition_method;
+  double nitsche_beta = 0.0;  ///< the β used (Nitsche only)
+  /// Things a researcher should know about the run that did not stop it, e.g. a Nitsche
+  /// system that is not positive definite (β too small) or a failed condition estimate.
+  std::vector<std::string> warnings;
   StageTimings timings;  ///< pu_eval, assembly, solve, condition, post (seconds)
 };
 

@@ -12,13 +12,12 @@ namespace pum {
 
 namespace {
 
+// Shoelace formula about the first vertex (about the origin it cancels for rings far from it).
 double signed_area(const std::vector<Vec2>& ring) {
   double twice = 0.0;
-  const size_t n = ring.size();
-  for (size_t i = 0; i < n; ++i) {
-    const Vec2& p = ring[i];
-    const Vec2& q = ring[(i + 1) % n];
-    twice += p.x() * q.y() - q.x() * p.y();
+  for (size_t i = 1; i + 1 < ring.size(); ++i) {
+    const Vec2 a = ring[i] - ring[0], b = ring[i + 1] - ring[0];
+    twice += a.x() * b.y() - a.y() * b.x();
   }
   return 0.5 * twice;
 }

@@ -3,6 +3,10 @@
 // Kept out of domain.hpp so that only the files that clip pay for the Boost headers.
 // Boost 1.74's rescale policy (used by bg::intersection) trips GCC 12's -Wmaybe-uninitialized
 // on a variable that is always set before use; silence it for the Boost headers only.
+// Boost.Math (pulled in by Boost.Geometry) includes a deprecated Boost header and says so.
+#ifndef BOOST_ALLOW_DEPRECATED_HEADERS
+#define BOOST_ALLOW_DEPRECATED_HEADERS
+#endif
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <boost/geometry.hpp>

@@ -474,9 +474,10 @@ std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain
   return out;
 }
 
-EssentialOptions parse_essential(const json& value, PuKind pu) {
+EssentialOptions parse_essential(const json& value, PuKind pu, int order) {
   const Section s(value, "essential");
   EssentialOptions e;
+  e.nitsche_beta = default_nitsche_beta(order);  // resolved here, so the echo shows the value used
   const EssentialMethod fallback = is_interpolating(pu) ? EssentialMethod::direct : EssentialMethod::nitsche;
   e.method = s.kind("method", essential_methods, fallback);
   s.check_keys({{"method", {}}, {"beta", {"nitsche"}}, {"penalty", {"penalty"}}},
@@ -582,7 +583,7 @@ ProblemSpec parse_problem(const json& problem) {
   spec.pde = parse_pde(member(problem, "pde"));
   spec.exact = parse_exact(member(problem, "exact"));
   spec.boundary = parse_boundary(member(problem, "boundary"), domain);
-  spec.essential = parse_essential(member(problem, "essential"), spec.pu.kind);
+  spec.essential = parse_essential(member(problem, "essential"), spec.pu.kind, spec.pu.order);
   spec.integration =
       parse_integration(member(problem, "integration"), spec.pu, spec.nodes, bounding_box(spec.domain));
   spec.solver = parse_solver(member(problem, "solver"));

@@ -98,7 +98,7 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
   p.space = std::make_shared<ApproximationSpace>(pu);
   p.exact = spec.exact;
   for (std::size_t k = 0; k < spec.boundary.size(); ++k) {
-    const auto segments = p.domain.boundary_part(spec.boundary[k].part, "boundary[" + std::to_string(k) + "].part");
+    const auto segments = p.domain.boundary_part(spec.boundary[k].part, "boundary." + std::to_string(k) + ".part");
     // Later entries override earlier ones on shared segments.
     for (auto& c : p.conditions)
       std::erase_if(c.segments, [&](Index s) { return std::find(segments.begin(), segments.end(), s) != segments.end(); });
@@ -138,6 +138,8 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir) 
   r["absolute_errors"] = {{"l2", s.errors.l2_absolute}, {"h1", s.errors.h1_absolute}, {"energy", s.errors.energy_absolute}};
   r["condition"] = s.condition ? nlohmann::json(*s.condition) : nlohmann::json(nullptr);
   r["condition_method"] = s.condition_method;
+  if (s.nitsche_beta > 0) r["nitsche_beta"] = s.nitsche_beta;
+  r["warnings"] = s.warnings;
   r["solver"] = {{"name", s.solve.solver},           {"unknowns", s.solve.unknowns},
                  {"matrix_nonzeros", s.solve.matrix_nonzeros}, {"factor_nonzeros", s.solve.factor_nonzeros},
                  {"fill_ratio", s.solve.fill_ratio}, {"rank", s.solve.rank},

@@ -9,6 +9,7 @@
 #include "core/errors.hpp"
 #include "io/json_path.hpp"
 #include "io/problem_parser.hpp"
+#include "post/convergence_rate.hpp"
 
 namespace pum {
 
@@ -105,27 +106,16 @@ std::string shell_quote(const std::string& text) {
   return out + "'";
 }
 
-/// Least-squares slope of log(y) against log(x); false if the x are all equal.
-bool log_log_slope(const std::vector<double>& x, const std::vector<double>& y, double& slope) {
-  // Local fit: lib/post/convergence_rate.hpp (RateFit) did not exist when this was written.
-  const size_t n = x.size();
-  if (n < 2) return false;
-  double mx = 0.0, my = 0.0;
-  for (size_t i = 0; i < n; ++i) {
-    mx += std::log(x[i]);
-    my += std::log(y[i]);
+/// The rate in h of errors y against x (DOFs or h) through post's RateFit; false where the
+/// data admit no fit (fewer than two points or all x equal).
+bool fitted_rate(StudyAxis axis, const std::vector<double>& x, const std::vector<double>& y, double& rate) {
+  if (x.size() < 2) return false;
+  try {
+    rate = axis == StudyAxis::dofs ? fit_dof_rate(x, y, 2).rate_h : fit_rate(x, y);
+  } catch (const InputError&) {
+    return false;
   }
-  mx /= static_cast<double>(n);
-  my /= static_cast<double>(n);
-  double sxx = 0.0, sxy = 0.0;
-  for (size_t i = 0; i < n; ++i) {
-    const double dx = std::log(x[i]) - mx;
-    sxx += dx * dx;
-    sxy += dx * (std::log(y[i]) - my);
-  }
-  if (!(sxx > 0.0)) return false;
-  slope = sxy / sxx;
-  return std::isfinite(slope);
+  return std::isfinite(rate);
 }
 
 }  // namespace
@@ -354,27 +344,18 @@ std::vector<SeriesRate> fit_rates(const StudyResult& result) {
       std::vector<double> x, y;
       for (const StudyRunResult& r : result.runs) {
         if (r.run.series != static_cast<Index>(s) || r.failed) continue;
-        const double abscissa = result.x == StudyAxis::dofs ? r.result["dofs"].get<double>() : r.h;
-        const double error = r.result["errors"][std::string(spec_name(norm))].get<double>();
+        const double abscissa = result.x == StudyAxis::dofs ? r.result.at("dofs").get<double>() : r.h;
+        const double error = r.result.at("errors").at(std::string(spec_name(norm))).get<double>();
         if (abscissa > 0.0 && error > 0.0 && std::isfinite(error)) {
           x.push_back(abscissa);
           y.push_back(error);
         }
       }
-      // DOFs grow like h^−2 in 2D: rate in h = −2 · slope against DOFs.
-      const double to_rate = result.x == StudyAxis::dofs ? -2.0 : 1.0;
-      double slope = 0.0;
       rate.points = static_cast<Index>(x.size());
-      if (log_log_slope(x, y, slope)) {
-        rate.valid = true;
-        rate.rate_all = to_rate * slope;
-      }
+      rate.valid = fitted_rate(result.x, x, y, rate.rate_all);
       if (x.size() >= 2) {
         const std::vector<double> x2(x.end() - 2, x.end()), y2(y.end() - 2, y.end());
-        if (log_log_slope(x2, y2, slope)) {
-          rate.valid_last_two = true;
-          rate.rate_last_two = to_rate * slope;
-        }
+        rate.valid_last_two = fitted_rate(result.x, x2, y2, rate.rate_last_two);
       }
       rates.push_back(rate);
     }
@@ -467,6 +448,7 @@ void write_study_outputs(const StudyResult& result, const std::string& out_dir, 
 #ifdef PUM_SOURCE_DIR
   if (script.empty()) script = std::string(PUM_SOURCE_DIR) + "/scripts/plot_study.py";
 #endif
+  if (script.empty() && fs::exists("scripts/plot_study.py")) script = "scripts/plot_study.py";  // run from the source tree
   if (script.empty())
     throw Error("study: no plot script given (PlotOptions::script); results.csv and rates.md are in \"" +
                 out_dir + "\"");

@@ -119,8 +119,10 @@ std::vector<SeriesRate> fit_rates(const StudyResult& result);
 
 struct PlotOptions {
   std::string python = "/usr/bin/python3";  ///< needs matplotlib
-  std::string script;  ///< scripts/plot_study.py; empty: PUM_SOURCE_DIR/scripts/plot_study.py if
-                       ///< that was compiled in, else no plot
+  /// scripts/plot_study.py. Empty: PUM_SOURCE_DIR/scripts/plot_study.py if pum_io was compiled
+  /// with that definition, else scripts/plot_study.py if it exists in the working directory,
+  /// else write_study_outputs throws (after writing the CSV and the rates).
+  std::string script;
 };
 
 /// Writes out_dir/results.csv (one row per run), out_dir/rates.md (series × norm table),

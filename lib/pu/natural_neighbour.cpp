@@ -27,7 +27,8 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_2;
 using VertexBase = CGAL::Triangulation_hierarchy_vertex_base_2<
     CGAL::Triangulation_vertex_base_with_info_2<Index, Kernel>>;
-using Tds = CGAL::Triangulation_data_structure_2<VertexBase, CGAL::Triangulation_face_base_2<Kernel>>;
+using Tds =
+    CGAL::Triangulation_data_structure_2<VertexBase, CGAL::Triangulation_face_base_2<Kernel>>;
 // The hierarchy makes point location O(log N) without a hint; its locate() is const and keeps
 // its walk state on the stack, so concurrent evaluations only read the triangulation.
 using Delaunay = CGAL::Triangulation_hierarchy_2<CGAL::Delaunay_triangulation_2<Kernel, Tds>>;
@@ -104,7 +105,7 @@ void write(std::vector<Entry>& entries, Derivatives what, PuEvaluation& out) {
 
 struct NaturalNeighbour::Triangulation {
   Delaunay dt;
-  std::vector<VertexHandle> vertex;                // by node index
+  std::vector<VertexHandle> vertex;  // by node index
   // Counter-clockwise successor and predecessor of a hull node on the hull; -1 for interior nodes.
   std::vector<Index> hull_next, hull_prev;
   Index hull_size = 0;
@@ -114,7 +115,8 @@ NaturalNeighbour::NaturalNeighbour(NodeCloud nodes, NaturalNeighbourKind kind)
     : nodes_(std::move(nodes)), kind_(kind), dt_(std::make_unique<Triangulation>()) {
   const Index n = nodes_.size();
   if (n < 3)
-    throw InputError("nodes", "natural-neighbour PUs need at least 3 nodes, got " + std::to_string(n));
+    throw InputError("nodes",
+                     "natural-neighbour PUs need at least 3 nodes, got " + std::to_string(n));
   Box bounds{nodes_.points[0], nodes_.points[0]};
   for (Index i = 0; i < n; ++i) {
     const Vec2& p = nodes_.points[static_cast<size_t>(i)];
@@ -133,8 +135,8 @@ NaturalNeighbour::NaturalNeighbour(NodeCloud nodes, NaturalNeighbourKind kind)
   }();
   std::vector<std::size_t> order(static_cast<size_t>(n));
   std::iota(order.begin(), order.end(), 0);
-  using SortTraits = CGAL::Spatial_sort_traits_adapter_2<
-      Kernel, CGAL::Pointer_property_map<Point>::const_type>;
+  using SortTraits =
+      CGAL::Spatial_sort_traits_adapter_2<Kernel, CGAL::Pointer_property_map<Point>::const_type>;
   CGAL::spatial_sort(order.begin(), order.end(), SortTraits(CGAL::make_property_map(points)));
 
   Delaunay& dt = dt_->dt;
@@ -143,10 +145,12 @@ NaturalNeighbour::NaturalNeighbour(NodeCloud nodes, NaturalNeighbourKind kind)
   for (std::size_t i : order) {
     const auto before = dt.number_of_vertices();
     const VertexHandle v = dt.insert(points[i], hint);
-    if (dt.number_of_vertices() == before)
-      throw InputError("nodes", "node " + std::to_string(i) + " coincides with node " +
-                                    std::to_string(v->info()) + " at " +
+    if (dt.number_of_vertices() == before) {
+      const Index j = v->info(), k = static_cast<Index>(i);
+      throw InputError("nodes", "nodes " + std::to_string(std::min(j, k)) + " and " +
+                                    std::to_string(std::max(j, k)) + " coincide at " +
                                     format_point(nodes_.points[i]));
+    }
     v->info() = static_cast<Index>(i);
     dt_->vertex[i] = v;
     hint = v->face();
@@ -205,8 +209,9 @@ std::vector<std::array<Index, 3>> NaturalNeighbour::delaunay_triangles() const {
 
 void NaturalNeighbour::evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const {
   if (wants(what, Derivatives::hessians))
-    throw InputError("what", name() + " has no Hessians: it is only C0 at the nodes "
-                                      "(smoothness() == gradients)");
+    throw InputError("what", name() +
+                                 " has no Hessians: it is only C0 at the nodes "
+                                 "(smoothness() == gradients)");
   if (!x.allFinite()) throw PartitionOfUnityError("non-finite evaluation point", x, 0, 1, nan, nan);
   const Delaunay& dt = dt_->dt;
   const Point p(x.x(), x.y());
@@ -217,10 +222,9 @@ void NaturalNeighbour::evaluate(const Vec2& x, Derivatives what, PuEvaluation& o
   std::vector<Entry>& entries = work.entries;
   entries.clear();
 
-  if (lt == Delaunay::VERTEX) {
-    // No gradient exists at a node (C0); return the one of the linear interpolant on an incident
-    // triangle, which is finite and keeps Σ∇φ = 0 and Σ∇φ_j x_j = I.
-    const VertexHandle v = fh->vertex(li);
+  // At a node no gradient exists (C0); return the one of the linear interpolant on an incident
+  // triangle, which is finite and keeps Σ∇φ = 0 and Σ∇φ_j x_j = I.
+  auto node_result = [&](VertexHandle v) {
     Delaunay::Face_circulator fc = dt.incident_faces(v);
     while (dt.is_infinite(fc)) ++fc;
     const int iv = fc->index(v);
@@ -228,9 +232,13 @@ void NaturalNeighbour::evaluate(const Vec2& x, Derivatives what, PuEvaluation& o
                p2 = to_vec(fc->vertex(2)->point());
     const double area2 = cross(p1 - p0, p2 - p0);
     const Vec2 g[3] = {perp(p1 - p2) / area2, perp(p2 - p0) / area2, perp(p0 - p1) / area2};
+    entries.clear();
     for (int k = 0; k < 3; ++k)
       entries.push_back({fc->vertex(k)->info(), k == iv ? 1.0 : 0.0, -g[k]});
     write(entries, what, out);
+  };
+  if (lt == Delaunay::VERTEX) {
+    node_result(fh->vertex(li));
     return;
   }
 
@@ -275,7 +283,8 @@ void NaturalNeighbour::evaluate(const Vec2& x, Derivatives what, PuEvaluation& o
       write(entries, what, out);
       return;
     }
-    if (lt == Delaunay::OUTSIDE_CONVEX_HULL || lt == Delaunay::OUTSIDE_AFFINE_HULL || dt.is_infinite(fh))
+    if (lt == Delaunay::OUTSIDE_CONVEX_HULL || lt == Delaunay::OUTSIDE_AFFINE_HULL ||
+        dt.is_infinite(fh))
       throw PartitionOfUnityError(
           name() + ": point outside the convex hull of the nodes (distance " + format_double(best) +
               "); natural-neighbour PUs are defined on the hull only",
@@ -303,9 +312,17 @@ void NaturalNeighbour::evaluate(const Vec2& x, Derivatives what, PuEvaluation& o
     ring[k] = a->info();
     u[k] = to_vec(a->point()) - x;
   }
+  // Within hull_tolerance_ of a node: the node's result (the cotangents below would reach
+  // ~h/r and their gradients ~h/r², overflowing for r → 0 near an origin-centred node).
+  for (size_t k = 0; k < m; ++k)
+    if (u[k].norm() <= hull_tolerance_) {
+      node_result(hole[k].first->vertex(Delaunay::cw(hole[k].second)));
+      return;
+    }
 
   // Per triangle T_k: twice its area C_k = u_k × u_{k+1}, and the cotangents of its angles at v_k
-  // and at v_{k+1} with their gradients in x (∂u/∂x = −I, so ∇N and ∇C follow from d = u_{k+1} − u_k).
+  // and at v_{k+1} with their gradients in x (∂u/∂x = −I, so ∇N and ∇C follow from d = u_{k+1} −
+  // u_k).
   std::vector<double>& cot_this = work.cot_this;
   std::vector<double>& cot_next = work.cot_next;
   std::vector<Vec2>& grad_cot_this = work.grad_cot_this;
@@ -421,8 +438,9 @@ void require_convex_domain_for_natural_neighbours(const std::vector<Vec2>& outer
       throw InputError(
           "pu.kind",
           "natural-neighbour PUs are defined on the convex hull of the nodes, but the domain is "
-          "not convex: re-entrant vertex " + std::to_string(original[k]) + " at " +
-              format_point(p[k]) + " (use Shepard, MLS or FE hats on non-convex domains)");
+          "not convex: re-entrant vertex " +
+              std::to_string(original[k]) + " at " + format_point(p[k]) +
+              " (use Shepard, MLS or FE hats on non-convex domains)");
     }
     turning += std::atan2(c, e1.dot(e2));
   }

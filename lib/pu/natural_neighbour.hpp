@@ -1,8 +1,8 @@
 #pragma once
-// Natural-neighbour partitions of unity of the Natural Element Method (Fries & Matthies 2004, §5.9):
-// Sibson coordinates (area-stealing) and non-Sibsonian Laplace (Belikov) coordinates, both on the
-// Delaunay triangulation of the nodes (CGAL 5.5, built once per node set, used read-only by every
-// evaluation, so evaluate() is thread-safe). CGAL stays inside natural_neighbour.cpp (pimpl).
+// Natural-neighbour partitions of unity of the Natural Element Method (Fries & Matthies 2004,
+// §5.9): Sibson coordinates (area-stealing) and non-Sibsonian Laplace (Belikov) coordinates, both
+// on the Delaunay triangulation of the nodes (CGAL 5.5, built once per node set, used read-only by
+// every evaluation, so evaluate() is thread-safe). CGAL stays inside natural_neighbour.cpp (pimpl).
 //
 // Properties: φ_i ≥ 0, Σφ_i = 1, Σφ_i x_i = x (linear precision), φ_i(x_j) = δ_ij, so essential
 // boundary conditions may be imposed directly. Support of φ_i: the union of the circumcircles of
@@ -20,19 +20,21 @@
 //   whose circumcircle contains x), reported in ascending node order; an entry may be 0 where x
 //   lies exactly on a Delaunay circle. Cocircular nodes (regular grids) are handled exactly:
 //   the result does not depend on how CGAL split the degenerate cell.
-// - exactly at node i: values δ_ij. The gradient does not exist there (C⁰); pum returns the
-//   gradient of the linear interpolant on one Delaunay triangle incident to i (deterministic,
-//   finite, satisfies Σ∇φ_j = 0 and Σ∇φ_j x_j = I). The nodes are i and that triangle's others.
-// - on the convex hull (within hull_tolerance() = 1e-12 · diameter of the node set, on either side):
+// - at node i (or within hull_tolerance() of it): values δ_ij. The gradient does not exist there
+//   (C⁰); pum returns the gradient of the linear interpolant on one Delaunay triangle incident to
+//   i (deterministic, finite, satisfies Σ∇φ_j = 0 and Σ∇φ_j x_j = I). The nodes are i and that
+//   triangle's other two.
+// - on the convex hull (within hull_tolerance() = 1e-12 · diameter of the node set, either side):
 //   both coordinates reduce to 1D linear interpolation between the two endpoints of the nearest
 //   hull edge. The normal derivative has no one-sided limit that pum can form cheaply, so the
 //   gradient returned is the tangential one of that 1D interpolant (normal component 0:
 //   Σ∇φ_j x_j = t tᵀ there, not I). Quadrature points are never on the hull.
 // - outside the hull: PartitionOfUnityError (with the point).
-// Conditioning: at distance δ from the hull the cell of x reaches ~h²/δ outwards. The values stay
-// accurate (PU and linear precision ~1e-16 down to δ = 1e-12·diameter), but the gradients are
-// differences of terms ~1/δ: their reproduction residuals grow like 1e-16·h/δ (1e-11 at
-// δ = 1e-5·h). Gauss points of the Delaunay triangles or background cells are far from that.
+// Conditioning: the values stay accurate everywhere (PU and linear precision ~1e-16, apart from
+// the snap to the hull or to a node within hull_tolerance()), but near the hull (distance δ) and
+// near a node (distance r) the gradients are differences of terms ~1/δ or ~1/r: their
+// reproduction residuals grow like ~4e-15·h/δ and ~2e-15·h/r (h: local spacing; 4e-11 at
+// δ = 1e-4·h). Gauss points of the Delaunay triangles or of background cells are far from both.
 // Evaluation cost: one O(log N) hierarchy locate plus O(k) work for k natural neighbours.
 //
 // Non-convex domains: the natural neighbours of a point near a re-entrant corner can lie across

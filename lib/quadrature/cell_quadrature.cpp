@@ -64,6 +64,81 @@ std::vector<Vec2> open_ring(const BgPolygon::ring_type& ring) {
   return out;
 }
 
+// Sutherland–Hodgman clipping of one ring (open or closed) to the box. For a non-convex ring the
+// result may contain degenerate edges along the box, but its signed area — and the signed
+// integral of any function over it — is exactly that of the ring's region inside the box.
+std::vector<Vec2> clip_ring(const BgPolygon::ring_type& ring, const Box& box) {
+  std::vector<Vec2> poly = open_ring(ring);
+  for (int side = 0; side < 4 && !poly.empty(); ++side) {
+    const int axis = side % 2;
+    const bool lower = side < 2;
+    const double c = lower ? box.lo[axis] : box.hi[axis];
+    auto inside = [&](const Vec2& p) { return lower ? p[axis] >= c : p[axis] <= c; };
+    std::vector<Vec2> out;
+    out.reserve(poly.size() + 4);
+    for (size_t i = 0; i < poly.size(); ++i) {
+      const Vec2& p = poly[i];
+      const Vec2& q = poly[(i + 1) % poly.size()];
+      const bool pin = inside(p), qin = inside(q);
+      if (pin) out.push_back(p);
+      if (pin != qin) {
+        const double t = (c - p[axis]) / (q[axis] - p[axis]);
+        Vec2 x = p + t * (q - p);
+        x[axis] = c;
+        out.push_back(x);
+      }
+    }
+    poly = std::move(out);
+  }
+  return poly;
+}
+
+// Shoelace formula about the first vertex (about the origin it cancels for small cells far away).
+double signed_ring_area(const std::vector<Vec2>& p) {
+  double twice = 0.0;
+  for (size_t i = 1; i + 1 < p.size(); ++i) {
+    const Vec2 a = p[i] - p[0], b = p[i + 1] - p[0];
+    twice += a.x() * b.y() - a.y() * b.x();
+  }
+  return 0.5 * twice;
+}
+
+// |box ∩ polygon| without Boost's overlay: Σ over rings of the signed area of the clipped ring
+// (holes are clockwise, so they subtract).
+double clipped_area(const BgPolygon& polygon, const Box& box) {
+  double area = signed_ring_area(clip_ring(polygon.outer(), box));
+  for (const auto& inner : polygon.inners()) area += signed_ring_area(clip_ring(inner, box));
+  return area;
+}
+
+// Fallback for the rare degenerate configurations where Boost's overlay returns a wrong result
+// (a ring through a cell corner to rounding): fans over the clipped rings with signed weights.
+// Still exact for polynomials, but weights may be negative and points may leave Ω (not the box).
+void append_signed_fans(const BgPolygon& polygon, const Box& box, const TriangleRule& rule,
+                        std::vector<QuadraturePoint>& out) {
+  auto fan = [&](const std::vector<Vec2>& q) {
+    for (size_t i = 1; i + 1 < q.size(); ++i) {
+      const Vec2 e1 = q[i] - q[0], e2 = q[i + 1] - q[0];
+      const double area = 0.5 * (e1.x() * e2.y() - e1.y() * e2.x());
+      if (area == 0.0) continue;
+      for (Index k = 0; k < rule.size(); ++k) {
+        const auto& l = rule.barycentric[k];
+        out.push_back({q[0] + l[1] * e1 + l[2] * e2, area * rule.weights[k]});
+      }
+    }
+  };
+  fan(clip_ring(polygon.outer(), box));
+  for (const auto& inner : polygon.inners()) fan(clip_ring(inner, box));
+}
+
+// box ∩ region by Boost (no rescaling); false if its area disagrees with clipped_area().
+bool checked_intersection(const Box& box, const BgPolygon& region, double exact_area,
+                          BgMultiPolygon& pieces) {
+  intersect(box_polygon(box), region, pieces);
+  const double box_area = box.width() * box.height();
+  return std::abs(bg::area(pieces) - exact_area) <= 1e-12 * box_area;
+}
+
 // Integrates the pieces (all inside `box`): simple pieces are triangulated; a piece with holes is
 // split by the vertical (or, for a degenerate width, horizontal) line through the middle of the
 // bounding box of its first hole, which crosses that hole, so each split removes one hole from
@@ -94,8 +169,11 @@ void integrate_pieces(const BgMultiPolygon& pieces, const Box& box, const Triang
     upper.lo[axis] = cut;
     for (const Box& half : {lower, upper}) {
       BgMultiPolygon sub;
-      intersect(box_polygon(half), piece, sub);
-      integrate_pieces(sub, half, rule, out, depth + 1);
+      if (checked_intersection(half, piece, clipped_area(piece, half), sub)) {
+        integrate_pieces(sub, half, rule, out, depth + 1);
+      } else {
+        append_signed_fans(piece, half, rule, out);
+      }
     }
   }
 }
@@ -158,17 +236,22 @@ std::vector<QuadratureCell> background_cell_quadrature(const Domain& domain,
         cell.bounds = box;
         append_tensor_rule(box, gauss, cell.points);
       } else {
-        BgMultiPolygon pieces;
-        intersect(box_polygon(box), polygon, pieces);
-        const double area = bg::area(pieces);
+        // The clipped area decides first: Boost's overlay is fragile exactly where the boundary
+        // runs along cell edges or through cell corners, and such cells are whole or empty.
+        const double area = clipped_area(polygon, box);
         if (area <= 1e-14 * box_area) continue;  // the boundary only touches this cell
-        if (pieces.size() == 1 && pieces[0].inners().empty() &&
-            std::abs(area - box_area) <= 1e-13 * box_area) {
+        if (std::abs(area - box_area) <= 1e-13 * box_area) {
           cell.bounds = box;  // boundary along the cell's edges: the cell is whole
           append_tensor_rule(box, gauss, cell.points);
         } else {
-          cell.bounds = envelope(pieces);
-          integrate_pieces(pieces, box, tri, cell.points, 0);
+          BgMultiPolygon pieces;
+          if (checked_intersection(box, polygon, area, pieces)) {
+            cell.bounds = envelope(pieces);
+            integrate_pieces(pieces, box, tri, cell.points, 0);
+          } else {
+            cell.bounds = box;
+            append_signed_fans(polygon, box, tri, cell.points);
+          }
         }
       }
       if (!cell.points.empty()) cells.push_back(std::move(cell));
@@ -234,10 +317,16 @@ std::vector<QuadratureCell> quadrilateral_quadrature(
 }
 
 double total_weight(const std::vector<QuadratureCell>& cells) {
-  double sum = 0.0;
-  for (const auto& c : cells)
-    for (const auto& q : c.points) sum += q.weight;
-  return sum;
+  // Neumaier's compensated sum: 10^5–10^6 weights would otherwise lose ~1e-11 relative.
+  double sum = 0.0, compensation = 0.0;
+  for (const auto& c : cells) {
+    for (const auto& q : c.points) {
+      const double t = sum + q.weight;
+      compensation += std::abs(sum) >= std::abs(q.weight) ? (sum - t) + q.weight : (q.weight - t) + sum;
+      sum = t;
+    }
+  }
+  return sum + compensation;
 }
 
 Index total_points(const std::vector<QuadratureCell>& cells) {

@@ -18,9 +18,15 @@ void validate_integration_options(const IntegrationOptions& options);
 /// equal cells over domain.bounding_box(), row-major (cell (i, j) before (i+1, j)).
 ///  - cells outside Ω are dropped;
 ///  - cells inside Ω get the tensor Gauss–Legendre rule with ⌈(degree+1)/2⌉² points;
-///  - cells cut by ∂Ω are clipped (bg::intersection of the cell with the polygon); pieces with
-///    holes are split through each hole until simple, the simple pieces ear-clipped, and every
-///    triangle gets triangle_rule(degree).
+///  - cells touched by ∂Ω are classified by the exact area of cell ∩ Ω (Sutherland–Hodgman
+///    clipping of every ring): empty ones are dropped, whole ones (boundary along cell edges)
+///    get the tensor rule;
+///  - cells cut by ∂Ω are clipped (Boost.Geometry intersection, without Boost 1.74's integer
+///    rescaling); pieces with holes are split through each hole until simple, the simple pieces
+///    ear-clipped, and every triangle gets triangle_rule(degree). Weights are positive and points
+///    inside Ω. Should Boost's result disagree with the exact clipped area (a degenerate overlay),
+///    that cell falls back to signed fans over the clipped rings: still exact, but with negative
+///    weights and points outside Ω (never seen on the grids in the tests).
 /// Every polynomial of degree ≤ degree is integrated exactly over Ω (to rounding).
 /// Each cell's `bounds` is the bounding box of its part of Ω. Options are validated first.
 std::vector<QuadratureCell> background_cell_quadrature(const Domain& domain,
@@ -38,7 +44,8 @@ std::vector<QuadratureCell> triangle_quadrature(const std::vector<std::array<Vec
 std::vector<QuadratureCell> quadrilateral_quadrature(
     const std::vector<std::array<Vec2, 4>>& quadrilaterals, int degree);
 
-/// Σ of all weights (the measure of the integrated region) and the number of points.
+/// Σ of all weights (the measure of the integrated region; compensated summation) and the number
+/// of points.
 double total_weight(const std::vector<QuadratureCell>& cells);
 Index total_points(const std::vector<QuadratureCell>& cells);
 

@@ -14,13 +14,11 @@ double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
 
+// Shoelace formula about the first vertex: about the origin it cancels catastrophically for
+// small pieces far from it.
 double signed_area(const std::vector<Vec2>& p) {
   double twice = 0.0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const Vec2& a = p[i];
-    const Vec2& b = p[(i + 1) % p.size()];
-    twice += a.x() * b.y() - b.x() * a.y();
-  }
+  for (size_t i = 1; i + 1 < p.size(); ++i) twice += cross(p[0], p[i], p[i + 1]);
   return 0.5 * twice;
 }
 
@@ -98,7 +96,7 @@ std::vector<std::array<Vec2, 3>> triangulate_simple_polygon(const std::vector<Ve
 
   double covered = 0.0;
   for (const auto& t : out) covered += 0.5 * cross(t[0], t[1], t[2]);
-  if (std::abs(covered - total) > 1e-10 * total) {
+  if (std::abs(covered - total) > 1e-10 * total + 1e-13 * extent * extent) {
     throw NumericalError("triangulate_simple_polygon: triangles cover " + std::to_string(covered) +
                          " of a polygon with area " + std::to_string(total) + " (" +
                          std::to_string(n) + " vertices); the ring is not simple");

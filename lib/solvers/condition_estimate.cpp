@@ -151,13 +151,17 @@ ConditionEstimate estimate_condition(const SparseMatrix& K, const ConditionOptio
       return I;
     }();
     double offset = std::max(largest.error_bound, 1e-12 * largest.theta);
+    const double cap = gershgorin * (1.0 + 1e-12);
     for (int attempt = 0; attempt < 60; ++attempt, offset *= 4.0) {
-      const double sigma = std::min(largest.theta + offset, gershgorin * (1.0 + 1e-12));
+      const double sigma = std::min(largest.theta + offset, cap);
       const SparseMatrix shifted = sigma * identity - scaled;
       Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> shifted_factor;
       shifted_factor.cholmod().print = 0;  // an expected failure, not worth a message
       shifted_factor.compute(shifted);
-      if (shifted_factor.info() != Eigen::Success) continue;  // σ below λ_max: shift further up
+      if (shifted_factor.info() != Eigen::Success) {
+        if (sigma >= cap) break;  // keep the plain Lanczos value and its bound
+        continue;                 // σ below λ_max: shift further up
+      }
       const RitzValue inverse = lanczos_largest(
           [&](const Eigen::VectorXd& v, Eigen::VectorXd& w) { w = shifted_factor.solve(v); }, n,
           options.max_lanczos_steps, options.lanczos_tolerance);

@@ -24,6 +24,13 @@ std::string describe(const std::string& reason, const std::string& solver, Index
   return s.str();
 }
 
+std::string format(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << std::scientific << v;
+  return s.str();
+}
+
 bool is_finite(double v) { return std::isfinite(v); }
 bool is_finite(const std::complex<double>& v) {
   return std::isfinite(v.real()) && std::isfinite(v.imag());
@@ -91,7 +98,7 @@ std::optional<std::string> run_cholmod(const Matrix<Scalar>& A, const Vector<Sca
   report.factor_nonzeros = factor.factor_nonzeros();
   report.rcond = factor.rcond();
   if (!(report.rcond >= options.singular_rcond)) {
-    return "numerically singular (rcond = " + std::to_string(report.rcond) + ")";
+    return "numerically singular (rcond = " + format(report.rcond) + ")";
   }
   watch.restart();
   x = factor.solve(b);
@@ -99,7 +106,7 @@ std::optional<std::string> run_cholmod(const Matrix<Scalar>& A, const Vector<Sca
   if (factor.info() != Eigen::Success || !x.allFinite()) return "solve phase failed";
   report.relative_residual = relative_residual(A, b, x);
   if (!(report.relative_residual <= options.residual_tolerance)) {
-    return "relative residual " + std::to_string(report.relative_residual) + " above tolerance";
+    return "relative residual " + format(report.relative_residual) + " above tolerance";
   }
   report.solver = "cholmod";
   return std::nullopt;
@@ -122,7 +129,7 @@ std::optional<std::string> run_umfpack(const Matrix<Scalar>& A, const Vector<Sca
                                               factor.info_entry(UMFPACK_UNZ));
   report.rcond = factor.info_entry(UMFPACK_RCOND);
   if (!(report.rcond >= options.singular_rcond)) {
-    return "numerically singular (rcond = " + std::to_string(report.rcond) + ")";
+    return "numerically singular (rcond = " + format(report.rcond) + ")";
   }
   watch.restart();
   x = factor.solve(b);
@@ -130,7 +137,7 @@ std::optional<std::string> run_umfpack(const Matrix<Scalar>& A, const Vector<Sca
   if (factor.info() != Eigen::Success || !x.allFinite()) return "solve phase failed";
   report.relative_residual = relative_residual(A, b, x);
   if (!(report.relative_residual <= options.residual_tolerance)) {
-    return "relative residual " + std::to_string(report.relative_residual) + " above tolerance";
+    return "relative residual " + format(report.relative_residual) + " above tolerance";
   }
   report.solver = "umfpack";
   return std::nullopt;

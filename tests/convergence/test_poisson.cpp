@@ -103,3 +103,26 @@ TEST_CASE("h-convergence of MLS n = 2 on the unit square", "[convergence][slow]"
   CHECK(l2 >= 2.7);
   CHECK(h1 >= 1.8);
 }
+
+// On a grid the natural-neighbour functions are integrated to round-off by the background
+// cells; on perturbed nodes the patch test needs an integration rule that respects the
+// natural-neighbour structure (stabilised conforming nodal integration, Yoo, Moran & Chen 2004),
+// which is open work (issue 4): there, the background-cell rule leaves errors near 1e-2.
+TEST_CASE("patch test: natural-neighbour PUs with direct imposition on a grid", "[convergence]") {
+  const std::string kind = GENERATE("sibson", "laplace");
+  json problem = {{"nodes", {{"kind", "grid"}, {"n", {9, 7}}}},
+                  {"pu", {{"kind", kind}}},
+                  {"exact", linear_exact},
+                  {"essential", {{"method", "direct"}}}};
+  const json r = solve(problem);
+  INFO(kind << ": " << r["errors"].dump());
+  CHECK(r["errors"]["l2"].get<double>() < 1e-10);
+  CHECK(r["errors"]["h1"].get<double>() < 1e-10);
+}
+
+TEST_CASE("h-convergence of Sibson and Laplace PUs", "[convergence][slow]") {
+  const std::string kind = GENERATE("sibson", "laplace");
+  const auto [l2, h1] = rates({{"pu", {{"kind", kind}}}}, {5, 9, 17, 33, 65});
+  CHECK(l2 >= 1.8);
+  CHECK(h1 >= 0.9);
+}

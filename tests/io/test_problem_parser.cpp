@@ -135,7 +135,11 @@ TEST_CASE("an empty problem resolves to the documented defaults", "[io][parser]"
   CHECK(spec.boundary[0].part == "all");
   CHECK(spec.boundary[0].kind == BoundaryKind::dirichlet);
   CHECK(spec.essential.method == EssentialMethod::nitsche);
-  CHECK(spec.essential.nitsche_beta == 10.0);
+  CHECK(spec.essential.nitsche_beta == default_nitsche_beta(1));
+  CHECK(spec.essential.nitsche_beta > 0.0);
+  // Resolved by order, so the echo states the β the assembly uses.
+  CHECK(parse_problem(json::parse(R"({"pu": {"order": 3}})")).essential.nitsche_beta == default_nitsche_beta(3));
+  CHECK(parse_problem(json::parse(R"({"essential": {"beta": 7.5}})")).essential.nitsche_beta == 7.5);
   CHECK(spec.integration.cells_x == 10);
   CHECK(spec.integration.cells_y == 10);
   CHECK(spec.integration.degree == 4);

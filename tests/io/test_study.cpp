@@ -205,6 +205,7 @@ TEST_CASE("run_study with a fake runner: progress, results.csv and rates", "[io]
   std::filesystem::remove_all(dir);
   PlotOptions no_python;
   no_python.python = "/nonexistent/python3";
+  no_python.script = source_dir + "/scripts/plot_study.py";
   // The plot fails (no interpreter), with a clear message; the CSV and rates are written anyway.
   try {
     write_study_outputs(result, dir, no_python);
@@ -300,6 +301,15 @@ TEST_CASE("a run that fails numerically is recorded and the study goes on", "[io
   for (const SeriesRate& r : rates) CHECK(r.points == 2);
   // Against h = 1/(n − 1): L2 = 3 n^−2, so the fitted slope is log(25/289)/log(4/16).
   CHECK(rates[0].rate_all == Approx(std::log(25.0 / 289.0) / std::log(4.0 / 16.0)).epsilon(1e-12));
+
+  // One step gives no rate, and says so instead of printing a number.
+  const StudySpec one = parse_study(json::parse(R"({"base": {}, "norms": ["h1"]})"), ".");
+  const StudyResult single = run_study(one, fake_run, progress);
+  const std::vector<SeriesRate> none = fit_rates(single);
+  REQUIRE(none.size() == 1);
+  CHECK_FALSE(none[0].valid);
+  CHECK_FALSE(none[0].valid_last_two);
+  CHECK(none[0].points == 1);
 
   // A result without the required numbers is a programming error of the runner.
   CHECK_THROWS_AS(run_study(spec, [](const json&) { return json{{"dofs", 1}}; }, progress), Error);

@@ -1,8 +1,7 @@
 // Sibson and Laplace natural-neighbour PUs: reproduction properties, analytic values on a
 // cocircular grid, gradients against finite differences, nodes, hull, outside, errors.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -97,8 +96,8 @@ TEST_CASE("natural neighbours: PU, linear precision, positivity, gradients at ra
       }
       if (!smooth) continue;
       ++fd_checked;
-      worst_fd = std::max(worst_fd, (fd - e.gradients).cwiseAbs().maxCoeff() /
-                                        e.gradients.cwiseAbs().maxCoeff());
+      worst_fd = std::max(
+          worst_fd, (fd - e.gradients).cwiseAbs().maxCoeff() / e.gradients.cwiseAbs().maxCoeff());
     }
     // Measured (Release): unity ≤ 4e-16, linear ≤ 4e-16, nullity ≤ 3e-14, Σx⊗∇φ − I ≤ 3.3e-13,
     // FD ≤ 1.2e-8 (the FD error itself), over ≥ 387 of 400 points.
@@ -111,7 +110,6 @@ TEST_CASE("natural neighbours: PU, linear precision, positivity, gradients at ra
     CHECK(worst_fd < 1e-6);
   }
 }
-
 
 TEST_CASE("natural neighbours: analytic values on a cocircular grid", "[pu][natural_neighbour]") {
   // Grid spacing h = 0.1, node (i, j) = 11 j + i at (i h, j h). Every cell has four cocircular
@@ -167,8 +165,8 @@ TEST_CASE("natural neighbours: Kronecker delta at the nodes, finite gradients",
       pu.evaluate(pu.node(i), Derivatives::gradients, e);
       REQUIRE(e.gradients.allFinite());
       for (Index k = 0; k < e.size(); ++k)
-        worst_delta = std::max(worst_delta,
-                               std::abs(e.values[k] - (e.nodes[static_cast<size_t>(k)] == i ? 1 : 0)));
+        worst_delta = std::max(
+            worst_delta, std::abs(e.values[k] - (e.nodes[static_cast<size_t>(k)] == i ? 1 : 0)));
       CHECK(value_of(e, i) == 1.0);
       const Residuals r = residuals(pu, pu.node(i), e);
       worst_nullity = std::max(worst_nullity, r.nullity / e.gradients.cwiseAbs().maxCoeff());
@@ -238,7 +236,8 @@ TEST_CASE("natural neighbours: on the hull, within its tolerance, and outside",
   CHECK(e.nodes == std::vector<Index>{10 * 11 - 1, 11 * 11 - 1});
   CHECK(e.values[0] == Approx(0.25).margin(1e-12));
   // Outside beyond the tolerance, and far away: a typed error carrying the point.
-  for (const Vec2& x : {Vec2(0.43, -1e-9), Vec2(1.5, 0.5), Vec2(-3.0, -3.0), Vec2(0.5, 1.0 + 1e-6)}) {
+  for (const Vec2& x :
+       {Vec2(0.43, -1e-9), Vec2(1.5, 0.5), Vec2(-3.0, -3.0), Vec2(0.5, 1.0 + 1e-6)}) {
     try {
       pu.evaluate(x, Derivatives::gradients, e);
       FAIL("no PartitionOfUnityError outside the hull at " << x.transpose());
@@ -263,7 +262,8 @@ TEST_CASE("natural neighbours: accuracy close to the hull", "[pu][natural_neighb
     Residuals worst;
     for (int k = 0; k < 50; ++k) {
       const double s = 0.013 + 0.0197 * k;
-      for (const Vec2& x : {Vec2(s, delta), Vec2(delta, s), Vec2(s, 1 - delta), Vec2(1 - delta, s)}) {
+      for (const Vec2& x :
+           {Vec2(s, delta), Vec2(delta, s), Vec2(s, 1 - delta), Vec2(1 - delta, s)}) {
         pu.evaluate(x, Derivatives::gradients, e);
         const Residuals r = residuals(pu, x, e);
         worst.unity = std::max(worst.unity, r.unity);
@@ -333,7 +333,8 @@ TEST_CASE("natural neighbours: concurrent evaluation equals serial", "[pu][natur
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int n = 0; n < 4000; ++n) points.emplace_back(u(rng), u(rng));
   std::vector<PuEvaluation> serial(points.size()), parallel(points.size());
-  for (size_t n = 0; n < points.size(); ++n) pu.evaluate(points[n], Derivatives::gradients, serial[n]);
+  for (size_t n = 0; n < points.size(); ++n)
+    pu.evaluate(points[n], Derivatives::gradients, serial[n]);
   std::vector<std::thread> threads;
   for (size_t t = 0; t < 4; ++t)
     threads.emplace_back([&, t] {
@@ -361,8 +362,9 @@ TEST_CASE("natural neighbours: contract and input errors", "[pu][natural_neighbo
   CHECK(e.gradients.rows() == 0);
   CHECK(e.hessians.rows() == 0);
 
-  CHECK_THROWS_AS(NaturalNeighbour(NodeCloud{{Vec2(0, 0), Vec2(1, 0)}}, NaturalNeighbourKind::sibson),
-                  InputError);
+  CHECK_THROWS_AS(
+      NaturalNeighbour(NodeCloud{{Vec2(0, 0), Vec2(1, 0)}}, NaturalNeighbourKind::sibson),
+      InputError);
   CHECK_THROWS_AS(NaturalNeighbour(NodeCloud{{Vec2(0, 0), Vec2(1, 1), Vec2(2, 2), Vec2(3, 3)}},
                                    NaturalNeighbourKind::sibson),
                   InputError);  // collinear
@@ -372,7 +374,7 @@ TEST_CASE("natural neighbours: contract and input errors", "[pu][natural_neighbo
     FAIL("duplicate nodes accepted");
   } catch (const InputError& error) {
     CHECK(error.path() == "nodes");
-    CHECK(std::string(error.what()).find("node 3 coincides with node 1") != std::string::npos);
+    CHECK(std::string(error.what()).find("nodes 1 and 3 coincide at (1, 0)") != std::string::npos);
   }
   CHECK_THROWS_AS(NaturalNeighbour(NodeCloud{{Vec2(0, 0), Vec2(1, 0), Vec2(0, std::nan(""))}},
                                    NaturalNeighbourKind::sibson),
@@ -398,13 +400,50 @@ TEST_CASE("natural neighbours: convex domains only", "[pu][natural_neighbour]") 
   // Degenerate rings and a pentagram (every turn convex, but it winds twice).
   CHECK_THROWS_AS(require_convex_domain_for_natural_neighbours(Ring{Vec2(0, 0), Vec2(1, 0)}),
                   InputError);
-  CHECK_THROWS_AS(require_convex_domain_for_natural_neighbours(
-                      Ring{Vec2(0, 0), Vec2(1, 0), Vec2(2, 0)}),
-                  InputError);
+  CHECK_THROWS_AS(
+      require_convex_domain_for_natural_neighbours(Ring{Vec2(0, 0), Vec2(1, 0), Vec2(2, 0)}),
+      InputError);
   Ring star;
   for (int k = 0; k < 5; ++k) {
     const double angle = 2.0 * std::numbers::pi * (2 * k) / 5.0;
     star.emplace_back(std::cos(angle), std::sin(angle));
   }
   CHECK_THROWS_AS(require_convex_domain_for_natural_neighbours(star), InputError);
+}
+
+TEST_CASE("natural neighbours: accuracy close to a node", "[pu][natural_neighbour]") {
+  // Like the hull: values accurate, gradient residuals ∝ 1/r (measured nullity ≈ 2e-17/r,
+  // Σx⊗∇φ − I ≈ 2e-16/r for h = 0.1); within hull_tolerance() of a node its result is returned.
+  const auto kind = GENERATE(NaturalNeighbourKind::sibson, NaturalNeighbourKind::laplace);
+  const NaturalNeighbour pu(perturbed_grid(unit_box, 11, 11, 0.4, 5), kind);
+  PuEvaluation e;
+  for (const double r : {1e-4, 1e-7, 1e-10, 1e-13, 1e-15}) {
+    INFO("r " << r);
+    Residuals worst;
+    for (const Index i : {12, 24, 36, 48, 60, 72, 84, 96, 16, 50}) {  // interior nodes
+      for (const Vec2& dir : {Vec2(0.6, 0.8), Vec2(-1, 0), Vec2(0.3, -0.7)}) {
+        const Vec2 x = pu.node(i) + r * dir;
+        pu.evaluate(x, Derivatives::gradients, e);
+        REQUIRE(e.gradients.allFinite());
+        const Residuals q = residuals(pu, x, e);
+        worst.unity = std::max(worst.unity, q.unity);
+        worst.linear = std::max(worst.linear, q.linear);
+        worst.nullity = std::max(worst.nullity, q.nullity / e.gradients.cwiseAbs().maxCoeff());
+        worst.gradient_linear = std::max(worst.gradient_linear, q.gradient_linear);
+      }
+    }
+    CHECK(worst.unity < 1e-13);
+    CHECK(worst.linear < 1e-13 + (r <= pu.hull_tolerance() ? r : 0.0));  // r: the snap to the node
+    CHECK(worst.nullity < std::max(1e-13, 1e-15 / r));
+    CHECK(worst.gradient_linear < std::max(1e-12, 1e-14 / r));
+  }
+  // A node at the origin: offsets far below the rounding of its coordinates would make the
+  // cotangents overflow; the node result is returned instead.
+  const NaturalNeighbour centred(regular_grid(Box{Vec2(-1, -1), Vec2(1, 1)}, 5, 5), kind);
+  for (const Vec2& x : {Vec2(1e-300, 0.0), Vec2(1e-200, -1e-200), Vec2(0.0, 1e-13)}) {
+    centred.evaluate(x, Derivatives::gradients, e);
+    REQUIRE(e.gradients.allFinite());
+    CHECK(value_of(e, 12) == 1.0);
+    CHECK(residuals(centred, x, e).gradient_linear < 1e-14);
+  }
 }

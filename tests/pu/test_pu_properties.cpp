@@ -122,12 +122,8 @@ FdErrors finite_difference_errors(const PartitionOfUnity& pu, const std::vector<
   return e;
 }
 
-}  // namespace
-
-TEST_CASE("meshfree PUs: partition of unity and of nullity at 1,000 random points", "[pu]") {
-  const int order = GENERATE(-1, 0, 1, 2, 3);
-  const auto shape = GENERATE(SupportShape::circle, SupportShape::rectangle);
-  const auto points = random_points(1000, 1);
+void check_partition_of_unity(int order, SupportShape shape, int point_count) {
+  const auto points = random_points(point_count, 1);
   for (const WeightCase& w : weights()) {
     if (w.params.kind == WeightKind::singular && shape == SupportShape::rectangle) continue;
     const auto pu = make_meshfree(order, w.params, shape);
@@ -143,6 +139,21 @@ TEST_CASE("meshfree PUs: partition of unity and of nullity at 1,000 random point
     const bool singular_cubic = w.params.kind == WeightKind::singular && order == 3;
     CHECK(e.hessian <= (singular_cubic ? 1e-12 : 1e-13));
   }
+}
+
+}  // namespace
+
+TEST_CASE("meshfree PUs: partition of unity and of nullity at 200 random points", "[pu]") {
+  const int order = GENERATE(-1, 0, 1, 2, 3);
+  const auto shape = GENERATE(SupportShape::circle, SupportShape::rectangle);
+  check_partition_of_unity(order, shape, 200);
+}
+
+// The issue's 1,000 points; [slow] only because the sanitizer build is ~20× slower.
+TEST_CASE("meshfree PUs: partition of unity and of nullity at 1,000 random points", "[pu][slow]") {
+  const int order = GENERATE(-1, 0, 1, 2, 3);
+  const auto shape = GENERATE(SupportShape::circle, SupportShape::rectangle);
+  check_partition_of_unity(order, shape, 1000);
 }
 
 TEST_CASE("FE hats: partition of unity and of nullity at 1,000 random points", "[pu][fe]") {

@@ -96,7 +96,7 @@ TEST_CASE("background cells: square with a rotated square hole", "[quadrature][c
   const Domain d = square_with_diamond_hole();
   const double area = 16.0 - 0.5 * 2.6 * 2.6;
   REQUIRE(d.area() == Approx(area).epsilon(1e-14));
-  for (Index n : {1, 3, 8}) {
+  for (Index n : {1, 3, 8, 40}) {
     for (int degree : {1, 2, 4, 7, 10}) {
       INFO(n << " x " << n << " cells, degree " << degree);
       const auto cells = background_cell_quadrature(d, options(n, n, degree));
@@ -194,4 +194,31 @@ TEST_CASE("integration options are validated", "[quadrature][cells]") {
   o = options(4, 4, 2);
   o.boundary_degree = 40;
   CHECK(message(o) == "integration.boundary_degree: expected an integer 0..30, got 40");
+}
+
+TEST_CASE("background cells: area exact on every grid up to 40 x 41", "[quadrature][cells]") {
+  // Grid lines through polygon vertices, along edges and through corners of holes are the
+  // degenerate cases of clipping; every grid must still give the area to rounding, with positive
+  // weights (no fallback to signed fans).
+  const std::vector<Domain> domains{
+      square_with_diamond_hole(),
+      Domain::polygon({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}},
+                      {{{0.2, 0.2}, {0.6, 0.2}, {0.6, 0.6}, {0.2, 0.6}}}),
+      Domain::polygon({{0, 0}, {1, 0}, {0.5, 0.5}, {1, 1}, {0, 1}}, {{{0.1, 0.1}, {0.3, 0.1}, {0.2, 0.3}}})};
+  for (size_t k = 0; k < domains.size(); ++k) {
+    const Domain& d = domains[k];
+    double worst = 0.0;
+    Index negative = 0;
+    for (Index n = 1; n <= 40; ++n) {
+      for (Index m : {n, n + 1}) {
+        const auto cells = background_cell_quadrature(d, options(n, m, 1));
+        worst = std::max(worst, std::abs(total_weight(cells) - d.area()) / d.area());
+        for (const auto& c : cells)
+          for (const auto& q : c.points) negative += q.weight < 0.0;
+      }
+    }
+    INFO("domain " << k << ": worst relative area error " << worst);
+    CHECK(worst < 1e-14);
+    CHECK(negative == 0);
+  }
 }
