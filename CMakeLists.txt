@@ -14,6 +14,9 @@ option(PUM_BENCHMARKS "Build the Google Benchmark programs" ON)
 add_compile_options(-Wall -Wextra)
 if(PUM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12 at -O1 with ASan reports -Wmaybe-uninitialized inside libstdc++'s std::function
+  # (through std::regex in Catch2's headers): false positives in system headers only.
+  add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -27,28 +27,18 @@ void Shepard::evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const
   out.hessians.resize(hess ? n : 0, 3);
   if (n == 0) throw PartitionOfUnityError("Shepard: no support contains the point", x, 0, 0, nan, nan);
 
-  // Singular weight: the neighbour m with the smallest q is the reference of
-  // WeightFunction::evaluate_relative; on (or within q^k ≤ ε of) it, the Kronecker-delta limit.
-  Index ref = 0;
-  if (weight_.params().kind == WeightKind::singular) {
-    double qmin = std::numeric_limits<double>::infinity();
-    for (Index a = 0; a < n; ++a) {
-      const std::size_t i = static_cast<std::size_t>(out.nodes[static_cast<std::size_t>(a)]);
-      const double q = (x - supports_->nodes.points[i]).norm() / supports_->radius[i];
-      if (q < qmin) qmin = q, ref = a;
-    }
-    const std::size_t m = static_cast<std::size_t>(out.nodes[static_cast<std::size_t>(ref)]);
-    if (weight_.is_at_node(x - supports_->nodes.points[m], supports_->radius[m])) {
-      out.values.setZero();
-      out.values(ref) = 1.0;
-      out.gradients.setZero();
-      out.hessians.setZero();
-      return;
-    }
+  // Singular weight: on (or within q^k ≤ ε of) the nearest node, the Kronecker-delta limit.
+  const WeightReference reference = weight_reference(weight_, *supports_, x, out.nodes);
+  if (reference.at_node) {
+    out.values.setZero();
+    out.values(reference.local) = 1.0;
+    out.gradients.setZero();
+    out.hessians.setZero();
+    return;
   }
-  const std::size_t ref_node = static_cast<std::size_t>(out.nodes[static_cast<std::size_t>(ref)]);
-  const Vec2 ref_offset = x - supports_->nodes.points[ref_node];
-  const double ref_radius = supports_->radius[ref_node];
+  const Index ref = reference.local;
+  const Vec2 ref_offset = reference.offset;
+  const double ref_radius = reference.radius;
 
   // Fries & Matthies 2004, §4.2.5: φ_i = w_i / W, W = Σ w_j; the derivatives follow from
   // φ_i W = w_i by the product rule.

@@ -259,4 +259,22 @@ NodeWeight WeightFunction::evaluate_relative(const Vec2& offset, double radius, 
   return w;
 }
 
+WeightReference weight_reference(const WeightFunction& weight, const Supports& supports, const Vec2& x,
+                                 const std::vector<Index>& nodes) {
+  WeightReference ref;
+  if (weight.params().kind == WeightKind::singular) {
+    double qmin = std::numeric_limits<double>::infinity();
+    for (std::size_t a = 0; a < nodes.size(); ++a) {
+      const std::size_t i = static_cast<std::size_t>(nodes[a]);
+      const double q = (x - supports.nodes.points[i]).norm() / supports.radius[i];
+      if (q < qmin) qmin = q, ref.local = static_cast<Index>(a);
+    }
+  }
+  const std::size_t m = static_cast<std::size_t>(nodes[static_cast<std::size_t>(ref.local)]);
+  ref.offset = x - supports.nodes.points[m];
+  ref.radius = supports.radius[m];
+  ref.at_node = weight.is_at_node(ref.offset, ref.radius);
+  return ref;
+}
+
 }  // namespace pum

@@ -102,4 +102,17 @@ class WeightFunction {
   SupportShape shape_;
 };
 
+/// The reference node m of evaluate_relative among the neighbours of x: for the singular weight
+/// the neighbour with the smallest q, else the first. `local` indexes `nodes`; `at_node` is
+/// is_at_node() for m, where a PU returns the Kronecker delta.
+struct WeightReference {
+  Index local = 0;
+  Vec2 offset = Vec2::Zero();  ///< x − x_m
+  double radius = 0.0;         ///< ρ_m
+  bool at_node = false;
+};
+/// `nodes`: the neighbours of x (non-empty).
+WeightReference weight_reference(const WeightFunction& weight, const Supports& supports, const Vec2& x,
+                                 const std::vector<Index>& nodes);
+
 }  // namespace pum
