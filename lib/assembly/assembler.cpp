@@ -1,5 +1,6 @@
 #include "assembly/assembler.hpp"
 
+#include "core/errors.hpp"
 #include "core/timer.hpp"
 
 namespace pum {
@@ -90,6 +91,78 @@ void Assembler::integrate_group(std::span<const IntegrationPoint> group,
   }
   for (Index d : dofs) local_of_[static_cast<std::size_t>(d)] = -1;
   if (triplets_.size() > flush_threshold) flush();
+}
+
+void Assembler::integrate_smoothed(const std::vector<SmoothingCell>& cells,
+                                   std::span<const Integrand* const> terms) {
+  bool matrix = false, vector = false;
+  for (const Integrand* t : terms) {
+    if (wants(t->needs(), Derivatives::hessians))
+      throw InputError("integration.scheme", "smoothed nodal integration has no second derivatives");
+    matrix = matrix || t->has_matrix();
+    vector = vector || t->has_vector();
+  }
+  ShapeEvaluation point, smoothed;
+  std::vector<Index>& dofs = smoothed.dofs;
+  auto local = [&](Index d) {
+    Index& l = local_of_[static_cast<std::size_t>(d)];
+    if (l < 0) {
+      l = static_cast<Index>(dofs.size());
+      dofs.push_back(d);
+    }
+    return l;
+  };
+  std::vector<double> values;
+  std::vector<Vec2> integrals;  // ∮ ψ n ds per local DOF
+  Eigen::MatrixXd cell_matrix;
+  Eigen::VectorXd cell_vector;
+  for (const SmoothingCell& cell : cells) {
+    dofs.clear();
+    values.clear();
+    integrals.clear();
+    Stopwatch watch;
+    // Chen et al. 2001, eq. 20: ∇̃ψ_I(x_L) = (1/A_L) ∮_{∂Ω_L} ψ_I n ds, by the edges' Gauss points.
+    for (const BoundaryQuadraturePoint& q : cell.edge_points) {
+      space_.evaluate(q.x, Derivatives::values, point);
+      for (Index a = 0; a < point.size(); ++a) {
+        const Index l = local(point.dofs[static_cast<std::size_t>(a)]);
+        if (static_cast<std::size_t>(l) >= integrals.size()) integrals.resize(l + 1, Vec2::Zero()), values.resize(l + 1, 0.0);
+        integrals[static_cast<std::size_t>(l)] += (q.weight * point.values[a]) * q.normal;
+      }
+    }
+    space_.evaluate(cell.x, Derivatives::values, point);
+    for (Index a = 0; a < point.size(); ++a) {
+      const Index l = local(point.dofs[static_cast<std::size_t>(a)]);
+      if (static_cast<std::size_t>(l) >= integrals.size()) integrals.resize(l + 1, Vec2::Zero()), values.resize(l + 1, 0.0);
+      values[static_cast<std::size_t>(l)] = point.values[a];
+    }
+    evaluation_seconds_ += watch.seconds();
+    const Index n = smoothed.size();
+    smoothed.values.resize(n);
+    smoothed.gradients.resize(n, 2);
+    for (Index a = 0; a < n; ++a) {
+      smoothed.values[a] = values[static_cast<std::size_t>(a)];
+      smoothed.gradients.row(a) = integrals[static_cast<std::size_t>(a)].transpose() / cell.area;
+    }
+    const IntegrationPoint p{cell.x, cell.area, Vec2::Zero()};
+    if (matrix) cell_matrix.setZero(n, n);
+    if (vector) cell_vector.setZero(n);
+    for (const Integrand* t : terms) {
+      if (t->has_matrix()) t->add_matrix(smoothed, p, cell_matrix);
+      if (t->has_vector()) t->add_vector(smoothed, p, cell_vector);
+    }
+    for (Index a = 0; a < n; ++a) {
+      if (vector) rhs_[dofs[static_cast<std::size_t>(a)]] += cell_vector[a];
+      if (matrix)
+        for (Index b = 0; b < n; ++b)
+          if (cell_matrix(a, b) != 0.0)
+            triplets_.emplace_back(static_cast<int>(dofs[static_cast<std::size_t>(a)]),
+                                   static_cast<int>(dofs[static_cast<std::size_t>(b)]), cell_matrix(a, b));
+    }
+    for (Index d : dofs) local_of_[static_cast<std::size_t>(d)] = -1;
+    points_ += static_cast<Index>(cell.edge_points.size()) + 1;
+    if (triplets_.size() > flush_threshold) flush();
+  }
 }
 
 void Assembler::add(Index row, Index col, double value) {

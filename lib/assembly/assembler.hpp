@@ -8,6 +8,7 @@
 
 #include <Eigen/Dense>
 
+#include "assembly/smoothed_integration.hpp"
 #include "quadrature/quadrature_point.hpp"
 #include "solvers/linear_solver.hpp"
 #include "space/approximation_space.hpp"
@@ -46,6 +47,14 @@ class Assembler {
   /// Boundary integrals; consecutive points are grouped like cells.
   void integrate(const std::vector<BoundaryQuadraturePoint>& points,
                  std::span<const Integrand* const> terms);
+  /// Smoothed (SCNI) domain integrals, one point per smoothing cell (assembly/smoothed_integration.hpp):
+  /// the terms see IntegrationPoint{cell.x, cell.area} and one ShapeEvaluation over the union of
+  /// the DOFs non-zero on the cell's edge points or at its node, with `gradients` the smoothed
+  /// gradients (1/A_L) Σ_q w_q ψ(x_q) n_q and `values` the values at the node (Kronecker delta
+  /// for interpolating PUs; zero for DOFs that vanish there). `pu`, `basis` and `hessians` are
+  /// left empty: terms that need them (hessians, the local length scale) do not belong here.
+  /// Terms needing Hessians throw InputError("integration.scheme").
+  void integrate_smoothed(const std::vector<SmoothingCell>& cells, std::span<const Integrand* const> terms);
   /// A single entry (for blocks that are not products of shapes, e.g. multipliers).
   void add(Index row, Index col, double value);
   void add_rhs(Index row, double value) { rhs_[row] += value; }

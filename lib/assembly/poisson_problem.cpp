@@ -52,12 +52,23 @@ PoissonSolution solve_poisson(const PoissonProblem& p) {
   const DiffusionIntegrand diffusion;
   const LoadIntegrand load(source);
   const Integrand* domain_terms[] = {&diffusion, &load};
-  assembler.integrate(p.cells, domain_terms);
+  if (p.smoothing_cells.empty()) {
+    assembler.integrate(p.cells, domain_terms);
+  } else {
+    const Integrand* stiffness[] = {&diffusion};
+    assembler.integrate_smoothed(p.smoothing_cells, stiffness);
+    const Integrand* source_terms[] = {&load};
+    assembler.integrate(interior_quadrature(p.smoothing_cells), source_terms);
+  }
 
   if (!neumann_segments.empty()) {
     const NeumannIntegrand neumann([exact](const Vec2& x, const Vec2& n) { return evaluate(exact, x).gradient.dot(n); });
     const Integrand* terms[] = {&neumann};
-    assembler.integrate(boundary_quadrature(p.domain, neumann_segments, p.boundary_integration), terms);
+    // With SCNI, on the smoothing cells' own edge points (see boundary_points()).
+    assembler.integrate(p.smoothing_cells.empty()
+                            ? boundary_quadrature(p.domain, neumann_segments, p.boundary_integration)
+                            : boundary_points(p.smoothing_cells, p.domain, neumann_segments),
+                        terms);
   }
 
   if (!dirichlet_segments.empty()) {
@@ -119,7 +130,11 @@ PoissonSolution solve_poisson(const PoissonProblem& p) {
   }
 
   watch.restart();
-  out.errors = error_norms(space, out.coefficients, p.error_cells.empty() ? p.cells : p.error_cells, exact);
+  const std::vector<QuadratureCell> fallback_error_cells =
+      p.error_cells.empty() && p.cells.empty() ? interior_quadrature(p.smoothing_cells) : std::vector<QuadratureCell>{};
+  out.errors = error_norms(space, out.coefficients,
+                           !p.error_cells.empty() ? p.error_cells : (p.cells.empty() ? fallback_error_cells : p.cells),
+                           exact);
   out.timings.add("post", watch.seconds());
   return out;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "assembly/boundary_conditions.hpp"
+#include "assembly/smoothed_integration.hpp"
 #include "core/timer.hpp"
 #include "geometry/domain.hpp"
 #include "post/analytic_field.hpp"
@@ -25,7 +26,12 @@ struct PoissonProblem {
   AnalyticFieldParams exact;  ///< u; f = −Δu, g = u on Γ_D, h = ∂u/∂n on Γ_N
   std::vector<BoundaryCondition> conditions;
   EssentialOptions essential;
-  std::vector<QuadratureCell> cells;        ///< domain rule
+  std::vector<QuadratureCell> cells;        ///< domain rule (unused when smoothing_cells is set)
+  /// Non-empty: stabilized conforming nodal integration (assembly/smoothed_integration.hpp) for
+  /// the domain terms: the stiffness from the smoothed gradients (Assembler::integrate_smoothed),
+  /// the load ∫ f ψ_a with each cell's fan rule (SmoothingCell::interior). The load is not taken
+  /// as f(x_L)·A_L at the node, since the fan rule costs little and removes that quadrature error.
+  std::vector<SmoothingCell> smoothing_cells;
   std::vector<QuadratureCell> error_cells;  ///< rule for the error norms (empty: `cells`)
   /// Boundary rules: segments cut at the lines of the cells_x × cells_y background grid, then
   /// into boundary_subdivisions pieces, Gauss rules of boundary_degree.

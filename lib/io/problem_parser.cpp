@@ -60,6 +60,8 @@ constexpr Named<EssentialMethod> essential_methods[] = {{"nitsche", EssentialMet
                                                         {"penalty", EssentialMethod::penalty},
                                                         {"lagrange", EssentialMethod::lagrange},
                                                         {"direct", EssentialMethod::direct}};
+constexpr Named<IntegrationScheme> integration_schemes[] = {{"cells", IntegrationScheme::background_cells},
+                                                            {"nodal", IntegrationScheme::stabilized_nodal}};
 constexpr Named<SolverKind> solver_kinds[] = {{"automatic", SolverKind::automatic},
                                               {"cholmod", SolverKind::cholmod},
                                               {"umfpack", SolverKind::umfpack},
@@ -494,11 +496,16 @@ EssentialOptions parse_essential(const json& value, PuKind pu, int order) {
 IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const NodesSpec& nodes,
                                      const Box& box) {
   const Section s(value, "integration");
-  s.check_keys({{"cells", {}}, {"degree", {}}, {"boundary_degree", {}}});
+  s.check_keys({{"scheme", {}}, {"cells", {}}, {"degree", {}}, {"boundary_degree", {}}});
   Index node_count = 0;
   if (nodes.kind == NodesKind::halton) node_count = nodes.count + 4 * nodes.boundary_per_edge;
   IntegrationOptions o = default_integration(pu, node_intervals(nodes, box, node_count));
   if (nodes.kind == NodesKind::csv) o.cells_x = o.cells_y = 0;  // the runner sizes these
+  o.scheme = s.kind("scheme", integration_schemes, o.scheme);
+  if (o.scheme == IntegrationScheme::stabilized_nodal && pu.kind != PuKind::sibson && pu.kind != PuKind::laplace)
+    throw InputError(s.path("scheme"),
+                     "\"nodal\" (stabilized conforming nodal integration on Voronoi cells) needs a natural-neighbour "
+                     "PU (sibson, laplace); pu.kind is \"" + std::string(name_in(pu_kinds, pu.kind)) + "\": use \"cells\"");
   if (const json* v = s.get("cells")) {
     const auto cells = read_index_pair(*v, s.path("cells"), "[cx, cy]", 1, 100'000);
     if (cells[0] * cells[1] > max_cells)
@@ -673,6 +680,7 @@ json to_json(const ProblemSpec& spec) {
   json& integration = j["integration"];
   if (spec.integration.cells_x > 0 && spec.integration.cells_y > 0)
     integration["cells"] = json::array({spec.integration.cells_x, spec.integration.cells_y});
+  integration["scheme"] = name_in(integration_schemes, spec.integration.scheme);
   integration["degree"] = spec.integration.degree;
   integration["boundary_degree"] = spec.integration.boundary_degree;
 

@@ -1,6 +1,7 @@
 #include "io/problem_spec.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace pum {
@@ -41,9 +42,13 @@ IntegrationOptions default_integration(const PuSpec& pu, const std::array<Index,
   switch (pu.kind) {
     case PuKind::shepard:
     case PuKind::mls:
-      // Rational shape functions: no rule is exact, 2·order + 2 resolves the products ∇φ_i·∇φ_j
-      // of the order-`order` polynomials they reproduce, with one extra degree per direction.
-      options.degree = std::max(4, 2 * pu.order + 2);
+      // Rational shape functions whose kinks (support circles) cut the cells: no rule is exact
+      // and the quadrature error decays slowly. Measured on the unit square (65² nodes, one cell
+      // per node interval): the errors stop changing at degree 4 for order 1, but need degree 10
+      // for order 2 (L2 1.2e-5 at degree 6, 2.6e-6 at 10) and 14 for order 3 (L2 2.1e-4 at 4,
+      // 4.7e-6 at 12). Degrees 4, 4, 10, 14 for orders 0..3 keep the fitted rates optimal
+      // (docs/results.md).
+      options.degree = std::array<int, 4>{4, 4, 10, 14}[static_cast<std::size_t>(std::clamp(pu.order, 0, 3))];
       break;
     case PuKind::fe_hats:
       // Exact for the stiffness and for f·φ with smooth f to the scheme's order.
@@ -51,7 +56,11 @@ IntegrationOptions default_integration(const PuSpec& pu, const std::array<Index,
       break;
     case PuKind::sibson:
     case PuKind::laplace:
+      // SCNI: exact linear patch test on any node set (the background-cell rule is not: the
+      // functions are only C0 at the nodes and C0/C1 on the Delaunay circles). degree 4 is the
+      // load's fan rule and, + 2, the error norms' rule; 3 Gauss points per cell edge.
       options.degree = 4;
+      options.scheme = IntegrationScheme::stabilized_nodal;
       break;
   }
   options.boundary_degree = options.degree;

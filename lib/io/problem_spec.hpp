@@ -115,8 +115,8 @@ double default_dilatation_factor(PuKind kind, int order);
 std::array<Index, 2> node_intervals(const NodesSpec& nodes, const Box& box, Index node_count);
 
 /// Default integration, sized to the PU: cells = node intervals per direction; degree
-/// max(4, 2·order + 2) for shepard/mls, 2 for fe_hats P1, 3 for Q1, 4 for sibson/laplace;
-/// boundary_degree = degree.
+/// 4, 4, 10, 14 for shepard/mls of order 0..3, 2 for fe_hats P1, 3 for Q1, 4 for sibson/laplace;
+/// boundary_degree = degree; scheme stabilized_nodal for sibson/laplace, background_cells otherwise.
 IntegrationOptions default_integration(const PuSpec& pu, const std::array<Index, 2>& intervals);
 
 /// The bounding box of the domain (the box itself for rectangles).

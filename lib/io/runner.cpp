@@ -14,6 +14,7 @@
 #include "pu/natural_neighbour.hpp"
 #include "pu/shepard.hpp"
 #include "quadrature/cell_quadrature.hpp"
+#include "quadrature/gauss_legendre.hpp"
 
 namespace pum {
 
@@ -110,7 +111,16 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
     p.cells = fe_cells(*fe, integration.degree);
     p.error_cells = fe_cells(*fe, integration.degree + 2);
   } else {
-    p.cells = background_cell_quadrature(p.domain, integration);
+    if (integration.scheme == IntegrationScheme::stabilized_nodal) {
+      const auto* nn = dynamic_cast<const NaturalNeighbour*>(pu.get());
+      if (!nn) throw InputError("integration.scheme", "\"nodal\" needs a natural-neighbour PU (sibson, laplace)");
+      // Sub-cell smoothing: plain SCNI (one cell per node) leaves the H1 rate erratic on
+      // perturbed nodes (≈ 0.5 fitted over 5..65 nodes per side), the sub-cells give ≈ 1.1.
+      p.smoothing_cells = voronoi_smoothing_cells(*nn, p.domain, gauss_points_for_degree(integration.boundary_degree),
+                                                  integration.degree, /*subcells=*/true);
+    } else {
+      p.cells = background_cell_quadrature(p.domain, integration);
+    }
     IntegrationOptions finer = integration;
     finer.degree += 2;
     p.error_cells = background_cell_quadrature(p.domain, finer);

@@ -207,6 +207,59 @@ std::vector<std::array<Index, 3>> NaturalNeighbour::delaunay_triangles() const {
   return out;
 }
 
+std::vector<std::vector<Vec2>> NaturalNeighbour::voronoi_cells() const {
+  const Delaunay& dt = dt_->dt;
+  // Circumcentre of a finite face, from the same expression whichever vertex asks.
+  auto centre = [](FaceHandle f) {
+    const Vec2 p0 = to_vec(f->vertex(0)->point());
+    const Vec2 u = to_vec(f->vertex(1)->point()) - p0, w = to_vec(f->vertex(2)->point()) - p0;
+    return Vec2(p0 + (u.squaredNorm() * perp(w) - w.squaredNorm() * perp(u)) / (-2.0 * cross(u, w)));
+  };
+  // Outward unit normal of the hull edge of an infinite face (∞, a, b): the hull runs b -> a.
+  auto outward = [&](FaceHandle f) {
+    const int inf = f->index(dt.infinite_vertex());
+    const Vec2 a = to_vec(f->vertex(Delaunay::ccw(inf))->point());
+    const Vec2 b = to_vec(f->vertex(Delaunay::cw(inf))->point());
+    const Vec2 t = (a - b).normalized();
+    return Vec2(t.y(), -t.x());
+  };
+  Box bounds{nodes_.points[0], nodes_.points[0]};
+  for (const Vec2& p : nodes_.points) bounds.lo = bounds.lo.cwiseMin(p), bounds.hi = bounds.hi.cwiseMax(p);
+  const double diameter = (bounds.hi - bounds.lo).norm();
+
+  std::vector<std::vector<Vec2>> cells(static_cast<size_t>(nodes_.size()));
+  std::vector<FaceHandle> faces;
+  for (Index i = 0; i < nodes_.size(); ++i) {
+    const VertexHandle v = dt_->vertex[static_cast<size_t>(i)];
+    faces.clear();
+    Delaunay::Face_circulator fc = dt.incident_faces(v), done(fc);
+    do faces.push_back(fc); while (++fc != done);
+    std::vector<Vec2>& cell = cells[static_cast<size_t>(i)];
+    const bool hull = dt_->hull_next[static_cast<size_t>(i)] >= 0;
+    if (!hull) {
+      for (FaceHandle f : faces) cell.push_back(centre(f));
+      continue;
+    }
+    // Rotate so that the two infinite faces come last: finite f_0 .. f_k, then ∞-faces I1, I2
+    // (I1 across the hull edge of f_k, I2 across the one of f_0).
+    const auto first_infinite = std::find_if(faces.begin(), faces.end(), [&](FaceHandle f) { return dt.is_infinite(f); });
+    std::rotate(faces.begin(), first_infinite, faces.end());
+    while (dt.is_infinite(faces.front())) std::rotate(faces.begin(), faces.begin() + 1, faces.end());
+    std::vector<FaceHandle> finite, infinite;
+    for (FaceHandle f : faces) (dt.is_infinite(f) ? infinite : finite).push_back(f);
+    for (FaceHandle f : finite) cell.push_back(centre(f));
+    const Vec2 x = node(i);
+    const Vec2 c_last = cell.back(), c_first = cell.front();
+    const Vec2 n1 = outward(infinite.front()), n2 = outward(infinite.back());
+    const double reach = 2.0 * std::max((c_last - x).norm(), (c_first - x).norm()) + 4.0 * diameter;
+    const Vec2 bisector = (n1 + n2).norm() > 1e-8 ? Vec2((n1 + n2).normalized()) : perp(n2);
+    cell.push_back(c_last + reach * n1);
+    cell.push_back(x + 2.0 * reach * bisector);
+    cell.push_back(c_first + reach * n2);
+  }
+  return cells;
+}
+
 void NaturalNeighbour::evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const {
   if (wants(what, Derivatives::hessians))
     throw InputError("what", name() +

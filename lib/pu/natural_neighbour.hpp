@@ -86,6 +86,15 @@ class NaturalNeighbour final : public PartitionOfUnity {
   double hull_tolerance() const { return hull_tolerance_; }
   /// The finite Delaunay triangles as node-index triples, counter-clockwise (for integration).
   std::vector<std::array<Index, 3>> delaunay_triangles() const;
+  /// The Voronoi cell of every node (by node index), counter-clockwise, open (first vertex not
+  /// repeated): the circumcentres of the Delaunay triangles incident to the node, in the order of
+  /// the triangles around it (cocircular nodes give repeated vertices, not removed here). A hull
+  /// node's cell is unbounded; its two rays (perpendicular to the hull edges, outward) are cut at
+  /// far points, joined through a third point on the outward bisector, all at distance
+  /// ≥ 2·(diameter of the nodes) from the node, so the polygon contains cell ∩ (convex hull
+  /// enlarged by one diameter) — clip it to the domain before use (assembly/smoothed_integration).
+  /// A vertex shared by two cells is computed by the same expression for both (bit-identical).
+  std::vector<std::vector<Vec2>> voronoi_cells() const;
 
  private:
   struct Triangulation;

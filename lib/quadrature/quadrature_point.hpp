@@ -31,6 +31,16 @@ struct QuadratureCell {
 
 namespace pum {
 
+/// How the domain terms are integrated.
+///  - background_cells: the Gauss rules of background_cell_quadrature() (quadrature/cell_quadrature.hpp);
+///  - stabilized_nodal: stabilized conforming nodal integration (SCNI, assembly/smoothed_integration.hpp)
+///    on the Voronoi cells of the nodes (split into their fans' triangles), for natural-neighbour
+///    PUs: the stiffness from smoothed gradients with ⌈(boundary_degree+1)/2⌉ Gauss points per
+///    edge, the load with the
+///    triangle rule of `degree` on each cell's fan; the background cells still size the
+///    boundary rules and (two degrees higher) the error norms.
+enum class IntegrationScheme { background_cells, stabilized_nodal };
+
 /// Background-cell integration (§6.2): cells_x × cells_y cells over the domain's bounding box,
 /// a Gauss rule exact for polynomials of degree `degree` on each cell (tensor Gauss–Legendre on
 /// whole cells, symmetric triangle rules on the sub-triangles of cut cells), and
@@ -42,6 +52,7 @@ struct IntegrationOptions {
   int degree = 0;     ///< 0: chosen from the PU by the caller
   int boundary_degree = 0;
   Index boundary_subdivisions = 1;  ///< pieces per part of a segment inside one background cell
+  IntegrationScheme scheme = IntegrationScheme::background_cells;
 };
 
 }  // namespace pum

@@ -20,10 +20,12 @@ json solve(json problem) {
 const json linear_exact = {{"kind", "linear"}, {"c0", 0.5}, {"c1", 2.0}, {"c2", -3.0}};
 
 /// Fitted rates of L2 and H1 errors against h = 1/(n − 1) over the given node counts.
-std::pair<double, double> rates(json problem, const std::vector<Index>& per_side) {
+/// fraction > 0: perturbed grids with that fraction instead of grids.
+std::pair<double, double> rates(json problem, const std::vector<Index>& per_side, double fraction = 0.0) {
   std::vector<double> h, l2, h1;
   for (Index n : per_side) {
     problem["nodes"] = {{"kind", "grid"}, {"n", {n, n}}};
+    if (fraction > 0.0) problem["nodes"] = {{"kind", "perturbed"}, {"n", {n, n}}, {"fraction", fraction}};
     const json r = solve(problem);
     h.push_back(1.0 / double(n - 1));
     l2.push_back(r["errors"]["l2"].get<double>());
@@ -104,25 +106,62 @@ TEST_CASE("h-convergence of MLS n = 2 on the unit square", "[convergence][slow]"
   CHECK(h1 >= 1.8);
 }
 
-// On a grid the natural-neighbour functions are integrated to round-off by the background
-// cells; on perturbed nodes the patch test needs an integration rule that respects the
-// natural-neighbour structure (stabilised conforming nodal integration, Yoo, Moran & Chen 2004),
-// which is open work (issue 4): there, the background-cell rule leaves errors near 1e-2.
+// Natural-neighbour PUs integrate with stabilized conforming nodal integration by default
+// (integration.scheme "nodal", Yoo, Moran & Chen 2004), which passes the linear patch test on any
+// node set by construction. The background-cell Gauss rule does so only on a grid, where the
+// functions are piecewise polynomial on the cells; on perturbed nodes it leaves errors ~5e-3.
 TEST_CASE("patch test: natural-neighbour PUs with direct imposition on a grid", "[convergence]") {
   const std::string kind = GENERATE("sibson", "laplace");
+  const std::string scheme = GENERATE("nodal", "cells");
   json problem = {{"nodes", {{"kind", "grid"}, {"n", {9, 7}}}},
                   {"pu", {{"kind", kind}}},
                   {"exact", linear_exact},
+                  {"essential", {{"method", "direct"}}},
+                  {"integration", {{"scheme", scheme}}}};
+  const json r = solve(problem);
+  INFO(kind << ", " << scheme << ": " << r["errors"].dump());
+  CHECK(r["errors"]["l2"].get<double>() < 1e-10);
+  CHECK(r["errors"]["h1"].get<double>() < 1e-10);
+}
+
+TEST_CASE("patch test: natural-neighbour PUs with SCNI on perturbed and Halton nodes", "[convergence]") {
+  const std::string kind = GENERATE("sibson", "laplace");
+  const json nodes = GENERATE(json{{"kind", "perturbed"}, {"n", {12, 9}}, {"fraction", 0.3}, {"seed", 7}},
+                              json{{"kind", "perturbed"}, {"n", {10, 10}}, {"fraction", 0.4}, {"seed", 2}},
+                              json{{"kind", "halton"}, {"count", 150}, {"boundary_per_edge", 10}});
+  json problem = {{"domain", {{"kind", "rectangle"}, {"box", {{-1.0, 0.0}, {1.0, 1.5}}}}},
+                  {"nodes", nodes},
+                  {"pu", {{"kind", kind}}},
+                  {"exact", linear_exact},
                   {"essential", {{"method", "direct"}}}};
+  const json r = solve(problem);
+  INFO(kind << ", " << nodes.dump() << ": " << r["errors"].dump());
+  CHECK(r["errors"]["l2"].get<double>() < 1e-10);
+  CHECK(r["errors"]["h1"].get<double>() < 1e-10);
+}
+
+// Mixed conditions: the Neumann load is integrated on the smoothing cells' own edge points, so
+// the divergence identity closes on Γ_N too (background-grid boundary pieces would straddle the
+// kinks of ψ at the boundary nodes).
+TEST_CASE("patch test: natural-neighbour PUs with SCNI and a Neumann side", "[convergence]") {
+  const std::string kind = GENERATE("sibson", "laplace");
+  json problem = {{"nodes", {{"kind", "perturbed"}, {"n", {11, 11}}, {"fraction", 0.35}}},
+                  {"pu", {{"kind", kind}}},
+                  {"exact", linear_exact},
+                  {"boundary", {{{"part", "all"}, {"kind", "dirichlet"}}, {{"part", "right"}, {"kind", "neumann"}}}}};
   const json r = solve(problem);
   INFO(kind << ": " << r["errors"].dump());
   CHECK(r["errors"]["l2"].get<double>() < 1e-10);
   CHECK(r["errors"]["h1"].get<double>() < 1e-10);
 }
 
+// SCNI (the default for natural-neighbour PUs) on grids and on perturbed grids.
 TEST_CASE("h-convergence of Sibson and Laplace PUs", "[convergence][slow]") {
   const std::string kind = GENERATE("sibson", "laplace");
-  const auto [l2, h1] = rates({{"pu", {{"kind", kind}}}}, {5, 9, 17, 33, 65});
+  const double fraction = GENERATE(0.0, 0.3);
+  INFO(kind << ", fraction " << fraction);
+  const auto [l2, h1] = rates({{"pu", {{"kind", kind}}}}, {5, 9, 17, 33, 65}, fraction);
+  INFO("rates: l2 " << l2 << ", h1 " << h1);
   CHECK(l2 >= 1.8);
   CHECK(h1 >= 0.9);
 }

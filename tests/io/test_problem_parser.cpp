@@ -47,6 +47,8 @@ const std::map<std::string, Malformed> malformed_files = {
     {"fe_hats_halton", {"pu.kind", "nodes.kind \"halton\""}},
     {"exact_degree_for_sin_sinh", {"exact.degree", "only meaningful for kind polynomial"}},
     {"integration_degree_range", {"integration.degree", "expected an integer 1..30, got 40"}},
+    {"integration_nodal_with_mls", {"integration.scheme", "needs a natural-neighbour PU (sibson, laplace); pu.kind is \"mls\""}},
+    {"integration_scheme_unknown", {"integration.scheme", "expected \"cells\" or \"nodal\", got \"voronoi\""}},
     {"solver_tolerance_for_cholmod", {"solver.spqr_tolerance", "only meaningful for kind automatic or spqr"}},
     {"output_vtu_string", {"output.vtu", "expected true or false, got \"yes\""}},
     {"output_resolution_small", {"output.resolution", "each an integer 2..10000"}},
@@ -160,7 +162,7 @@ TEST_CASE("defaults sized to the PU", "[io][parser]") {
 
   const ProblemSpec mls3 = parse_problem(json::parse(R"({"pu": {"order": 3}, "nodes": {"n": [9, 5]}})"));
   CHECK(mls3.pu.dilatation.factor == 3.6);
-  CHECK(mls3.integration.degree == 8);
+  CHECK(mls3.integration.degree == 14);
   CHECK(mls3.integration.cells_x == 8);
   CHECK(mls3.integration.cells_y == 4);
 
@@ -173,6 +175,7 @@ TEST_CASE("defaults sized to the PU", "[io][parser]") {
   const ProblemSpec sibson = parse_problem(json::parse(R"({"pu": {"kind": "sibson"}, "nodes": {"kind": "halton", "count": 400}})"));
   CHECK(sibson.essential.method == EssentialMethod::direct);
   CHECK(sibson.integration.degree == 4);
+  CHECK(sibson.integration.scheme == IntegrationScheme::stabilized_nodal);
   CHECK(sibson.nodes.boundary_per_edge == 20);
   // 400 + 80 boundary nodes on the unit square: round(√480) − 1 = 21 intervals per direction.
   CHECK(sibson.integration.cells_x == 21);
