@@ -23,7 +23,7 @@ find_package(CGAL 5.5 REQUIRED)
 pum_module(pu DEPS pum_geometry PRIVATE_DEPS CGAL::CGAL)  # CGAL only inside the natural-neighbour files
 pum_module(quadrature DEPS pum_geometry)
 pum_module(enrichment DEPS pum_pu)
-pum_module(space DEPS pum_pu pum_enrichment)
+pum_module(space DEPS pum_pu pum_enrichment pum_quadrature pum_solvers)
 pum_module(solvers DEPS pum_core pum_suitesparse)
 pum_module(post DEPS pum_space pum_quadrature)
 pum_module(assembly DEPS pum_space pum_quadrature pum_solvers pum_post)

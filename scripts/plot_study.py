@@ -1,6 +1,11 @@
 #!/usr/bin/python3
-"""Convergence plot of a pum study: error against DOFs (or h), log-log, one line per
-series x norm, the fitted rate in the legend, the study's description as title.
+"""Convergence plot of a pum study: one line per series x norm, the fitted rate in the legend,
+the study's description as title.
+
+  x = "dofs" or "h": error against DOFs (or h), log-log.
+  x = "sqrt_dofs":   error against √DOFs, semilog (exponential convergence is a straight
+                     line), and beside it the condition estimate against the enrichment degree p
+                     for every series in which p varies (p-enrichment studies).
 
 Usage: /usr/bin/python3 scripts/plot_study.py OUT_DIR
 Reads OUT_DIR/results.csv and OUT_DIR/study.json (both written by `pum study`, see
@@ -9,6 +14,7 @@ come from study.json, so plot and rates.md always agree. Takes about a second (m
 """
 import csv
 import json
+import math
 import os
 import sys
 
@@ -21,35 +27,46 @@ NORM_TITLES = {"l2": "L2", "h1": "H1", "energy": "energy"}
 NORM_STYLES = {"l2": ("-", "o"), "h1": ("--", "s"), "energy": (":", "^")}
 
 
+def number(row, key):
+    value = row.get(key, "")
+    return float(value) if value not in ("", None) else None
+
+
 def main(out_dir):
     with open(os.path.join(out_dir, "study.json")) as f:
         meta = json.load(f)
     with open(os.path.join(out_dir, "results.csv"), newline="") as f:
         rows = [r for r in csv.DictReader(f) if r["status"] == "ok"]
 
-    axis = meta["x"]  # "dofs" or "h"
+    axis = meta["x"]  # "dofs", "h" or "sqrt_dofs"
+    column = "dofs" if axis == "sqrt_dofs" else axis
     rates = {(r["series"], r["norm"]): r for r in meta["rates"]}
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
 
-    fig, ax = plt.subplots(figsize=(7.5, 5.5))
+    p_study = axis == "sqrt_dofs"
+    fig, axes = plt.subplots(1, 2 if p_study else 1, figsize=(13 if p_study else 7.5, 5.5))
+    ax = axes[0] if p_study else axes
     lines = 0
     for s, label in enumerate(meta["series"]):
         series_rows = [r for r in rows if int(r["series"]) == s]
         for norm in meta["norms"]:
-            points = [(float(r[axis]), float(r[norm])) for r in series_rows
-                      if r[axis] and r[norm] and float(r[axis]) > 0 and float(r[norm]) > 0]
+            points = [(number(r, column), number(r, norm)) for r in series_rows]
+            points = sorted(p for p in points if p[0] and p[1] and p[0] > 0 and p[1] > 0)
             if not points:
                 continue
-            points.sort()
+            if p_study:
+                points = [(math.sqrt(x), y) for x, y in points]
             rate = rates.get((s, norm), {}).get("all")
             legend = f"{label}, {NORM_TITLES[norm]}"
-            legend += f" (rate {rate:.2f})" if rate is not None else ""
+            if rate is not None:
+                legend += f" (b = {rate:.2f})" if p_study else f" (rate {rate:.2f})"
             style, marker = NORM_STYLES[norm]
-            ax.loglog([p[0] for p in points], [p[1] for p in points], linestyle=style,
-                      marker=marker, color=colours[s % len(colours)], label=legend)
+            plot = ax.semilogy if p_study else ax.loglog
+            plot([p[0] for p in points], [p[1] for p in points], linestyle=style,
+                 marker=marker, color=colours[s % len(colours)], label=legend)
             lines += 1
 
-    ax.set_xlabel("degrees of freedom" if axis == "dofs" else "h")
+    ax.set_xlabel({"dofs": "degrees of freedom", "h": "h", "sqrt_dofs": "√(degrees of freedom)"}[axis])
     ax.set_ylabel("relative error")
     if axis == "h":
         ax.invert_xaxis()  # refinement goes to the right either way
@@ -57,6 +74,25 @@ def main(out_dir):
     ax.grid(True, which="both", alpha=0.3)
     if lines:
         ax.legend(fontsize="small")
+
+    if p_study:
+        cond_ax = axes[1]
+        drawn = 0
+        for s, label in enumerate(meta["series"]):
+            points = sorted((number(r, "degree"), number(r, "condition")) for r in rows if int(r["series"]) == s
+                            and number(r, "degree") is not None and number(r, "condition"))
+            if len({p for p, _ in points}) < 2:
+                continue  # p fixed (an h-refinement series)
+            cond_ax.semilogy([p for p, _ in points], [c for _, c in points], marker="o",
+                             color=colours[s % len(colours)], label=label)
+            drawn += 1
+        cond_ax.set_xlabel("enrichment degree p")
+        cond_ax.set_ylabel("condition estimate of D^-1/2 K D^-1/2")
+        cond_ax.set_title("conditioning against p")
+        cond_ax.grid(True, which="both", alpha=0.3)
+        if drawn:
+            cond_ax.legend(fontsize="small")
+
     fig.tight_layout()
     fig.savefig(os.path.join(out_dir, "convergence.png"), dpi=150)
     return 0

@@ -19,6 +19,25 @@ std::vector<Index> segments_of(const PoissonProblem& p, BoundaryKind kind) {
   return segments;
 }
 
+/// K and f restricted to the unknowns `keep` (ascending): the system without the removed functions.
+void restrict_system(const SparseMatrix& k, const Eigen::VectorXd& f, const std::vector<Index>& keep,
+                     SparseMatrix& k_kept, Eigen::VectorXd& f_kept) {
+  std::vector<Index> position(static_cast<std::size_t>(k.rows()), -1);
+  for (std::size_t a = 0; a < keep.size(); ++a) position[static_cast<std::size_t>(keep[a])] = static_cast<Index>(a);
+  std::vector<Eigen::Triplet<double, Index>> triplets;
+  triplets.reserve(static_cast<std::size_t>(k.nonZeros()));
+  for (Index col = 0; col < k.outerSize(); ++col)
+    for (SparseMatrix::InnerIterator it(k, col); it; ++it) {
+      const Index r = position[static_cast<std::size_t>(it.row())], c = position[static_cast<std::size_t>(it.col())];
+      if (r >= 0 && c >= 0) triplets.emplace_back(r, c, it.value());
+    }
+  const Index n = static_cast<Index>(keep.size());
+  k_kept.resize(n, n);
+  k_kept.setFromTriplets(triplets.begin(), triplets.end());
+  f_kept.resize(n);
+  for (Index a = 0; a < n; ++a) f_kept[a] = f[keep[static_cast<std::size_t>(a)]];
+}
+
 }  // namespace
 
 PoissonSolution solve_poisson(const PoissonProblem& p) {
@@ -102,9 +121,67 @@ PoissonSolution solve_poisson(const PoissonProblem& p) {
   }
   out.nonzeros = k.nonZeros();
 
+  const DependencyHandling& dep = p.dependencies;
+  if (!space.is_plain_pu() && (dep.options.local || dep.options.global)) {
+    watch.restart();
+    const std::vector<QuadratureCell> smoothed_rule =
+        p.cells.empty() ? interior_quadrature(p.smoothing_cells) : std::vector<QuadratureCell>{};
+    out.dependencies = detect_linear_dependencies(space, p.cells.empty() ? smoothed_rule : p.cells, dep.options);
+    out.timings.add("dependencies", watch.seconds());
+  }
+
   watch.restart();
   Eigen::VectorXd x;
-  out.solve = solve(k, f, x, p.solver);
+  const bool enriched = !space.is_plain_pu();
+  // An enriched space keeps near-dependencies below the detector's tolerance (at high p the
+  // smallest genuine residuals and the round-off of exact ones overlap), so a symmetric system
+  // that CHOLMOD rejects is solved as the semi-definite system it is, by Babuška's perturbation,
+  // rather than by UMFPACK/SPQR, whose pivot thresholds then drop genuine columns.
+  const auto solve_system = [&](const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& y) {
+    if (enriched && multipliers == 0 && p.solver.kind == SolverKind::automatic) {
+      SolverOptions cholmod = p.solver;
+      cholmod.kind = SolverKind::cholmod;
+      try {
+        out.solve = solve(a, b, y, cholmod);
+        return;
+      } catch (const SolverError& e) {
+        try {
+          out.perturbed = solve_perturbed(a, b, y, dep.perturbation);
+          out.solve = out.perturbed->solve;
+          out.warnings.push_back("the enriched system is numerically singular after removing " +
+                                 std::to_string(out.dependencies.dependent.size()) +
+                                 " dependent functions (" + e.reason +
+                                 "): solved with Babuška's perturbation, " +
+                                 std::to_string(out.perturbed->iterations) + " iterations");
+          return;
+        } catch (const SolverError&) {
+          // indefinite (Nitsche β too small): the general fallback chain below reports it
+        }
+      }
+    }
+    out.solve = solve(a, b, y, p.solver);
+  };
+  if (dep.treatment == DependencyTreatment::perturb && enriched) {
+    if (multipliers > 0)
+      throw InputError("enrichment.dependencies.treatment",
+                       "\"perturb\" needs a positive semi-definite system, and Lagrange multipliers make it "
+                       "indefinite: use essential.method nitsche or penalty, or treatment \"remove\"");
+    out.perturbed = solve_perturbed(k, f, x, dep.perturbation);
+    out.solve = out.perturbed->solve;
+  } else if (!out.dependencies.dependent.empty()) {
+    std::vector<Index> keep = out.dependencies.kept_dofs();
+    for (Index m = out.dofs; m < out.unknowns; ++m) keep.push_back(m);
+    SparseMatrix k_kept;
+    Eigen::VectorXd f_kept, x_kept;
+    restrict_system(k, f, keep, k_kept, f_kept);
+    out.removed_dofs = out.unknowns - static_cast<Index>(keep.size());
+    solve_system(k_kept, f_kept, x_kept);
+    x = Eigen::VectorXd::Zero(out.unknowns);
+    for (std::size_t a = 0; a < keep.size(); ++a) x[keep[a]] = x_kept[static_cast<Index>(a)];
+    k = std::move(k_kept);  // the condition estimate is of the system actually solved
+  } else {
+    solve_system(k, f, x);
+  }
   out.timings.add("solve", watch.seconds());
   if (method == EssentialMethod::nitsche && out.solve.solver != "cholmod" && p.solver.kind == SolverKind::automatic)
     out.warnings.push_back("the Nitsche system is not positive definite (" + out.solve.fallback_reason +
@@ -136,6 +213,7 @@ PoissonSolution solve_poisson(const PoissonProblem& p) {
                            !p.error_cells.empty() ? p.error_cells : (p.cells.empty() ? fallback_error_cells : p.cells),
                            exact);
   out.timings.add("post", watch.seconds());
+  out.coefficient_ratio = out.errors.solution_l2 > 0 ? out.coefficients.norm() / out.errors.solution_l2 : 0.0;
   return out;
 }
 

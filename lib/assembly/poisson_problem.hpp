@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "assembly/boundary_conditions.hpp"
+#include "assembly/dependency_handling.hpp"
 #include "assembly/smoothed_integration.hpp"
 #include "core/timer.hpp"
 #include "geometry/domain.hpp"
@@ -38,6 +39,9 @@ struct PoissonProblem {
   IntegrationOptions boundary_integration;
   SolverOptions solver;
   ConditionMode condition = ConditionMode::automatic;
+  /// Linear dependencies of an enriched space, detected in L2 on `cells` (or the smoothing
+  /// cells' interior rules).
+  DependencyHandling dependencies;
 };
 
 struct PoissonSolution {
@@ -53,6 +57,15 @@ struct PoissonSolution {
   std::optional<double> condition;  ///< of D^-1/2 K D^-1/2; empty when not estimated
   std::string condition_method;
   double nitsche_beta = 0.0;  ///< the β used (Nitsche only)
+  /// What the detector found (functions = 0: not run, the plain PU or detection off).
+  DependencyReport dependencies;
+  /// Functions taken out of the system ("remove"; 0 with "perturb").
+  Index removed_dofs = 0;
+  /// Refinement iterations of the perturbed solve ("perturb" only, else empty).
+  std::optional<PerturbedSolveReport> perturbed;
+  /// ‖c‖_2 / ‖u_h‖_L2: large values mean u_h is a small difference of large coefficients, i.e.
+  /// (nearly) dependent functions carry the solution.
+  double coefficient_ratio = 0.0;
   /// Things a researcher should know about the run that did not stop it, e.g. a Nitsche
   /// system that is not positive definite (β too small) or a failed condition estimate.
   std::vector<std::string> warnings;

@@ -41,14 +41,24 @@ void univariate(PolynomialFamily family, int p, double t, Univariate& u) {
 }  // namespace
 
 PolynomialBasis::PolynomialBasis(int degree, PolynomialFamily family, bool include_constant)
-    : degree_(degree), family_(family), include_constant_(include_constant) {
+    : degree_(degree), family_(family), lowest_(include_constant ? 0 : 1) {
   if (degree < 0 || degree > max_degree)
     throw InputError("enrichment.degree", "polynomial degree must be in 0.." + std::to_string(max_degree) +
                                               ", got " + std::to_string(degree));
   if (degree == 0 && !include_constant)
     throw InputError("enrichment.degree", "a polynomial basis without the constant needs degree >= 1");
-  for (int total = include_constant ? 0 : 1; total <= degree; ++total)
+  for (int total = lowest_; total <= degree; ++total)
     for (int a = total; a >= 0; --a) exponents_.emplace_back(a, total - a);
+}
+
+PolynomialBasis PolynomialBasis::with_degrees(int lowest, int degree, PolynomialFamily family) {
+  if (lowest < 0 || lowest > degree)
+    throw InputError("enrichment.degree", "the lowest degree of a polynomial basis must be in 0.." +
+                                              std::to_string(degree) + ", got " + std::to_string(lowest));
+  PolynomialBasis basis(degree, family, true);
+  basis.lowest_ = lowest;
+  std::erase_if(basis.exponents_, [lowest](const std::pair<int, int>& e) { return e.first + e.second < lowest; });
+  return basis;
 }
 
 void PolynomialBasis::evaluate(const Vec2& x, const Vec2& centre, double scale, Derivatives what,
@@ -81,7 +91,9 @@ void PolynomialBasis::evaluate(const Vec2& x, const Vec2& centre, double scale, 
 std::string PolynomialBasis::name() const {
   return "polynomial(degree=" + std::to_string(degree_) +
          ", family=" + (family_ == PolynomialFamily::monomial ? "monomial" : "legendre") +
-         ", constant=" + (include_constant_ ? "true" : "false") + ")";
+         (lowest_ <= 1 ? std::string(", constant=") + (lowest_ == 0 ? "true" : "false")
+                       : ", lowest=" + std::to_string(lowest_)) +
+         ")";
 }
 
 }  // namespace pum

@@ -36,6 +36,11 @@ class PolynomialBasis final : public LocalBasis {
   /// degree a + b, then by a descending: 1, ξ, η, ξ², ξη, η², ... Size (p+1)(p+2)/2, minus one
   /// without the constant (p = 3: 10 or 9).
   PolynomialBasis(int degree, PolynomialFamily family, bool include_constant = true);
+  /// The functions of total degree lowest..degree only (0 ≤ lowest ≤ degree ≤ 10, InputError
+  /// "enrichment.degree"): the hierarchical enrichment of a PU that already reproduces the degrees
+  /// below `lowest` (hp-clouds, Fries & Matthies 2004, §5.8: a PU of consistency k needs only the
+  /// monomials of degree k+1..p). lowest = 0 is the full basis, lowest = 1 include_constant = false.
+  static PolynomialBasis with_degrees(int lowest, int degree, PolynomialFamily family);
 
   int size() const override { return static_cast<int>(exponents_.size()); }
   /// `scale` ρ_i > 0 (length); gradients carry 1/ρ_i, Hessians 1/ρ_i² (analytic, no differencing).
@@ -46,14 +51,16 @@ class PolynomialBasis final : public LocalBasis {
 
   int degree() const { return degree_; }
   PolynomialFamily family() const { return family_; }
-  bool includes_constant() const { return include_constant_; }
+  bool includes_constant() const { return lowest_ == 0; }
+  /// The lowest total degree a + b of the basis.
+  int lowest_degree() const { return lowest_; }
   /// The exponent pair (a, b) of function k (a: in ξ, b: in η), k < size().
   std::pair<int, int> exponents(int k) const { return exponents_[static_cast<std::size_t>(k)]; }
 
  private:
   int degree_;
   PolynomialFamily family_;
-  bool include_constant_;
+  int lowest_;
   std::vector<std::pair<int, int>> exponents_;
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -168,6 +169,49 @@ std::optional<Index> Domain::first_reentrant_vertex() const {
     if (cross < -1e-12 * e1.norm() * e2.norm()) return static_cast<Index>(i);
   }
   return std::nullopt;
+}
+
+DomainCorner Domain::corner(Index ring, Index vertex, const std::string& path) const {
+  const Index n_rings = static_cast<Index>(rings_.size());
+  if (ring < 0 || ring >= n_rings) {
+    throw InputError(path, "ring " + std::to_string(ring) + " does not exist, the domain has " +
+                               std::to_string(n_rings) + " ring(s) (0 = outer, k + 1 = hole k)");
+  }
+  const auto& points = rings_[static_cast<size_t>(ring)];
+  const Index n = static_cast<Index>(points.size());
+  if (vertex < 0 || vertex >= n) {
+    throw InputError(path, "vertex " + std::to_string(vertex) + " out of range for " +
+                               ring_name(static_cast<size_t>(ring)) + " with " + std::to_string(n) + " vertices");
+  }
+  // Along the ring directed with Ω on its left (as the segments are), Ω starts at the outgoing
+  // edge and, turning counter-clockwise, ends at the incoming edge traversed backwards.
+  const Vec2& v = points[static_cast<size_t>(vertex)];
+  Vec2 next = points[static_cast<size_t>((vertex + 1) % n)];
+  Vec2 previous = points[static_cast<size_t>((vertex + n - 1) % n)];
+  if (reversed_[static_cast<size_t>(ring)]) std::swap(next, previous);
+  const Vec2 out = next - v, back = previous - v;
+  DomainCorner c;
+  c.point = v;
+  c.ring = ring;
+  c.vertex = vertex;
+  c.theta0 = std::atan2(out.y(), out.x());
+  if (c.theta0 <= -std::numbers::pi) c.theta0 += 2.0 * std::numbers::pi;  // atan2(−0, −1) = −π
+  // Counter-clockwise angle from `out` to `back`, in (0, 2π): 0 and 2π would be spikes, which
+  // bg::is_valid rejects.
+  c.interior_angle = std::atan2(out.x() * back.y() - out.y() * back.x(), out.dot(back));
+  if (c.interior_angle <= 0.0) c.interior_angle += 2.0 * std::numbers::pi;
+  return c;
+}
+
+std::vector<DomainCorner> Domain::reentrant_corners() const {
+  std::vector<DomainCorner> out;
+  for (size_t r = 0; r < rings_.size(); ++r) {
+    for (size_t k = 0; k < rings_[r].size(); ++k) {
+      DomainCorner c = corner(static_cast<Index>(r), static_cast<Index>(k));
+      if (c.interior_angle > std::numbers::pi + 1e-12) out.push_back(c);
+    }
+  }
+  return out;
 }
 
 bool Domain::is_convex() const { return hole_count() == 0 && !first_reentrant_vertex(); }

@@ -35,6 +35,20 @@ struct BoundarySegment {
   Vec2 point(double s) const { return a + s * (b - a); }
 };
 
+/// The corner of Ω at a vertex of one of its rings. Near `point`, Ω is the sector of directions
+/// theta0 + t, 0 < t < interior_angle: `theta0` (radians from +x, in (−π, π]) is the direction of the
+/// edge along which Ω starts when turning counter-clockwise about the vertex, and `interior_angle`
+/// ω ∈ (0, 2π) is measured through Ω (ω > π: re-entrant; ω = π: a collinear vertex). These are the
+/// arguments of CornerSingularBasis(point, theta0, interior_angle). `ring` (0 outer, k + 1 hole k)
+/// and `vertex` index the ring as the caller gave it (Domain::rings()).
+struct DomainCorner {
+  Vec2 point{0.0, 0.0};
+  double theta0 = 0.0;
+  double interior_angle = 0.0;
+  Index ring = 0;
+  Index vertex = 0;
+};
+
 /// A polygonal domain with holes. Immutable after construction; cheap to copy (shared geometry).
 class Domain {
  public:
@@ -59,6 +73,13 @@ class Domain {
   /// Index (into outer()) of the first outer-ring vertex with an interior angle > π, if any.
   /// Corners of holes are not reported (every convex hole corner is re-entrant for Ω).
   std::optional<Index> first_reentrant_vertex() const;
+  /// The corner at vertex `vertex` (0..ring size − 1, caller's order) of ring `ring` (0 outer, k + 1
+  /// hole k); InputError(path, ...) for an index out of range. Either orientation of the rings
+  /// gives the same corner.
+  DomainCorner corner(Index ring, Index vertex, const std::string& path = "corner") const;
+  /// Every re-entrant corner (ω > π + 1e-12): outer ring first, then hole 0, hole 1, ..., each in
+  /// vertex order. Vertices of holes are re-entrant where the hole is convex.
+  std::vector<DomainCorner> reentrant_corners() const;
 
   /// Rings as given (duplicates removed), in the caller's vertex order.
   const std::vector<Vec2>& outer() const { return rings_[0]; }

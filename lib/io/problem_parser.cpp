@@ -4,6 +4,8 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -48,12 +50,31 @@ constexpr Named<DilatationKind> dilatation_kinds[] = {{"spacing", DilatationKind
                                                       {"neighbour", DilatationKind::neighbour}};
 constexpr Named<FeElement> fe_elements[] = {{"p1_triangle", FeElement::p1_triangle},
                                             {"q1_quadrilateral", FeElement::q1_quadrilateral}};
+constexpr Named<ApproximationForm> approximation_forms[] = {{"pum", ApproximationForm::pum},
+                                                            {"hp_cloud", ApproximationForm::hp_cloud}};
+constexpr Named<EnrichmentKind> enrichment_kinds[] = {{"polynomial", EnrichmentKind::polynomial},
+                                                      {"harmonic", EnrichmentKind::harmonic},
+                                                      {"corner_singular", EnrichmentKind::corner_singular}};
+constexpr Named<PolynomialFamily> polynomial_families[] = {{"legendre", PolynomialFamily::legendre},
+                                                           {"monomial", PolynomialFamily::monomial}};
+constexpr Named<NodeRegionKind> region_kinds[] = {{"all", NodeRegionKind::all},
+                                                  {"circle", NodeRegionKind::circle},
+                                                  {"box", NodeRegionKind::box},
+                                                  {"near", NodeRegionKind::near}};
+constexpr Named<DependencyTreatment> dependency_treatments[] = {{"remove", DependencyTreatment::remove},
+                                                                {"perturb", DependencyTreatment::perturb}};
+enum class DependencyDetection { all, local, global, none };
+constexpr Named<DependencyDetection> dependency_detections[] = {{"all", DependencyDetection::all},
+                                                                {"local", DependencyDetection::local},
+                                                                {"global", DependencyDetection::global},
+                                                                {"none", DependencyDetection::none}};
 constexpr Named<PdeKind> pde_kinds[] = {{"poisson", PdeKind::poisson}};
 constexpr Named<AnalyticFieldKind> field_kinds[] = {
     {"polynomial", AnalyticFieldKind::polynomial},
     {"sin_sinh", AnalyticFieldKind::sin_sinh},
     {"exponential", AnalyticFieldKind::exponential},
-    {"linear", AnalyticFieldKind::linear}};
+    {"linear", AnalyticFieldKind::linear},
+    {"corner_singular", AnalyticFieldKind::corner_singular}};
 constexpr Named<BoundaryKind> boundary_kinds[] = {{"dirichlet", BoundaryKind::dirichlet},
                                                   {"neumann", BoundaryKind::neumann}};
 constexpr Named<EssentialMethod> essential_methods[] = {{"nitsche", EssentialMethod::nitsche},
@@ -199,6 +220,18 @@ std::array<Index, 2> read_index_pair(const json& value, const std::string& path,
   return out;
 }
 
+/// A box [[x0, y0], [x1, y1]] with x0 < x1 and y0 < y1.
+Box read_box(const json& value, const std::string& path) {
+  const std::string expected = "expected [[x0, y0], [x1, y1]] with x0 < x1 and y0 < y1";
+  if (!value.is_array() || value.size() != 2) throw InputError(path, expected + got(value));
+  Box box;
+  box.lo = read_point(value[0], path + ".0");
+  box.hi = read_point(value[1], path + ".1");
+  if (!(box.lo.x() < box.hi.x() && box.lo.y() < box.hi.y())) throw InputError(path, expected + got(value));
+  return box;
+}
+
+
 // ---------------------------------------------------------------------------------------------
 // Sections: a JSON object at a path, with per-kind key rules.
 
@@ -295,14 +328,7 @@ DomainSpec parse_domain(const json& value) {
   s.check_keys({{"kind", {}}, {"box", {"rectangle"}}, {"outer", {"polygon"}}, {"holes", {"polygon"}}},
                name_in(domain_kinds, d.kind));
   if (d.kind == DomainKind::rectangle) {
-    if (const json* box = s.get("box")) {
-      const std::string expected = "expected [[x0, y0], [x1, y1]] with x0 < x1 and y0 < y1";
-      if (!box->is_array() || box->size() != 2) throw InputError(s.path("box"), expected + got(*box));
-      d.box.lo = read_point((*box)[0], s.path("box") + ".0");
-      d.box.hi = read_point((*box)[1], s.path("box") + ".1");
-      if (!(d.box.lo.x() < d.box.hi.x() && d.box.lo.y() < d.box.hi.y()))
-        throw InputError(s.path("box"), expected + got(*box));
-    }
+    if (const json* box = s.get("box")) d.box = read_box(*box, s.path("box"));
   } else {
     const json* outer = s.get("outer");
     if (!outer) throw InputError(s.path("outer"), "required for kind \"polygon\": a list of >= 3 points");
@@ -429,7 +455,52 @@ PdeSpec parse_pde(const json& value) {
   return p;
 }
 
-AnalyticFieldParams parse_exact(const json& value) {
+/// A point of the domain: [x, y], "reentrant" (the first re-entrant corner) or "vertex:K" (outer-ring
+/// vertex K). Named points also give their corner (edge direction and interior angle).
+std::optional<DomainCorner> read_domain_point(const json& value, const std::string& path, const Domain& domain,
+                                              Vec2& point) {
+  if (!value.is_string()) {
+    point = read_point(value, path);
+    return std::nullopt;
+  }
+  const std::string& name = value.get_ref<const std::string&>();
+  if (name == "reentrant") {
+    const auto corners = domain.reentrant_corners();
+    if (corners.empty())
+      throw InputError(path, "\"reentrant\": the domain has no re-entrant corner; give a point [x, y] or \"vertex:K\"");
+    point = corners.front().point;
+    return corners.front();
+  }
+  if (name.rfind("vertex:", 0) == 0) {
+    const std::string index = name.substr(7);
+    const Index n = static_cast<Index>(domain.outer().size());
+    Index k = -1;
+    if (!index.empty() && index.find_first_not_of("0123456789") == std::string::npos && index.size() < 10)
+      k = std::stoll(index);
+    if (k < 0 || k >= n)
+      throw InputError(path, "expected \"vertex:K\" with K in 0.." + std::to_string(n - 1) + got(value));
+    const DomainCorner c = domain.corner(0, k, path);
+    point = c.point;
+    return c;
+  }
+  throw InputError(path, "expected a point [x, y], \"reentrant\" or \"vertex:K\"" + got(value));
+}
+
+/// "corner" (a domain point, default "reentrant"), "theta0" and "interior_angle" of a corner
+/// function: a named corner gives the edge direction and angle, the keys override them.
+void read_corner(const Section& s, const Domain& domain, Vec2& corner, double& theta0, double& interior_angle) {
+  const json* point = s.get("corner");
+  if (const auto c = read_domain_point(point ? *point : json("reentrant"), s.path("corner"), domain, corner)) {
+    theta0 = c->theta0;
+    interior_angle = c->interior_angle;
+  }
+  if (const json* v = s.get("theta0")) theta0 = read_finite(*v, s.path("theta0"));
+  if (const json* v = s.get("interior_angle"))
+    interior_angle = read_number(*v, s.path("interior_angle"), "in (0, 2π]",
+                                 [](double w) { return w > 0.0 && w <= 2.0 * std::numbers::pi + 1e-12; });
+}
+
+AnalyticFieldParams parse_exact(const json& value, const Domain& domain) {
   const Section s(value, "exact");
   AnalyticFieldParams e;
   e.kind = s.kind("kind", field_kinds, e.kind);
@@ -439,8 +510,12 @@ AnalyticFieldParams parse_exact(const json& value) {
                 {"centre", {"exponential"}},
                 {"c0", {"linear"}},
                 {"c1", {"linear"}},
-                {"c2", {"linear"}}},
+                {"c2", {"linear"}},
+                {"corner", {"corner_singular"}},
+                {"theta0", {"corner_singular"}},
+                {"interior_angle", {"corner_singular"}}},
                name_in(field_kinds, e.kind));
+  if (e.kind == AnalyticFieldKind::corner_singular) read_corner(s, domain, e.corner, e.theta0, e.interior_angle);
   if (const json* v = s.get("degree")) e.degree = read_int(*v, s.path("degree"), 0, 10);
   if (const json* v = s.get("a")) e.a = read_positive(*v, s.path("a"));
   if (const json* v = s.get("centre")) e.centre = read_point(*v, s.path("centre"));
@@ -476,11 +551,104 @@ std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain
   return out;
 }
 
-EssentialOptions parse_essential(const json& value, PuKind pu, int order) {
+NodeRegionSpec parse_region(const json& value, const std::string& path, const Domain& domain) {
+  const Section s(value, path);
+  NodeRegionSpec r;
+  r.kind = s.kind("kind", region_kinds, r.kind);
+  s.check_keys({{"kind", {}}, {"centre", {"circle"}}, {"radius", {"circle", "near"}}, {"box", {"box"}}, {"point", {"near"}}},
+               name_in(region_kinds, r.kind));
+  switch (r.kind) {
+    case NodeRegionKind::all: break;
+    case NodeRegionKind::circle: {
+      const json* centre = s.get("centre");
+      const json* radius = s.get("radius");
+      if (!centre || !radius) throw InputError(s.path(centre ? "radius" : "centre"), "required for kind \"circle\"");
+      r.centre = read_point(*centre, s.path("centre"));
+      r.radius = read_positive(*radius, s.path("radius"));
+      break;
+    }
+    case NodeRegionKind::box: {
+      const json* box = s.get("box");
+      if (!box) throw InputError(s.path("box"), "required for kind \"box\": [[x0, y0], [x1, y1]]");
+      r.box = read_box(*box, s.path("box"));
+      break;
+    }
+    case NodeRegionKind::near: {
+      const json* point = s.get("point");
+      read_domain_point(point ? *point : json("reentrant"), s.path("point"), domain, r.point);
+      if (const json* v = s.get("radius"))
+        r.radius = read_number(*v, s.path("radius"), ">= 0", [](double x) { return x >= 0.0; });
+      break;
+    }
+  }
+  return r;
+}
+
+EnrichmentSpec parse_enrichment_function(const json& value, const std::string& path, const Domain& domain) {
+  if (!value.is_object()) throw InputError(path, "expected an object {\"kind\": ..., \"where\": ...}" + got(value));
+  const Section s(value, path);
+  EnrichmentSpec e;
+  Enrichment& f = e.functions;
+  f.kind = s.kind("kind", enrichment_kinds, f.kind);
+  s.check_keys({{"kind", {}},
+                {"degree", {"polynomial", "harmonic"}},
+                {"family", {"polynomial"}},
+                {"corner", {"corner_singular"}},
+                {"theta0", {"corner_singular"}},
+                {"interior_angle", {"corner_singular"}},
+                {"where", {}}},
+               name_in(enrichment_kinds, f.kind));
+  if (const json* v = s.get("degree")) f.degree = read_int(*v, s.path("degree"), 1, 10);
+  if (const json* v = s.get("family")) f.family = read_enum(*v, s.path("family"), polynomial_families);
+  if (f.kind == EnrichmentKind::corner_singular) read_corner(s, domain, f.corner, f.theta0, f.interior_angle);
+  const json* where = s.get("where");
+  e.where = parse_region(where ? *where : json(), s.path("where"), domain);
+  return e;
+}
+
+DependencyHandling parse_dependencies(const json& value, const std::string& path) {
+  const Section s(value, path);
+  DependencyHandling d;
+  d.treatment = s.kind("treatment", dependency_treatments, d.treatment);
+  s.check_keys({{"detect", {}}, {"tolerance", {}}, {"treatment", {}}, {"epsilon", {"perturb"}}, {"max_iterations", {"perturb"}}},
+               name_in(dependency_treatments, d.treatment), "treatment");
+  const DependencyDetection detect = s.kind("detect", dependency_detections, DependencyDetection::all);
+  d.options.local = detect == DependencyDetection::all || detect == DependencyDetection::local;
+  d.options.global = detect == DependencyDetection::all || detect == DependencyDetection::global;
+  if (const json* v = s.get("tolerance"))
+    d.options.tolerance = read_number(*v, s.path("tolerance"), "in (0, 1)", [](double t) { return t > 0.0 && t < 1.0; });
+  if (const json* v = s.get("epsilon"))
+    d.perturbation.epsilon = read_number(*v, s.path("epsilon"), "in (0, 1)", [](double t) { return t > 0.0 && t < 1.0; });
+  if (const json* v = s.get("max_iterations")) d.perturbation.max_iterations = read_int(*v, s.path("max_iterations"), 1, 10'000);
+  return d;
+}
+
+EnrichmentSectionSpec parse_enrichment(const json& value, const Domain& domain) {
+  const Section s(value, "enrichment");
+  s.check_keys({{"form", {}}, {"functions", {}}, {"dependencies", {}}});
+  EnrichmentSectionSpec e;
+  e.form = s.kind("form", approximation_forms, e.form);
+  if (const json* v = s.get("functions")) {
+    if (!v->is_array())
+      throw InputError(s.path("functions"), "expected a list of {\"kind\": ..., \"where\": ...}" + got(*v));
+    for (size_t k = 0; k < v->size(); ++k)
+      e.functions.push_back(parse_enrichment_function((*v)[k], s.path("functions") + "." + std::to_string(k), domain));
+  }
+  const json* dependencies = s.get("dependencies");
+  e.dependencies = parse_dependencies(dependencies ? *dependencies : json(), s.path("dependencies"));
+  return e;
+}
+
+EssentialOptions parse_essential(const json& value, PuKind pu, int order, const EnrichmentSectionSpec& enrichment) {
   const Section s(value, "essential");
   EssentialOptions e;
-  e.nitsche_beta = default_nitsche_beta(order);  // resolved here, so the echo shows the value used
-  const EssentialMethod fallback = is_interpolating(pu) ? EssentialMethod::direct : EssentialMethod::nitsche;
+  const int degree = enrichment_needs(enrichment).first;
+  // Resolved here, so the echo shows the value used. An enriched space has traces of degree
+  // order + p: the inverse trace inequality constant, and with it the coercivity bound, grows
+  // like the square of the degree (Warburton & Hesthaven 2003).
+  e.nitsche_beta = default_nitsche_beta(order) * std::max(1.0, 0.25 * (degree + 1) * (degree + 1));
+  const bool enriched = !enrichment.functions.empty();
+  const EssentialMethod fallback = is_interpolating(pu) && !enriched ? EssentialMethod::direct : EssentialMethod::nitsche;
   e.method = s.kind("method", essential_methods, fallback);
   s.check_keys({{"method", {}}, {"beta", {"nitsche"}}, {"penalty", {"penalty"}}},
                name_in(essential_methods, e.method), "method");
@@ -488,18 +656,26 @@ EssentialOptions parse_essential(const json& value, PuKind pu, int order) {
     throw InputError(s.path("method"),
                      "\"direct\" imposition needs an interpolating PU (fe_hats, sibson, laplace); pu.kind is \"" +
                          std::string(name_in(pu_kinds, pu)) + "\": use nitsche, penalty or lagrange");
+  if (e.method == EssentialMethod::direct && enriched)
+    throw InputError(s.path("method"), "\"direct\" imposition sets nodal values, which an enriched space does not "
+                                       "have (its enrichment functions do not vanish on the boundary): use nitsche, "
+                                       "penalty or lagrange");
   if (const json* v = s.get("beta")) e.nitsche_beta = read_positive(*v, s.path("beta"));
   if (const json* v = s.get("penalty")) e.penalty = read_positive(*v, s.path("penalty"));
   return e;
 }
 
-IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const NodesSpec& nodes,
-                                     const Box& box) {
+
+IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const NodesSpec& nodes, const Domain& domain,
+                                     const EnrichmentSectionSpec& enrichment, const AnalyticFieldParams& exact) {
+  const Box box = domain.bounding_box();
   const Section s(value, "integration");
-  s.check_keys({{"scheme", {}}, {"cells", {}}, {"degree", {}}, {"boundary_degree", {}}});
+  s.check_keys({{"scheme", {}}, {"cells", {}}, {"degree", {}}, {"boundary_degree", {}}, {"singular_points", {}},
+                {"singular_levels", {}}});
   Index node_count = 0;
   if (nodes.kind == NodesKind::halton) node_count = nodes.count + 4 * nodes.boundary_per_edge;
-  IntegrationOptions o = default_integration(pu, node_intervals(nodes, box, node_count));
+  const auto [enrichment_degree, singular] = enrichment_needs(enrichment);
+  IntegrationOptions o = default_integration(pu, node_intervals(nodes, box, node_count), enrichment_degree, singular);
   if (nodes.kind == NodesKind::csv) o.cells_x = o.cells_y = 0;  // the runner sizes these
   o.scheme = s.kind("scheme", integration_schemes, o.scheme);
   if (o.scheme == IntegrationScheme::stabilized_nodal && pu.kind != PuKind::sibson && pu.kind != PuKind::laplace)
@@ -518,6 +694,31 @@ IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const 
   o.boundary_degree = o.degree;
   if (const json* v = s.get("boundary_degree"))
     o.boundary_degree = read_int(*v, s.path("boundary_degree"), 1, 30);
+  // Graded cells towards the points where the solution or an enrichment function is singular
+  // (their gradients are unbounded there): the corners of corner functions and of the exact field.
+  if (const json* v = s.get("singular_points")) {
+    if (!v->is_array())
+      throw InputError(s.path("singular_points"), "expected a list of points [x, y], \"reentrant\" or \"vertex:K\"" + got(*v));
+    for (size_t k = 0; k < v->size(); ++k) {
+      Vec2 x;
+      read_domain_point((*v)[k], s.path("singular_points") + "." + std::to_string(k), domain, x);
+      o.singular_points.push_back(x);
+    }
+  } else {
+    for (const EnrichmentSpec& e : enrichment.functions)
+      if (e.functions.kind == EnrichmentKind::corner_singular) o.singular_points.push_back(e.functions.corner);
+    if (exact.kind == AnalyticFieldKind::corner_singular) o.singular_points.push_back(exact.corner);
+    std::sort(o.singular_points.begin(), o.singular_points.end(),
+              [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+    o.singular_points.erase(std::unique(o.singular_points.begin(), o.singular_points.end()), o.singular_points.end());
+  }
+  // Default depth: innermost cells of size ≈ h² (h the cell size relative to the box), enough
+  // for r^{2λ−2} integrands with λ ≥ 1/2 (measured on the L-shape, docs/results-enrichment.md).
+  if (!o.singular_points.empty() && o.cells_x > 0) {
+    const double cells = static_cast<double>(std::max(o.cells_x, o.cells_y));
+    o.singular_levels = std::clamp(static_cast<int>(std::ceil(std::log2(cells))), 2, 12);
+  }
+  if (const json* v = s.get("singular_levels")) o.singular_levels = read_int(*v, s.path("singular_levels"), 0, 30);
   return o;
 }
 
@@ -567,6 +768,7 @@ ProblemSpec parse_problem(const json& problem) {
                   {"domain", {}},
                   {"nodes", {}},
                   {"pu", {}},
+                  {"enrichment", {}},
                   {"pde", {}},
                   {"exact", {}},
                   {"boundary", {}},
@@ -587,12 +789,18 @@ ProblemSpec parse_problem(const json& problem) {
                                     std::string(name_in(domain_kinds, spec.domain.kind)) +
                                     "\" and nodes.kind \"" +
                                     std::string(name_in(nodes_kinds, spec.nodes.kind)) + "\"");
+  spec.enrichment = parse_enrichment(member(problem, "enrichment"), domain);
   spec.pde = parse_pde(member(problem, "pde"));
-  spec.exact = parse_exact(member(problem, "exact"));
+  spec.exact = parse_exact(member(problem, "exact"), domain);
   spec.boundary = parse_boundary(member(problem, "boundary"), domain);
-  spec.essential = parse_essential(member(problem, "essential"), spec.pu.kind, spec.pu.order);
+  spec.essential = parse_essential(member(problem, "essential"), spec.pu.kind, spec.pu.order, spec.enrichment);
+  if (spec.enrichment.dependencies.treatment == DependencyTreatment::perturb &&
+      spec.essential.method == EssentialMethod::lagrange)
+    throw InputError("enrichment.dependencies.treatment",
+                     "\"perturb\" needs a positive semi-definite system, and Lagrange multipliers make it "
+                     "indefinite: use essential.method nitsche or penalty, or treatment \"remove\"");
   spec.integration =
-      parse_integration(member(problem, "integration"), spec.pu, spec.nodes, bounding_box(spec.domain));
+      parse_integration(member(problem, "integration"), spec.pu, spec.nodes, domain, spec.enrichment, spec.exact);
   spec.solver = parse_solver(member(problem, "solver"));
   spec.output = parse_output(member(problem, "output"));
   return spec;
@@ -650,6 +858,40 @@ json to_json(const ProblemSpec& spec) {
   }
   if (spec.pu.kind == PuKind::fe_hats) pu["element"] = name_in(fe_elements, spec.pu.element);
 
+  json& enrichment = j["enrichment"];
+  enrichment["form"] = name_in(approximation_forms, spec.enrichment.form);
+  enrichment["functions"] = json::array();
+  for (const EnrichmentSpec& e : spec.enrichment.functions) {
+    const Enrichment& f = e.functions;
+    json entry = {{"kind", name_in(enrichment_kinds, f.kind)}};
+    if (f.kind == EnrichmentKind::polynomial) entry["family"] = name_in(polynomial_families, f.family);
+    if (f.kind != EnrichmentKind::corner_singular) entry["degree"] = f.degree;
+    else entry.update({{"corner", point_json(f.corner)}, {"theta0", f.theta0}, {"interior_angle", f.interior_angle}});
+    json& where = entry["where"];
+    where["kind"] = name_in(region_kinds, e.where.kind);
+    switch (e.where.kind) {
+      case NodeRegionKind::all: break;
+      case NodeRegionKind::circle: where.update({{"centre", point_json(e.where.centre)}, {"radius", e.where.radius}}); break;
+      case NodeRegionKind::box:
+        where["box"] = json::array({point_json(e.where.box.lo), point_json(e.where.box.hi)});
+        break;
+      case NodeRegionKind::near: where.update({{"point", point_json(e.where.point)}, {"radius", e.where.radius}}); break;
+    }
+    enrichment["functions"].push_back(entry);
+  }
+  const DependencyHandling& d = spec.enrichment.dependencies;
+  json& dependencies = enrichment["dependencies"];
+  dependencies["detect"] = name_in(dependency_detections, d.options.local && d.options.global ? DependencyDetection::all
+                                                          : d.options.local                    ? DependencyDetection::local
+                                                          : d.options.global                   ? DependencyDetection::global
+                                                                                               : DependencyDetection::none);
+  dependencies["tolerance"] = d.options.tolerance;
+  dependencies["treatment"] = name_in(dependency_treatments, d.treatment);
+  if (d.treatment == DependencyTreatment::perturb) {
+    dependencies["epsilon"] = d.perturbation.epsilon;
+    dependencies["max_iterations"] = d.perturbation.max_iterations;
+  }
+
   j["pde"] = {{"kind", name_in(pde_kinds, spec.pde.kind)}};
 
   json& exact = j["exact"];
@@ -664,6 +906,11 @@ json to_json(const ProblemSpec& spec) {
       exact["c0"] = spec.exact.c0;
       exact["c1"] = spec.exact.c1;
       exact["c2"] = spec.exact.c2;
+      break;
+    case AnalyticFieldKind::corner_singular:
+      exact["corner"] = point_json(spec.exact.corner);
+      exact["theta0"] = spec.exact.theta0;
+      exact["interior_angle"] = spec.exact.interior_angle;
       break;
     case AnalyticFieldKind::sin_sinh: break;
   }
@@ -683,6 +930,10 @@ json to_json(const ProblemSpec& spec) {
   integration["scheme"] = name_in(integration_schemes, spec.integration.scheme);
   integration["degree"] = spec.integration.degree;
   integration["boundary_degree"] = spec.integration.boundary_degree;
+  if (!spec.integration.singular_points.empty()) {
+    integration["singular_points"] = ring_json(spec.integration.singular_points);
+    integration["singular_levels"] = spec.integration.singular_levels;
+  }
 
   json& solver = j["solver"];
   solver["kind"] = name_in(solver_kinds, spec.solver.kind);

@@ -35,7 +35,8 @@ std::array<Index, 2> node_intervals(const NodesSpec& nodes, const Box& box, Inde
   return {intervals(std::sqrt(count * aspect)), intervals(std::sqrt(count / aspect))};
 }
 
-IntegrationOptions default_integration(const PuSpec& pu, const std::array<Index, 2>& intervals) {
+IntegrationOptions default_integration(const PuSpec& pu, const std::array<Index, 2>& intervals,
+                                       int enrichment_degree, bool singular_enrichment) {
   IntegrationOptions options;
   options.cells_x = std::max<Index>(1, intervals[0]);
   options.cells_y = std::max<Index>(1, intervals[1]);
@@ -63,8 +64,20 @@ IntegrationOptions default_integration(const PuSpec& pu, const std::array<Index,
       options.scheme = IntegrationScheme::stabilized_nodal;
       break;
   }
+  options.degree += 2 * enrichment_degree + (singular_enrichment ? 4 : 0);
+  options.degree = std::min(options.degree, 30);
   options.boundary_degree = options.degree;
   return options;
+}
+
+std::pair<int, bool> enrichment_needs(const EnrichmentSectionSpec& enrichment) {
+  int degree = 0;
+  bool singular = false;
+  for (const EnrichmentSpec& e : enrichment.functions) {
+    if (e.functions.kind == EnrichmentKind::corner_singular) singular = true;
+    else degree = std::max(degree, e.functions.degree);
+  }
+  return {degree, singular};
 }
 
 Box bounding_box(const DomainSpec& domain) {

@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "assembly/boundary_conditions.hpp"
+#include "assembly/dependency_handling.hpp"
 #include "core/types.hpp"
+#include "enrichment/enrichment_plan.hpp"
 #include "geometry/supports.hpp"
 #include "post/analytic_field.hpp"
 #include "pu/fe_element.hpp"
@@ -78,6 +80,35 @@ struct BoundarySpec {
   BoundaryKind kind = BoundaryKind::dirichlet;
 };
 
+/// Which nodes an enrichment goes to (enrichment/node_selection.hpp). Points named after the domain
+/// ("reentrant", "vertex:K") are resolved by the parser, so `point` is always a position.
+enum class NodeRegionKind {
+  all,     ///< every node
+  circle,  ///< |x_i − centre| ≤ radius
+  box,     ///< x_i in the closed box
+  near,    ///< nodes whose support contains `point`, and every node with |x_i − point| ≤ radius
+};
+
+struct NodeRegionSpec {
+  NodeRegionKind kind = NodeRegionKind::all;
+  Vec2 centre{0.0, 0.0};  ///< circle
+  double radius = 0.0;    ///< circle (> 0); near (≥ 0, 0: the support rule alone)
+  Box box;                ///< box
+  Vec2 point{0.0, 0.0};   ///< near
+};
+
+/// One entry of enrichment.functions: the functions (nodes still empty) and where they go.
+struct EnrichmentSpec {
+  Enrichment functions;
+  NodeRegionSpec where;
+};
+
+/// The "enrichment" section: empty `functions` is the plain PU.
+struct EnrichmentSectionSpec {
+  ApproximationForm form = ApproximationForm::pum;
+  std::vector<EnrichmentSpec> functions;
+  DependencyHandling dependencies;
+};
 
 struct OutputSpec {
   bool vtu = true;
@@ -90,6 +121,7 @@ struct ProblemSpec {
   DomainSpec domain;
   NodesSpec nodes;
   PuSpec pu;
+  EnrichmentSectionSpec enrichment;
   PdeSpec pde;
   AnalyticFieldParams exact;
   std::vector<BoundarySpec> boundary{BoundarySpec{}};
@@ -117,7 +149,14 @@ std::array<Index, 2> node_intervals(const NodesSpec& nodes, const Box& box, Inde
 /// Default integration, sized to the PU: cells = node intervals per direction; degree
 /// 4, 4, 10, 14 for shepard/mls of order 0..3, 2 for fe_hats P1, 3 for Q1, 4 for sibson/laplace;
 /// boundary_degree = degree; scheme stabilized_nodal for sibson/laplace, background_cells otherwise.
-IntegrationOptions default_integration(const PuSpec& pu, const std::array<Index, 2>& intervals);
+/// The largest polynomial/harmonic degree any entry of the section asks for (0: none) and whether
+/// it has a singular (corner) function: what sizes the default integration rule and Nitsche β.
+std::pair<int, bool> enrichment_needs(const EnrichmentSectionSpec& enrichment);
+
+/// With enrichment of polynomial degree p (max over nodes, 0 without), the degree grows by 2p: the
+/// integrands are products of two enriched functions. A corner (singular) enrichment adds 4.
+IntegrationOptions default_integration(const PuSpec& pu, const std::array<Index, 2>& intervals,
+                                       int enrichment_degree = 0, bool singular_enrichment = false);
 
 /// The bounding box of the domain (the box itself for rectangles).
 Box bounding_box(const DomainSpec& domain);

@@ -4,11 +4,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
 #include <sstream>
 
 #include "core/errors.hpp"
 #include "io/problem_parser.hpp"
 #include "io/vtu_writer.hpp"
+#include "enrichment/node_selection.hpp"
 #include "pu/fe_hats.hpp"
 #include "pu/moving_least_squares.hpp"
 #include "pu/natural_neighbour.hpp"
@@ -67,6 +69,47 @@ std::shared_ptr<const PartitionOfUnity> make_pu(const ProblemSpec& spec, const D
   return std::make_shared<MovingLeastSquares>(std::move(supports), pu.weight, pu.order);
 }
 
+std::vector<Index> select_nodes(const PartitionOfUnity& pu, const NodeRegionSpec& where) {
+  switch (where.kind) {
+    case NodeRegionKind::all: {
+      std::vector<Index> all(static_cast<std::size_t>(pu.node_count()));
+      std::iota(all.begin(), all.end(), Index{0});
+      return all;
+    }
+    case NodeRegionKind::circle: return nodes_inside_circle(pu, where.centre, where.radius);
+    case NodeRegionKind::box: return nodes_inside_box(pu, where.box);
+    case NodeRegionKind::near: {
+      std::vector<Index> nodes = nodes_whose_support_contains(pu, where.point);
+      const std::vector<Index> inside = nodes_inside_circle(pu, where.point, where.radius);
+      nodes.insert(nodes.end(), inside.begin(), inside.end());
+      std::sort(nodes.begin(), nodes.end());
+      nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+      return nodes;
+    }
+  }
+  return {};
+}
+
+/// The space: the PU alone, or the PU times the per-node bases of the enrichment section.
+std::shared_ptr<ApproximationSpace> make_space(const ProblemSpec& spec, std::shared_ptr<const PartitionOfUnity> pu,
+                                               BuiltProblem& built) {
+  if (spec.enrichment.functions.empty()) return std::make_shared<ApproximationSpace>(pu);
+  std::vector<Enrichment> enrichments;
+  for (std::size_t k = 0; k < spec.enrichment.functions.size(); ++k) {
+    const EnrichmentSpec& e = spec.enrichment.functions[k];
+    enrichments.push_back(e.functions);
+    enrichments.back().nodes = select_nodes(*pu, e.where);
+    if (enrichments.back().nodes.empty())
+      built.warnings.push_back("enrichment.functions." + std::to_string(k) +
+                               ".where selects no node: that enrichment has no effect");
+  }
+  auto space = std::make_shared<ApproximationSpace>(
+      pu, build_node_bases(pu->node_count(), enrichments, spec.enrichment.form, pu->consistency_order()));
+  for (Index i = 0; i < space->node_count(); ++i) built.enriched_nodes += space->node_dof_count(i) > 1 ? 1 : 0;
+  built.enrichment_degree = max_enrichment_degree(pu->node_count(), enrichments);
+  return space;
+}
+
 std::vector<QuadratureCell> fe_cells(const FiniteElementHats& fe, int degree) {
   std::vector<std::array<Vec2, 3>> triangles;
   std::vector<std::array<Vec2, 4>> quads;
@@ -90,13 +133,15 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
   const std::array<Index, 2> intervals = node_intervals(spec.nodes, p.domain.bounding_box(), nodes.size());
   IntegrationOptions integration = spec.integration;
   if (integration.cells_x == 0 || integration.degree == 0) {
-    const IntegrationOptions d = default_integration(spec.pu, intervals);
+    const auto [enrichment_degree, singular] = enrichment_needs(spec.enrichment);
+    const IntegrationOptions d = default_integration(spec.pu, intervals, enrichment_degree, singular);
     if (integration.cells_x == 0) integration.cells_x = d.cells_x, integration.cells_y = d.cells_y;
     if (integration.degree == 0) integration.degree = d.degree;
     if (integration.boundary_degree == 0) integration.boundary_degree = d.boundary_degree;
   }
   const auto pu = make_pu(spec, p.domain, std::move(nodes), intervals);
-  p.space = std::make_shared<ApproximationSpace>(pu);
+  p.space = make_space(spec, pu, built);
+  p.dependencies = spec.enrichment.dependencies;
   p.exact = spec.exact;
   for (std::size_t k = 0; k < spec.boundary.size(); ++k) {
     const auto segments = p.domain.boundary_part(spec.boundary[k].part, "boundary." + std::to_string(k) + ".part");
@@ -149,7 +194,31 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir) 
   r["condition"] = s.condition ? nlohmann::json(*s.condition) : nlohmann::json(nullptr);
   r["condition_method"] = s.condition_method;
   if (s.nitsche_beta > 0) r["nitsche_beta"] = s.nitsche_beta;
-  r["warnings"] = s.warnings;
+  std::vector<std::string> warnings = built.warnings;
+  warnings.insert(warnings.end(), s.warnings.begin(), s.warnings.end());
+  r["warnings"] = warnings;
+  r["enriched_nodes"] = built.enriched_nodes;
+  r["enrichment_degree"] = built.enrichment_degree;
+  r["coefficient_ratio"] = s.coefficient_ratio;
+  if (s.dependencies.functions > 0) {
+    nlohmann::json functions = nlohmann::json::array();
+    for (const DependentFunction& d : s.dependencies.dependent)
+      functions.push_back({{"node", d.node},
+                           {"basis_index", d.basis_index},
+                           {"dof", d.dof},
+                           {"found_by", d.found_by == DependencyCheck::local ? "local" : "global"},
+                           {"residual", d.residual}});
+    r["dependencies"] = {{"dependent", s.dependencies.dependent.size()},
+                         {"local", s.dependencies.local_count()},
+                         {"global", s.dependencies.global_count()},
+                         {"removed", s.removed_dofs},
+                         {"tolerance", s.dependencies.tolerance},
+                         {"functions", functions}};
+  }
+  if (s.perturbed)
+    r["perturbation"] = {{"iterations", s.perturbed->iterations},
+                         {"epsilon", s.perturbed->epsilon},
+                         {"energy_ratio", s.perturbed->energy_ratio}};
   r["solver"] = {{"name", s.solve.solver},           {"unknowns", s.solve.unknowns},
                  {"matrix_nonzeros", s.solve.matrix_nonzeros}, {"factor_nonzeros", s.solve.factor_nonzeros},
                  {"fill_ratio", s.solve.fill_ratio}, {"rank", s.solve.rank},
@@ -164,7 +233,7 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir) 
   }
   nlohmann::json t = {{"setup", built.setup_seconds}};
   for (const auto& [stage, seconds] : s.timings.all()) t[stage] = seconds;
-  for (const char* stage : {"pu_eval", "assembly", "solve", "condition", "post"})
+  for (const char* stage : {"pu_eval", "assembly", "dependencies", "solve", "condition", "post"})
     if (!t.contains(stage)) t[stage] = 0.0;
   t["total"] = total.seconds();
   r["timings"] = t;

@@ -15,7 +15,10 @@ namespace pum {
 struct BuiltProblem {
   PoissonProblem problem;
   Index nodes = 0;
+  Index enriched_nodes = 0;  ///< nodes carrying more than their PU function
+  int enrichment_degree = 0;  ///< the largest polynomial/harmonic degree of a node (0: none)
   double setup_seconds = 0.0;
+  std::vector<std::string> warnings;  ///< e.g. an enrichment whose region holds no node
 };
 
 /// Nodes, PU, space and integration rules for a spec. Throws InputError for inconsistent input

@@ -111,7 +111,11 @@ std::string shell_quote(const std::string& text) {
 bool fitted_rate(StudyAxis axis, const std::vector<double>& x, const std::vector<double>& y, double& rate) {
   if (x.size() < 2) return false;
   try {
-    rate = axis == StudyAxis::dofs ? fit_dof_rate(x, y, 2).rate_h : fit_rate(x, y);
+    switch (axis) {
+      case StudyAxis::dofs: rate = fit_dof_rate(x, y, 2).rate_h; break;
+      case StudyAxis::h: rate = fit_rate(x, y); break;
+      case StudyAxis::sqrt_dofs: rate = fit_exponential_rate(x, y); break;
+    }
   } catch (const InputError&) {
     return false;
   }
@@ -120,7 +124,14 @@ bool fitted_rate(StudyAxis axis, const std::vector<double>& x, const std::vector
 
 }  // namespace
 
-std::string_view spec_name(StudyAxis axis) { return axis == StudyAxis::dofs ? "dofs" : "h"; }
+std::string_view spec_name(StudyAxis axis) {
+  switch (axis) {
+    case StudyAxis::dofs: return "dofs";
+    case StudyAxis::h: return "h";
+    case StudyAxis::sqrt_dofs: return "sqrt_dofs";
+  }
+  return "?";
+}
 
 std::string_view spec_name(ErrorNorm norm) {
   switch (norm) {
@@ -204,8 +215,10 @@ StudySpec parse_study(const json& study, const std::string& base_dir) {
       spec.x = StudyAxis::dofs;
     else if (*it == "h")
       spec.x = StudyAxis::h;
+    else if (*it == "sqrt_dofs")
+      spec.x = StudyAxis::sqrt_dofs;
     else
-      throw InputError("x", "expected \"dofs\" or \"h\"" + got(*it));
+      throw InputError("x", "expected \"dofs\", \"h\" or \"sqrt_dofs\"" + got(*it));
   }
 
   if (const auto it = study.find("norms"); it != study.end()) {
@@ -344,7 +357,7 @@ std::vector<SeriesRate> fit_rates(const StudyResult& result) {
       std::vector<double> x, y;
       for (const StudyRunResult& r : result.runs) {
         if (r.run.series != static_cast<Index>(s) || r.failed) continue;
-        const double abscissa = result.x == StudyAxis::dofs ? r.result.at("dofs").get<double>() : r.h;
+        const double abscissa = result.x == StudyAxis::h ? r.h : r.result.at("dofs").get<double>();
         const double error = r.result.at("errors").at(std::string(spec_name(norm))).get<double>();
         if (abscissa > 0.0 && error > 0.0 && std::isfinite(error)) {
           x.push_back(abscissa);
@@ -378,7 +391,7 @@ void write_study_outputs(const StudyResult& result, const std::string& out_dir, 
   {
     std::ofstream csv = open("results.csv");
     csv << "series,label,step,status,nodes,dofs,nonzeros,h,l2,h1,energy,condition,"
-           "setup,pu_eval,assembly,solve,post,total\n";
+           "setup,pu_eval,assembly,solve,post,total,degree,dependent,coefficient_ratio\n";
     const auto number = [](const json* v) {
       if (!v || !v->is_number()) return std::string();
       if (v->is_number_integer()) return v->dump();
@@ -388,7 +401,7 @@ void write_study_outputs(const StudyResult& result, const std::string& out_dir, 
       csv << r.run.series << "," << csv_field(r.run.label) << "," << r.run.step << ","
           << (r.failed ? "failed" : "ok");
       if (r.failed) {
-        csv << std::string(14, ',') << "\n";
+        csv << std::string(17, ',') << "\n";
         continue;
       }
       const json& j = r.result;
@@ -396,7 +409,7 @@ void write_study_outputs(const StudyResult& result, const std::string& out_dir, 
           << number(find_json_path(j, "nonzeros")) << "," << format("%.12g", r.h);
       for (const char* n : {"errors.l2", "errors.h1", "errors.energy", "condition", "timings.setup",
                             "timings.pu_eval", "timings.assembly", "timings.solve", "timings.post",
-                            "timings.total"})
+                            "timings.total", "enrichment_degree", "dependencies.dependent", "coefficient_ratio"})
         csv << "," << number(find_json_path(j, n));
       csv << "\n";
     }
@@ -407,9 +420,10 @@ void write_study_outputs(const StudyResult& result, const std::string& out_dir, 
   {
     std::ofstream md = open("rates.md");
     md << "# " << (result.description.empty() ? "Convergence study" : result.description) << "\n\n";
-    md << (result.x == StudyAxis::dofs
-               ? "Rates in h: −2 × the least-squares slope of log(error) against log(DOFs)"
-               : "Rates in h: the least-squares slope of log(error) against log(h)")
+    md << (result.x == StudyAxis::dofs ? "Rates in h: −2 × the least-squares slope of log(error) against log(DOFs)"
+           : result.x == StudyAxis::h
+               ? "Rates in h: the least-squares slope of log(error) against log(h)"
+               : "Exponential rates b of error ≈ C·exp(−b·√DOFs): −the least-squares slope of ln(error) against √DOFs")
        << ", over all steps and over the last two.\n\n| series |";
     for (ErrorNorm norm : result.norms) md << " " << norm_title(norm) << " (all) | " << norm_title(norm) << " (last two) |";
     md << "\n|---|";

@@ -19,6 +19,7 @@ namespace pum {
 enum class StudyAxis {
   dofs,  ///< error against DOFs; rates are reported in h: rate = −2 · slope (2D)
   h,     ///< error against h; rate = slope. h is result["h"] if present, else √(area / nodes)
+  sqrt_dofs,  ///< error against √DOFs, semilog; rate = b of error ~ C exp(−b √DOFs) (p-refinement)
 };
 
 enum class ErrorNorm { l2, h1, energy };

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "enrichment/corner_singular_basis.hpp"
 
 namespace pum {
 
@@ -68,6 +69,20 @@ FieldValue exponential(double a, const Vec2& centre, const Vec2& x) {
   return f;
 }
 
+// The same function as the enrichment, so that an enriched space can reproduce the exact solution
+// to round-off (one formula, one θ branch).
+FieldValue corner_singular(const AnalyticFieldParams& p, const Vec2& x) {
+  const CornerSingularBasis g(p.corner, p.theta0, p.interior_angle, /*include_constant=*/false);
+  // Fixed size 1: reused without reallocation; thread_local because evaluate may run concurrently.
+  thread_local BasisEvaluation e;
+  g.evaluate(x, p.corner, 1.0, Derivatives::hessians, e);
+  FieldValue f;
+  f.value = e.values[0];
+  f.gradient = e.gradients.row(0).transpose();
+  f.hessian = e.hessians.row(0).transpose();
+  return f;
+}
+
 void require_finite(double v, const std::string& path) {
   if (!std::isfinite(v)) throw InputError(path, "expected a finite number, got " + std::to_string(v));
 }
@@ -94,6 +109,15 @@ void validate(const AnalyticFieldParams& params) {
       require_finite(params.c1, "exact.c1");
       require_finite(params.c2, "exact.c2");
       break;
+    case AnalyticFieldKind::corner_singular:
+      require_finite(params.corner.x(), "exact.corner");
+      require_finite(params.corner.y(), "exact.corner");
+      require_finite(params.theta0, "exact.theta0");
+      if (!(params.interior_angle > 0.0 && params.interior_angle <= 2.0 * std::numbers::pi)) {
+        throw InputError("exact.interior_angle",
+                         "expected an interior angle in (0, 2π], got " + std::to_string(params.interior_angle));
+      }
+      break;
     case AnalyticFieldKind::sin_sinh:
       break;
   }
@@ -107,6 +131,7 @@ FieldValue evaluate(const AnalyticFieldParams& params, const Vec2& x) {
     case AnalyticFieldKind::polynomial: f = polynomial(params.degree, x); break;
     case AnalyticFieldKind::sin_sinh: f = sin_sinh(x); break;
     case AnalyticFieldKind::exponential: f = exponential(params.a, params.centre, x); break;
+    case AnalyticFieldKind::corner_singular: f = corner_singular(params, x); break;
     case AnalyticFieldKind::linear:
       f.value = params.c0 + params.c1 * x.x() + params.c2 * x.y();
       f.gradient = Vec2(params.c1, params.c2);

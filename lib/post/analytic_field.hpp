@@ -1,6 +1,8 @@
 #pragma once
 // Named analytic fields with derivatives: exact solutions, and the sources and boundary data
 // derived from them (for −Δu = f: f = −(u_xx + u_yy)).
+#include <numbers>
+
 #include "core/types.hpp"
 
 namespace pum {
@@ -10,6 +12,8 @@ enum class AnalyticFieldKind {
   sin_sinh,         ///< sin(πx)·sinh(πy)/sinh(π): harmonic
   exponential,      ///< exp(−a·|x − centre|²): a smooth bump
   linear,           ///< a0 + a1 x + a2 y: the patch test field
+  corner_singular,  ///< r^λ sin(λθ), λ = π/ω, about `corner`: harmonic, zero on both corner edges
+                    ///< (exactly CornerSingularBasis's g, same θ branch)
 };
 
 struct AnalyticFieldParams {
@@ -18,6 +22,13 @@ struct AnalyticFieldParams {
   double a = 10.0;                ///< exponential: sharpness
   Vec2 centre{0.5, 0.5};          ///< exponential centre
   double c0 = 1.0, c1 = 2.0, c2 = -3.0;  ///< linear: c0 + c1 x + c2 y
+  /// corner_singular: the corner c, the direction θ0 of its first edge (radians from +x; the domain
+  /// near c is θ0 + t, 0 < t < ω) and the interior angle ω. The defaults are the L-shape
+  /// (−1,1)² \ [0,1)×(−1,0] with its re-entrant corner at the origin: u = r^{2/3} sin(2θ/3).
+  /// DomainCorner (geometry/domain.hpp) gives these for any polygon vertex.
+  Vec2 corner{0.0, 0.0};
+  double theta0 = 0.0;
+  double interior_angle = 1.5 * std::numbers::pi;
 };
 
 /// Value, gradient and Hessian (xx, xy, yy) of a field at a point.
@@ -28,13 +39,16 @@ struct FieldValue {
   double laplacian() const { return hessian[0] + hessian[2]; }
 };
 
-/// Throws InputError("exact.degree" | "exact.a" | "exact.centre" | "exact.c0".., ...) unless
-/// 0 ≤ degree ≤ 20 (polynomial), a > 0 and finite (exponential), centre and c0..c2 finite.
+/// Throws InputError("exact.degree" | "exact.a" | "exact.centre" | "exact.c0".. | "exact.corner" |
+/// "exact.theta0" | "exact.interior_angle", ...) unless 0 ≤ degree ≤ 20 (polynomial), a > 0 and
+/// finite (exponential), centre and c0..c2 finite, corner and theta0 finite and ω ∈ (0, 2π]
+/// (corner_singular).
 void validate(const AnalyticFieldParams& params);
 
 /// Value, gradient and Hessian of the field at x (2-vector, same length unit as the domain).
 /// Validates params; throws InputError("x", ...) for a non-finite point or a value that
-/// overflows there (sin_sinh far outside the unit square).
+/// overflows there (sin_sinh far outside the unit square). corner_singular: the Hessian is the
+/// analytic one, O(r^{λ−2}); at the corner itself (r < 1e-150) value, gradient and Hessian are 0.
 FieldValue evaluate(const AnalyticFieldParams& params, const Vec2& x);
 
 }  // namespace pum

@@ -13,9 +13,10 @@ struct LineFit {
   double slope, intercept, r_squared;
 };
 
-// Ordinary least squares of log(y) on log(x), with centred sums for accuracy.
+// Ordinary least squares of log(y) on log(x) (on x itself with log_x false), with centred sums
+// for accuracy.
 LineFit fit_log_log(const std::vector<double>& x, const std::vector<double>& y,
-                    const std::string& x_name, const std::string& y_name) {
+                    const std::string& x_name, const std::string& y_name, bool log_x = true) {
   if (x.size() != y.size()) {
     throw InputError(y_name, "expected as many values as " + x_name + " (" + std::to_string(x.size()) +
                                  "), got " + std::to_string(y.size()));
@@ -32,7 +33,7 @@ LineFit fit_log_log(const std::vector<double>& x, const std::vector<double>& y,
     if (!(y[i] > 0.0) || !std::isfinite(y[i])) {
       throw InputError(y_name + "[" + std::to_string(i) + "]", "expected a positive finite value, got " + std::to_string(y[i]));
     }
-    lx[i] = std::log(x[i]);
+    lx[i] = log_x ? std::log(x[i]) : x[i];
     ly[i] = std::log(y[i]);
   }
   double mx = 0.0, my = 0.0;
@@ -75,6 +76,12 @@ RateFit fit_dof_rate(const std::vector<double>& dofs, const std::vector<double>&
 
 double fit_rate(const std::vector<double>& h, const std::vector<double>& errors) {
   return fit_log_log(h, errors, "h", "errors").slope;
+}
+
+double fit_exponential_rate(const std::vector<double>& dofs, const std::vector<double>& errors) {
+  std::vector<double> root(dofs.size());
+  for (std::size_t i = 0; i < dofs.size(); ++i) root[i] = dofs[i] > 0.0 ? std::sqrt(dofs[i]) : dofs[i];
+  return -fit_log_log(root, errors, "dofs", "errors", /*log_x=*/false).slope;
 }
 
 }  // namespace pum

@@ -23,4 +23,10 @@ RateFit fit_dof_rate(const std::vector<double>& dofs, const std::vector<double>&
 /// Throws InputError("h" | "errors", ...) otherwise.
 double fit_rate(const std::vector<double>& h, const std::vector<double>& errors);
 
+/// Fitted b in error ~ C · exp(−b √dofs): the exponential convergence of p-enrichment in 2D
+/// (Babuška & Guo: exp(−b N^{1/3}) for singular solutions, exp(−b N^{1/2}) for analytic ones),
+/// a straight line on a semilog plot against √DOFs. b = −the least-squares slope of log(error)
+/// against √dofs. Same requirements and errors as fit_dof_rate.
+double fit_exponential_rate(const std::vector<double>& dofs, const std::vector<double>& errors);
+
 }  // namespace pum

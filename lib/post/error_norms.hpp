@@ -15,6 +15,7 @@ struct ErrorNorms {
   double l2 = 0.0, h1 = 0.0, energy = 0.0;
   double l2_absolute = 0.0, h1_absolute = 0.0, energy_absolute = 0.0;
   double exact_l2 = 0.0, exact_h1 = 0.0;
+  double solution_l2 = 0.0;  ///< ‖u_h‖_L2 (for the coefficient ratio ‖c‖/‖u_h‖)
 };
 
 /// `coefficients`: one per DOF of `space`. `cells`: the integration rule (typically the

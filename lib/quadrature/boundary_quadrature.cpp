@@ -37,6 +37,36 @@ void append_pieces(const BoundarySegment& seg, Index s, double t0, double t1, In
   }
 }
 
+/// Geometric grading of a segment's pieces towards the singular points on it (the boundary
+/// counterpart of the graded cells, IntegrationOptions::singular_points): each piece that ends at
+/// such a point gets cuts at distances 2^−l of its length from it, l = 1..singular_levels.
+/// `cuts` (sorted parameters in [0, 1]) stays sorted.
+void grade_towards_singular_points(const BoundarySegment& seg, const IntegrationOptions& options,
+                                   std::vector<double>& cuts) {
+  if (options.singular_levels <= 0 || options.singular_points.empty()) return;
+  const Vec2 d = seg.b - seg.a;
+  const double length2 = d.squaredNorm();
+  if (!(length2 > 0.0)) return;
+  std::vector<double> extra;
+  for (const Vec2& x : options.singular_points) {
+    const double t = std::clamp((x - seg.a).dot(d) / length2, 0.0, 1.0);
+    if ((seg.a + t * d - x).squaredNorm() > 1e-24 * length2) continue;  // not on this segment
+    for (size_t c = 0; c + 1 < cuts.size(); ++c) {
+      const double lo = cuts[c], hi = cuts[c + 1];
+      if (t < lo - 1e-14 || t > hi + 1e-14) continue;
+      for (int l = 1; l <= options.singular_levels; ++l) {
+        const double f = std::ldexp(1.0, -l);
+        if (hi - t > 1e-14) extra.push_back(t + f * (hi - t));
+        if (t - lo > 1e-14) extra.push_back(t - f * (t - lo));
+      }
+    }
+    extra.push_back(t);
+  }
+  cuts.insert(cuts.end(), extra.begin(), extra.end());
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+}
+
 }  // namespace
 
 std::vector<BoundaryQuadraturePoint> boundary_quadrature(const Domain& domain,
@@ -85,6 +115,7 @@ std::vector<BoundaryQuadraturePoint> boundary_quadrature(const Domain& domain,
       }
     }
     std::sort(cuts.begin(), cuts.end());
+    grade_towards_singular_points(seg, options, cuts);
     for (size_t c = 0; c + 1 < cuts.size(); ++c) {
       if (cuts[c + 1] - cuts[c] <= 1e-14) continue;  // a grid corner crossed by both lines
       append_pieces(seg, s, cuts[c], cuts[c + 1], options.boundary_subdivisions, rule, out);

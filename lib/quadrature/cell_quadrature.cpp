@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include "core/errors.hpp"
@@ -186,6 +187,11 @@ void validate_integration_options(const IntegrationOptions& options) {
   check_degree(options.degree, "integration.degree");
   check_degree(options.boundary_degree, "integration.boundary_degree", 0);
   check_count(options.boundary_subdivisions, "integration.boundary_subdivisions");
+  if (options.singular_levels < 0 || options.singular_levels > 30)
+    throw InputError("integration.singular_levels",
+                     "expected an integer 0..30, got " + std::to_string(options.singular_levels));
+  for (const Vec2& x : options.singular_points)
+    if (!x.allFinite()) throw InputError("integration.singular_points", "expected finite points");
 }
 
 std::vector<QuadratureCell> background_cell_quadrature(const Domain& domain,
@@ -225,34 +231,64 @@ std::vector<QuadratureCell> background_cell_quadrature(const Domain& domain,
   const GaussRule1D gauss = gauss_legendre(gauss_points_for_degree(options.degree));
   const TriangleRule& tri = triangle_rule(options.degree);
   const BgPolygon& polygon = domain.geometry().polygon;
+  // The rule of one box: `touched` boxes may be cut by the boundary, the others lie wholly
+  // inside or outside and are classified by their centre.
+  const auto box_rule = [&](const Box& box, bool touched, QuadratureCell& cell) {
+    const double box_area = box.width() * box.height();
+    if (!touched) {
+      if (!domain.contains(0.5 * (box.lo + box.hi))) return;
+      cell.bounds = box;
+      append_tensor_rule(box, gauss, cell.points);
+      return;
+    }
+    // The clipped area decides first: Boost's overlay is fragile exactly where the boundary
+    // runs along cell edges or through cell corners, and such cells are whole or empty.
+    const double area = clipped_area(polygon, box);
+    if (area <= 1e-14 * box_area) return;  // the boundary only touches this cell
+    if (std::abs(area - box_area) <= 1e-13 * box_area) {
+      cell.bounds = box;  // boundary along the cell's edges: the cell is whole
+      append_tensor_rule(box, gauss, cell.points);
+      return;
+    }
+    BgMultiPolygon pieces;
+    if (checked_intersection(box, polygon, area, pieces)) {
+      cell.bounds = envelope(pieces);
+      integrate_pieces(pieces, box, tri, cell.points, 0);
+    } else {
+      cell.bounds = box;
+      append_signed_fans(polygon, box, tri, cell.points);
+    }
+  };
+  const auto contains_singular_point = [&](const Box& box) {
+    for (const Vec2& x : options.singular_points)
+      if (x.x() >= box.lo.x() && x.x() <= box.hi.x() && x.y() >= box.lo.y() && x.y() <= box.hi.y()) return true;
+    return false;
+  };
+  // Graded quadtree towards the singular points; every sub-box is treated as touched (its
+  // clipped area decides), the bounds of the cell are those of the whole background cell.
+  const std::function<void(const Box&, int, QuadratureCell&)> graded = [&](const Box& box, int level,
+                                                                           QuadratureCell& cell) {
+    if (level == 0 || !contains_singular_point(box)) {
+      QuadratureCell part;
+      box_rule(box, true, part);
+      cell.points.insert(cell.points.end(), part.points.begin(), part.points.end());
+      return;
+    }
+    const Vec2 mid = 0.5 * (box.lo + box.hi);
+    for (const Box& quarter : {Box{box.lo, mid}, Box{Vec2(mid.x(), box.lo.y()), Vec2(box.hi.x(), mid.y())},
+                               Box{Vec2(box.lo.x(), mid.y()), Vec2(mid.x(), box.hi.y())}, Box{mid, box.hi}})
+      graded(quarter, level - 1, cell);
+  };
   std::vector<QuadratureCell> cells;
   for (Index j = 0; j < ny; ++j) {
     for (Index i = 0; i < nx; ++i) {
       const Box box = cell_box(i, j);
-      const double box_area = box.width() * box.height();
       QuadratureCell cell;
-      if (!touched[static_cast<size_t>(j * nx + i)]) {
-        if (!domain.contains(0.5 * (box.lo + box.hi))) continue;
+      if (options.singular_levels > 0 && contains_singular_point(box)) {
+        graded(box, options.singular_levels, cell);
         cell.bounds = box;
-        append_tensor_rule(box, gauss, cell.points);
       } else {
-        // The clipped area decides first: Boost's overlay is fragile exactly where the boundary
-        // runs along cell edges or through cell corners, and such cells are whole or empty.
-        const double area = clipped_area(polygon, box);
-        if (area <= 1e-14 * box_area) continue;  // the boundary only touches this cell
-        if (std::abs(area - box_area) <= 1e-13 * box_area) {
-          cell.bounds = box;  // boundary along the cell's edges: the cell is whole
-          append_tensor_rule(box, gauss, cell.points);
-        } else {
-          BgMultiPolygon pieces;
-          if (checked_intersection(box, polygon, area, pieces)) {
-            cell.bounds = envelope(pieces);
-            integrate_pieces(pieces, box, tri, cell.points, 0);
-          } else {
-            cell.bounds = box;
-            append_signed_fans(polygon, box, tri, cell.points);
-          }
-        }
+        box_rule(box, touched[static_cast<size_t>(j * nx + i)] != 0, cell);
       }
       if (!cell.points.empty()) cells.push_back(std::move(cell));
     }

@@ -53,6 +53,13 @@ struct IntegrationOptions {
   int boundary_degree = 0;
   Index boundary_subdivisions = 1;  ///< pieces per part of a segment inside one background cell
   IntegrationScheme scheme = IntegrationScheme::background_cells;
+  /// Point singularities (re-entrant corners, crack tips) the rule is graded towards: every
+  /// background cell whose closed box contains one is split into four, and the quarter(s)
+  /// containing the point again, `singular_levels` times (a geometric quadtree, the usual
+  /// "tip rule"): the innermost cells have size h·2^−levels, so the quadrature error of
+  /// integrands like |∇r^λ|² ~ r^{2λ−2} stays below the discretisation error.
+  std::vector<Vec2> singular_points;
+  int singular_levels = 0;
 };
 
 }  // namespace pum

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <numbers>
 
 #include "core/errors.hpp"
 #include "geometry/domain.hpp"
@@ -208,4 +209,168 @@ TEST_CASE("domain geometry is invariant under scaling by 1e-6 and 1e6", "[domain
     CHECK(*d.first_reentrant_vertex() == 3);
     check_outward_normals(d);
   }
+}
+
+namespace {
+
+// The defining property of a corner: points at angle theta0 + t about the vertex, at a radius
+// small against the adjacent edges, are in Ω for 0 < t < ω and outside for ω < t < 2π.
+void check_corner_sector(const Domain& d, const DomainCorner& c) {
+  const auto& ring = d.rings()[static_cast<size_t>(c.ring)];
+  const size_t n = ring.size(), k = static_cast<size_t>(c.vertex);
+  REQUIRE(ring[k] == c.point);
+  const double r = 1e-3 * std::min((ring[(k + 1) % n] - c.point).norm(), (ring[(k + n - 1) % n] - c.point).norm());
+  const auto at = [&](double angle) { return Vec2(c.point + r * Vec2(std::cos(angle), std::sin(angle))); };
+  INFO("ring " << c.ring << " vertex " << c.vertex << ": theta0 = " << c.theta0 << ", omega = " << c.interior_angle);
+  CHECK(c.theta0 > -std::numbers::pi);
+  CHECK(c.theta0 <= std::numbers::pi);
+  CHECK(c.interior_angle > 0.0);
+  CHECK(c.interior_angle < 2.0 * std::numbers::pi);
+  for (double s : {0.001, 0.01, 0.25, 0.5, 0.75, 0.99, 0.999}) {
+    INFO("inside, t = " << s << " omega");
+    CHECK(d.contains(at(c.theta0 + s * c.interior_angle)));
+  }
+  for (double s : {0.01, 0.5, 0.99}) {
+    INFO("outside, t = omega + " << s << " (2 pi - omega)");
+    CHECK_FALSE(d.contains(at(c.theta0 + c.interior_angle + s * (2.0 * std::numbers::pi - c.interior_angle))));
+  }
+}
+
+void check_all_corners(const Domain& d) {
+  for (size_t r = 0; r < d.rings().size(); ++r) {
+    double sum = 0.0;
+    const size_t n = d.rings()[r].size();
+    for (size_t k = 0; k < n; ++k) {
+      const DomainCorner c = d.corner(static_cast<Index>(r), static_cast<Index>(k));
+      CHECK(c.ring == Index(r));
+      CHECK(c.vertex == Index(k));
+      check_corner_sector(d, c);
+      sum += c.interior_angle;
+    }
+    // Interior angles of an n-gon sum to (n − 2)π; through Ω around a hole, 2πn − (n − 2)π.
+    const double expected = (r == 0 ? double(n) - 2.0 : double(n) + 2.0) * std::numbers::pi;
+    CHECK(sum == Approx(expected).epsilon(1e-14));
+  }
+}
+
+bool same_corner(const DomainCorner& a, const DomainCorner& b) {
+  return a.point == b.point && std::abs(a.theta0 - b.theta0) < 1e-15 && std::abs(a.interior_angle - b.interior_angle) < 1e-15;
+}
+
+}  // namespace
+
+TEST_CASE("corners: the L-shape's re-entrant corner in both orientations", "[domain][corner]") {
+  using std::numbers::pi;
+  const std::vector<Vec2> l{{-1, -1}, {0, -1}, {0, 0}, {1, 0}, {1, 1}, {-1, 1}};
+  const Domain d = Domain::polygon(l);
+  const DomainCorner c = d.corner(0, 2);
+  CHECK(c.point == Vec2(0, 0));
+  CHECK(c.theta0 == 0.0);  // along +x, then counter-clockwise through +y, −x to −y
+  CHECK(c.interior_angle == Approx(1.5 * pi).epsilon(1e-15));
+  const auto reentrant = d.reentrant_corners();
+  REQUIRE(reentrant.size() == 1);
+  CHECK(reentrant[0].vertex == 2);
+  CHECK(reentrant[0].ring == 0);
+  CHECK(*d.first_reentrant_vertex() == 2);
+  CHECK(d.corner(0, 0).interior_angle == Approx(0.5 * pi).epsilon(1e-15));
+  CHECK(d.corner(0, 0).theta0 == 0.0);
+  CHECK(d.corner(0, 5).theta0 == Approx(-0.5 * pi).epsilon(1e-15));  // (−1, 1): down the left side
+  check_all_corners(d);
+
+  // Clockwise: vertex k of the reversed list is vertex 5 − k of the original, same corner.
+  const Domain cw = Domain::polygon({l.rbegin(), l.rend()});
+  for (Index k = 0; k < 6; ++k) CHECK(same_corner(cw.corner(0, 5 - k), d.corner(0, k)));
+  REQUIRE(cw.reentrant_corners().size() == 1);
+  CHECK(cw.reentrant_corners()[0].vertex == 3);
+  check_all_corners(cw);
+}
+
+TEST_CASE("corners: squares, a rectangle domain, collinear vertices", "[domain][corner]") {
+  using std::numbers::pi;
+  const Domain rect = Domain::rectangle(Box{{-1.0, 0.5}, {2.0, 1.5}});
+  // rectangle(): vertices lo, (hi.x, lo.y), hi, (lo.x, hi.y); Ω starts along +x, +y, −x, −y.
+  const double theta0[] = {0.0, 0.5 * pi, pi, -0.5 * pi};
+  for (Index k = 0; k < 4; ++k) {
+    const DomainCorner c = rect.corner(0, k);
+    CHECK(c.interior_angle == Approx(0.5 * pi).epsilon(1e-15));
+    CHECK(c.theta0 == Approx(theta0[k]).epsilon(1e-15));
+  }
+  CHECK(rect.reentrant_corners().empty());
+  check_all_corners(rect);
+  // The unit square clockwise: (0,0) → (0,1) → (1,1) → (1,0); at (1,1) Ω starts along −x (θ0 = π, not −π).
+  const Domain cw = Domain::polygon({{0, 0}, {0, 1}, {1, 1}, {1, 0}});
+  CHECK(cw.corner(0, 2).theta0 == Approx(pi).epsilon(1e-15));
+  CHECK(cw.corner(0, 0).theta0 == 0.0);
+  check_all_corners(cw);
+  // A collinear vertex is a straight angle, not re-entrant.
+  const Domain c = Domain::polygon({{0, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}});
+  CHECK(c.corner(0, 1).interior_angle == Approx(pi).epsilon(1e-15));
+  CHECK(c.reentrant_corners().empty());
+  check_all_corners(c);
+}
+
+TEST_CASE("corners: holes are re-entrant where convex, in either orientation", "[domain][corner]") {
+  using std::numbers::pi;
+  const std::vector<Vec2> outer{{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+  const std::vector<Vec2> hole{{2, 1}, {3, 2}, {2, 3}, {1, 2}};  // counter-clockwise
+  for (bool reverse_hole : {false, true}) {
+    INFO("reverse_hole " << reverse_hole);
+    const std::vector<Vec2> h = reverse_hole ? std::vector<Vec2>(hole.rbegin(), hole.rend()) : hole;
+    const Domain d = Domain::polygon(outer, {h});
+    const auto reentrant = d.reentrant_corners();
+    REQUIRE(reentrant.size() == 4);
+    for (size_t k = 0; k < 4; ++k) {
+      CHECK(reentrant[k].ring == 1);
+      CHECK(reentrant[k].vertex == Index(k));
+      CHECK(reentrant[k].interior_angle == Approx(1.5 * pi).epsilon(1e-15));
+    }
+    // At the bottom vertex (2, 1) Ω starts along the edge to (1, 2), direction 3π/4, and ends on the
+    // edge to (3, 2), direction π/4 = 3π/4 + 3π/2 − 2π.
+    const Index bottom = reverse_hole ? 3 : 0;
+    REQUIRE(d.rings()[1][static_cast<size_t>(bottom)] == Vec2(2, 1));
+    CHECK(d.corner(1, bottom).theta0 == Approx(0.75 * pi).epsilon(1e-15));
+    check_all_corners(d);
+  }
+  // A non-convex hole (an L) has one convex-for-Ω corner, the others are re-entrant.
+  const Domain l_hole = Domain::polygon({{0, 0}, {6, 0}, {6, 6}, {0, 6}}, {{{1, 1}, {3, 1}, {3, 2}, {2, 2}, {2, 3}, {1, 3}}});
+  const auto reentrant = l_hole.reentrant_corners();
+  CHECK(reentrant.size() == 5);
+  CHECK(l_hole.corner(1, 3).interior_angle == Approx(0.5 * pi).epsilon(1e-15));
+  check_all_corners(l_hole);
+}
+
+TEST_CASE("corners: an irregular polygon with holes, scaled by 1e-6 and 1e6", "[domain][corner]") {
+  for (double scale : {1e-6, 1.0, 1e6}) {
+    INFO("scale " << scale);
+    // A star-shaped 9-gon (radii alternate, several re-entrant corners) with a triangular hole and
+    // a quadrilateral hole given clockwise.
+    std::vector<Vec2> outer;
+    for (int k = 0; k < 9; ++k) {
+      const double a = 2.0 * std::numbers::pi * k / 9.0 + 0.1, radius = (k % 2 == 0 ? 10.0 : 6.0) + 0.3 * k;
+      outer.push_back(scale * radius * Vec2(std::cos(a), std::sin(a)));
+    }
+    std::vector<Vec2> triangle{{-1.0, -1.0}, {1.5, -0.5}, {0.0, 1.2}};
+    std::vector<Vec2> quad{{2.0, 2.0}, {2.5, 3.5}, {3.8, 3.0}, {3.5, 1.8}};
+    for (auto& p : triangle) p *= scale;
+    for (auto& p : quad) p *= scale;
+    const Domain d = Domain::polygon(outer, {triangle, quad});
+    check_all_corners(d);
+    const auto reentrant = d.reentrant_corners();
+    CHECK(reentrant.size() == 4 + 3 + 4);
+    // Outer ring first, then the holes, in vertex order.
+    for (size_t k = 1; k < reentrant.size(); ++k)
+      CHECK(std::make_pair(reentrant[k - 1].ring, reentrant[k - 1].vertex) < std::make_pair(reentrant[k].ring, reentrant[k].vertex));
+    CHECK(reentrant.front().vertex == *d.first_reentrant_vertex());
+  }
+}
+
+TEST_CASE("corners: out-of-range indices are input errors with the given path", "[domain][corner]") {
+  const Domain d = Domain::polygon({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{{1, 1}, {2, 1}, {1, 2}}});
+  for (auto [ring, vertex] : {std::pair<Index, Index>{2, 0}, {-1, 0}, {0, 4}, {1, 3}, {0, -1}}) {
+    INFO(ring << ", " << vertex);
+    const std::string msg = input_error_message([&] { d.corner(ring, vertex, "enrichment[0].corner"); });
+    CHECK(msg.find("enrichment[0].corner: ") == 0);
+  }
+  CHECK(input_error_message([&] { d.corner(0, 9); }).find("corner: vertex 9 out of range for outer ring with 4 vertices") == 0);
+  CHECK_NOTHROW(d.corner(1, 2));
 }

@@ -53,6 +53,18 @@ const std::map<std::string, Malformed> malformed_files = {
     {"output_vtu_string", {"output.vtu", "expected true or false, got \"yes\""}},
     {"output_resolution_small", {"output.resolution", "each an integer 2..10000"}},
     {"pde_unknown_kind", {"pde.kind", "expected \"poisson\", got \"helmholtz\""}},
+    {"enrichment_degree_range", {"enrichment.functions.0.degree", "expected an integer 1..10, got 11"}},
+    {"enrichment_unknown_kind", {"enrichment.functions.0.kind", "expected \"polynomial\", \"harmonic\" or \"corner_singular\", got \"wavelet\""}},
+    {"enrichment_reentrant_on_rectangle", {"enrichment.functions.0.corner", "the domain has no re-entrant corner"}},
+    {"enrichment_degree_for_corner", {"enrichment.functions.0.degree", "only meaningful for kind polynomial or harmonic"}},
+    {"enrichment_circle_without_radius", {"enrichment.functions.0.where.radius", "required for kind \"circle\""}},
+    {"enrichment_direct_imposition", {"essential.method", "an enriched space does not have"}},
+    {"enrichment_form_unknown", {"enrichment.form", "expected \"pum\" or \"hp_cloud\", got \"gfem\""}},
+    {"enrichment_epsilon_for_remove", {"enrichment.dependencies.epsilon", "only meaningful for treatment perturb"}},
+    {"enrichment_tolerance_range", {"enrichment.dependencies.tolerance", "expected a number in (0, 1), got 2"}},
+    {"enrichment_vertex_out_of_range", {"enrichment.functions.0.corner", "expected \"vertex:K\" with K in 0..5"}},
+    {"enrichment_perturb_with_lagrange", {"enrichment.dependencies.treatment", "needs a positive semi-definite system"}},
+    {"integration_singular_levels_range", {"integration.singular_levels", "expected an integer 0..30, got 31"}},
     {"syntax_error", {"", "JSON syntax error at line 4, column 9: syntax error while parsing object - unexpected string literal"}},
 };
 
@@ -213,13 +225,23 @@ TEST_CASE("to_json echoes every default and round-trips exactly", "[io][parser]"
       R"({"exact": {"kind": "linear", "c0": 0.1, "c1": -0.2, "c2": 1e-17}, "pu": {"order": 0},
           "boundary": [{"part": "left"}, {"part": "edge:1", "kind": "neumann"}]})",
       R"({"exact": {"kind": "polynomial", "degree": 4}, "solver": {"kind": "cholmod"}})",
+      R"({"pu": {"kind": "fe_hats"}, "enrichment": {"form": "hp_cloud", "functions": [
+            {"kind": "polynomial", "degree": 3, "family": "monomial"},
+            {"kind": "harmonic", "degree": 2, "where": {"kind": "circle", "centre": [0.5, 0.5], "radius": 0.3}},
+            {"kind": "polynomial", "degree": 5, "where": {"kind": "box", "box": [[0, 0], [0.5, 0.25]]}}],
+          "dependencies": {"treatment": "perturb", "epsilon": 1e-9, "max_iterations": 7, "detect": "local"}}})",
+      R"({"domain": {"kind": "polygon", "outer": [[-1, -1], [0, -1], [0, 0], [1, 0], [1, 1], [-1, 1]]},
+          "exact": {"kind": "corner_singular"},
+          "enrichment": {"functions": [{"kind": "corner_singular", "where": {"kind": "near", "radius": 0.25}},
+                                       {"kind": "polynomial", "where": {"kind": "near", "point": "vertex:4"}}],
+                         "dependencies": {"tolerance": 1e-10, "detect": "none"}}})",
   };
   for (const std::string& text : problems) {
     INFO(text);
     const ProblemSpec spec = parse_problem(json::parse(text));
     const json once = to_json(spec);
     // Every section is echoed, resolved.
-    for (const char* key : {"description", "domain", "nodes", "pu", "pde", "exact", "boundary",
+    for (const char* key : {"description", "domain", "nodes", "pu", "enrichment", "pde", "exact", "boundary",
                             "essential", "integration", "solver", "output"})
       CHECK(once.contains(key));
     const ProblemSpec again = parse_problem(once);
@@ -335,4 +357,41 @@ TEST_CASE("dotted JSON paths: find, set, remove", "[io][json_path]") {
   CHECK(path_of("pu..order") == "pu..order");
   CHECK_THROWS_AS(split_json_path(""), InputError);
   CHECK(split_json_path("boundary.0.kind") == std::vector<std::string>{"boundary", "0", "kind"});
+}
+
+TEST_CASE("enrichment: named corners, graded integration and degree-dependent defaults", "[io][parser]") {
+  const json l_shape = {{"kind", "polygon"}, {"outer", {{-1, -1}, {0, -1}, {0, 0}, {1, 0}, {1, 1}, {-1, 1}}}};
+  const ProblemSpec corner = parse_problem(
+      {{"domain", l_shape},
+       {"exact", {{"kind", "corner_singular"}}},
+       {"enrichment", {{"functions", {{{"kind", "corner_singular"}, {"where", {{"kind", "near"}, {"radius", 0.5}}}}}}}}});
+  REQUIRE(corner.enrichment.functions.size() == 1);
+  const Enrichment& f = corner.enrichment.functions[0].functions;
+  // The re-entrant corner of the L: the domain starts along +x and turns through 3π/2.
+  CHECK(f.corner.norm() == 0.0);
+  CHECK(std::abs(f.theta0) < 1e-15);
+  CHECK(std::abs(f.interior_angle - 1.5 * std::numbers::pi) < 1e-14);
+  CHECK(corner.exact.corner.norm() == 0.0);
+  CHECK(corner.enrichment.functions[0].where.kind == NodeRegionKind::near);
+  CHECK(corner.enrichment.functions[0].where.radius == 0.5);
+  // Graded cells towards the one singular point, log2(10 cells) rounded up = 4 levels; the MLS
+  // degree 4 plus 4 for the singular function.
+  REQUIRE(corner.integration.singular_points.size() == 1);
+  CHECK(corner.integration.singular_points[0].norm() == 0.0);
+  CHECK(corner.integration.singular_levels == 4);
+  CHECK(corner.integration.degree == 8);
+  CHECK(corner.essential.method == EssentialMethod::nitsche);
+
+  // Polynomial enrichment of degree p: integration degree + 2p, Nitsche β × (p + 1)²/4, and an
+  // FE PU switches from direct imposition to Nitsche.
+  const ProblemSpec p3 = parse_problem(
+      {{"pu", {{"kind", "fe_hats"}}}, {"enrichment", {{"functions", {{{"kind", "polynomial"}, {"degree", 3}}}}}}});
+  CHECK(p3.integration.degree == 2 + 6);
+  CHECK(p3.essential.method == EssentialMethod::nitsche);
+  CHECK(p3.essential.nitsche_beta == Approx(default_nitsche_beta(1) * 4.0).epsilon(1e-15));
+  CHECK(p3.enrichment.form == ApproximationForm::pum);
+  CHECK(p3.enrichment.functions[0].functions.family == PolynomialFamily::legendre);
+  CHECK(p3.enrichment.dependencies.treatment == DependencyTreatment::remove);
+  CHECK(p3.enrichment.dependencies.options.local);
+  CHECK(p3.enrichment.dependencies.options.global);
 }

@@ -1,8 +1,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "core/errors.hpp"
+#include "enrichment/corner_singular_basis.hpp"
 #include "post/analytic_field.hpp"
 
 using namespace pum;
@@ -121,4 +123,126 @@ TEST_CASE("Analytic field parameters are validated with their JSON path", "[post
   }
   CHECK_THROWS_AS(evaluate(field(AnalyticFieldKind::sin_sinh), Vec2(std::nan(""), 0.0)), InputError);
   CHECK_THROWS_AS(evaluate(field(AnalyticFieldKind::sin_sinh), Vec2(0.3, 400.0)), InputError);
+}
+
+namespace {
+
+AnalyticFieldParams corner_field(Vec2 corner = Vec2::Zero(), double theta0 = 0.0,
+                                 double omega = 1.5 * std::numbers::pi) {
+  AnalyticFieldParams p = field(AnalyticFieldKind::corner_singular);
+  p.corner = corner;
+  p.theta0 = theta0;
+  p.interior_angle = omega;
+  return p;
+}
+
+std::string error_path(const AnalyticFieldParams& p, const Vec2& x) {
+  try {
+    evaluate(p, x);
+  } catch (const InputError& e) {
+    return e.path();
+  }
+  return "<no InputError>";
+}
+
+}  // namespace
+
+TEST_CASE("corner_singular: the L-shape default r^{2/3} sin(2θ/3) at known points and on its edges", "[post][corner]") {
+  const AnalyticFieldParams p = field(AnalyticFieldKind::corner_singular);  // defaults: the L-shape
+  CHECK(p.corner == Vec2(0.0, 0.0));
+  CHECK(p.theta0 == 0.0);
+  CHECK(p.interior_angle == 1.5 * std::numbers::pi);
+  CHECK(evaluate(p, Vec2(0.0, 1.0)).value == Approx(std::sqrt(3.0) / 2).epsilon(1e-15));      // r = 1, θ = π/2
+  CHECK(evaluate(p, Vec2(-8.0, 0.0)).value == Approx(4.0 * std::sqrt(3.0) / 2).epsilon(1e-14));  // 8^{2/3} sin(2π/3)
+  CHECK(evaluate(p, Vec2(-1.0, -1.0)).value == Approx(std::cbrt(2.0) / 2).epsilon(1e-14));    // √2^{2/3} sin(5π/6)
+  CHECK(evaluate(p, Vec2(-1.0, 1.0)).value == Approx(std::cbrt(2.0)).epsilon(1e-14));         // θ = 3π/4: sin(π/2)
+  // ∂u/∂r = (2/3) r^{−1/3} sin(2θ/3): at (0, 1) along +y.
+  CHECK(evaluate(p, Vec2(0.0, 1.0)).gradient.y() == Approx(std::sqrt(3.0) / 3).epsilon(1e-14));
+  // Zero on both corner edges: the positive x axis (θ = 0) and the negative y axis (θ = 3π/2).
+  for (double s : {1e-6, 0.3, 1.0}) {
+    CHECK(std::abs(evaluate(p, Vec2(s, 0.0)).value) <= 1e-16);
+    CHECK(std::abs(evaluate(p, Vec2(0.0, -s)).value) <= 1e-15 * std::pow(s, 2.0 / 3.0));
+  }
+}
+
+TEST_CASE("corner_singular: the same function as CornerSingularBasis, harmonic, derivatives match differences", "[post][corner]") {
+  using std::numbers::pi;
+  struct Case {
+    AnalyticFieldParams p;
+    std::vector<Vec2> x;  // points inside the corner's sector, away from it
+  };
+  const std::vector<Case> cases{
+      {corner_field(), {Vec2(0.3, 0.7), Vec2(-0.5, -0.5), Vec2(-0.6, 0.2), Vec2(0.8, 0.9), Vec2(-0.7, 1e-3)}},
+      // A rotated and shifted L (first edge along +y from (0.5, 0.5)).
+      {corner_field(Vec2(0.5, 0.5), 0.5 * pi), {Vec2(0.2, 0.9), Vec2(0.1, 0.1), Vec2(0.9, -0.1)}},
+      // The crack tip ω = 2π, crack along −x.
+      {corner_field(Vec2(0.0, 0.0), -pi, 2.0 * pi), {Vec2(0.4, 0.3), Vec2(-0.5, 0.4), Vec2(-0.5, -0.4)}},
+      // A 60° wedge.
+      {corner_field(Vec2(1.0, -1.0), 0.3, pi / 3), {Vec2(1.0, -1.0) + 0.6 * Vec2(std::cos(0.5), std::sin(0.5))}},
+  };
+  for (const Case& c : cases) {
+    const CornerSingularBasis g(c.p.corner, c.p.theta0, c.p.interior_angle, false);
+    BasisEvaluation e;
+    for (const Vec2& x : c.x) {
+      INFO("corner (" << c.p.corner.x() << ", " << c.p.corner.y() << "), omega " << c.p.interior_angle);
+      const FieldValue f = evaluate(c.p, x);
+      g.evaluate(x, Vec2::Zero(), 1.0, Derivatives::hessians, e);
+      CHECK(f.value == e.values[0]);
+      CHECK(f.gradient == e.gradients.row(0).transpose());
+      CHECK(f.hessian == e.hessians.row(0).transpose());
+      CHECK(std::abs(f.laplacian()) <= 1e-13 * std::abs(f.hessian[0]) + 1e-13 * std::abs(f.hessian[1]));
+      check_against_finite_differences(c.p, x);
+      // Also the Laplacian of the values themselves (5-point stencil), independent of the Hessian.
+      const double h = 1e-4;
+      const double lap = (evaluate(c.p, x + Vec2(h, 0)).value + evaluate(c.p, x - Vec2(h, 0)).value +
+                          evaluate(c.p, x + Vec2(0, h)).value + evaluate(c.p, x - Vec2(0, h)).value - 4 * f.value) /
+                         (h * h);
+      CHECK(std::abs(lap) <= 1e-5 * std::max(1.0, f.hessian.norm()));
+    }
+  }
+}
+
+TEST_CASE("corner_singular: polynomial special cases ω = π and ω = π/2", "[post][corner]") {
+  using std::numbers::pi;
+  const Vec2 c(0.25, -0.5);
+  for (const Vec2& x : {Vec2(0.3, 0.7), Vec2(0.9, 0.1), Vec2(-0.4, 2.0)}) {
+    const Vec2 d = x - c;
+    // ω = π, θ0 = 0: λ = 1, r sin θ = y − c_y (a half plane above c).
+    const FieldValue half = evaluate(corner_field(c, 0.0, pi), x);
+    CHECK(half.value == Approx(d.y()).epsilon(1e-14));
+    CHECK((half.gradient - Vec2(0.0, 1.0)).norm() <= 1e-14);
+    CHECK(half.hessian.norm() <= 1e-14);
+    if (d.x() > 0.0) {
+      // ω = π/2: λ = 2, r² sin 2θ = 2 (x − c_x)(y − c_y) on the quadrant.
+      const FieldValue quadrant = evaluate(corner_field(c, 0.0, 0.5 * pi), x);
+      CHECK(quadrant.value == Approx(2.0 * d.x() * d.y()).epsilon(1e-14));
+      CHECK((quadrant.gradient - 2.0 * Vec2(d.y(), d.x())).norm() <= 1e-14 * d.norm());
+      CHECK((quadrant.hessian - Eigen::Vector3d(0.0, 2.0, 0.0)).norm() <= 1e-14);
+    }
+  }
+}
+
+TEST_CASE("corner_singular: finite and zero at the corner", "[post][corner]") {
+  const AnalyticFieldParams p = corner_field(Vec2(0.5, -0.25));
+  for (const Vec2& d : {Vec2(0.0, 0.0), Vec2(1e-300, 0.0), Vec2(-1e-200, 1e-200)}) {
+    const FieldValue f = evaluate(p, p.corner + d);
+    CHECK(f.value == 0.0);
+    CHECK(f.gradient.norm() == 0.0);
+    CHECK(f.hessian.norm() == 0.0);
+  }
+  // Close to it the field is finite and tends to zero like r^{2/3}.
+  const FieldValue near = evaluate(p, p.corner + Vec2(-1e-12, 1e-12));
+  CHECK(std::isfinite(near.hessian.norm()));
+  CHECK(std::abs(near.value) <= 1e-7);
+}
+
+TEST_CASE("corner_singular: parameters are validated with their JSON path", "[post][corner]") {
+  using std::numbers::pi;
+  for (double bad : {0.0, -1.0, 2.0 * pi + 1e-12, 7.0, std::nan(""), std::numeric_limits<double>::infinity()})
+    CHECK(error_path(corner_field(Vec2::Zero(), 0.0, bad), Vec2(0.5, 0.5)) == "exact.interior_angle");
+  CHECK(std::isfinite(evaluate(corner_field(Vec2::Zero(), 0.0, 2.0 * pi), Vec2(0.5, 0.5)).value));
+  CHECK(error_path(corner_field(Vec2(std::nan(""), 0.0)), Vec2(0.5, 0.5)) == "exact.corner");
+  CHECK(error_path(corner_field(Vec2(0.0, std::numeric_limits<double>::infinity())), Vec2(0.5, 0.5)) == "exact.corner");
+  CHECK(error_path(corner_field(Vec2::Zero(), std::nan("")), Vec2(0.5, 0.5)) == "exact.theta0");
+  CHECK(error_path(corner_field(), Vec2(std::nan(""), 0.5)) == "x");
 }

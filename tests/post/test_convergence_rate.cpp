@@ -72,3 +72,21 @@ TEST_CASE("Rate fits reject data that cannot define a rate", "[post]") {
   CHECK(flat.slope == 0.0);
   CHECK(flat.r_squared == 1.0);
 }
+
+TEST_CASE("Exponential rates b of error = C exp(-b sqrt(dofs)) are recovered to round-off", "[post]") {
+  for (const double b : {0.05, 0.3, 1.2}) {
+    std::vector<double> dofs, errors;
+    for (const double n : {75.0, 150.0, 250.0, 375.0, 525.0, 700.0}) {
+      dofs.push_back(n);
+      errors.push_back(3.0 * std::exp(-b * std::sqrt(n)));
+    }
+    INFO("b = " << b);
+    CHECK(std::abs(fit_exponential_rate(dofs, errors) - b) <= 1e-12 * std::max(1.0, b));
+  }
+  // An algebraic law is not a straight line against √dofs: the fitted b drifts with the range.
+  const double early = fit_exponential_rate({100, 400}, {1e-2, 2.5e-3});
+  const double late = fit_exponential_rate({1600, 6400}, {6.25e-4, 1.5625e-4});
+  CHECK(early > 2.0 * late);
+  CHECK_THROWS_AS(fit_exponential_rate({100}, {1e-2}), InputError);
+  CHECK_THROWS_AS(fit_exponential_rate({100, -4}, {1e-2, 1e-3}), InputError);
+}

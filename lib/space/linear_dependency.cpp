@@ -1,0 +1,254 @@
+#include "space/linear_dependency.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/SPQRSupport>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/errors.hpp"
+#include "core/timer.hpp"
+
+namespace pum {
+
+Index DependencyReport::local_count() const {
+  return std::count_if(dependent.begin(), dependent.end(),
+                       [](const DependentFunction& d) { return d.found_by == DependencyCheck::local; });
+}
+
+Index DependencyReport::global_count() const {
+  return static_cast<Index>(dependent.size()) - local_count();
+}
+
+std::vector<Index> DependencyReport::kept_dofs() const {
+  std::vector<Index> kept;
+  kept.reserve(static_cast<std::size_t>(std::max<Index>(functions - static_cast<Index>(dependent.size()), 0)));
+  auto d = dependent.begin();
+  for (Index j = 0; j < functions; ++j) {
+    if (d != dependent.end() && d->dof == j) {
+      ++d;
+      continue;
+    }
+    kept.push_back(j);
+  }
+  return kept;
+}
+
+namespace {
+
+/// The unscaled evaluation matrix sqrt(w_q) ψ_j(x_q) and its column norms ‖ψ_j‖_L2.
+SparseMatrix weighted_evaluation_matrix(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
+                                        Eigen::VectorXd& norms) {
+  std::vector<Eigen::Triplet<double>> entries;
+  ShapeEvaluation s;
+  Index row = 0;
+  for (const QuadratureCell& cell : cells) {
+    for (const QuadraturePoint& q : cell.points) {
+      if (q.weight > 0.0) {
+        space.evaluate(q.x, Derivatives::values, s);
+        const double root = std::sqrt(q.weight);
+        for (Index a = 0; a < s.size(); ++a)
+          if (s.values[a] != 0.0)
+            entries.emplace_back(static_cast<int>(row), static_cast<int>(s.dofs[static_cast<std::size_t>(a)]),
+                                 root * s.values[a]);
+      }
+      ++row;
+    }
+  }
+  SparseMatrix b(row, space.dof_count());
+  b.setFromTriplets(entries.begin(), entries.end());
+  norms.resize(b.cols());
+  for (Index j = 0; j < b.cols(); ++j) norms[j] = b.col(j).norm();
+  return b;
+}
+
+void scale_columns(SparseMatrix& b, const Eigen::VectorXd& norms) {
+  for (Index j = 0; j < b.outerSize(); ++j) {
+    if (norms[j] == 0.0) continue;
+    const double inv = 1.0 / norms[j];
+    for (SparseMatrix::InnerIterator it(b, j); it; ++it) it.valueRef() *= inv;
+  }
+}
+
+/// Greedy pass over node `node`'s own columns of the unit-column matrix b: column k is dependent
+/// when its residual after orthogonalisation against the kept columns before it is below tol.
+/// Classical Gram–Schmidt applied twice (CGS2) against the kept columns only: orthogonal to
+/// working precision, and, unlike Householder QR without pivoting, the dependent columns never
+/// become pivots, so their round-off residuals cannot contaminate the later columns.
+void local_check(const SparseMatrix& b, const ApproximationSpace& space, Index node, double tol,
+                 std::vector<Index>& row_slot, std::vector<DependentFunction>& out) {
+  const Index first = space.first_dof(node), k = space.node_dof_count(node);
+  std::vector<Index> rows;
+  for (Index c = first; c < first + k; ++c)
+    for (SparseMatrix::InnerIterator it(b, c); it; ++it)
+      if (row_slot[static_cast<std::size_t>(it.index())] < 0) {
+        row_slot[static_cast<std::size_t>(it.index())] = static_cast<Index>(rows.size());
+        rows.push_back(it.index());
+      }
+  const Index m = static_cast<Index>(rows.size());
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(m, k);
+  for (Index c = 0; c < k; ++c)
+    for (SparseMatrix::InnerIterator it(b, first + c); it; ++it)
+      a(row_slot[static_cast<std::size_t>(it.index())], c) = it.value();
+  for (Index r : rows) row_slot[static_cast<std::size_t>(r)] = -1;
+
+  Eigen::MatrixXd q(m, k);  // the kept columns, orthonormal: q.leftCols(kept)
+  Index kept = 0;
+  for (Index c = 0; c < k; ++c) {
+    Eigen::VectorXd v = a.col(c);
+    const double norm = v.norm();  // 1, or 0 for a function that vanishes at every point
+    double residual = 0.0;
+    if (norm > 0.0) {
+      for (int pass = 0; pass < 2; ++pass) v -= q.leftCols(kept) * (q.leftCols(kept).transpose() * v);
+      residual = v.norm() / norm;
+    }
+    if (residual < tol) {
+      out.push_back({node, static_cast<int>(c), first + c, DependencyCheck::local, residual});
+    } else {
+      q.col(kept++) = v / v.norm();
+    }
+  }
+}
+
+/// Greedy pass over `columns` (indices into b, in this order) by SPQR's rank-revealing QR with
+/// the fixed ordering. Heath's method (SuiteSparseQR, Davis 2011, §2.3): when column j becomes
+/// pivotal, every row it touches has been assembled into its front, so the norm SPQR tests is the
+/// norm of b_j minus its projection on the live columns before it; a column at or below the
+/// threshold is dead and is not used as a Householder pivot. That is the greedy left-to-right
+/// choice. On a rank-deficient matrix SuiteSparseQR permutes the squeezed R into trapezoidal form
+/// with E = [live columns in order, dead columns in order] (colsPermutation(); E is NULL, i.e.
+/// the identity, for a full-rank matrix with the fixed ordering), rank() = number of live columns.
+void global_check(const SparseMatrix& b, const ApproximationSpace& space, const std::vector<Index>& owner,
+                  const std::vector<Index>& columns, double tol, std::vector<DependentFunction>& out) {
+  const Index n = static_cast<Index>(columns.size());
+  if (n == 0 || b.rows() == 0) return;
+  SparseMatrix g(b.rows(), n);
+  {
+    Index nnz = 0;
+    for (Index c : columns) nnz += b.col(c).nonZeros();
+    g.reserve(nnz);
+    for (Index j = 0; j < n; ++j) {
+      g.startVec(j);
+      for (SparseMatrix::InnerIterator it(b, columns[static_cast<std::size_t>(j)]); it; ++it)
+        g.insertBack(it.index(), j) = it.value();
+    }
+    g.finalize();
+  }
+  Eigen::SPQR<SparseMatrix> qr;
+  qr.setSPQROrdering(SPQR_ORDERING_FIXED);
+  // Heath's test is "norm ≤ threshold"; the contract is "residual < tolerance".
+  qr.setPivotThreshold(std::nextafter(tol, 0.0));
+  qr.compute(g);
+  if (qr.info() != Eigen::Success)
+    throw SolverError("rank-revealing QR of the evaluation matrix failed", "spqr", n, g.nonZeros(), -1);
+  const Index rank = qr.rank();
+  if (rank >= n) return;
+  // Column i of R belongs to column E[i] of g (E = identity when SPQR returns none, which it does
+  // with the fixed ordering even for a rank-deficient matrix: R is then "squeezed", each live column
+  // has its pivot in the next row of R, and a dead column has no entry there).
+  const SparseMatrix r_factor = qr.matrixR();
+  const auto perm = qr.colsPermutation();
+  const bool identity = perm.indices().data() == nullptr;
+  std::vector<char> live(static_cast<std::size_t>(n), 0);
+  Index pivots = 0;
+  for (Index i = 0; i < n; ++i) {
+    double diagonal = 0.0;
+    for (SparseMatrix::InnerIterator it(r_factor, i); it; ++it)
+      if (it.index() == pivots) diagonal = it.value();
+    if (std::abs(diagonal) > tol) {
+      live[static_cast<std::size_t>(identity ? i : perm.indices()[i])] = 1;
+      ++pivots;
+    }
+  }
+  if (pivots != rank)
+    throw SolverError("the pivots of SPQR's R (" + std::to_string(pivots) + ") disagree with its rank", "spqr", n,
+                      g.nonZeros(), rank);
+  std::vector<Index> dead;
+  for (Index j = 0; j < n; ++j)
+    if (!live[static_cast<std::size_t>(j)]) dead.push_back(j);
+  // Residuals: Qᵀ b_j has its projection on the live columns before j in rows < r_j (their number);
+  // the later reflections act on rows ≥ r_j only, so ‖(Qᵀ b_j)(r_j:m)‖ is the norm SPQR tested.
+  Eigen::MatrixXd dense(g.rows(), static_cast<Index>(dead.size()));
+  for (std::size_t d = 0; d < dead.size(); ++d) dense.col(static_cast<Index>(d)) = Eigen::VectorXd(g.col(dead[d]));
+  const Eigen::MatrixXd c = qr.matrixQ().transpose() * dense;
+  Index live_before = 0;
+  std::size_t d = 0;
+  for (Index j = 0; j < n; ++j) {
+    if (live[static_cast<std::size_t>(j)]) {
+      ++live_before;
+      continue;
+    }
+    const Index dof = columns[static_cast<std::size_t>(j)];
+    const double residual = c.col(static_cast<Index>(d++)).tail(c.rows() - live_before).norm();
+    out.push_back({owner[static_cast<std::size_t>(dof)], static_cast<int>(dof - space.first_dof(owner[static_cast<std::size_t>(dof)])),
+                   dof, DependencyCheck::global, residual});
+  }
+}
+
+}  // namespace
+
+SparseMatrix scaled_evaluation_matrix(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells) {
+  Eigen::VectorXd norms;
+  SparseMatrix b = weighted_evaluation_matrix(space, cells, norms);
+  scale_columns(b, norms);
+  return b;
+}
+
+DependencyReport detect_linear_dependencies(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
+                                            const DependencyOptions& options) {
+  Stopwatch watch;
+  if (!(options.tolerance > 0.0 && options.tolerance < 1.0))
+    throw InputError("tolerance", "the relative dependency tolerance must lie in (0, 1)");
+  DependencyReport report;
+  report.functions = space.dof_count();
+  report.tolerance = options.tolerance;
+  if (space.is_plain_pu() || (!options.local && !options.global)) {
+    report.seconds = watch.seconds();
+    return report;
+  }
+  const SparseMatrix b = scaled_evaluation_matrix(space, cells);
+  std::vector<Index> owner(static_cast<std::size_t>(space.dof_count()));
+  for (Index i = 0; i < space.node_count(); ++i)
+    std::fill_n(owner.begin() + space.first_dof(i), space.node_dof_count(i), i);
+
+  std::vector<DependentFunction> found;
+  std::vector<char> removed(static_cast<std::size_t>(space.dof_count()), 0);
+  if (options.local) {
+    std::vector<Index> row_slot(static_cast<std::size_t>(b.rows()), -1);
+    for (Index i = 0; i < space.node_count(); ++i) {
+      if (space.node_dof_count(i) > 1) {
+        local_check(b, space, i, options.tolerance, row_slot, found);
+      } else if (space.node_dof_count(i) == 1 && b.col(space.first_dof(i)).nonZeros() == 0) {
+        found.push_back({i, 0, space.first_dof(i), DependencyCheck::local, 0.0});
+      }
+    }
+    for (const DependentFunction& d : found) removed[static_cast<std::size_t>(d.dof)] = 1;
+  }
+  if (options.global) {
+    // (k, node) order: every node's first function before any enrichment function. Zero columns
+    // are dead without a factorisation (and are kept out of SPQR, where they change nothing).
+    Index max_k = 0;
+    for (Index i = 0; i < space.node_count(); ++i) max_k = std::max(max_k, space.node_dof_count(i));
+    std::vector<Index> columns;
+    columns.reserve(static_cast<std::size_t>(space.dof_count()));
+    for (Index k = 0; k < max_k; ++k)
+      for (Index i = 0; i < space.node_count(); ++i) {
+        if (k >= space.node_dof_count(i)) continue;
+        const Index dof = space.first_dof(i) + k;
+        if (removed[static_cast<std::size_t>(dof)]) continue;
+        if (b.col(dof).nonZeros() == 0) {
+          found.push_back({i, static_cast<int>(k), dof, DependencyCheck::global, 0.0});
+          continue;
+        }
+        columns.push_back(dof);
+      }
+    global_check(b, space, owner, columns, options.tolerance, found);
+  }
+  std::sort(found.begin(), found.end(),
+            [](const DependentFunction& l, const DependentFunction& r) { return l.dof < r.dof; });
+  report.dependent = std::move(found);
+  report.seconds = watch.seconds();
+  return report;
+}
+
+}  // namespace pum

@@ -1,0 +1,416 @@
+// Linear-dependency detection (issue 5): every count the detector gives is checked against a dense
+// SVD of the scaled evaluation matrix B (singular values below tolerance × σ_max), the set of
+// dependent DOFs of the sparse QR against a dense greedy Gram–Schmidt in the same column order, and
+// the removal against the rank of B: what is kept has full rank and the same rank as all of B.
+#include <catch2/catch.hpp>
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/errors.hpp"
+#include "enrichment/node_selection.hpp"
+#include "enrichment/polynomial_basis.hpp"
+#include "geometry/domain.hpp"
+#include "pu/fe_hats.hpp"
+#include "pu/moving_least_squares.hpp"
+#include "pu/shepard.hpp"
+#include "quadrature/cell_quadrature.hpp"
+#include "space/linear_dependency.hpp"
+
+using namespace pum;
+
+namespace {
+
+/// One cell per FE element with a rule exact for polynomials of degree `degree` (as io/runner.cpp).
+std::vector<QuadratureCell> fe_cells(const FiniteElementHats& fe, int degree) {
+  std::vector<std::array<Vec2, 3>> triangles;
+  std::vector<std::array<Vec2, 4>> quads;
+  for (Index e = 0; e < fe.element_count(); ++e) {
+    const auto v = fe.element_vertices(e);
+    if (v.size() == 3) triangles.push_back({fe.node(v[0]), fe.node(v[1]), fe.node(v[2])});
+    else quads.push_back({fe.node(v[0]), fe.node(v[1]), fe.node(v[2]), fe.node(v[3])});
+  }
+  return triangles.empty() ? quadrilateral_quadrature(quads, degree) : triangle_quadrature(triangles, degree);
+}
+
+/// The rule degree that integrates ψ_i ψ_j exactly: ψ = φ_i × (degree p) has degree p + 1 (P1) or
+/// p + 2 (Q1, bilinear hats).
+int exact_degree(FeElement element, int p) { return 2 * (p + (element == FeElement::p1_triangle ? 1 : 2)); }
+
+ApproximationSpace uniform_space(std::shared_ptr<const PartitionOfUnity> pu, std::shared_ptr<const LocalBasis> basis) {
+  return ApproximationSpace(pu, std::vector<std::shared_ptr<const LocalBasis>>(static_cast<std::size_t>(pu->node_count()), basis));
+}
+
+struct Spectrum {
+  Index below = 0;              ///< singular values < tol · σ_max
+  double largest_below = 0.0;   ///< relative to σ_max
+  double smallest_above = 1.0;  ///< relative to σ_max
+};
+
+Spectrum spectrum(const Eigen::MatrixXd& b, double tol) {
+  // Jacobi resolves tiny singular values to high relative accuracy (BDCSVD deflates them to 0);
+  // BDCSVD only where Jacobi would be slow.
+  const Eigen::VectorXd s = b.cols() <= 400 ? Eigen::JacobiSVD<Eigen::MatrixXd>(b).singularValues()
+                                            : Eigen::BDCSVD<Eigen::MatrixXd>(b).singularValues();  // descending
+  Spectrum out;
+  // Fewer rows than columns: the missing singular values are zero.
+  const Index missing = std::max<Index>(b.cols() - s.size(), 0);
+  const double top = s.size() > 0 ? s[0] : 0.0;
+  for (Index i = 0; i < s.size(); ++i) {
+    const double r = top > 0.0 ? s[i] / top : 0.0;
+    if (r < tol) {
+      ++out.below;
+      out.largest_below = std::max(out.largest_below, r);
+    } else {
+      out.smallest_above = std::min(out.smallest_above, r);
+    }
+  }
+  out.below += missing;
+  return out;
+}
+
+Eigen::MatrixXd columns_of(const SparseMatrix& b, const std::vector<Index>& cols) {
+  Eigen::MatrixXd out(b.rows(), static_cast<Index>(cols.size()));
+  for (std::size_t j = 0; j < cols.size(); ++j) out.col(static_cast<Index>(j)) = Eigen::VectorXd(b.col(cols[j]));
+  return out;
+}
+
+/// Dense reference of the global check: greedy Gram–Schmidt (twice) over the columns of B in the
+/// detector's (k, node) order; returns the dependent DOFs, ascending.
+/// `dead_residuals`: the residuals of the dependent ones, in the same order.
+std::vector<Index> dense_greedy(const ApproximationSpace& space, const SparseMatrix& b, double tol,
+                                std::vector<double>* dead_residuals = nullptr) {
+  Index max_k = 0;
+  for (Index i = 0; i < space.node_count(); ++i) max_k = std::max(max_k, space.node_dof_count(i));
+  std::vector<Index> order;
+  for (Index k = 0; k < max_k; ++k)
+    for (Index i = 0; i < space.node_count(); ++i)
+      if (k < space.node_dof_count(i)) order.push_back(space.first_dof(i) + k);
+  const Eigen::MatrixXd a = columns_of(b, order);
+  Eigen::MatrixXd q(a.rows(), a.cols());
+  Index kept = 0;
+  std::vector<Index> dead;
+  for (Index j = 0; j < a.cols(); ++j) {
+    Eigen::VectorXd v = a.col(j);
+    const double norm = v.norm();
+    for (int pass = 0; pass < 2; ++pass) v -= q.leftCols(kept) * (q.leftCols(kept).transpose() * v);
+    const double residual = norm == 0.0 ? 0.0 : v.norm() / norm;
+    if (residual < tol) {
+      dead.push_back(order[static_cast<std::size_t>(j)]);
+      if (dead_residuals) dead_residuals->push_back(residual);
+    } else {
+      q.col(kept++) = v / v.norm();
+    }
+  }
+  if (dead_residuals) {  // in DOF order
+    std::vector<std::size_t> p(dead.size());
+    for (std::size_t i = 0; i < p.size(); ++i) p[i] = i;
+    std::sort(p.begin(), p.end(), [&](std::size_t l, std::size_t r) { return dead[l] < dead[r]; });
+    std::vector<double> sorted;
+    for (std::size_t i : p) sorted.push_back((*dead_residuals)[i]);
+    *dead_residuals = sorted;
+  }
+  std::sort(dead.begin(), dead.end());
+  return dead;
+}
+
+std::vector<Index> dofs_of(const DependencyReport& r) {
+  std::vector<Index> d;
+  for (const auto& f : r.dependent) d.push_back(f.dof);
+  return d;
+}
+
+/// The checks every case shares: the count equals the dense SVD's, the sparse greedy equals the
+/// dense greedy, the report is consistent, and the kept functions have full rank = rank(B).
+/// Returns the spectrum of B for the gap assertions.
+Spectrum check_against_dense(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
+                             const DependencyReport& report) {
+  const double tol = report.tolerance;
+  const SparseMatrix b = scaled_evaluation_matrix(space, cells);
+  REQUIRE(b.cols() == space.dof_count());
+  REQUIRE(report.functions == space.dof_count());
+  const Spectrum all = spectrum(Eigen::MatrixXd(b), tol);
+  INFO("SVD: " << all.below << " below tol, largest " << all.largest_below << ", smallest kept " << all.smallest_above);
+  CHECK(static_cast<Index>(report.dependent.size()) == all.below);
+  for (std::size_t i = 0; i < report.dependent.size(); ++i) {
+    const auto& d = report.dependent[i];
+    CHECK(d.dof == space.first_dof(d.node) + d.basis_index);
+    CHECK(d.basis_index < space.node_dof_count(d.node));
+    CHECK(d.residual >= 0.0);
+    CHECK(d.residual < tol);
+    if (i > 0) CHECK(report.dependent[i - 1].dof < d.dof);
+  }
+  CHECK(report.local_count() + report.global_count() == static_cast<Index>(report.dependent.size()));
+  const auto kept = report.kept_dofs();
+  REQUIRE(static_cast<Index>(kept.size()) == space.dof_count() - static_cast<Index>(report.dependent.size()));
+  const Spectrum rest = spectrum(columns_of(b, kept), tol);
+  INFO("kept: " << rest.below << " below tol, smallest " << rest.smallest_above);
+  CHECK(rest.below == 0);
+  CHECK(static_cast<Index>(kept.size()) == space.dof_count() - all.below);  // = rank(B): span preserved
+  // Without the local pass, the sparse QR alone is the greedy choice of the dense reference.
+  DependencyOptions global_only;
+  global_only.tolerance = tol;
+  global_only.local = false;
+  const DependencyReport g = detect_linear_dependencies(space, cells, global_only);
+  CHECK(dofs_of(g) == dense_greedy(space, b, tol));
+  CHECK(g.local_count() == 0);
+  return all;
+}
+
+/// {L_0, ..., L_{k−1}, a·L_0}: node i's basis with a scaled copy of its first function appended.
+class DuplicatingBasis final : public LocalBasis {
+ public:
+  DuplicatingBasis(std::shared_ptr<const LocalBasis> basis, double factor) : basis_(std::move(basis)), factor_(factor) {}
+  int size() const override { return basis_->size() + 1; }
+  void evaluate(const Vec2& x, const Vec2& c, double r, Derivatives what, BasisEvaluation& out) const override {
+    basis_->evaluate(x, c, r, what, out);
+    const int k = basis_->size();
+    out.values.conservativeResize(k + 1);
+    out.values[k] = factor_ * out.values[0];
+    if (wants(what, Derivatives::gradients)) {
+      out.gradients.conservativeResize(k + 1, 2);
+      out.gradients.row(k) = factor_ * out.gradients.row(0);
+    }
+    if (wants(what, Derivatives::hessians)) {
+      out.hessians.conservativeResize(k + 1, 3);
+      out.hessians.row(k) = factor_ * out.hessians.row(0);
+    }
+  }
+  std::string name() const override { return "duplicating"; }
+
+ private:
+  std::shared_ptr<const LocalBasis> basis_;
+  double factor_;
+};
+
+IntegrationOptions background(Index cells, int degree) {
+  IntegrationOptions o;
+  o.cells_x = o.cells_y = cells;
+  o.degree = degree;
+  return o;
+}
+
+const auto linear = std::make_shared<const PolynomialBasis>(1, PolynomialFamily::monomial, true);
+
+}  // namespace
+
+TEST_CASE("P1 hats × {1, ξ, η}: exactly the three rigid-motion dependencies", "[space][dependency]") {
+  struct Mesh {
+    Box box;
+    Index nx, ny;
+  };
+  const Mesh mesh = GENERATE(Mesh{Box{Vec2(0, 0), Vec2(1, 1)}, 2, 2}, Mesh{Box{Vec2(0, 0), Vec2(1, 1)}, 3, 3},
+                             Mesh{Box{Vec2(0, 0), Vec2(1, 1)}, 5, 5}, Mesh{Box{Vec2(0, 0), Vec2(1, 1)}, 8, 8},
+                             Mesh{Box{Vec2(0, 0), Vec2(2, 1)}, 4, 2}, Mesh{Box{Vec2(-3e-6, 0), Vec2(1e-6, 5e-6)}, 3, 5},
+                             Mesh{Box{Vec2(0, -2e6), Vec2(5e6, 1e6)}, 5, 3});
+  const auto pu = std::make_shared<const FiniteElementHats>(mesh.box, mesh.nx, mesh.ny, FeElement::p1_triangle);
+  const ApproximationSpace space = uniform_space(pu, linear);
+  const auto cells = fe_cells(*pu, exact_degree(FeElement::p1_triangle, 1));
+  const DependencyReport r = detect_linear_dependencies(space, cells);
+  CHECK(r.dependent.size() == 3);
+  CHECK(r.global_count() == 3);
+  CHECK(r.tolerance == 1e-6);
+  for (const auto& d : r.dependent) {
+    CHECK(d.basis_index >= 1);  // the PU functions themselves are independent
+    CHECK(d.residual < 1e-12);
+  }
+  const Spectrum s = check_against_dense(space, cells, r);
+  CHECK(s.below == 3);
+  CHECK(s.largest_below < 1e-15);  // measured ≤ 1.7e-16
+  CHECK(s.smallest_above > 1e-2);  // measured ≥ 0.027 (8×8)
+}
+
+TEST_CASE("dependency counts agree with the dense SVD for FE, MLS and Shepard PUs", "[space][dependency]") {
+  const Box unit{Vec2(0, 0), Vec2(1, 1)};
+  SECTION("Q1 hats × {1, ξ, η}: one per grid line, (nx + 1) + (ny + 1)") {
+    // Q1 hats are products φ_a(x) φ_b(y), so Σ_a φ_a(x)(x − x_a) = 0 holds on each row b of nodes
+    // alone (and Σ_b φ_b(y)(y − y_b) = 0 on each column a); the rotation is a combination of them.
+    const auto pu = std::make_shared<const FiniteElementHats>(unit, 4, 3, FeElement::q1_quadrilateral);
+    const ApproximationSpace space = uniform_space(pu, linear);
+    const auto cells = fe_cells(*pu, exact_degree(FeElement::q1_quadrilateral, 1));
+    const DependencyReport r = detect_linear_dependencies(space, cells);
+    CHECK(r.dependent.size() == 5 + 4);
+    const Spectrum s = check_against_dense(space, cells, r);
+    CHECK(s.largest_below < 1e-15);
+    CHECK(s.smallest_above > 1e-2);
+  }
+  SECTION("P1 and Q1 hats × degree 2 and 3, monomial and Legendre") {
+    const auto element = GENERATE(FeElement::p1_triangle, FeElement::q1_quadrilateral);
+    const int degree = GENERATE(2, 3);
+    const auto family = GENERATE(PolynomialFamily::monomial, PolynomialFamily::legendre);
+    const auto pu = std::make_shared<const FiniteElementHats>(unit, 3, 3, element);
+    const ApproximationSpace space = uniform_space(pu, std::make_shared<const PolynomialBasis>(degree, family, true));
+    const auto cells = fe_cells(*pu, exact_degree(element, degree));
+    const DependencyReport r = detect_linear_dependencies(space, cells);
+    INFO("degree " << degree << ": " << r.dependent.size() << " dependent of " << r.functions);
+    CHECK(r.dependent.size() > 3);
+    const Spectrum s = check_against_dense(space, cells, r);
+    CHECK(s.largest_below < 1e-15);
+    CHECK(s.smallest_above > 1e-3);  // measured ≥ 1.1e-3 (P1 × Legendre 3)
+  }
+  SECTION("MLS order 1 × {1, ξ, η}: reproduces linears, so three up to round-off") {
+    const NodeCloud nodes = regular_grid(unit, 6, 6);
+    Supports supports{nodes, dilatation_from_spacing(nodes, 2.5, 0.2), SupportShape::circle};
+    const auto pu = std::make_shared<const MovingLeastSquares>(supports, WeightParams{}, 1);
+    const ApproximationSpace space = uniform_space(pu, linear);
+    const auto cells = background_cell_quadrature(Domain::rectangle(unit), background(5, 10));
+    const DependencyReport r = detect_linear_dependencies(space, cells);
+    CHECK(r.dependent.size() == 3);
+    const Spectrum s = check_against_dense(space, cells, r);
+    CHECK(s.largest_below < 1e-15);
+    CHECK(s.smallest_above > 1e-4);  // measured 3.5e-4
+  }
+  SECTION("Shepard × {1, ξ, η}: none") {
+    const NodeCloud nodes = regular_grid(unit, 6, 6);
+    Supports supports{nodes, dilatation_from_spacing(nodes, 2.5, 0.2), SupportShape::circle};
+    const auto pu = std::make_shared<const Shepard>(supports, WeightParams{});
+    const ApproximationSpace space = uniform_space(pu, linear);
+    const auto cells = background_cell_quadrature(Domain::rectangle(unit), background(5, 10));
+    const DependencyReport r = detect_linear_dependencies(space, cells);
+    CHECK(r.dependent.empty());
+    const Spectrum s = check_against_dense(space, cells, r);
+    CHECK(s.smallest_above > 1e-4);  // measured 1.7e-4
+  }
+}
+
+TEST_CASE("a basis with a duplicated function is caught locally, at the right node and index", "[space][dependency]") {
+  const Box unit{Vec2(0, 0), Vec2(1, 1)};
+  const auto pu = std::make_shared<const FiniteElementHats>(unit, 4, 4, FeElement::p1_triangle);
+  const std::vector<Index> doubled{6, 18};
+  const auto basis = assign_basis(pu->node_count(), doubled, std::make_shared<const DuplicatingBasis>(linear, -3.0),
+                                  std::vector<std::shared_ptr<const LocalBasis>>(25, linear));
+  const ApproximationSpace space(pu, basis);
+  const auto cells = fe_cells(*pu, exact_degree(FeElement::p1_triangle, 1));
+  const DependencyReport r = detect_linear_dependencies(space, cells);
+  CHECK(r.dependent.size() == 5);
+  REQUIRE(r.local_count() == 2);
+  CHECK(r.global_count() == 3);
+  std::vector<DependentFunction> local;
+  for (const auto& d : r.dependent)
+    if (d.found_by == DependencyCheck::local) local.push_back(d);
+  for (std::size_t i = 0; i < 2; ++i) {
+    CHECK(local[i].node == doubled[i]);
+    CHECK(local[i].basis_index == 3);
+    CHECK(local[i].dof == space.first_dof(doubled[i]) + 3);
+    CHECK(local[i].residual < 1e-14);
+  }
+  check_against_dense(space, cells, r);
+  // Without the local pass the global one finds the duplicates as well (5 in all).
+  DependencyOptions global_only;
+  global_only.local = false;
+  CHECK(detect_linear_dependencies(space, cells, global_only).dependent.size() == 5);
+}
+
+TEST_CASE("with a loose tolerance SPQR's dead columns and residuals are the dense greedy ones", "[space][dependency]") {
+  // Shepard × {1, ξ, η} has no exact dependency; its greedy residuals spread over 1e-2..1, so a
+  // tolerance of 0.1 declares genuinely independent columns dead, with residuals far above
+  // round-off that the sparse QR must reproduce.
+  const Box unit{Vec2(0, 0), Vec2(1, 1)};
+  const NodeCloud nodes = regular_grid(unit, 6, 6);
+  Supports supports{nodes, dilatation_from_spacing(nodes, 2.5, 0.2), SupportShape::circle};
+  const auto pu = std::make_shared<const Shepard>(supports, WeightParams{});
+  const ApproximationSpace space = uniform_space(pu, linear);
+  const auto cells = background_cell_quadrature(Domain::rectangle(unit), background(5, 10));
+  DependencyOptions loose;
+  loose.tolerance = 0.1;
+  loose.local = false;
+  const DependencyReport r = detect_linear_dependencies(space, cells, loose);
+  std::vector<double> expected;
+  REQUIRE(dofs_of(r) == dense_greedy(space, scaled_evaluation_matrix(space, cells), 0.1, &expected));
+  REQUIRE(r.dependent.size() >= 5);
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    CHECK(r.dependent[i].residual == Approx(expected[i]).epsilon(1e-10));
+    CHECK(r.dependent[i].residual > 1e-3);
+  }
+}
+
+TEST_CASE("a plain PU and switched-off checks report nothing", "[space][dependency]") {
+  const auto pu = std::make_shared<const FiniteElementHats>(Box{}, 3, 3, FeElement::p1_triangle);
+  const auto cells = fe_cells(*pu, 2);
+  const DependencyReport r = detect_linear_dependencies(ApproximationSpace(pu), cells);
+  CHECK(r.functions == 16);
+  CHECK(r.dependent.empty());
+  CHECK(r.kept_dofs().size() == 16);
+  DependencyOptions none;
+  none.local = none.global = false;
+  CHECK(detect_linear_dependencies(uniform_space(pu, linear), cells, none).dependent.empty());
+}
+
+TEST_CASE("degenerate input: no points, nodes without points, bad tolerance", "[space][dependency]") {
+  const auto pu = std::make_shared<const FiniteElementHats>(Box{}, 3, 3, FeElement::p1_triangle);
+  const ApproximationSpace space = uniform_space(pu, linear);
+  SECTION("an empty cell list: every function vanishes, every function is dependent") {
+    const DependencyReport r = detect_linear_dependencies(space, {});
+    CHECK(r.dependent.size() == 48);
+    CHECK(r.kept_dofs().empty());
+    for (const auto& d : r.dependent) CHECK(d.residual == 0.0);
+    DependencyOptions global_only;
+    global_only.local = false;
+    CHECK(detect_linear_dependencies(space, {}, global_only).global_count() == 48);
+    CHECK(scaled_evaluation_matrix(space, {}).rows() == 0);
+  }
+  SECTION("points on the first two triangles only: the other nodes' functions are zero columns") {
+    auto cells = fe_cells(*pu, 4);
+    cells.resize(2);  // cell (0, 0): nodes 0, 1, 4, 5
+    const DependencyReport r = detect_linear_dependencies(space, cells);
+    for (const auto& d : r.dependent) CHECK(std::isfinite(d.residual));
+    Index zero = 0;
+    for (const auto& d : r.dependent) zero += d.residual == 0.0;
+    CHECK(zero >= 12 * 3);
+    check_against_dense(space, cells, r);
+  }
+  SECTION("the tolerance must lie in (0, 1)") {
+    const auto cells = fe_cells(*pu, 4);
+    for (double t : {0.0, -1.0, 1.0, std::nan("")}) {
+      DependencyOptions o;
+      o.tolerance = t;
+      CHECK_THROWS_AS(detect_linear_dependencies(space, cells, o), InputError);
+    }
+  }
+}
+
+TEST_CASE("dependency detection cost on larger spaces", "[space][dependency][slow]") {
+  const Box unit{Vec2(0, 0), Vec2(1, 1)};
+  {
+    const auto pu = std::make_shared<const FiniteElementHats>(unit, 33, 33, FeElement::p1_triangle);
+    const ApproximationSpace space = uniform_space(pu, linear);
+    const auto cells = fe_cells(*pu, exact_degree(FeElement::p1_triangle, 1));
+    const DependencyReport r = detect_linear_dependencies(space, cells);
+    std::printf("P1 33x33 cells x {1, xi, eta}: %ld functions, %ld points, %zu dependent, %.3f s\n",
+                static_cast<long>(r.functions), static_cast<long>(total_points(cells)), r.dependent.size(), r.seconds);
+    CHECK(r.dependent.size() == 3);
+  }
+  {
+    const auto pu = std::make_shared<const FiniteElementHats>(unit, 5, 5, FeElement::p1_triangle);
+    const ApproximationSpace space =
+        uniform_space(pu, std::make_shared<const PolynomialBasis>(8, PolynomialFamily::legendre, true));
+    const auto cells = fe_cells(*pu, exact_degree(FeElement::p1_triangle, 8));
+    const DependencyReport r = detect_linear_dependencies(space, cells);
+    std::printf("P1 5x5 cells x Legendre degree 8: %ld functions, %ld points, %zu dependent, %.3f s\n",
+                static_cast<long>(r.functions), static_cast<long>(total_points(cells)), r.dependent.size(), r.seconds);
+    // No gap here: the scaled Gram spectrum runs continuously from round-off to O(1), so the count
+    // depends on the tolerance and the greedy count need not equal the SVD count at the same level.
+    // What must hold: every exact dependency (σ at round-off) is found, and nothing the SVD calls
+    // well above the tolerance is removed beyond the greedy's margin.
+    const SparseMatrix b = scaled_evaluation_matrix(space, cells);
+    const Eigen::VectorXd sv = Eigen::BDCSVD<Eigen::MatrixXd>(Eigen::MatrixXd(b)).singularValues();
+    const auto count_below = [&](double t) { return (sv.array() < t * sv[0]).count(); };
+    std::printf("  singular values / max below 1e-14: %ld, 1e-12: %ld, 1e-10: %ld, 1e-8: %ld, 1e-6: %ld, 1e-4: %ld\n",
+                static_cast<long>(count_below(1e-14)), static_cast<long>(count_below(1e-12)),
+                static_cast<long>(count_below(1e-10)), static_cast<long>(count_below(1e-8)),
+                static_cast<long>(count_below(1e-6)), static_cast<long>(count_below(1e-4)));
+    double largest = 0.0;
+    for (const auto& d : r.dependent) largest = std::max(largest, d.residual);
+    std::printf("  largest reported residual %.3g\n", largest);
+    // 80 exact dependencies (σ ≤ 1e-14 σ_max, then nothing up to 1e-10): all found at the default
+    // tolerance; at 1e-8 the greedy keeps 7 of them (measured: 73 found), because their computed
+    // residuals are round-off amplified by the conditioning of the kept functions.
+    CHECK(count_below(1e-14) == count_below(1e-10));
+    CHECK(static_cast<Index>(r.dependent.size()) == count_below(1e-12));
+    CHECK(largest < r.tolerance);
+    DependencyOptions strict;
+    strict.tolerance = 1e-8;
+    std::printf("  at tolerance 1e-8: %zu dependent\n", detect_linear_dependencies(space, cells, strict).dependent.size());
+  }
+}
