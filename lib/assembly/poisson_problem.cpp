@@ -168,6 +168,14 @@ PoissonSolution solve_poisson(const PoissonProblem& p) {
                        "indefinite: use essential.method nitsche or penalty, or treatment \"remove\"");
     out.perturbed = solve_perturbed(k, f, x, dep.perturbation);
     out.solve = out.perturbed->solve;
+    if (!out.dependencies.dependent.empty()) {
+      // The condition estimate of K itself would be ∞; that of the independent functions is the
+      // number that tells how hard the near-dependencies make the solve.
+      SparseMatrix k_kept;
+      Eigen::VectorXd f_kept;
+      restrict_system(k, f, out.dependencies.kept_dofs(), k_kept, f_kept);
+      k = std::move(k_kept);
+    }
   } else if (!out.dependencies.dependent.empty()) {
     std::vector<Index> keep = out.dependencies.kept_dofs();
     for (Index m = out.dofs; m < out.unknowns; ++m) keep.push_back(m);

@@ -54,7 +54,9 @@ struct PoissonSolution {
   Index nonzeros = 0;
   Index quadrature_points = 0;
   Index constrained_dofs = 0;  ///< direct imposition
-  std::optional<double> condition;  ///< of D^-1/2 K D^-1/2; empty when not estimated
+  /// of D^-1/2 K D^-1/2 (K without the dependent functions, when some were detected); empty
+  /// when not estimated, ∞ (null in result.json) when K is numerically singular
+  std::optional<double> condition;
   std::string condition_method;
   double nitsche_beta = 0.0;  ///< the β used (Nitsche only)
   /// What the detector found (functions = 0: not run, the plain PU or detection off).

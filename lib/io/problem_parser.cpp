@@ -610,13 +610,15 @@ DependencyHandling parse_dependencies(const json& value, const std::string& path
   const Section s(value, path);
   DependencyHandling d;
   d.treatment = s.kind("treatment", dependency_treatments, d.treatment);
-  s.check_keys({{"detect", {}}, {"tolerance", {}}, {"treatment", {}}, {"epsilon", {"perturb"}}, {"max_iterations", {"perturb"}}},
+  s.check_keys({{"detect", {}}, {"tolerance", {}}, {"greedy_limit", {}}, {"treatment", {}}, {"epsilon", {"perturb"}},
+                {"max_iterations", {"perturb"}}},
                name_in(dependency_treatments, d.treatment), "treatment");
   const DependencyDetection detect = s.kind("detect", dependency_detections, DependencyDetection::all);
   d.options.local = detect == DependencyDetection::all || detect == DependencyDetection::local;
   d.options.global = detect == DependencyDetection::all || detect == DependencyDetection::global;
   if (const json* v = s.get("tolerance"))
     d.options.tolerance = read_number(*v, s.path("tolerance"), "in (0, 1)", [](double t) { return t > 0.0 && t < 1.0; });
+  if (const json* v = s.get("greedy_limit")) d.options.greedy_limit = read_index(*v, s.path("greedy_limit"), 0, max_nodes);
   if (const json* v = s.get("epsilon"))
     d.perturbation.epsilon = read_number(*v, s.path("epsilon"), "in (0, 1)", [](double t) { return t > 0.0 && t < 1.0; });
   if (const json* v = s.get("max_iterations")) d.perturbation.max_iterations = read_int(*v, s.path("max_iterations"), 1, 10'000);
@@ -886,6 +888,7 @@ json to_json(const ProblemSpec& spec) {
                                                           : d.options.global                   ? DependencyDetection::global
                                                                                                : DependencyDetection::none);
   dependencies["tolerance"] = d.options.tolerance;
+  dependencies["greedy_limit"] = d.options.greedy_limit;
   dependencies["treatment"] = name_in(dependency_treatments, d.treatment);
   if (d.treatment == DependencyTreatment::perturb) {
     dependencies["epsilon"] = d.perturbation.epsilon;

@@ -17,6 +17,7 @@
 #include "pu/shepard.hpp"
 #include "quadrature/cell_quadrature.hpp"
 #include "quadrature/gauss_legendre.hpp"
+#include "space/fe_quadrature.hpp"
 
 namespace pum {
 
@@ -110,16 +111,6 @@ std::shared_ptr<ApproximationSpace> make_space(const ProblemSpec& spec, std::sha
   return space;
 }
 
-std::vector<QuadratureCell> fe_cells(const FiniteElementHats& fe, int degree) {
-  std::vector<std::array<Vec2, 3>> triangles;
-  std::vector<std::array<Vec2, 4>> quads;
-  for (Index e = 0; e < fe.element_count(); ++e) {
-    const auto v = fe.element_vertices(e);
-    if (v.size() == 3) triangles.push_back({fe.node(v[0]), fe.node(v[1]), fe.node(v[2])});
-    else quads.push_back({fe.node(v[0]), fe.node(v[1]), fe.node(v[2]), fe.node(v[3])});
-  }
-  return triangles.empty() ? quadrilateral_quadrature(quads, degree) : triangle_quadrature(triangles, degree);
-}
 
 }  // namespace
 
@@ -153,8 +144,8 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
   p.essential = spec.essential;
   // Error norms on a rule two degrees higher than the assembly rule.
   if (const auto* fe = dynamic_cast<const FiniteElementHats*>(pu.get())) {
-    p.cells = fe_cells(*fe, integration.degree);
-    p.error_cells = fe_cells(*fe, integration.degree + 2);
+    p.cells = element_quadrature(*fe, integration.degree);
+    p.error_cells = element_quadrature(*fe, integration.degree + 2);
   } else {
     if (integration.scheme == IntegrationScheme::stabilized_nodal) {
       const auto* nn = dynamic_cast<const NaturalNeighbour*>(pu.get());

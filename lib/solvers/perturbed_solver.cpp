@@ -43,16 +43,23 @@ PerturbedSolveReport solve_perturbed(const SparseMatrix& K, const Eigen::VectorX
   x = Eigen::VectorXd::Zero(n);
   if (n == 0 || b.norm() == 0.0) return report;
 
-  SparseMatrix perturbed = K;
-  perturbed.diagonal() += options.epsilon * diagonal;
+  // The smaller ε, the faster the refinement converges in the eigendirections with small λ > 0
+  // (which carry genuine solution components in near-dependent spaces: P1 × P8 loses two digits
+  // at ε = 1e-8 against 1e-12); but K_ε must stay numerically positive definite, so a rejected
+  // factorisation is retried with ε × 100 up to max_epsilon before K is declared indefinite.
   Stopwatch watch;
   Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> factor;
   factor.cholmod().print = 0;
-  factor.compute(perturbed);
-  solve.factor_seconds = watch.seconds();
-  if (factor.info() != Eigen::Success) {
-    throw fail("K + ε diag(K) is not positive definite: K is indefinite");
+  for (double epsilon = options.epsilon;; epsilon *= 100.0) {
+    SparseMatrix perturbed = K;
+    perturbed.diagonal() += epsilon * diagonal;
+    factor.compute(perturbed);
+    report.epsilon = epsilon;
+    if (factor.info() == Eigen::Success) break;
+    if (epsilon * 100.0 > options.max_epsilon * (1.0 + 1e-12))
+      throw fail("K + ε diag(K) is not positive definite for ε up to " + std::to_string(epsilon) + ": K is indefinite");
   }
+  solve.factor_seconds = watch.seconds();
   solve.factor_nonzeros = static_cast<Index>(factor.cholmod().lnz);
   solve.fill_ratio = solve.matrix_nonzeros > 0 ? static_cast<double>(solve.factor_nonzeros) /
                                                      static_cast<double>(solve.matrix_nonzeros)
@@ -77,7 +84,7 @@ PerturbedSolveReport solve_perturbed(const SparseMatrix& K, const Eigen::VectorX
     if (report.energy_ratio <= options.tolerance) break;
     // Round-off floor (ill-conditioned K): the corrections stop shrinking while the residual is
     // already at its attainable level.
-    const bool stagnating = report.iterations > 1 && report.energy_ratio >= 0.5 * previous_ratio;
+    const bool stagnating = report.iterations > 1 && report.energy_ratio >= 0.9 * previous_ratio;
     if (stagnating && residual.norm() <= options.residual_tolerance * b.norm()) break;
   }
   solve.solve_seconds = watch.seconds();

@@ -8,7 +8,10 @@ namespace pum {
 struct PerturbedSolveOptions {
   /// Perturbation relative to the diagonal: K_ε = K + ε·diag(K), i.e. ε·I added to the
   /// diagonally scaled matrix D^-1/2 K D^-1/2 (whose diagonal is 1).
-  double epsilon = 1e-10;
+  double epsilon = 1e-12;
+  /// If CHOLMOD rejects K_ε (round-off makes a semi-definite K slightly indefinite), ε is raised
+  /// ×100 and the factorisation retried, up to this value.
+  double max_epsilon = 1e-6;
   /// Stop when the energy of the correction is this small relative to the energy of the
   /// iterate: e_kᵀ K e_k ≤ tolerance · x_kᵀ K x_k (the criterion of Strouboulis et al.).
   /// The iteration also stops when the ratio stagnates (round-off) with the residual below
@@ -25,7 +28,7 @@ struct PerturbedSolveReport {
   SolveReport solve;        ///< the CHOLMOD factorisation of K_ε and the final residual
   int iterations = 0;       ///< refinement steps after x_0 = K_ε⁻¹ b
   double energy_ratio = 0.0;  ///< e_kᵀ K e_k / x_kᵀ K x_k at the last step
-  double epsilon = 0.0;     ///< the perturbation used
+  double epsilon = 0.0;     ///< the perturbation used (≥ options.epsilon after retries)
 };
 
 /// Solves the symmetric positive semi-definite system K x = b, b in the range of K:

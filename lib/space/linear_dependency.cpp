@@ -57,8 +57,13 @@ SparseMatrix weighted_evaluation_matrix(const ApproximationSpace& space, const s
   }
   SparseMatrix b(row, space.dof_count());
   b.setFromTriplets(entries.begin(), entries.end());
-  norms.resize(b.cols());
-  for (Index j = 0; j < b.cols(); ++j) norms[j] = b.col(j).norm();
+  // By hand: Eigen's col(j).norm() asserts on a matrix without rows (an empty cell list).
+  norms.setZero(b.cols());
+  for (Index j = 0; j < b.outerSize(); ++j) {
+    double sum = 0.0;
+    for (SparseMatrix::InnerIterator it(b, j); it; ++it) sum += it.value() * it.value();
+    norms[j] = std::sqrt(sum);
+  }
   return b;
 }
 
@@ -115,11 +120,15 @@ void local_check(const SparseMatrix& b, const ApproximationSpace& space, Index n
 /// pivotal, every row it touches has been assembled into its front, so the norm SPQR tests is the
 /// norm of b_j minus its projection on the live columns before it; a column at or below the
 /// threshold is dead and is not used as a Householder pivot. That is the greedy left-to-right
-/// choice. On a rank-deficient matrix SuiteSparseQR permutes the squeezed R into trapezoidal form
-/// with E = [live columns in order, dead columns in order] (colsPermutation(); E is NULL, i.e.
-/// the identity, for a full-rank matrix with the fixed ordering), rank() = number of live columns.
+/// choice. What the Eigen wrapper exposes (SuiteSparseQR 2.1, verified against a dense greedy
+/// Gram–Schmidt in the tests): rank() = number of live columns; with the fixed ordering
+/// colsPermutation() wraps a NULL E (identity) even for a rank-deficient matrix, and matrixR() is
+/// the "squeezed" R: the t-th live column has its pivot |R(t, j)| > threshold in row t, a dead column
+/// has nothing there. So the dead columns are read off R's pivot rows; E is honoured should SPQR
+/// ever return one (the trapezoidal form puts the live columns first, which the same scan handles).
 void global_check(const SparseMatrix& b, const ApproximationSpace& space, const std::vector<Index>& owner,
-                  const std::vector<Index>& columns, double tol, std::vector<DependentFunction>& out) {
+                  const std::vector<Index>& columns, double tol, Index greedy_limit,
+                  std::vector<DependentFunction>& out) {
   const Index n = static_cast<Index>(columns.size());
   if (n == 0 || b.rows() == 0) return;
   SparseMatrix g(b.rows(), n);
@@ -135,7 +144,10 @@ void global_check(const SparseMatrix& b, const ApproximationSpace& space, const 
     g.finalize();
   }
   Eigen::SPQR<SparseMatrix> qr;
-  qr.setSPQROrdering(SPQR_ORDERING_FIXED);
+  // The fixed order makes the greedy (k, node) choice but couples every enrichment column to all
+  // PU columns through R (a dense block of about 2N: 26 s for P1 33×33 × {1, ξ, η}); COLAMD does
+  // that case in 0.26 s and still keeps a basis of the span, only not the greedy one.
+  qr.setSPQROrdering(n <= greedy_limit ? SPQR_ORDERING_FIXED : SPQR_ORDERING_COLAMD);
   // Heath's test is "norm ≤ threshold"; the contract is "residual < tolerance".
   qr.setPivotThreshold(std::nextafter(tol, 0.0));
   qr.compute(g);
@@ -149,39 +161,32 @@ void global_check(const SparseMatrix& b, const ApproximationSpace& space, const 
   const SparseMatrix r_factor = qr.matrixR();
   const auto perm = qr.colsPermutation();
   const bool identity = perm.indices().data() == nullptr;
-  std::vector<char> live(static_cast<std::size_t>(n), 0);
+  struct Dead {
+    Index column;       ///< in g
+    Index live_before;  ///< live columns of R before it: Qᵀ g_j's rows below these are its residual
+  };
+  std::vector<Dead> dead;
   Index pivots = 0;
   for (Index i = 0; i < n; ++i) {
     double diagonal = 0.0;
     for (SparseMatrix::InnerIterator it(r_factor, i); it; ++it)
       if (it.index() == pivots) diagonal = it.value();
-    if (std::abs(diagonal) > tol) {
-      live[static_cast<std::size_t>(identity ? i : perm.indices()[i])] = 1;
-      ++pivots;
-    }
+    if (std::abs(diagonal) > tol) ++pivots;
+    else dead.push_back({identity ? i : perm.indices()[i], pivots});
   }
   if (pivots != rank)
     throw SolverError("the pivots of SPQR's R (" + std::to_string(pivots) + ") disagree with its rank", "spqr", n,
                       g.nonZeros(), rank);
-  std::vector<Index> dead;
-  for (Index j = 0; j < n; ++j)
-    if (!live[static_cast<std::size_t>(j)]) dead.push_back(j);
-  // Residuals: Qᵀ b_j has its projection on the live columns before j in rows < r_j (their number);
-  // the later reflections act on rows ≥ r_j only, so ‖(Qᵀ b_j)(r_j:m)‖ is the norm SPQR tested.
+  // Residuals: Qᵀ g_j has its projection on the live columns before j in rows < live_before;
+  // the later reflections act on the rows below only, so that part's norm is what SPQR tested.
   Eigen::MatrixXd dense(g.rows(), static_cast<Index>(dead.size()));
-  for (std::size_t d = 0; d < dead.size(); ++d) dense.col(static_cast<Index>(d)) = Eigen::VectorXd(g.col(dead[d]));
+  for (std::size_t d = 0; d < dead.size(); ++d) dense.col(static_cast<Index>(d)) = Eigen::VectorXd(g.col(dead[d].column));
   const Eigen::MatrixXd c = qr.matrixQ().transpose() * dense;
-  Index live_before = 0;
-  std::size_t d = 0;
-  for (Index j = 0; j < n; ++j) {
-    if (live[static_cast<std::size_t>(j)]) {
-      ++live_before;
-      continue;
-    }
-    const Index dof = columns[static_cast<std::size_t>(j)];
-    const double residual = c.col(static_cast<Index>(d++)).tail(c.rows() - live_before).norm();
-    out.push_back({owner[static_cast<std::size_t>(dof)], static_cast<int>(dof - space.first_dof(owner[static_cast<std::size_t>(dof)])),
-                   dof, DependencyCheck::global, residual});
+  for (std::size_t d = 0; d < dead.size(); ++d) {
+    const Index dof = columns[static_cast<std::size_t>(dead[d].column)];
+    const Index node = owner[static_cast<std::size_t>(dof)];
+    const double residual = c.col(static_cast<Index>(d)).tail(c.rows() - dead[d].live_before).norm();
+    out.push_back({node, static_cast<int>(dof - space.first_dof(node)), dof, DependencyCheck::global, residual});
   }
 }
 
@@ -242,7 +247,7 @@ DependencyReport detect_linear_dependencies(const ApproximationSpace& space, con
         }
         columns.push_back(dof);
       }
-    global_check(b, space, owner, columns, options.tolerance, found);
+    global_check(b, space, owner, columns, options.tolerance, options.greedy_limit, found);
   }
   std::sort(found.begin(), found.end(),
             [](const DependentFunction& l, const DependentFunction& r) { return l.dof < r.dof; });

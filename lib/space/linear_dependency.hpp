@@ -6,7 +6,8 @@
 // the products ψ_ik = φ_i L_ik need not be linearly independent. With a PU that reproduces
 // polynomials of degree n and polynomial local bases, the span of Σ_i φ_i p(x) for p of degree
 // ≤ n is met twice: e.g. P1 hats × {1, ξ, η} satisfy Σ_i φ_i (x − x_i) = 0, Σ_i φ_i (y − y_i) = 0
-// and Σ_i φ_i (x y_i − x_i y) = 0, so the Galerkin matrix is singular (nullity 3 on any mesh).
+// and Σ_i φ_i (x y_i − x_i y) = 0, so the Galerkin matrix is singular (nullity 3 on any mesh;
+// Q1 hats, products φ_a(x)φ_b(y), even have one per grid line: (nx + 1) + (ny + 1)).
 // Meshfree PUs (MLS) are rational, so the same combinations vanish only "nearly" (to the MLS
 // consistency residual), and a node carrying two bases with a common function (a constant in
 // both a polynomial and a corner basis) duplicates that function outright.
@@ -16,13 +17,18 @@
 // ψ_j is dependent when the part of it outside the span of the columns kept before it has a
 // relative L2 norm below the tolerance. Two checks, each a greedy pass:
 //  - local: per node, its own functions φ_i L_i0, φ_i L_i1, ... (dense, over the points where
-//    φ_i ≠ 0), in the order k = 0, 1, ...: catches a duplicated function in one node's basis.
+//    φ_i ≠ 0), in the order k = 0, 1, ...: catches a duplicated function in one node's basis (e.g.
+//    a constant in both a polynomial and a corner basis). Classical Gram–Schmidt applied twice
+//    against the kept columns only: Householder QR without pivoting would use the dependent
+//    columns' round-off residuals as pivots and pass that noise on to the later columns.
 //  - global: all remaining columns, ordered by (k, node), so that every node's first function (the
 //    PU function itself when the basis starts with the constant) is kept before any enrichment
 //    function is looked at: a rank-revealing sparse QR (SuiteSparseQR through Eigen's SPQR,
 //    SPQR_ORDERING_FIXED so that the columns are not reordered, Heath's pivot test with threshold =
-//    tolerance on the unit-norm columns). Removing the dependent columns leaves the span unchanged
-//    (up to the tolerance) and a space of full rank.
+//    tolerance on the unit-norm columns); the reported residual of a dead column is the tail of
+//    Qᵀ b_j below the rows of the live columns before it. Removing the dependent columns leaves
+//    the span unchanged (up to the tolerance) and a space of full rank (which may still be
+//    ill-conditioned: σ_min/σ_max ≈ 1e-12 for P1 × Legendre degree 8).
 // Cost: the (k, node) order puts all PU functions first, and the projection of the enrichment
 // columns onto the complement of the PU's span is dense (it involves the inverse of the PU mass
 // matrix), so R has a dense block of order dof_count − node_count: P1 33×33 cells × {1, ξ, η}
@@ -54,6 +60,11 @@ struct DependencyOptions {
   double tolerance = 1e-6;
   bool local = true;   ///< per node: the node's own functions φ_i L_ik over its support
   bool global = true;  ///< all functions: rank-revealing sparse QR (SPQR)
+  /// Up to this many columns the global check keeps SPQR's fixed column order (the greedy choice:
+  /// PU functions are never the ones removed); above it, COLAMD's fill-reducing order (about 100×
+  /// faster at 3500 functions), whose dead set is another basis of the same span: which functions
+  /// are removed then depends on the ordering, the span and the count do not.
+  Index greedy_limit = 2000;
 };
 
 struct DependentFunction {

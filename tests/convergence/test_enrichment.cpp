@@ -6,6 +6,7 @@
 
 #include "io/problem_parser.hpp"
 #include "io/runner.hpp"
+#include "solve_json.hpp"
 #include "post/convergence_rate.hpp"
 
 using namespace pum;
@@ -13,10 +14,7 @@ using nlohmann::json;
 
 namespace {
 
-json solve(json problem) {
-  problem["output"] = {{"vtu", false}, {"condition", "none"}};
-  return run_problem(parse_problem(problem));
-}
+using test::solve;
 
 json fe_with_polynomials(Index n, int degree) {
   return {{"nodes", {{"n", {n, n}}}},

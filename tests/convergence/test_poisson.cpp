@@ -5,6 +5,7 @@
 
 #include "io/problem_parser.hpp"
 #include "io/runner.hpp"
+#include "solve_json.hpp"
 #include "post/convergence_rate.hpp"
 
 using namespace pum;
@@ -12,10 +13,7 @@ using nlohmann::json;
 
 namespace {
 
-json solve(json problem) {
-  problem["output"] = {{"vtu", false}, {"condition", "none"}};
-  return run_problem(parse_problem(problem));
-}
+using test::solve;
 
 const json linear_exact = {{"kind", "linear"}, {"c0", 0.5}, {"c1", 2.0}, {"c2", -3.0}};
 

@@ -22,6 +22,7 @@
 #include "geometry/domain.hpp"
 #include "pu/fe_hats.hpp"
 #include "space/approximation_space.hpp"
+#include "space_fit.hpp"
 
 using namespace pum;
 using std::numbers::pi;
@@ -49,19 +50,7 @@ std::vector<Vec2> l_shape_points(const Box& box, int count, double r_min, unsign
   return x;
 }
 
-/// Relative residual of the least-squares fit of u at x by the space (rank-deficient: COD).
-double fit_residual(const ApproximationSpace& space, const std::vector<Vec2>& x, const std::function<double(const Vec2&)>& u) {
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(static_cast<Index>(x.size()), space.dof_count());
-  Eigen::VectorXd b(static_cast<Index>(x.size()));
-  ShapeEvaluation s;
-  for (std::size_t p = 0; p < x.size(); ++p) {
-    space.evaluate(x[p], Derivatives::values, s);
-    for (Index k = 0; k < s.size(); ++k) a(static_cast<Index>(p), s.dofs[static_cast<std::size_t>(k)]) = s.values[k];
-    b[static_cast<Index>(p)] = u(x[p]);
-  }
-  const Eigen::VectorXd c = a.completeOrthogonalDecomposition().solve(b);
-  return (a * c - b).norm() / b.norm();
-}
+using test::fit_residual;
 
 /// A user basis made from a composite: its last function only (so a composite is evaluated inside
 /// a part of another composite, with a larger size than the part).

@@ -15,26 +15,13 @@
 #include "enrichment/polynomial_basis.hpp"
 #include "pu/fe_hats.hpp"
 #include "space/approximation_space.hpp"
+#include "space_fit.hpp"
 
 using namespace pum;
 
 namespace {
 
-/// Relative residual ‖A c − u‖/‖u‖ of the least-squares fit of u at the points by the space
-/// (A: points × DOFs; rank deficient for FE hats × polynomials, hence the complete orthogonal
-/// decomposition).
-double fit_residual(const ApproximationSpace& space, const std::vector<Vec2>& x, const std::function<double(const Vec2&)>& u) {
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(static_cast<Index>(x.size()), space.dof_count());
-  Eigen::VectorXd b(static_cast<Index>(x.size()));
-  ShapeEvaluation s;
-  for (std::size_t p = 0; p < x.size(); ++p) {
-    space.evaluate(x[p], Derivatives::values, s);
-    for (Index k = 0; k < s.size(); ++k) a(static_cast<Index>(p), s.dofs[static_cast<std::size_t>(k)]) = s.values[k];
-    b[static_cast<Index>(p)] = u(x[p]);
-  }
-  const Eigen::VectorXd c = a.completeOrthogonalDecomposition().solve(b);
-  return (a * c - b).norm() / b.norm();
-}
+using test::fit_residual;
 
 std::vector<Vec2> random_points(const Box& box, int count, unsigned seed, const std::function<bool(const Vec2&)>& keep) {
   std::mt19937 rng(seed);

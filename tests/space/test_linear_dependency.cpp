@@ -16,23 +16,12 @@
 #include "pu/moving_least_squares.hpp"
 #include "pu/shepard.hpp"
 #include "quadrature/cell_quadrature.hpp"
+#include "space/fe_quadrature.hpp"
 #include "space/linear_dependency.hpp"
 
 using namespace pum;
 
 namespace {
-
-/// One cell per FE element with a rule exact for polynomials of degree `degree` (as io/runner.cpp).
-std::vector<QuadratureCell> fe_cells(const FiniteElementHats& fe, int degree) {
-  std::vector<std::array<Vec2, 3>> triangles;
-  std::vector<std::array<Vec2, 4>> quads;
-  for (Index e = 0; e < fe.element_count(); ++e) {
-    const auto v = fe.element_vertices(e);
-    if (v.size() == 3) triangles.push_back({fe.node(v[0]), fe.node(v[1]), fe.node(v[2])});
-    else quads.push_back({fe.node(v[0]), fe.node(v[1]), fe.node(v[2]), fe.node(v[3])});
-  }
-  return triangles.empty() ? quadrilateral_quadrature(quads, degree) : triangle_quadrature(triangles, degree);
-}
 
 /// The rule degree that integrates ψ_i ψ_j exactly: ψ = φ_i × (degree p) has degree p + 1 (P1) or
 /// p + 2 (Q1, bilinear hats).
@@ -206,7 +195,7 @@ TEST_CASE("P1 hats × {1, ξ, η}: exactly the three rigid-motion dependencies",
                              Mesh{Box{Vec2(0, -2e6), Vec2(5e6, 1e6)}, 5, 3});
   const auto pu = std::make_shared<const FiniteElementHats>(mesh.box, mesh.nx, mesh.ny, FeElement::p1_triangle);
   const ApproximationSpace space = uniform_space(pu, linear);
-  const auto cells = fe_cells(*pu, exact_degree(FeElement::p1_triangle, 1));
+  const auto cells = element_quadrature(*pu, exact_degree(FeElement::p1_triangle, 1));
   const DependencyReport r = detect_linear_dependencies(space, cells);
   CHECK(r.dependent.size() == 3);
   CHECK(r.global_count() == 3);
@@ -228,7 +217,7 @@ TEST_CASE("dependency counts agree with the dense SVD for FE, MLS and Shepard PU
     // alone (and Σ_b φ_b(y)(y − y_b) = 0 on each column a); the rotation is a combination of them.
     const auto pu = std::make_shared<const FiniteElementHats>(unit, 4, 3, FeElement::q1_quadrilateral);
     const ApproximationSpace space = uniform_space(pu, linear);
-    const auto cells = fe_cells(*pu, exact_degree(FeElement::q1_quadrilateral, 1));
+    const auto cells = element_quadrature(*pu, exact_degree(FeElement::q1_quadrilateral, 1));
     const DependencyReport r = detect_linear_dependencies(space, cells);
     CHECK(r.dependent.size() == 5 + 4);
     const Spectrum s = check_against_dense(space, cells, r);
@@ -241,7 +230,7 @@ TEST_CASE("dependency counts agree with the dense SVD for FE, MLS and Shepard PU
     const auto family = GENERATE(PolynomialFamily::monomial, PolynomialFamily::legendre);
     const auto pu = std::make_shared<const FiniteElementHats>(unit, 3, 3, element);
     const ApproximationSpace space = uniform_space(pu, std::make_shared<const PolynomialBasis>(degree, family, true));
-    const auto cells = fe_cells(*pu, exact_degree(element, degree));
+    const auto cells = element_quadrature(*pu, exact_degree(element, degree));
     const DependencyReport r = detect_linear_dependencies(space, cells);
     INFO("degree " << degree << ": " << r.dependent.size() << " dependent of " << r.functions);
     CHECK(r.dependent.size() > 3);
@@ -281,7 +270,7 @@ TEST_CASE("a basis with a duplicated function is caught locally, at the right no
   const auto basis = assign_basis(pu->node_count(), doubled, std::make_shared<const DuplicatingBasis>(linear, -3.0),
                                   std::vector<std::shared_ptr<const LocalBasis>>(25, linear));
   const ApproximationSpace space(pu, basis);
-  const auto cells = fe_cells(*pu, exact_degree(FeElement::p1_triangle, 1));
+  const auto cells = element_quadrature(*pu, exact_degree(FeElement::p1_triangle, 1));
   const DependencyReport r = detect_linear_dependencies(space, cells);
   CHECK(r.dependent.size() == 5);
   REQUIRE(r.local_count() == 2);
@@ -327,7 +316,7 @@ TEST_CASE("with a loose tolerance SPQR's dead columns and residuals are the dens
 
 TEST_CASE("a plain PU and switched-off checks report nothing", "[space][dependency]") {
   const auto pu = std::make_shared<const FiniteElementHats>(Box{}, 3, 3, FeElement::p1_triangle);
-  const auto cells = fe_cells(*pu, 2);
+  const auto cells = element_quadrature(*pu, 2);
   const DependencyReport r = detect_linear_dependencies(ApproximationSpace(pu), cells);
   CHECK(r.functions == 16);
   CHECK(r.dependent.empty());
@@ -351,7 +340,7 @@ TEST_CASE("degenerate input: no points, nodes without points, bad tolerance", "[
     CHECK(scaled_evaluation_matrix(space, {}).rows() == 0);
   }
   SECTION("points on the first two triangles only: the other nodes' functions are zero columns") {
-    auto cells = fe_cells(*pu, 4);
+    auto cells = element_quadrature(*pu, 4);
     cells.resize(2);  // cell (0, 0): nodes 0, 1, 4, 5
     const DependencyReport r = detect_linear_dependencies(space, cells);
     for (const auto& d : r.dependent) CHECK(std::isfinite(d.residual));
@@ -361,7 +350,7 @@ TEST_CASE("degenerate input: no points, nodes without points, bad tolerance", "[
     check_against_dense(space, cells, r);
   }
   SECTION("the tolerance must lie in (0, 1)") {
-    const auto cells = fe_cells(*pu, 4);
+    const auto cells = element_quadrature(*pu, 4);
     for (double t : {0.0, -1.0, 1.0, std::nan("")}) {
       DependencyOptions o;
       o.tolerance = t;
@@ -375,7 +364,7 @@ TEST_CASE("dependency detection cost on larger spaces", "[space][dependency][slo
   {
     const auto pu = std::make_shared<const FiniteElementHats>(unit, 33, 33, FeElement::p1_triangle);
     const ApproximationSpace space = uniform_space(pu, linear);
-    const auto cells = fe_cells(*pu, exact_degree(FeElement::p1_triangle, 1));
+    const auto cells = element_quadrature(*pu, exact_degree(FeElement::p1_triangle, 1));
     const DependencyReport r = detect_linear_dependencies(space, cells);
     std::printf("P1 33x33 cells x {1, xi, eta}: %ld functions, %ld points, %zu dependent, %.3f s\n",
                 static_cast<long>(r.functions), static_cast<long>(total_points(cells)), r.dependent.size(), r.seconds);
@@ -385,14 +374,12 @@ TEST_CASE("dependency detection cost on larger spaces", "[space][dependency][slo
     const auto pu = std::make_shared<const FiniteElementHats>(unit, 5, 5, FeElement::p1_triangle);
     const ApproximationSpace space =
         uniform_space(pu, std::make_shared<const PolynomialBasis>(8, PolynomialFamily::legendre, true));
-    const auto cells = fe_cells(*pu, exact_degree(FeElement::p1_triangle, 8));
+    const auto cells = element_quadrature(*pu, exact_degree(FeElement::p1_triangle, 8));
     const DependencyReport r = detect_linear_dependencies(space, cells);
     std::printf("P1 5x5 cells x Legendre degree 8: %ld functions, %ld points, %zu dependent, %.3f s\n",
                 static_cast<long>(r.functions), static_cast<long>(total_points(cells)), r.dependent.size(), r.seconds);
-    // No gap here: the scaled Gram spectrum runs continuously from round-off to O(1), so the count
-    // depends on the tolerance and the greedy count need not equal the SVD count at the same level.
-    // What must hold: every exact dependency (σ at round-off) is found, and nothing the SVD calls
-    // well above the tolerance is removed beyond the greedy's margin.
+    // Above the exact dependencies the scaled Gram spectrum is continuous (83 σ below 1e-8 σ_max,
+    // 149 below 1e-6), so only the exact ones are a well-defined target.
     const SparseMatrix b = scaled_evaluation_matrix(space, cells);
     const Eigen::VectorXd sv = Eigen::BDCSVD<Eigen::MatrixXd>(Eigen::MatrixXd(b)).singularValues();
     const auto count_below = [&](double t) { return (sv.array() < t * sv[0]).count(); };
