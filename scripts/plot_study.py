@@ -83,8 +83,14 @@ def main(out_dir):
                             and number(r, "degree") is not None and number(r, "condition"))
             if len({p for p, _ in points}) < 2:
                 continue  # p fixed (an h-refinement series)
-            cond_ax.semilogy([p for p, _ in points], [c for _, c in points], marker="o",
-                             color=colours[s % len(colours)], label=label)
+            # κ = ∞ (numerically singular: λ_min at round-off) is drawn at 1/eps, hollow.
+            finite = [(p, c) for p, c in points if math.isfinite(c)]
+            singular = [p for p, c in points if not math.isfinite(c)]
+            colour = colours[s % len(colours)]
+            cond_ax.semilogy([p for p, _ in finite], [c for _, c in finite], marker="o", color=colour, label=label)
+            if singular:
+                cond_ax.semilogy(singular, [1.0 / 2.2e-16] * len(singular), linestyle="none", marker="o",
+                                 markerfacecolor="none", color=colour, label=f"{label}: ≥ 1/eps (singular)")
             drawn += 1
         cond_ax.set_xlabel("enrichment degree p")
         cond_ax.set_ylabel("condition estimate of D^-1/2 K D^-1/2")

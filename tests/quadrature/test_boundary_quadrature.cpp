@@ -108,3 +108,34 @@ TEST_CASE("boundary rule split at background grid lines", "[quadrature][boundary
   for (const auto& q : pts) on_hypotenuse += q.segment == 1;
   CHECK(on_hypotenuse == 7 * 2 * 2);
 }
+
+TEST_CASE("boundary rule graded towards a singular point: ∫ r^(-1/3) ds", "[quadrature][boundary]") {
+  // Over the unit square's boundary with the singularity at the corner (0, 0): 1.5 on each edge
+  // from the corner, ∫_0^1 (1 + t²)^{−1/6} dt on each of the other two (smooth, by Gauss).
+  const GaussRule1D g = gauss_legendre(30);
+  double smooth = 0.0;
+  for (Index i = 0; i < g.size(); ++i) smooth += 0.5 * g.weights[i] * std::pow(1.0 + std::pow(0.5 * (g.nodes[i] + 1), 2), -1.0 / 6.0);
+  const double reference = 3.0 + 2.0 * smooth;
+  const Domain d = Domain::rectangle(Box{{0, 0}, {1, 1}});
+  IntegrationOptions o;
+  o.cells_x = o.cells_y = 8;
+  o.degree = 8;
+  const auto error = [&](int levels) {
+    o.singular_points = {Vec2(0.0, 0.0)};
+    o.singular_levels = levels;
+    double sum = 0.0, length = 0.0;
+    for (const auto& q : boundary_quadrature(d, d.boundary_part("all"), o)) {
+      sum += q.weight * std::pow(q.x.norm(), -1.0 / 3.0);
+      length += q.weight;
+    }
+    CHECK(std::abs(length - 4.0) < 1e-14);
+    return std::abs(sum - reference) / reference;
+  };
+  const double plain = error(0), graded = error(12);
+  INFO("relative error: plain " << plain << ", 12 levels " << graded);
+  // The innermost piece of length δ = 2^−levels·h still carries an error ∝ δ^{2/3}: measured
+  // 4.2e-3 without grading, 1.6e-5 with 12 levels.
+  CHECK(plain > 1e-3);
+  CHECK(graded < 5e-5);
+  CHECK(graded < 1e-2 * plain);
+}

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
 
 #include "core/errors.hpp"
 #include "quadrature/cell_quadrature.hpp"
@@ -221,4 +222,45 @@ TEST_CASE("background cells: area exact on every grid up to 40 x 41", "[quadratu
     CHECK(worst < 1e-14);
     CHECK(negative == 0);
   }
+}
+
+TEST_CASE("graded cells towards a singular point integrate r^(-2/3) to 1e-8", "[quadrature][cells]") {
+  // ∫_[0,1]² r^{−2/3} dA = 2 ∫_0^{π/4} ∫_0^{1/cos θ} r^{1/3} dr dθ = 1.5 ∫_0^{π/4} cos^{−4/3} θ dθ:
+  // the |∇(r^{2/3})|² integrand of the L-shape, singular at the corner (0, 0).
+  const GaussRule1D g = gauss_legendre(40);
+  double reference = 0.0;
+  for (Index i = 0; i < g.size(); ++i) {
+    const double theta = std::numbers::pi / 8 * (g.nodes[i] + 1.0);
+    reference += std::numbers::pi / 8 * g.weights[i] * 1.5 * std::pow(std::cos(theta), -4.0 / 3.0);
+  }
+  const Domain d = Domain::rectangle(Box{{0, 0}, {1, 1}});
+  IntegrationOptions o;
+  o.cells_x = o.cells_y = 8;
+  o.degree = 8;
+  const auto error = [&](int levels) {
+    o.singular_points = {Vec2(0.0, 0.0)};
+    o.singular_levels = levels;
+    double sum = 0.0, area = 0.0, moment = 0.0;
+    for (const QuadratureCell& c : background_cell_quadrature(d, o))
+      for (const QuadraturePoint& q : c.points) {
+        sum += q.weight * std::pow(q.x.norm(), -2.0 / 3.0);
+        area += q.weight;
+        moment += q.weight * std::pow(q.x.x(), 3) * std::pow(q.x.y(), 5);
+      }
+    // The graded rule stays exact for polynomials of the degree.
+    CHECK(std::abs(area - 1.0) < 1e-14);
+    CHECK(std::abs(moment - 1.0 / 24.0) < 1e-14);
+    return std::abs(sum - reference) / reference;
+  };
+  const double plain = error(0), graded = error(10);
+  INFO("relative error: plain " << plain << ", 10 levels " << graded);
+  CHECK(plain > 1e-5);  // measured 3.7e-5 (10 levels: 4.2e-9)
+  CHECK(graded < 1e-8);
+  CHECK(graded < 1e-3 * plain);
+  // A point outside every cell changes nothing.
+  o.singular_points = {Vec2(5.0, 5.0)};
+  o.singular_levels = 6;
+  CHECK(total_points(background_cell_quadrature(d, o)) == 64 * 25);
+  o.singular_levels = 31;
+  CHECK_THROWS_AS(background_cell_quadrature(d, o), InputError);
 }
