@@ -64,6 +64,9 @@ IntegrationOptions default_integration(const PuSpec& pu, const std::array<Index,
       options.scheme = IntegrationScheme::stabilized_nodal;
       break;
   }
+  // SCNI's smoothed gradients are exact for linear fields only: with an enriched space it gives
+  // up what the enrichment adds (Sibson 9×9 × P1: H1 7.5e-2 with SCNI, 5.9e-3 on cells).
+  if (enrichment_degree > 0 || singular_enrichment) options.scheme = IntegrationScheme::background_cells;
   options.degree += 2 * enrichment_degree + (singular_enrichment ? 4 : 0);
   options.degree = std::min(options.degree, 30);
   options.boundary_degree = options.degree;

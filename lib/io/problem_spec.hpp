@@ -155,6 +155,7 @@ std::pair<int, bool> enrichment_needs(const EnrichmentSectionSpec& enrichment);
 
 /// With enrichment of polynomial degree p (max over nodes, 0 without), the degree grows by 2p: the
 /// integrands are products of two enriched functions. A corner (singular) enrichment adds 4.
+/// Enriched natural-neighbour spaces default to background cells (SCNI is exact for linears only).
 IntegrationOptions default_integration(const PuSpec& pu, const std::array<Index, 2>& intervals,
                                        int enrichment_degree = 0, bool singular_enrichment = false);
 

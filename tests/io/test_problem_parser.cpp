@@ -394,4 +394,8 @@ TEST_CASE("enrichment: named corners, graded integration and degree-dependent de
   CHECK(p3.enrichment.dependencies.treatment == DependencyTreatment::remove);
   CHECK(p3.enrichment.dependencies.options.local);
   CHECK(p3.enrichment.dependencies.options.global);
+  // SCNI is exact for linears only: an enriched natural-neighbour space integrates on cells.
+  CHECK(parse_problem({{"pu", {{"kind", "sibson"}}}}).integration.scheme == IntegrationScheme::stabilized_nodal);
+  CHECK(parse_problem({{"pu", {{"kind", "sibson"}}}, {"enrichment", {{"functions", {{{"kind", "polynomial"}}}}}}})
+            .integration.scheme == IntegrationScheme::background_cells);
 }
