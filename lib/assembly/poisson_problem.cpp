@@ -148,10 +148,9 @@ PoissonSolution solve_poisson(const PoissonProblem& p) {
         try {
           out.perturbed = solve_perturbed(a, b, y, dep.perturbation);
           out.solve = out.perturbed->solve;
-          out.warnings.push_back("the enriched system is numerically singular after removing " +
+          out.warnings.push_back("the enriched system is numerically singular (CHOLMOD: " + e.reason + "; " +
                                  std::to_string(out.dependencies.dependent.size()) +
-                                 " dependent functions (" + e.reason +
-                                 "): solved with Babuška's perturbation, " +
+                                 " dependent functions were removed before): solved with Babuška's perturbation, " +
                                  std::to_string(out.perturbed->iterations) + " iterations");
           return;
         } catch (const SolverError&) {
