@@ -64,7 +64,7 @@ struct DependencyOptions {
   /// PU functions are never the ones removed); above it, COLAMD's fill-reducing order (about 100×
   /// faster at 3500 functions), whose dead set is another basis of the same span: which functions
   /// are removed then depends on the ordering, the span and the count do not.
-  Index greedy_limit = 2000;
+  Index greedy_limit = 1200;
 };
 
 struct DependentFunction {

@@ -401,3 +401,30 @@ TEST_CASE("dependency detection cost on larger spaces", "[space][dependency][slo
     std::printf("  at tolerance 1e-8: %zu dependent\n", detect_linear_dependencies(space, cells, strict).dependent.size());
   }
 }
+
+TEST_CASE("COLAMD order (above greedy_limit): the same count and a full-rank basis of the same span",
+          "[space][dependency]") {
+  const Box unit{Vec2(0, 0), Vec2(1, 1)};
+  const auto element = GENERATE(FeElement::p1_triangle, FeElement::q1_quadrilateral);
+  const int degree = GENERATE(1, 2, 3);
+  const auto pu = std::make_shared<const FiniteElementHats>(unit, 4, 3, element);
+  const ApproximationSpace space =
+      uniform_space(pu, std::make_shared<const PolynomialBasis>(degree, PolynomialFamily::legendre, true));
+  const auto cells = element_quadrature(*pu, exact_degree(element, degree));
+  DependencyOptions colamd;
+  colamd.greedy_limit = 0;
+  const DependencyReport fixed = detect_linear_dependencies(space, cells);
+  const DependencyReport reordered = detect_linear_dependencies(space, cells, colamd);
+  INFO("degree " << degree << ": " << fixed.dependent.size() << " dependent of " << fixed.functions);
+  CHECK(reordered.dependent.size() == fixed.dependent.size());
+  const SparseMatrix b = scaled_evaluation_matrix(space, cells);
+  const Spectrum all = spectrum(Eigen::MatrixXd(b), colamd.tolerance);
+  CHECK(static_cast<Index>(reordered.dependent.size()) == all.below);
+  const auto kept = reordered.kept_dofs();
+  const Spectrum rest = spectrum(columns_of(b, kept), colamd.tolerance);
+  CHECK(rest.below == 0);  // the kept functions are independent and, by the count, span the same space
+  for (const auto& d : reordered.dependent) {
+    CHECK(d.dof == space.first_dof(d.node) + d.basis_index);
+    CHECK(d.residual < colamd.tolerance);
+  }
+}
