@@ -1,5 +1,6 @@
 #include "io/problem_parser.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -551,6 +552,19 @@ std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain
   return out;
 }
 
+/// x in the closed domain: inside, or within 1e-12 of its size from a boundary segment.
+bool inside_or_on_boundary(const Domain& domain, const Vec2& x) {
+  if (domain.contains(x)) return true;
+  const Box box = domain.bounding_box();
+  const double tolerance = 1e-12 * std::max(box.width(), box.height());
+  for (const BoundarySegment& segment : domain.segments()) {
+    const Vec2 d = segment.b - segment.a;
+    const double t = std::clamp((x - segment.a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    if ((segment.a + t * d - x).norm() <= tolerance) return true;
+  }
+  return false;
+}
+
 NodeRegionSpec parse_region(const json& value, const std::string& path, const Domain& domain) {
   const Section s(value, path);
   NodeRegionSpec r;
@@ -576,6 +590,9 @@ NodeRegionSpec parse_region(const json& value, const std::string& path, const Do
     case NodeRegionKind::near: {
       const json* point = s.get("point");
       read_domain_point(point ? *point : json("reentrant"), s.path("point"), domain, r.point);
+      if (!inside_or_on_boundary(domain, r.point))
+        throw InputError(s.path("point"), "expected a point of the domain (inside or on its boundary), got [" +
+                                              std::to_string(r.point.x()) + ", " + std::to_string(r.point.y()) + "]");
       if (const json* v = s.get("radius"))
         r.radius = read_number(*v, s.path("radius"), ">= 0", [](double x) { return x >= 0.0; });
       break;

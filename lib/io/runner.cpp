@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "enrichment/node_selection.hpp"
 #include "io/problem_parser.hpp"
 #include "io/vtu_writer.hpp"
-#include "enrichment/node_selection.hpp"
 #include "pu/fe_hats.hpp"
 #include "pu/moving_least_squares.hpp"
 #include "pu/natural_neighbour.hpp"
@@ -99,10 +99,15 @@ std::shared_ptr<ApproximationSpace> make_space(const ProblemSpec& spec, std::sha
   for (std::size_t k = 0; k < spec.enrichment.functions.size(); ++k) {
     const EnrichmentSpec& e = spec.enrichment.functions[k];
     enrichments.push_back(e.functions);
-    enrichments.back().nodes = select_nodes(*pu, e.where);
+    const std::string where = "enrichment.functions." + std::to_string(k) + ".where";
+    try {
+      enrichments.back().nodes = select_nodes(*pu, e.where);
+    } catch (const PartitionOfUnityError& error) {
+      // "near" evaluates the PU at the point: outside every support it is not a point of the problem.
+      throw InputError(where + ".point", std::string("the PU cannot be evaluated there (") + error.what() + ")");
+    }
     if (enrichments.back().nodes.empty())
-      built.warnings.push_back("enrichment.functions." + std::to_string(k) +
-                               ".where selects no node: that enrichment has no effect");
+      built.warnings.push_back(where + " selects no node: that enrichment has no effect");
   }
   auto space = std::make_shared<ApproximationSpace>(
       pu, build_node_bases(pu->node_count(), enrichments, spec.enrichment.form, pu->consistency_order()));
@@ -110,7 +115,6 @@ std::shared_ptr<ApproximationSpace> make_space(const ProblemSpec& spec, std::sha
   built.enrichment_degree = max_enrichment_degree(pu->node_count(), enrichments);
   return space;
 }
-
 
 }  // namespace
 

@@ -63,6 +63,7 @@ const std::map<std::string, Malformed> malformed_files = {
     {"enrichment_epsilon_for_remove", {"enrichment.dependencies.epsilon", "only meaningful for treatment perturb"}},
     {"enrichment_tolerance_range", {"enrichment.dependencies.tolerance", "expected a number in (0, 1), got 2"}},
     {"enrichment_vertex_out_of_range", {"enrichment.functions.0.corner", "expected \"vertex:K\" with K in 0..5"}},
+    {"enrichment_near_point_outside", {"enrichment.functions.0.where.point", "expected a point of the domain"}},
     {"enrichment_perturb_with_lagrange", {"enrichment.dependencies.treatment", "needs a positive semi-definite system"}},
     {"integration_singular_levels_range", {"integration.singular_levels", "expected an integer 0..30, got 31"}},
     {"syntax_error", {"", "JSON syntax error at line 4, column 9: syntax error while parsing object - unexpected string literal"}},
