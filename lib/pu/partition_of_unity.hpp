@@ -21,6 +21,14 @@ struct PuEvaluation {
   Eigen::MatrixX2d gradients;
   Eigen::MatrixX3d hessians;
   Index size() const { return static_cast<Index>(nodes.size()); }
+  /// The Kronecker-delta limit at a node: φ = 1 for nodes[local], 0 for the others, and zero
+  /// derivatives (values, gradients, hessians already sized as the caller asked).
+  void set_kronecker_delta(Index local) {
+    values.setZero();
+    values(local) = 1.0;
+    gradients.setZero();
+    hessians.setZero();
+  }
 };
 
 class PartitionOfUnity {

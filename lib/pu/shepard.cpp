@@ -30,10 +30,7 @@ void Shepard::evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const
   // Singular weight: on (or within q^k ≤ ε of) the nearest node, the Kronecker-delta limit.
   const WeightReference reference = weight_reference(weight_, *supports_, x, out.nodes);
   if (reference.at_node) {
-    out.values.setZero();
-    out.values(reference.local) = 1.0;
-    out.gradients.setZero();
-    out.hessians.setZero();
+    out.set_kronecker_delta(reference.local);
     return;
   }
   const Index ref = reference.local;
