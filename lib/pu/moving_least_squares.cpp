@@ -85,9 +85,6 @@ void MovingLeastSquares::evaluate(const Vec2& x, Derivatives what, PuEvaluation&
     out.set_kronecker_delta(reference.local);
     return;
   }
-  const Index ref = reference.local;
-  const Vec2 ref_offset = reference.offset;
-  const double ref_radius = reference.radius;
 
   thread_local Scratch sc;
   sc.P.resize(k, n);
@@ -106,7 +103,8 @@ void MovingLeastSquares::evaluate(const Vec2& x, Derivatives what, PuEvaluation&
   for (Index a = 0; a < n; ++a) {
     const std::size_t i = static_cast<std::size_t>(out.nodes[static_cast<std::size_t>(a)]);
     const Vec2 d = x - supports_->nodes.points[i];
-    const NodeWeight w = weight_.evaluate_relative(d, supports_->radius[i], ref_offset, ref_radius, a == ref, what);
+    const NodeWeight w = weight_.evaluate_relative(d, supports_->radius[i], reference.offset, reference.radius,
+                                                   a == reference.local, what);
     sc.w(a) = w.value;
     if (grad) sc.dw.row(a) = w.gradient.transpose();
     if (hess) sc.d2w.row(a) = w.hessian.transpose();

@@ -33,9 +33,6 @@ void Shepard::evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const
     out.set_kronecker_delta(reference.local);
     return;
   }
-  const Index ref = reference.local;
-  const Vec2 ref_offset = reference.offset;
-  const double ref_radius = reference.radius;
 
   // Fries & Matthies 2004, §4.2.5: φ_i = w_i / W, W = Σ w_j; the derivatives follow from
   // φ_i W = w_i by the product rule.
@@ -45,7 +42,8 @@ void Shepard::evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const
   for (Index a = 0; a < n; ++a) {
     const Index i = out.nodes[static_cast<std::size_t>(a)];
     const NodeWeight w = weight_.evaluate_relative(x - node(i), supports_->radius[static_cast<std::size_t>(i)],
-                                                   ref_offset, ref_radius, a == ref, what);
+                                                   reference.offset, reference.radius, a == reference.local,
+                                                   what);
     out.values(a) = w.value;
     W += w.value;
     if (grad) {
