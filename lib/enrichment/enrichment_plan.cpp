@@ -1,7 +1,8 @@
 #include "enrichment/enrichment_plan.hpp"
 
 #include <map>
-#include <tuple>
+#include <array>
+#include <string>
 
 #include "core/errors.hpp"
 #include "enrichment/composite_basis.hpp"
