@@ -1,7 +1,7 @@
 #include "enrichment/enrichment_plan.hpp"
 
-#include <map>
 #include <array>
+#include <map>
 #include <string>
 
 #include "core/errors.hpp"
