@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake
   libeigen3-dev libcgal-dev libsuitesparse-dev libboost-dev
-  nlohmann-json3-dev catch2 libbenchmark-dev python3-matplotlib
+  nlohmann-json3-dev catch2 libbenchmark-dev python3-matplotlib libmuparser-dev
 )
 missing=()
 for p in "${packages[@]}"; do
