@@ -1,5 +1,5 @@
 # One static library per module, linking only downward (../shared/STYLE.md):
-#   core <- geometry <- pu <- enrichment <- space <- assembly <- io
+#   core <- geometry <- pu <- enrichment <- space <- assembly <- physics <- problem <- io
 #                    <- quadrature <-/
 #   core <- solvers;  space <- post
 # A module's sources are every .cpp in its folder; a wrong include arrow is a link error.
@@ -17,7 +17,8 @@ function(pum_module name)
   endif()
 endfunction()
 
-pum_module(core DEPS Eigen3::Eigen)
+find_package(OpenMP REQUIRED)  # the pragmas of core/parallel.hpp are in a header: PUBLIC
+pum_module(core DEPS Eigen3::Eigen OpenMP::OpenMP_CXX)
 pum_module(geometry DEPS pum_core Boost::boost)
 find_package(CGAL 5.5 REQUIRED)
 pum_module(pu DEPS pum_geometry PRIVATE_DEPS CGAL::CGAL)  # CGAL only inside the natural-neighbour files
@@ -25,6 +26,11 @@ pum_module(quadrature DEPS pum_geometry)
 pum_module(enrichment DEPS pum_pu)
 pum_module(space DEPS pum_pu pum_enrichment pum_quadrature pum_solvers)
 pum_module(solvers DEPS pum_core pum_suitesparse)
-pum_module(post DEPS pum_space pum_quadrature)
+# muparser (Debian's libmuparser-dev) has no CMake config: pkg-config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+pum_module(post DEPS pum_space pum_quadrature PRIVATE_DEPS PkgConfig::MUPARSER)
 pum_module(assembly DEPS pum_space pum_quadrature pum_solvers pum_post)
-pum_module(io DEPS pum_assembly nlohmann_json::nlohmann_json)
+pum_module(physics DEPS pum_assembly pum_post)
+pum_module(problem DEPS pum_physics pum_assembly)
+pum_module(io DEPS pum_problem nlohmann_json::nlohmann_json)

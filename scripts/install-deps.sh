@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages pum needs. Idempotent and quiet when all are present.
 set -euo pipefail
 packages=(
-  build-essential cmake
+  build-essential cmake pkg-config
   libeigen3-dev libcgal-dev libsuitesparse-dev libboost-dev
   nlohmann-json3-dev catch2 libbenchmark-dev python3-matplotlib libmuparser-dev
 )

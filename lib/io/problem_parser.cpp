@@ -810,7 +810,7 @@ ProblemSpec parse_problem(const json& problem) {
                                     std::string(name_in(nodes_kinds, spec.nodes.kind)) + "\"");
   spec.enrichment = parse_enrichment(member(problem, "enrichment"), domain);
   spec.pde = parse_pde(member(problem, "pde"));
-  spec.exact = parse_exact(member(problem, "exact"), domain);
+  spec.exact = {parse_exact(member(problem, "exact"), domain)};
   spec.boundary = parse_boundary(member(problem, "boundary"), domain);
   spec.essential = parse_essential(member(problem, "essential"), spec.pu.kind, spec.pu.order, spec.enrichment);
   if (spec.enrichment.dependencies.treatment == DependencyTreatment::perturb &&
@@ -819,7 +819,7 @@ ProblemSpec parse_problem(const json& problem) {
                      "\"perturb\" needs a positive semi-definite system, and Lagrange multipliers make it "
                      "indefinite: use essential.method nitsche or penalty, or treatment \"remove\"");
   spec.integration =
-      parse_integration(member(problem, "integration"), spec.pu, spec.nodes, domain, spec.enrichment, spec.exact);
+      parse_integration(member(problem, "integration"), spec.pu, spec.nodes, domain, spec.enrichment, spec.exact.front());
   spec.solver = parse_solver(member(problem, "solver"));
   spec.output = parse_output(member(problem, "output"));
   return spec;
@@ -915,22 +915,23 @@ json to_json(const ProblemSpec& spec) {
   j["pde"] = {{"kind", name_in(pde_kinds, spec.pde.kind)}};
 
   json& exact = j["exact"];
-  exact["kind"] = name_in(field_kinds, spec.exact.kind);
-  switch (spec.exact.kind) {
-    case AnalyticFieldKind::polynomial: exact["degree"] = spec.exact.degree; break;
+  const AnalyticFieldParams& field = field.front();
+  exact["kind"] = name_in(field_kinds, field.kind);
+  switch (field.kind) {
+    case AnalyticFieldKind::polynomial: exact["degree"] = field.degree; break;
     case AnalyticFieldKind::exponential:
-      exact["a"] = spec.exact.a;
-      exact["centre"] = point_json(spec.exact.centre);
+      exact["a"] = field.a;
+      exact["centre"] = point_json(field.centre);
       break;
     case AnalyticFieldKind::linear:
-      exact["c0"] = spec.exact.c0;
-      exact["c1"] = spec.exact.c1;
-      exact["c2"] = spec.exact.c2;
+      exact["c0"] = field.c0;
+      exact["c1"] = field.c1;
+      exact["c2"] = field.c2;
       break;
     case AnalyticFieldKind::corner_singular:
-      exact["corner"] = point_json(spec.exact.corner);
-      exact["theta0"] = spec.exact.theta0;
-      exact["interior_angle"] = spec.exact.interior_angle;
+      exact["corner"] = point_json(field.corner);
+      exact["theta0"] = field.theta0;
+      exact["interior_angle"] = field.interior_angle;
       break;
     case AnalyticFieldKind::sin_sinh: break;
   }

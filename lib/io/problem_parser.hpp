@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "geometry/domain.hpp"
-#include "io/problem_spec.hpp"
+#include "problem/problem_spec.hpp"
 
 namespace pum {
 

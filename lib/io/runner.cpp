@@ -137,7 +137,7 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
   const auto pu = make_pu(spec, p.domain, std::move(nodes), intervals);
   p.space = make_space(spec, pu, built);
   p.dependencies = spec.enrichment.dependencies;
-  p.exact = spec.exact;
+  p.exact = spec.exact.front();
   for (std::size_t k = 0; k < spec.boundary.size(); ++k) {
     const auto segments = p.domain.boundary_part(spec.boundary[k].part, "boundary." + std::to_string(k) + ".part");
     // Later entries override earlier ones on shared segments.
@@ -222,7 +222,7 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir) 
   std::string vtu;
   if (!out_dir.empty() && spec.output.vtu) {
     Stopwatch watch;
-    vtu = solution_vtu(*built.problem.space, s.coefficients, built.problem.domain, &spec.exact,
+    vtu = solution_vtu(*built.problem.space, s.coefficients, built.problem.domain, &spec.exact.front(),
                        spec.output.resolution[0], spec.output.resolution[1]);
     r["vtu_seconds"] = watch.seconds();
   }

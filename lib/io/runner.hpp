@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "assembly/poisson_problem.hpp"
-#include "io/problem_spec.hpp"
+#include "problem/problem_spec.hpp"
 
 namespace pum {
 

@@ -145,7 +145,7 @@ TEST_CASE("an empty problem resolves to the documented defaults", "[io][parser]"
   CHECK(spec.pu.support == SupportShape::circle);
   CHECK(spec.pu.dilatation.kind == DilatationKind::spacing);
   CHECK(spec.pu.dilatation.factor == 2.0);
-  CHECK(spec.exact.kind == AnalyticFieldKind::sin_sinh);
+  CHECK(spec.exact.front().kind == AnalyticFieldKind::sin_sinh);
   REQUIRE(spec.boundary.size() == 1);
   CHECK(spec.boundary[0].part == "all");
   CHECK(spec.boundary[0].kind == BoundaryKind::dirichlet);
@@ -251,7 +251,7 @@ TEST_CASE("to_json echoes every default and round-trips exactly", "[io][parser]"
     CHECK(again.nodes.fraction == spec.nodes.fraction);
     CHECK(again.pu.dilatation.factor == spec.pu.dilatation.factor);
     CHECK(again.pu.weight.c == spec.pu.weight.c);
-    CHECK(again.exact.c2 == spec.exact.c2);
+    CHECK(again.exact.front().c2 == spec.exact.front().c2);
     CHECK(again.domain.box.lo == spec.domain.box.lo);
     CHECK(again.domain.box.hi == spec.domain.box.hi);
     CHECK(again.domain.holes.size() == spec.domain.holes.size());
@@ -372,7 +372,7 @@ TEST_CASE("enrichment: named corners, graded integration and degree-dependent de
   CHECK(f.corner.norm() == 0.0);
   CHECK(std::abs(f.theta0) < 1e-15);
   CHECK(std::abs(f.interior_angle - 1.5 * std::numbers::pi) < 1e-14);
-  CHECK(corner.exact.corner.norm() == 0.0);
+  CHECK(corner.exact.front().corner.norm() == 0.0);
   CHECK(corner.enrichment.functions[0].where.kind == NodeRegionKind::near);
   CHECK(corner.enrichment.functions[0].where.radius == 0.5);
   // Graded cells towards the one singular point, log2(10 cells) rounded up = 4 levels; the MLS

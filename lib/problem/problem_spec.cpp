@@ -1,4 +1,4 @@
-#include "io/problem_spec.hpp"
+#include "problem/problem_spec.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,9 +1,13 @@
 #pragma once
-// A problem as typed data: what parse_problem() makes of a JSON problem file (docs/problem-format.md).
-// Every choice is an enum class and every default is already resolved, so nothing below io ever
-// sees a string key or a JSON object. The only strings left are the description, the CSV file name
-// and the boundary part names, which Domain::boundary_part() resolves against the built domain.
+// A problem as typed data: what io's parse_problem() makes of a JSON problem file
+// (docs/problem-format.md), and what C++ code fills in directly to build and solve a problem
+// without JSON (problem/build_problem.hpp). Every choice is an enum class and every default is
+// already resolved, so nothing below io ever sees a string key or a JSON object. The only strings
+// left are the description, the CSV file name and the boundary part names, which
+// Domain::boundary_part() resolves against the built domain; user expressions arrive compiled.
 #include <array>
+#include <complex>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,6 +17,7 @@
 #include "enrichment/enrichment_plan.hpp"
 #include "geometry/supports.hpp"
 #include "post/analytic_field.hpp"
+#include "post/expression.hpp"
 #include "pu/fe_element.hpp"
 #include "pu/weight_function.hpp"
 #include "quadrature/quadrature_point.hpp"
@@ -66,18 +71,43 @@ struct PuSpec {
   FeElement element = FeElement::p1_triangle;   ///< fe_hats
 };
 
-enum class PdeKind { poisson };  ///< −Δu = f, f = −Δu_exact
-
-struct PdeSpec {
-  PdeKind kind = PdeKind::poisson;
+enum class PdeKind {
+  poisson,             ///< −Δu = f: real, symmetric positive definite (Nitsche with β large enough)
+  reaction_diffusion,  ///< −Δu + c·u = f with a complex constant c (`reaction`): complex symmetric
 };
 
-/// One boundary condition: the data (g or ∂u/∂n) come from the exact solution. `part` is a name
-/// that Domain::boundary_part() accepts ("all", "left", "edge:3", "hole:0", ...); it has been
-/// checked against the domain by the parser. Later entries override earlier ones on shared segments.
+/// The PDE. A field has `components` (1 or 2) scalar parts: for poisson, 2 independent fields
+/// (the vector path of the pipeline); for reaction_diffusion, 1 complex field.
+struct PdeSpec {
+  PdeKind kind = PdeKind::poisson;
+  int components = 1;                           ///< poisson: 1 or 2
+  std::complex<double> reaction{0.0, 1.0};      ///< reaction_diffusion: c (finite)
+};
+
+/// Where a datum (a source, a Dirichlet value g, a Neumann flux h) comes from.
+enum class DataKind {
+  exact,       ///< from the exact solution: f = −Δu + c·u, g = u, h = ∇u·n
+  constant,    ///< `value`
+  expression,  ///< `expression` of x, y (post/expression.hpp)
+};
+
+/// One real datum. Its default is `exact` when the problem has an exact solution, else the
+/// constant 0 (the parser resolves this: kind is never `exact` without an exact solution).
+struct ScalarData {
+  DataKind kind = DataKind::exact;
+  double value = 0.0;                             ///< constant
+  std::shared_ptr<const Expression> expression;   ///< expression (compiled, never null then)
+};
+
+/// One boundary condition. `part` is a name that Domain::boundary_part() accepts ("all", "left",
+/// "edge:3", "hole:0", ...); it has been checked against the domain by the parser. Later entries
+/// override earlier ones on shared segments. `value`: one datum per field component (the
+/// data of reaction_diffusion are real: its one entry is the real part, the imaginary part is 0
+/// unless the datum is `exact`).
 struct BoundarySpec {
   std::string part = "all";
   BoundaryKind kind = BoundaryKind::dirichlet;
+  std::vector<ScalarData> value{ScalarData{}};
 };
 
 /// Which nodes an enrichment goes to (enrichment/node_selection.hpp). Points named after the domain
@@ -123,7 +153,12 @@ struct ProblemSpec {
   PuSpec pu;
   EnrichmentSectionSpec enrichment;
   PdeSpec pde;
-  AnalyticFieldParams exact;
+  /// The exact solution, one field per scalar part: poisson, one per component; reaction_diffusion,
+  /// {real part, imaginary part}. Empty: no exact solution (no error norms; the data default to 0).
+  /// A problem file's single "exact" object is part 0, the other parts are then 0.
+  std::vector<AnalyticFieldParams> exact{AnalyticFieldParams{}};
+  /// The source f, one datum per component (see BoundarySpec::value).
+  std::vector<ScalarData> source{ScalarData{}};
   std::vector<BoundarySpec> boundary{BoundarySpec{}};
   EssentialOptions essential;
   /// cells_x/cells_y are 0 only for csv nodes, whose count the parser does not know: the runner
