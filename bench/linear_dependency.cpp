@@ -9,7 +9,7 @@
 #include "enrichment/node_selection.hpp"
 #include "enrichment/polynomial_basis.hpp"
 #include "pu/fe_hats.hpp"
-#include "space/fe_quadrature.hpp"
+#include "pu/fe_quadrature.hpp"
 #include "space/linear_dependency.hpp"
 
 namespace {

@@ -30,6 +30,7 @@ pum_test(space LIBS pum_space)
 pum_test(solvers LIBS pum_solvers)
 pum_test(post LIBS pum_post)
 pum_test(assembly LIBS pum_assembly)
+pum_test(problem LIBS pum_problem)
 pum_test(io LIBS pum_io)
 # End-to-end Galerkin checks (patch tests, fitted convergence rates) through the io layer.
 pum_test(convergence LIBS pum_io)
@@ -48,6 +49,20 @@ if(TARGET pum)
     else()
       add_test(NAME smoke.${name} COMMAND pum run ${f} --out ${CMAKE_BINARY_DIR}/smoke/${name})
       set_tests_properties(smoke.${name} PROPERTIES LABELS "smoke;quick")
+    endif()
+  endforeach()
+  # Regression (issue 9): every problems/ file gives the errors recorded in tests/data/regression.json
+  # (recorded before the pipeline was made generic) to 1e-10 relative.
+  foreach(f ${problem_files})
+    get_filename_component(name ${f} NAME_WE)
+    file(READ ${f} content)
+    add_test(NAME regression.${name}
+             COMMAND ${PUM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/regression.py check $<TARGET_FILE:pum>
+                     ${CMAKE_CURRENT_SOURCE_DIR}/data/regression.json ${f})
+    if(content MATCHES "\"series\"|\"refine\"")
+      set_tests_properties(regression.${name} PROPERTIES LABELS slow)
+    else()
+      set_tests_properties(regression.${name} PROPERTIES LABELS quick)
     endif()
   endforeach()
   file(GLOB malformed_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/malformed/*.json)

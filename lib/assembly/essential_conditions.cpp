@@ -1,6 +1,8 @@
 #include "assembly/essential_conditions.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
 
 #include "core/errors.hpp"
 #include "quadrature/boundary_quadrature.hpp"
@@ -22,13 +24,17 @@ std::vector<Index> multiplier_pieces(const Domain& domain, const std::vector<Ind
   return pieces;
 }
 
-void add_lagrange_multipliers(Assembler& assembler, const ApproximationSpace& space,
-                              const Domain& domain, const std::vector<Index>& segments,
-                              const std::vector<Index>& pieces_per_segment, const ScalarFunction& g,
+template <class Scalar>
+void add_lagrange_multipliers(Assembler<Scalar>& assembler, const Domain& domain, const std::vector<Index>& segments,
+                              const std::vector<Index>& pieces_per_segment,
+                              const std::function<Scalar(int, const BoundaryQuadraturePoint&)>& g,
                               const std::vector<BoundaryQuadraturePoint>& points) {
+  const ApproximationSpace& space = assembler.space();
+  const int components = assembler.components();
+  const Index per_component = multiplier_count(pieces_per_segment);
   // First multiplier of each constrained segment: each segment has pieces + 1 hat functions.
   std::vector<Index> first(domain.segments().size(), -1), pieces(domain.segments().size(), 0);
-  Index next = space.dof_count();
+  Index next = components * space.dof_count();
   for (std::size_t k = 0; k < segments.size(); ++k) {
     first[static_cast<std::size_t>(segments[k])] = next;
     pieces[static_cast<std::size_t>(segments[k])] = pieces_per_segment[k];
@@ -47,14 +53,18 @@ void add_lagrange_multipliers(Assembler& assembler, const ApproximationSpace& sp
     const double local = t * double(n) - double(piece);
     const double mu[2] = {1.0 - local, local};
     space.evaluate(q.x, Derivatives::values, s);
-    const double gq = g(q.x);
-    for (int m = 0; m < 2; ++m) {
-      const Index row = first[segment] + piece + m;
-      assembler.add_rhs(row, q.weight * gq * mu[m]);
-      for (Index a = 0; a < s.size(); ++a) {
-        const double v = q.weight * mu[m] * s.values[a];
-        assembler.add(row, s.dofs[static_cast<std::size_t>(a)], v);
-        assembler.add(s.dofs[static_cast<std::size_t>(a)], row, v);
+    for (int c = 0; c < components; ++c) {
+      const Scalar gq = g(c, q);
+      const Index offset = c * space.dof_count();
+      for (int m = 0; m < 2; ++m) {
+        const Index row = first[segment] + c * per_component + piece + m;
+        assembler.add_rhs(row, q.weight * gq * mu[m]);
+        for (Index a = 0; a < s.size(); ++a) {
+          const double v = q.weight * mu[m] * s.values[a];
+          const Index dof = offset + s.dofs[static_cast<std::size_t>(a)];
+          assembler.add(row, dof, Scalar(v));
+          assembler.add(dof, row, Scalar(v));
+        }
       }
     }
   }
@@ -80,21 +90,33 @@ std::vector<Index> nodes_on_segments(const PartitionOfUnity& pu, const Domain& d
   return nodes;
 }
 
-void impose_nodal_values(SparseMatrix& k, Eigen::VectorXd& f, const std::vector<Index>& dofs,
-                         const Eigen::VectorXd& values) {
+template <class Scalar>
+void impose_nodal_values(SystemMatrix<Scalar>& k, SystemVector<Scalar>& f, const std::vector<Index>& dofs,
+                         const SystemVector<Scalar>& values) {
   std::vector<char> fixed(static_cast<std::size_t>(k.rows()), 0);
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(k.rows());
+  SystemVector<Scalar> g = SystemVector<Scalar>::Zero(k.rows());
   for (std::size_t a = 0; a < dofs.size(); ++a) {
     fixed[static_cast<std::size_t>(dofs[a])] = 1;
     g[dofs[a]] = values[static_cast<Index>(a)];
   }
   f -= k * g;
   for (int col = 0; col < k.outerSize(); ++col)
-    for (SparseMatrix::InnerIterator it(k, col); it; ++it)
+    for (typename SystemMatrix<Scalar>::InnerIterator it(k, col); it; ++it)
       if (fixed[static_cast<std::size_t>(it.row())] || fixed[static_cast<std::size_t>(col)])
-        it.valueRef() = it.row() == col ? 1.0 : 0.0;
+        it.valueRef() = it.row() == col ? Scalar(1) : Scalar(0);
   for (Index d : dofs) f[d] = g[d];
-  k.prune(0.0);
+  k.prune(Scalar(0));
 }
+
+#define PUM_INSTANTIATE(Scalar)                                                                                   \
+  template void add_lagrange_multipliers<Scalar>(Assembler<Scalar>&, const Domain&, const std::vector<Index>&,     \
+                                                 const std::vector<Index>&,                                        \
+                                                 const std::function<Scalar(int, const BoundaryQuadraturePoint&)>&, \
+                                                 const std::vector<BoundaryQuadraturePoint>&);                     \
+  template void impose_nodal_values<Scalar>(SystemMatrix<Scalar>&, SystemVector<Scalar>&, const std::vector<Index>&, \
+                                            const SystemVector<Scalar>&);
+PUM_INSTANTIATE(double)
+PUM_INSTANTIATE(std::complex<double>)
+#undef PUM_INSTANTIATE
 
 }  // namespace pum

@@ -1,10 +1,12 @@
 #pragma once
 // Strong and mixed imposition of u = g (Fries & Matthies 2004, §6.1) that is not a plain
-// integrand: Lagrange multipliers and direct nodal imposition. Nitsche and penalty are
-// integrands (poisson.hpp).
+// integrand: Lagrange multipliers and direct nodal imposition, for any scalar type and C
+// components (layout: assembly/integrand.hpp). Nitsche and penalty are integrands
+// (physics/diffusion_terms.hpp).
+#include <functional>
 #include <vector>
 
-#include "assembly/poisson.hpp"
+#include "assembly/assembler.hpp"
 #include "geometry/domain.hpp"
 
 namespace pum {
@@ -14,13 +16,14 @@ namespace pum {
 /// segment, so that the jump of ∂u/∂n at a corner is representable (the patch test needs it).
 /// Choose pieces so the sub-intervals are no finer than the PU's supports (inf-sup).
 /// `points`: a boundary rule on those segments whose pieces do not straddle multiplier pieces.
-/// Adds the blocks B (rows: multipliers after the space's DOFs, columns: DOFs) and Bᵀ, and
-/// the constraint right-hand side ∫ g μ ds. Returns the number of multipliers added.
-/// The assembler must have been created with rows = dofs + multiplier_count(...).
+/// Adds, per component c, the blocks B (rows: multipliers after the C·dofs unknowns) and Bᵀ, and
+/// the constraint right-hand side ∫ g_c μ ds, g(c, q) the datum of component c at boundary point q. The assembler must have been created with
+/// extra_rows = C·multiplier_count(...); component c's multipliers follow component c−1's.
 Index multiplier_count(const std::vector<Index>& pieces_per_segment);
-void add_lagrange_multipliers(Assembler& assembler, const ApproximationSpace& space,
-                              const Domain& domain, const std::vector<Index>& segments,
-                              const std::vector<Index>& pieces_per_segment, const ScalarFunction& g,
+template <class Scalar>
+void add_lagrange_multipliers(Assembler<Scalar>& assembler, const Domain& domain, const std::vector<Index>& segments,
+                              const std::vector<Index>& pieces_per_segment,
+                              const std::function<Scalar(int, const BoundaryQuadraturePoint&)>& g,
                               const std::vector<BoundaryQuadraturePoint>& points);
 /// Pieces per segment so that each piece is about `spacing` long (at least one).
 std::vector<Index> multiplier_pieces(const Domain& domain, const std::vector<Index>& segments, double spacing);
@@ -30,9 +33,10 @@ std::vector<Index> nodes_on_segments(const PartitionOfUnity& pu, const Domain& d
                                      const std::vector<Index>& segments, double tolerance = 1e-10);
 
 /// Direct imposition u_i = g(x_i) for an interpolating PU with one DOF per node: removes the
-/// constrained DOFs from the system by moving their columns to the right-hand side and setting
-/// identity rows and columns, which keeps K symmetric (and positive definite).
-void impose_nodal_values(SparseMatrix& k, Eigen::VectorXd& f, const std::vector<Index>& dofs,
-                         const Eigen::VectorXd& values);
+/// constrained unknowns `dofs` from the system by moving their columns to the right-hand side and
+/// setting identity rows and columns, which keeps K symmetric (and positive definite).
+template <class Scalar>
+void impose_nodal_values(SystemMatrix<Scalar>& k, SystemVector<Scalar>& f, const std::vector<Index>& dofs,
+                         const SystemVector<Scalar>& values);
 
 }  // namespace pum

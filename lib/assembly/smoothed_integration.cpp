@@ -6,7 +6,7 @@
 
 #include "core/errors.hpp"
 #include "geometry/domain_geometry.hpp"
-#include "pu/natural_neighbour.hpp"
+#include "pu/partition_of_unity.hpp"
 #include "quadrature/gauss_legendre.hpp"
 #include "quadrature/triangle_rule.hpp"
 
@@ -35,7 +35,7 @@ double signed_area(const std::vector<Vec2>& ring, const Vec2& origin) {
 
 }  // namespace
 
-std::vector<SmoothingCell> voronoi_smoothing_cells(const NaturalNeighbour& pu, const Domain& domain,
+std::vector<SmoothingCell> voronoi_smoothing_cells(const PartitionOfUnity& pu, const Domain& domain,
                                                    Index edge_points_per_edge, int fan_degree, bool subcells) {
   if (edge_points_per_edge < 1 || edge_points_per_edge > 15)
     throw InputError("integration.boundary_degree",
@@ -45,6 +45,9 @@ std::vector<SmoothingCell> voronoi_smoothing_cells(const NaturalNeighbour& pu, c
   const Box bb = domain.bounding_box();
   const double tolerance = 1e-12 * (bb.hi - bb.lo).norm();
   const std::vector<std::vector<Vec2>> voronoi = pu.voronoi_cells();
+  if (voronoi.empty())
+    throw InputError("integration.scheme", "\"nodal\" needs a PU with Voronoi cells (sibson, laplace); " + pu.name() +
+                                               " has none");
 
   // The cell of `node` with the given polygon (counter-clockwise, star-shaped about x).
   auto make_cell = [&](Index node, const Vec2& x, std::vector<Vec2> polygon) {

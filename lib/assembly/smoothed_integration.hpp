@@ -19,7 +19,7 @@
 
 namespace pum {
 
-class NaturalNeighbour;
+class PartitionOfUnity;
 
 /// One smoothing cell Ω_L: the node L at x, the cell polygon (counter-clockwise, open, inside the
 /// domain), its area (length²), the Gauss points of its edges (weight: length; normal: the
@@ -51,7 +51,7 @@ struct SmoothingCell {
 /// InputError("integration.boundary_degree"/"integration.degree") for bad rule sizes and
 /// NumericalError if a node's cell does not meet the domain (a node outside Ω) or the areas do
 /// not add up to the domain's area (relative 1e-10).
-std::vector<SmoothingCell> voronoi_smoothing_cells(const NaturalNeighbour& pu, const Domain& domain,
+std::vector<SmoothingCell> voronoi_smoothing_cells(const PartitionOfUnity& pu, const Domain& domain,
                                                    Index edge_points_per_edge, int fan_degree, bool subcells = false);
 
 /// The edge points of the cells on the listed domain segments (indices into domain.segments()),

@@ -774,11 +774,6 @@ json ring_json(const std::vector<Vec2>& ring) {
 
 // ---------------------------------------------------------------------------------------------
 
-Domain make_domain(const DomainSpec& spec) {
-  if (spec.kind == DomainKind::rectangle) return Domain::rectangle(spec.box);
-  return Domain::polygon(spec.outer, spec.holes);
-}
-
 ProblemSpec parse_problem(const json& problem) {
   if (!problem.is_object())
     throw InputError("", "a problem must be a JSON object {...}" + got(problem));

@@ -29,9 +29,6 @@ nlohmann::json to_json(const ProblemSpec& spec);
 /// cannot be read.
 nlohmann::json load_json_file(const std::string& path);
 
-/// The domain a spec describes (Domain::rectangle or Domain::polygon).
-Domain make_domain(const DomainSpec& spec);
-
 /// The names used in problem files, e.g. spec_name(PuKind::fe_hats) == "fe_hats"
 /// (for summaries and file names).
 std::string_view spec_name(DomainKind kind);

@@ -6,26 +6,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "assembly/poisson_problem.hpp"
-#include "problem/problem_spec.hpp"
+#include "problem/build_problem.hpp"
 
 namespace pum {
 
-/// Everything built from a spec, before the solve (exposed for tests and the VTU writer).
-struct BuiltProblem {
-  PoissonProblem problem;
-  Index nodes = 0;
-  Index enriched_nodes = 0;  ///< nodes carrying more than their PU function
-  int enrichment_degree = 0;  ///< the largest polynomial/harmonic degree of a node (0: none)
-  double setup_seconds = 0.0;
-  std::vector<std::string> warnings;  ///< e.g. an enrichment whose region holds no node
-};
-
-/// Nodes, PU, space and integration rules for a spec. Throws InputError for inconsistent input
-/// (e.g. fe_hats on a polygon domain) and PartitionOfUnityError where the PU cannot be built.
-BuiltProblem build_problem(const ProblemSpec& spec);
-
-/// Solves and returns the result document: nodes, dofs, nonzeros, errors {l2, h1, energy},
+/// Solves (problem/build_problem.hpp) and returns the result document: weak_form, matrix_class,
+/// threads, nodes, dofs, nonzeros, errors {l2, h1, energy} (null without an exact solution),
 /// timings {setup, pu_eval, assembly, solve, condition, post, total}, solver, condition,
 /// quadrature points and the resolved problem. If `out_dir` is not empty, writes
 /// out_dir/result.json and (if spec.output.vtu) out_dir/solution.vtu, each atomically

@@ -1,6 +1,6 @@
 #pragma once
-// ParaView output: the discrete solution sampled on a structured evaluation grid over the
-// domain, as a VTK XML unstructured grid (.vtu) of quadrilaterals.
+// solution.vtu: the solution sampled on a regular grid over the domain (ParaView).
+#include <span>
 #include <string>
 
 #include "geometry/domain.hpp"
@@ -9,12 +9,15 @@
 
 namespace pum {
 
-/// Samples u_h, ∇u_h, the exact u, ∇u and the error u − u_h at resolution_x × resolution_y grid
-/// points of the domain's bounding box; grid points outside the domain are dropped, with the
-/// quads that touch them. Points where the space cannot be evaluated get NaN-free zeros and a
-/// flag field "valid" = 0. Returns the VTU document as text (the caller writes it atomically).
-std::string solution_vtu(const ApproximationSpace& space, const Eigen::VectorXd& coefficients,
-                         const Domain& domain, const AnalyticFieldParams* exact, Index resolution_x,
-                         Index resolution_y);
+/// The discrete solution (and the exact one, if given) on resolution_x × resolution_y grid points
+/// of the bounding box that lie in the domain, as quads. `coefficients`: dofs × parts;
+/// `suffixes`: one per part, appended to the field names (one part: {""} gives u_h, grad_u_h,
+/// u_exact, grad_u_exact, error; two: e.g. {"_0", "_1"} or {"_re", "_im"}); `exact`: one field per
+/// part or empty. A point where the space cannot be evaluated gets 0 and valid = 0. Sampled on
+/// thread_count() threads in chunks of grid rows (the same file for any thread count).
+/// InputError("output.resolution") below 2 × 2.
+std::string solution_vtu(const ApproximationSpace& space, const Eigen::MatrixXd& coefficients,
+                         std::span<const std::string> suffixes, const Domain& domain,
+                         std::span<const AnalyticFieldParams> exact, Index resolution_x, Index resolution_y);
 
 }  // namespace pum

@@ -31,6 +31,14 @@ struct AnalyticFieldParams {
   double interior_angle = 1.5 * std::numbers::pi;
 };
 
+/// u ≡ 0 (a linear field with zero coefficients): the part a problem's exact solution leaves out.
+inline AnalyticFieldParams zero_field() {
+  AnalyticFieldParams zero;
+  zero.kind = AnalyticFieldKind::linear;
+  zero.c0 = zero.c1 = zero.c2 = 0.0;
+  return zero;
+}
+
 /// Value, gradient and Hessian (xx, xy, yy) of a field at a point.
 struct FieldValue {
   double value = 0.0;

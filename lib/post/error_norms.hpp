@@ -1,5 +1,6 @@
 #pragma once
-// Errors of a discrete solution against an analytic field, integrated on a given rule.
+// Errors of a discrete solution against analytic fields, integrated on a given rule.
+#include <span>
 #include <vector>
 
 #include "post/analytic_field.hpp"
@@ -9,8 +10,10 @@
 namespace pum {
 
 /// Absolute and relative errors: l2 = ‖u − u_h‖_L2, h1 = |u − u_h|_H1 (seminorm),
-/// energy = √a(e, e) (for Poisson a(e,e) = |e|²_H1, so energy = h1), each relative to the same
-/// norm of u; the *_absolute fields are unscaled.
+/// energy = √(g·|e|²_H1 + v·‖e‖²_L2) with the weak form's EnergyWeights (Poisson: g = 1, v = 0,
+/// so energy = h1), each relative to the same norm of u; the *_absolute fields are unscaled.
+/// A field of several scalar parts (components, or the real and imaginary parts of a complex
+/// field) is measured as a whole: ‖e‖² = Σ_parts ‖e_p‖².
 struct ErrorNorms {
   double l2 = 0.0, h1 = 0.0, energy = 0.0;
   double l2_absolute = 0.0, h1_absolute = 0.0, energy_absolute = 0.0;
@@ -18,8 +21,21 @@ struct ErrorNorms {
   double solution_l2 = 0.0;  ///< ‖u_h‖_L2 (for the coefficient ratio ‖c‖/‖u_h‖)
 };
 
-/// `coefficients`: one per DOF of `space`. `cells`: the integration rule (typically the
-/// problem's cells with a raised degree).
+/// Weights of the energy norm, √(gradient·|e|²_H1 + value·‖e‖²_L2).
+struct EnergyWeights {
+  double gradient = 1.0;
+  double value = 0.0;
+};
+
+/// `coefficients`: dofs × parts, column p the coefficients of scalar part p. `exact`: one field per
+/// part, or empty (then only solution_l2 is computed and the errors stay 0). `cells`: the rule
+/// (typically the problem's cells with a raised degree). Threaded over chunks of cells (partial
+/// sums merged in chunk order: the same numbers for any thread count).
+ErrorNorms error_norms(const ApproximationSpace& space, const Eigen::MatrixXd& coefficients,
+                       const std::vector<QuadratureCell>& cells, std::span<const AnalyticFieldParams> exact,
+                       EnergyWeights weights = {});
+
+/// One real scalar part (the Poisson case).
 ErrorNorms error_norms(const ApproximationSpace& space, const Eigen::VectorXd& coefficients,
                        const std::vector<QuadratureCell>& cells, const AnalyticFieldParams& exact);
 

@@ -83,6 +83,11 @@ std::pair<int, bool> enrichment_needs(const EnrichmentSectionSpec& enrichment) {
   return {degree, singular};
 }
 
+Domain make_domain(const DomainSpec& spec) {
+  if (spec.kind == DomainKind::rectangle) return Domain::rectangle(spec.box);
+  return Domain::polygon(spec.outer, spec.holes);
+}
+
 Box bounding_box(const DomainSpec& domain) {
   if (domain.kind == DomainKind::rectangle || domain.outer.empty()) return domain.box;
   Box box{domain.outer.front(), domain.outer.front()};

@@ -15,6 +15,7 @@
 #include "assembly/dependency_handling.hpp"
 #include "core/types.hpp"
 #include "enrichment/enrichment_plan.hpp"
+#include "geometry/domain.hpp"
 #include "geometry/supports.hpp"
 #include "post/analytic_field.hpp"
 #include "post/expression.hpp"
@@ -193,6 +194,10 @@ std::pair<int, bool> enrichment_needs(const EnrichmentSectionSpec& enrichment);
 /// Enriched natural-neighbour spaces default to background cells (SCNI is exact for linears only).
 IntegrationOptions default_integration(const PuSpec& pu, const std::array<Index, 2>& intervals,
                                        int enrichment_degree = 0, bool singular_enrichment = false);
+
+/// The domain a spec describes (Domain::rectangle or Domain::polygon; InputError "domain" for an
+/// invalid polygon).
+Domain make_domain(const DomainSpec& spec);
 
 /// The bounding box of the domain (the box itself for rectangles).
 Box bounding_box(const DomainSpec& domain);

@@ -30,6 +30,8 @@ class FiniteElementHats final : public PartitionOfUnity {
   bool is_interpolating() const override { return true; }
   Derivatives smoothness() const override { return Derivatives::gradients; }
   int consistency_order() const override { return 1; }
+  /// One cell per element (pu/fe_quadrature.hpp).
+  std::vector<QuadratureCell> element_quadrature(int degree) const override;
   std::string name() const override;
 
   /// Elements for integration: nx·ny quads or 2·nx·ny triangles. Triangles 2c and 2c+1 split

@@ -94,7 +94,7 @@ class NaturalNeighbour final : public PartitionOfUnity {
   /// ≥ 2·(diameter of the nodes) from the node, so the polygon contains cell ∩ (convex hull
   /// enlarged by one diameter) — clip it to the domain before use (assembly/smoothed_integration).
   /// A vertex shared by two cells is computed by the same expression for both (bit-identical).
-  std::vector<std::vector<Vec2>> voronoi_cells() const;
+  std::vector<std::vector<Vec2>> voronoi_cells() const override;
 
  private:
   struct Triangulation;

@@ -3,12 +3,14 @@
 // evaluate at a point x, get the nodes whose functions are non-zero there, their values and,
 // on request, gradients and Hessians. Everything above (spaces, assembly, enrichment) sees
 // only this interface, so any PU combines with any local basis.
+#include <span>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "core/types.hpp"
+#include "quadrature/quadrature_point.hpp"
 
 namespace pum {
 
@@ -41,6 +43,19 @@ class PartitionOfUnity {
   /// Thread-safe: const and without shared scratch.
   virtual void evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const = 0;
 
+  /// Candidate nodes for every point of `box`: ascending, a superset of the nodes whose functions are
+  /// non-zero anywhere in the box. Empty: this PU has no cell-wise search (evaluate searches per point).
+  virtual void candidates(const Box& box, std::vector<Index>& out) const {
+    (void)box;
+    out.clear();
+  }
+  /// evaluate(x, what, out) with the neighbour search restricted to `candidates` (from candidates() of a box
+  /// that contains x). Same nodes in the same order and the same numbers as evaluate(x, what, out).
+  virtual void evaluate(const Vec2& x, Derivatives what, PuEvaluation& out, std::span<const Index> candidates) const {
+    (void)candidates;
+    evaluate(x, what, out);
+  }
+
   virtual Index node_count() const = 0;
   virtual const Vec2& node(Index i) const = 0;
   /// A box that contains the support of node i (for integration and enrichment Gram matrices).
@@ -51,6 +66,15 @@ class PartitionOfUnity {
   virtual Derivatives smoothness() const { return Derivatives::hessians; }
   /// Polynomial degree the PU reproduces exactly (Shepard 0, MLS n, P1/Q1 1, Sibson/Laplace 1).
   virtual int consistency_order() const = 0;
+  /// Integration on the PU's own mesh: one cell per element with a rule exact to `degree`
+  /// (FE hats). Empty: the PU is meshfree and is integrated on background cells.
+  virtual std::vector<QuadratureCell> element_quadrature(int degree) const {
+    (void)degree;
+    return {};
+  }
+  /// The Voronoi cells of the nodes (counter-clockwise polygons, clipped to the hull), for
+  /// stabilised nodal integration (natural-neighbour PUs). Empty: not offered.
+  virtual std::vector<std::vector<Vec2>> voronoi_cells() const { return {}; }
   /// A short name for reports, e.g. "mls(order=2, weight=cubic_spline)".
   virtual std::string name() const = 0;
 };

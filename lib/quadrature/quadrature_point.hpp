@@ -23,8 +23,9 @@ struct BoundaryQuadraturePoint {
 /// The points of one integration cell (a background cell, its clipped part, or a mesh element),
 /// kept together so that neighbour searches and PU evaluations can be reused cell-wise.
 struct QuadratureCell {
-  Box bounds;
+  Box bounds;  ///< contains every point (the assembly loop asks the PU for candidates in it)
   std::vector<QuadraturePoint> points;
+  int region = 0;  ///< a tag integrands see (IntegrationPoint::region), e.g. a material
 };
 
 }  // namespace pum

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "core/parallel.hpp"
 #include "core/timer.hpp"
 
 namespace pum {
@@ -39,22 +40,34 @@ namespace {
 /// The unscaled evaluation matrix sqrt(w_q) ψ_j(x_q) and its column norms ‖ψ_j‖_L2.
 SparseMatrix weighted_evaluation_matrix(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
                                         Eigen::VectorXd& norms) {
-  std::vector<Eigen::Triplet<double>> entries;
-  ShapeEvaluation s;
-  Index row = 0;
-  for (const QuadratureCell& cell : cells) {
-    for (const QuadraturePoint& q : cell.points) {
-      if (q.weight > 0.0) {
-        space.evaluate(q.x, Derivatives::values, s);
-        const double root = std::sqrt(q.weight);
-        for (Index a = 0; a < s.size(); ++a)
-          if (s.values[a] != 0.0)
-            entries.emplace_back(static_cast<int>(row), static_cast<int>(s.dofs[static_cast<std::size_t>(a)]),
-                                 root * s.values[a]);
+  // Rows are numbered cell by cell; the cells are evaluated in chunks on thread_count() threads
+  // and their entries concatenated in chunk order (core/parallel.hpp).
+  constexpr Index cells_per_chunk = 32;
+  std::vector<Index> first_row(cells.size() + 1, 0);
+  for (std::size_t c = 0; c < cells.size(); ++c) first_row[c + 1] = first_row[c] + static_cast<Index>(cells[c].points.size());
+  const Index row = first_row.back();
+  std::vector<std::vector<Eigen::Triplet<double>>> chunks(
+      static_cast<std::size_t>(chunk_count(static_cast<Index>(cells.size()), cells_per_chunk)));
+  for_each_chunk(static_cast<Index>(cells.size()), cells_per_chunk, [&](Index chunk, ChunkRange range) {
+    std::vector<Eigen::Triplet<double>>& entries = chunks[static_cast<std::size_t>(chunk)];
+    thread_local ShapeEvaluation s;
+    for (Index c = range.begin; c < range.end; ++c) {
+      Index r = first_row[static_cast<std::size_t>(c)];
+      for (const QuadraturePoint& q : cells[static_cast<std::size_t>(c)].points) {
+        if (q.weight > 0.0) {
+          space.evaluate(q.x, Derivatives::values, s);
+          const double root = std::sqrt(q.weight);
+          for (Index a = 0; a < s.size(); ++a)
+            if (s.values[a] != 0.0)
+              entries.emplace_back(static_cast<int>(r), static_cast<int>(s.dofs[static_cast<std::size_t>(a)]),
+                                   root * s.values[a]);
+        }
+        ++r;
       }
-      ++row;
     }
-  }
+  });
+  std::vector<Eigen::Triplet<double>> entries;
+  for (const auto& c : chunks) entries.insert(entries.end(), c.begin(), c.end());
   SparseMatrix b(row, space.dof_count());
   b.setFromTriplets(entries.begin(), entries.end());
   // By hand: Eigen's col(j).norm() asserts on a matrix without rows (an empty cell list).

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "assembly/assembler.hpp"
+#include "core/parallel.hpp"
 #include "assembly/smoothed_integration.hpp"
 #include "core/errors.hpp"
 #include "geometry/node_cloud.hpp"
@@ -17,11 +18,11 @@ namespace {
 
 /// Records, for every smoothing cell it sees, the deviation of Σ_a ∇̃ψ_a x_aᵀ from I and of
 /// Σ_a ∇̃ψ_a from 0, and accumulates Σ_L A_L ∇̃ψ_I(x_L) per DOF (plain PU: DOF = node).
-class Recorder final : public Integrand {
+class Recorder final : public RealIntegrand {
  public:
   Recorder(const PartitionOfUnity& pu, Index dofs) : pu_(pu), divergence(dofs, 2) { divergence.setZero(); }
   bool has_vector() const override { return true; }
-  void add_vector(const ShapeEvaluation& s, const IntegrationPoint& p, Eigen::VectorXd&) const override {
+  void add_vector(const ShapeEvaluation& s, const IntegrationPoint& p, LocalVector<double>&) const override {
     Eigen::Matrix2d linear = Eigen::Matrix2d::Zero();
     Vec2 constant = Vec2::Zero();
     for (Index a = 0; a < s.size(); ++a) {
@@ -74,10 +75,13 @@ TEST_CASE("SCNI smoothing cells tile the domain and smooth linear fields exactly
   }
   CHECK(std::abs(fan_area - domain.area()) <= 1e-12 * domain.area());
 
-  Assembler assembler(space, space.dof_count());
+  Assembler<double> assembler(space, 1);
   const Recorder recorder(*pu, space.dof_count());
-  const Integrand* terms[] = {&recorder};
+  const RealIntegrand* terms[] = {&recorder};
+  const int threads = thread_count();
+  set_thread_count(1);  // the recorder keeps state: one thread
   assembler.integrate_smoothed(cells, terms);
+  set_thread_count(threads);
   CHECK(recorder.cells == static_cast<Index>(cells.size()));
   INFO("linear " << recorder.linear_error << ", constant " << recorder.constant_error);
   CHECK(recorder.linear_error < 1e-12);

@@ -26,15 +26,15 @@ const json l_shape = {{"kind", "polygon"}, {"outer", {{-1, -1}, {0, -1}, {0, 0},
 
 /// u_h of a solved problem at a few hundred points of the unit square.
 Eigen::VectorXd sample(const json& problem) {
-  const BuiltProblem built = build_problem(parse_problem(problem));
-  const PoissonSolution s = solve_poisson(built.problem);
-  const ApproximationSpace& space = *built.problem.space;
+  const ProblemSolution s = solve_problem(parse_problem(problem));
+  const ApproximationSpace& space = *s.built.discretisation.space;
+  const Eigen::VectorXd c = s.result.coefficients.col(0);
   Eigen::VectorXd u(21 * 21);
   ShapeEvaluation e;
   for (int j = 0; j < 21; ++j)
     for (int i = 0; i < 21; ++i) {
       space.evaluate(Vec2(0.05 * i, 0.05 * j), Derivatives::values, e);
-      u[21 * j + i] = space.value(s.coefficients, e);
+      u[21 * j + i] = space.value(c, e);
     }
   return u;
 }

@@ -16,7 +16,7 @@
 #include "pu/moving_least_squares.hpp"
 #include "pu/shepard.hpp"
 #include "quadrature/cell_quadrature.hpp"
-#include "space/fe_quadrature.hpp"
+#include "pu/fe_quadrature.hpp"
 #include "space/linear_dependency.hpp"
 
 using namespace pum;

@@ -1,4 +1,4 @@
-#include "space/fe_quadrature.hpp"
+#include "pu/fe_quadrature.hpp"
 
 #include <array>
 
@@ -15,6 +15,10 @@ std::vector<QuadratureCell> element_quadrature(const FiniteElementHats& fe, int 
     else quads.push_back({fe.node(v[0]), fe.node(v[1]), fe.node(v[2]), fe.node(v[3])});
   }
   return triangles.empty() ? quadrilateral_quadrature(quads, degree) : triangle_quadrature(triangles, degree);
+}
+
+std::vector<QuadratureCell> FiniteElementHats::element_quadrature(int degree) const {
+  return pum::element_quadrature(*this, degree);
 }
 
 }  // namespace pum

@@ -1,0 +1,89 @@
+#include "physics/diffusion_terms.hpp"
+
+#include <complex>
+
+namespace pum {
+
+double local_length_scale(const ApproximationSpace& space, const ShapeEvaluation& s) {
+  double sum = 0.0;
+  for (Index node : s.pu.nodes) sum += space.node_scale(node);
+  return sum / double(std::max<Index>(1, s.pu.size()));
+}
+
+template <class Scalar>
+void DiffusionIntegrand<Scalar>::add_matrix(const ShapeEvaluation& s, const IntegrationPoint& p,
+                                            LocalMatrix<Scalar>& k) const {
+  const Index m = s.size();
+  const Eigen::MatrixXd block = p.weight * s.gradients * s.gradients.transpose();
+  for (int c = 0; c < components_; ++c) k.block(c * m, c * m, m, m) += block.template cast<Scalar>();
+}
+
+template <class Scalar>
+void ReactionIntegrand<Scalar>::add_matrix(const ShapeEvaluation& s, const IntegrationPoint& p,
+                                           LocalMatrix<Scalar>& k) const {
+  const Index m = s.size();
+  const Eigen::MatrixXd mass = p.weight * s.values * s.values.transpose();
+  for (int c = 0; c < components_; ++c) k.block(c * m, c * m, m, m) += c_ * mass.template cast<Scalar>();
+}
+
+template <class Scalar>
+void LoadIntegrand<Scalar>::add_vector(const ShapeEvaluation& s, const IntegrationPoint& p,
+                                       LocalVector<Scalar>& f) const {
+  const Index m = s.size();
+  for (std::size_t c = 0; c < f_.size(); ++c)
+    f.segment(static_cast<Index>(c) * m, m) += (p.weight * f_[c](p.x, p.normal)) * s.values.template cast<Scalar>();
+}
+
+template <class Scalar>
+void NitscheIntegrand<Scalar>::add_matrix(const ShapeEvaluation& s, const IntegrationPoint& p,
+                                          LocalMatrix<Scalar>& k) const {
+  const Index m = s.size();
+  const Eigen::VectorXd dn = s.gradients * p.normal;
+  Eigen::MatrixXd block = -p.weight * (s.values * dn.transpose() + dn * s.values.transpose());
+  block.noalias() += (p.weight * this->scaled(s)) * s.values * s.values.transpose();
+  for (std::size_t c = 0; c < this->g_.size(); ++c) {
+    const Index o = static_cast<Index>(c) * m;
+    k.block(o, o, m, m) += block.template cast<Scalar>();
+  }
+}
+
+template <class Scalar>
+void NitscheIntegrand<Scalar>::add_vector(const ShapeEvaluation& s, const IntegrationPoint& p,
+                                          LocalVector<Scalar>& f) const {
+  const Index m = s.size();
+  const Eigen::VectorXd test = this->scaled(s) * s.values - s.gradients * p.normal;
+  for (std::size_t c = 0; c < this->g_.size(); ++c)
+    f.segment(static_cast<Index>(c) * m, m) += (p.weight * this->g_[c](p.x, p.normal)) * test.template cast<Scalar>();
+}
+
+template <class Scalar>
+void PenaltyIntegrand<Scalar>::add_matrix(const ShapeEvaluation& s, const IntegrationPoint& p,
+                                          LocalMatrix<Scalar>& k) const {
+  const Index m = s.size();
+  const Eigen::MatrixXd block = (p.weight * this->scaled(s)) * s.values * s.values.transpose();
+  for (std::size_t c = 0; c < this->g_.size(); ++c) {
+    const Index o = static_cast<Index>(c) * m;
+    k.block(o, o, m, m) += block.template cast<Scalar>();
+  }
+}
+
+template <class Scalar>
+void PenaltyIntegrand<Scalar>::add_vector(const ShapeEvaluation& s, const IntegrationPoint& p,
+                                          LocalVector<Scalar>& f) const {
+  const Index m = s.size();
+  const double w = p.weight * this->scaled(s);
+  for (std::size_t c = 0; c < this->g_.size(); ++c)
+    f.segment(static_cast<Index>(c) * m, m) += (w * this->g_[c](p.x, p.normal)) * s.values.template cast<Scalar>();
+}
+
+#define PUM_INSTANTIATE(Scalar)                \
+  template class DiffusionIntegrand<Scalar>;   \
+  template class ReactionIntegrand<Scalar>;    \
+  template class LoadIntegrand<Scalar>;        \
+  template class NitscheIntegrand<Scalar>;     \
+  template class PenaltyIntegrand<Scalar>;
+PUM_INSTANTIATE(double)
+PUM_INSTANTIATE(std::complex<double>)
+#undef PUM_INSTANTIATE
+
+}  // namespace pum

@@ -1,0 +1,47 @@
+#pragma once
+// What the physics-neutral pipeline (problem/pipeline.hpp) asks of a PDE: its integrands, the
+// class of its matrix, the number of field components and its energy norm. Each PDE is one
+// WeakForm; the pipeline does the rest (assembly, constraints, dependencies, solve, condition,
+// post) the same way for all of them.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "assembly/boundary_conditions.hpp"
+#include "physics/diffusion_terms.hpp"
+#include "post/error_norms.hpp"
+#include "solvers/matrix_class.hpp"
+
+namespace pum {
+
+template <class Scalar>
+using Terms = std::vector<std::unique_ptr<const Integrand<Scalar>>>;
+
+template <class Scalar>
+class WeakForm {
+ public:
+  virtual ~WeakForm() = default;
+  /// e.g. "poisson", "reaction_diffusion(c=(0,1))".
+  virtual std::string name() const = 0;
+  /// Field components C (1 or 2): the system has C·dofs unknowns (assembly/integrand.hpp).
+  virtual int components() const = 0;
+  /// The assembled matrix's class with this essential method (the solver and condition policy).
+  virtual MatrixClass matrix_class(EssentialMethod method) const = 0;
+  /// Domain terms that use gradients: with stabilised nodal integration their gradients are the
+  /// smoothed ones. `source`: f per component.
+  virtual Terms<Scalar> gradient_terms() const = 0;
+  /// Domain terms of values only (reaction, source): integrated on the cell rule, or with SCNI on
+  /// the smoothing cells' interior rules.
+  virtual Terms<Scalar> value_terms(const ComponentData<Scalar>& source) const = 0;
+  /// ∫ h·v ds on a Neumann part (h per component).
+  virtual Terms<Scalar> neumann_terms(const ComponentData<Scalar>& flux) const = 0;
+  /// Weak imposition of u = g on a Dirichlet part by Nitsche (parameter β) or a penalty (α).
+  virtual Terms<Scalar> nitsche_terms(const ApproximationSpace& space, const ComponentData<Scalar>& g,
+                                      double beta) const = 0;
+  virtual Terms<Scalar> penalty_terms(const ApproximationSpace& space, const ComponentData<Scalar>& g,
+                                      double alpha) const = 0;
+  /// The energy norm's weights (post/error_norms.hpp).
+  virtual EnergyWeights energy_weights() const = 0;
+};
+
+}  // namespace pum

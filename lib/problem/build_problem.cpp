@@ -1,0 +1,295 @@
+#include "problem/build_problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/errors.hpp"
+#include "enrichment/node_selection.hpp"
+#include "physics/diffusion_forms.hpp"
+#include "pu/fe_hats.hpp"
+#include "pu/moving_least_squares.hpp"
+#include "pu/natural_neighbour.hpp"
+#include "pu/shepard.hpp"
+#include "quadrature/cell_quadrature.hpp"
+#include "quadrature/gauss_legendre.hpp"
+
+namespace pum {
+
+namespace {
+
+NodeCloud make_nodes(const NodesSpec& n, const Box& box) {
+  switch (n.kind) {
+    case NodesKind::grid: return regular_grid(box, n.n[0], n.n[1]);
+    case NodesKind::perturbed: return perturbed_grid(box, n.n[0], n.n[1], n.fraction, n.seed);
+    case NodesKind::halton: return halton_points(box, n.count, n.boundary_per_edge);
+    case NodesKind::csv: return read_nodes_csv(n.file);
+  }
+  throw InputError("nodes.kind", "unknown node kind");
+}
+
+/// Nodes outside a polygonal domain carry no information about it: drop them.
+NodeCloud nodes_in_domain(NodeCloud nodes, const Domain& domain) {
+  if (domain.is_rectangle()) return nodes;
+  NodeCloud kept;
+  for (const Vec2& x : nodes.points)
+    if (domain.contains(x)) kept.points.push_back(x);
+  return kept;
+}
+
+std::shared_ptr<const PartitionOfUnity> make_pu(const ProblemSpec& spec, const Domain& domain, NodeCloud nodes,
+                                                const std::array<Index, 2>& intervals) {
+  const PuSpec& pu = spec.pu;
+  const Box box = domain.bounding_box();
+  if (pu.kind == PuKind::fe_hats) {
+    if (!domain.is_rectangle() || spec.nodes.kind != NodesKind::grid)
+      throw InputError("pu.kind", "fe_hats needs a rectangle domain and grid nodes (the mesh vertices)");
+    return std::make_shared<FiniteElementHats>(box, spec.nodes.n[0] - 1, spec.nodes.n[1] - 1, pu.element);
+  }
+  if (pu.kind == PuKind::sibson || pu.kind == PuKind::laplace) {
+    require_convex_domain_for_natural_neighbours(domain.outer());
+    if (domain.hole_count() > 0)
+      throw InputError("pu.kind", "natural-neighbour PUs need a convex domain without holes");
+    return std::make_shared<NaturalNeighbour>(std::move(nodes), pu.kind == PuKind::sibson
+                                                                    ? NaturalNeighbourKind::sibson
+                                                                    : NaturalNeighbourKind::laplace);
+  }
+  Supports supports{std::move(nodes), {}, pu.support};
+  if (pu.dilatation.kind == DilatationKind::spacing) {
+    const double h = std::max(box.width() / double(intervals[0]), box.height() / double(intervals[1]));
+    supports.radius = dilatation_from_spacing(supports.nodes, pu.dilatation.factor, h);
+  } else {
+    supports.radius = dilatation_from_neighbour(supports.nodes, pu.dilatation.factor, pu.dilatation.m);
+  }
+  if (pu.kind == PuKind::shepard) return std::make_shared<Shepard>(std::move(supports), pu.weight);
+  return std::make_shared<MovingLeastSquares>(std::move(supports), pu.weight, pu.order);
+}
+
+std::vector<Index> select_nodes(const PartitionOfUnity& pu, const NodeRegionSpec& where) {
+  switch (where.kind) {
+    case NodeRegionKind::all: {
+      std::vector<Index> all(static_cast<std::size_t>(pu.node_count()));
+      std::iota(all.begin(), all.end(), Index{0});
+      return all;
+    }
+    case NodeRegionKind::circle: return nodes_inside_circle(pu, where.centre, where.radius);
+    case NodeRegionKind::box: return nodes_inside_box(pu, where.box);
+    case NodeRegionKind::near: {
+      std::vector<Index> nodes = nodes_whose_support_contains(pu, where.point);
+      const std::vector<Index> inside = nodes_inside_circle(pu, where.point, where.radius);
+      nodes.insert(nodes.end(), inside.begin(), inside.end());
+      std::sort(nodes.begin(), nodes.end());
+      nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+      return nodes;
+    }
+  }
+  return {};
+}
+
+/// The space: the PU alone, or the PU times the per-node bases of the enrichment section.
+std::shared_ptr<ApproximationSpace> make_space(const ProblemSpec& spec, std::shared_ptr<const PartitionOfUnity> pu,
+                                               BuiltProblem& built) {
+  if (spec.enrichment.functions.empty()) return std::make_shared<ApproximationSpace>(pu);
+  std::vector<Enrichment> enrichments;
+  for (std::size_t k = 0; k < spec.enrichment.functions.size(); ++k) {
+    const EnrichmentSpec& e = spec.enrichment.functions[k];
+    enrichments.push_back(e.functions);
+    const std::string where = "enrichment.functions." + std::to_string(k) + ".where";
+    try {
+      enrichments.back().nodes = select_nodes(*pu, e.where);
+    } catch (const PartitionOfUnityError& error) {
+      // "near" evaluates the PU at the point: outside every support it is not a point of the problem.
+      throw InputError(where + ".point", std::string("the PU cannot be evaluated there (") + error.what() + ")");
+    }
+    if (enrichments.back().nodes.empty())
+      built.warnings.push_back(where + " selects no node: that enrichment has no effect");
+  }
+  auto space = std::make_shared<ApproximationSpace>(
+      pu, build_node_bases(pu->node_count(), enrichments, spec.enrichment.form, pu->consistency_order()));
+  for (Index i = 0; i < space->node_count(); ++i) built.enriched_nodes += space->node_dof_count(i) > 1 ? 1 : 0;
+  built.enrichment_degree = max_enrichment_degree(pu->node_count(), enrichments);
+  return space;
+}
+
+
+/// The integration rules: the PU's own elements where it has a mesh, SCNI on its Voronoi cells
+/// where asked, background cells otherwise; error norms on a rule two degrees higher.
+void make_rules(const IntegrationOptions& integration, const PartitionOfUnity& pu, Discretisation& d) {
+  d.cells = pu.element_quadrature(integration.degree);
+  if (!d.cells.empty()) {
+    d.error_cells = pu.element_quadrature(integration.degree + 2);
+  } else {
+    if (integration.scheme == IntegrationScheme::stabilized_nodal) {
+      // Sub-cell smoothing: plain SCNI (one cell per node) leaves the H1 rate erratic on
+      // perturbed nodes (≈ 0.5 fitted over 5..65 nodes per side), the sub-cells give ≈ 1.1.
+      d.smoothing_cells = voronoi_smoothing_cells(pu, d.domain, gauss_points_for_degree(integration.boundary_degree),
+                                                  integration.degree, /*subcells=*/true);
+    } else {
+      d.cells = background_cell_quadrature(d.domain, integration);
+    }
+    IntegrationOptions finer = integration;
+    finer.degree += 2;
+    d.error_cells = background_cell_quadrature(d.domain, finer);
+  }
+  d.boundary_integration = integration;
+}
+
+}  // namespace
+
+BuiltProblem build_problem(const ProblemSpec& spec) {
+  Stopwatch watch;
+  BuiltProblem built;
+  Discretisation& d = built.discretisation;
+  d.domain = make_domain(spec.domain);
+  NodeCloud nodes = nodes_in_domain(make_nodes(spec.nodes, d.domain.bounding_box()), d.domain);
+  built.nodes = nodes.size();
+  const std::array<Index, 2> intervals = node_intervals(spec.nodes, d.domain.bounding_box(), nodes.size());
+  IntegrationOptions integration = spec.integration;
+  // Left 0: csv nodes (the count is known only now) or a spec filled in from C++.
+  if (integration.cells_x == 0 || integration.degree == 0) {
+    const auto [enrichment_degree, singular] = enrichment_needs(spec.enrichment);
+    const IntegrationOptions d = default_integration(spec.pu, intervals, enrichment_degree, singular);
+    if (integration.cells_x == 0) integration.cells_x = d.cells_x, integration.cells_y = d.cells_y;
+    if (integration.degree == 0) integration.degree = d.degree;
+    if (integration.boundary_degree == 0) integration.boundary_degree = d.boundary_degree;
+  }
+  const auto pu = make_pu(spec, d.domain, std::move(nodes), intervals);
+  d.space = make_space(spec, pu, built);
+  make_rules(integration, *pu, d);
+  built.setup_seconds = watch.seconds();
+  return built;
+}
+
+namespace {
+
+/// The boundary conditions' segments: later entries override earlier ones on shared segments.
+std::vector<std::vector<Index>> condition_segments(const ProblemSpec& spec, const Domain& domain) {
+  std::vector<std::vector<Index>> segments;
+  for (std::size_t k = 0; k < spec.boundary.size(); ++k) {
+    const auto own = domain.boundary_part(spec.boundary[k].part, "boundary." + std::to_string(k) + ".part");
+    for (auto& earlier : segments)
+      std::erase_if(earlier, [&](Index s) { return std::find(own.begin(), own.end(), s) != own.end(); });
+    segments.push_back(own);
+  }
+  return segments;
+}
+
+/// The exact field of scalar part p (a zero field where the spec gives fewer parts).
+AnalyticFieldParams exact_part(const ProblemSpec& spec, std::size_t p) {
+  return p < spec.exact.size() ? spec.exact[p] : zero_field();
+}
+
+/// A real datum as a function of (x, n); `from_exact` gives the datum of kind exact.
+PointData<double> real_datum(const ScalarData& datum, PointData<double> from_exact) {
+  switch (datum.kind) {
+    case DataKind::constant: {
+      const double v = datum.value;
+      return [v](const Vec2&, const Vec2&) { return v; };
+    }
+    case DataKind::expression: {
+      const auto e = datum.expression;
+      return [e](const Vec2& x, const Vec2&) { return (*e)(x); };
+    }
+    case DataKind::exact: break;
+  }
+  return from_exact;
+}
+
+/// What a datum of kind exact is for field u (one scalar part): the source −Δu (+ c·u, added by
+/// the complex case), the Dirichlet value u, the Neumann flux ∇u·n.
+enum class Role { source, dirichlet, neumann };
+PointData<double> exact_datum(const AnalyticFieldParams& u, Role role) {
+  switch (role) {
+    case Role::source: return [u](const Vec2& x, const Vec2&) { return -evaluate(u, x).laplacian(); };
+    case Role::dirichlet: return [u](const Vec2& x, const Vec2&) { return evaluate(u, x).value; };
+    case Role::neumann: break;
+  }
+  return [u](const Vec2& x, const Vec2& n) { return evaluate(u, x).gradient.dot(n); };
+}
+
+Role role_of(BoundaryKind kind) { return kind == BoundaryKind::dirichlet ? Role::dirichlet : Role::neumann; }
+
+PipelineOptions pipeline_options(const ProblemSpec& spec, const ApproximationSpace& space) {
+  PipelineOptions o;
+  o.essential = spec.essential;
+  if (o.essential.method == EssentialMethod::nitsche && !(o.essential.nitsche_beta > 0.0))
+    o.essential.nitsche_beta = default_nitsche_beta(space.pu().consistency_order());
+  o.solver = spec.solver;
+  o.condition = spec.output.condition;
+  o.dependencies = spec.enrichment.dependencies;
+  // One exact field per scalar part (components, or re and im of a complex field), zero where the
+  // spec gives fewer.
+  if (!spec.exact.empty()) {
+    const std::size_t parts = spec.pde.kind == PdeKind::reaction_diffusion ? 2 : static_cast<std::size_t>(spec.pde.components);
+    for (std::size_t p = 0; p < parts; ++p) o.exact.push_back(exact_part(spec, p));
+  }
+  return o;
+}
+
+SystemData<double> real_data(const ProblemSpec& spec, const Domain& domain, int components) {
+  SystemData<double> data;
+  for (int c = 0; c < components; ++c) {
+    const AnalyticFieldParams u = exact_part(spec, static_cast<std::size_t>(c));
+    data.source.push_back(real_datum(spec.source.at(static_cast<std::size_t>(c)), exact_datum(u, Role::source)));
+  }
+  const auto segments = condition_segments(spec, domain);
+  for (std::size_t k = 0; k < spec.boundary.size(); ++k) {
+    BoundaryData<double> b{spec.boundary[k].kind, segments[k], {}};
+    for (int c = 0; c < components; ++c)
+      b.value.push_back(real_datum(spec.boundary[k].value.at(static_cast<std::size_t>(c)),
+                                   exact_datum(exact_part(spec, static_cast<std::size_t>(c)), role_of(b.kind))));
+    data.conditions.push_back(std::move(b));
+  }
+  return data;
+}
+
+using Complex = std::complex<double>;
+
+/// A complex datum: the real datum as the real part, except for data from the exact solution
+/// u = u_re + i·u_im, which use both parts (and add c·u to the source).
+PointData<Complex> complex_datum(const ScalarData& datum, const ProblemSpec& spec, Role role, Complex c) {
+  if (datum.kind != DataKind::exact) {
+    const PointData<double> re = real_datum(datum, nullptr);
+    return [re](const Vec2& x, const Vec2& n) { return Complex(re(x, n), 0.0); };
+  }
+  const PointData<double> re = exact_datum(exact_part(spec, 0), role), im = exact_datum(exact_part(spec, 1), role);
+  if (role != Role::source) return [re, im](const Vec2& x, const Vec2& n) { return Complex(re(x, n), im(x, n)); };
+  const AnalyticFieldParams ure = exact_part(spec, 0), uim = exact_part(spec, 1);
+  return [re, im, ure, uim, c](const Vec2& x, const Vec2& n) {
+    const Complex u(evaluate(ure, x).value, evaluate(uim, x).value);
+    return Complex(re(x, n), im(x, n)) + c * u;
+  };
+}
+
+SystemData<Complex> complex_data(const ProblemSpec& spec, const Domain& domain, Complex c) {
+  SystemData<Complex> data;
+  data.source.push_back(complex_datum(spec.source.at(0), spec, Role::source, c));
+  const auto segments = condition_segments(spec, domain);
+  for (std::size_t k = 0; k < spec.boundary.size(); ++k)
+    data.conditions.push_back({spec.boundary[k].kind, segments[k],
+                               {complex_datum(spec.boundary[k].value.at(0), spec, role_of(spec.boundary[k].kind), c)}});
+  return data;
+}
+
+}  // namespace
+
+ProblemSolution solve_problem(const ProblemSpec& spec) {
+  ProblemSolution s{build_problem(spec), {}};
+  const Discretisation& d = s.built.discretisation;
+  const PipelineOptions options = pipeline_options(spec, *d.space);
+  switch (spec.pde.kind) {
+    case PdeKind::poisson: {
+      const PoissonForm form(spec.pde.components);
+      s.result = run_pipeline(d, form, real_data(spec, d.domain, spec.pde.components), options);
+      break;
+    }
+    case PdeKind::reaction_diffusion: {
+      const ReactionDiffusionForm form(spec.pde.reaction);
+      s.result = run_pipeline(d, form, complex_data(spec, d.domain, spec.pde.reaction), options);
+      break;
+    }
+  }
+  return s;
+}
+
+}  // namespace pum

@@ -1,0 +1,39 @@
+#pragma once
+// Construction as a library: nodes, partition of unity, node selection, enrichment, space and
+// integration rules from a typed ProblemSpec (problem/problem_spec.hpp), without JSON; and the
+// dispatch of a spec to its weak form on pde.kind through the one pipeline (problem/pipeline.hpp).
+// io parses files into a ProblemSpec and reports what solve_problem returns; C++ code fills in a
+// ProblemSpec (its defaults are those of a problem file that states nothing) and calls the same.
+#include <string>
+#include <vector>
+
+#include "problem/pipeline.hpp"
+#include "problem/problem_spec.hpp"
+
+namespace pum {
+
+/// Everything built from a spec, before the solve.
+struct BuiltProblem {
+  Discretisation discretisation;
+  Index nodes = 0;
+  Index enriched_nodes = 0;   ///< nodes carrying more than their PU function
+  int enrichment_degree = 0;  ///< the largest polynomial/harmonic degree of a node (0: none)
+  double setup_seconds = 0.0;
+  std::vector<std::string> warnings;  ///< e.g. an enrichment whose region holds no node
+};
+
+/// Nodes, PU, space and integration rules for a spec. Integration cells left 0 (csv nodes) are
+/// sized with default_integration() once the nodes are read. Throws InputError for inconsistent
+/// input (e.g. fe_hats on a polygon domain) and PartitionOfUnityError where the PU cannot be built.
+BuiltProblem build_problem(const ProblemSpec& spec);
+
+struct ProblemSolution {
+  BuiltProblem built;
+  PipelineResult result;
+};
+
+/// Builds and solves: the weak form of spec.pde.kind with the spec's data (exact, constants or
+/// expressions), through run_pipeline. Throws what build_problem and run_pipeline throw.
+ProblemSolution solve_problem(const ProblemSpec& spec);
+
+}  // namespace pum

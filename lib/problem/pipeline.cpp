@@ -1,0 +1,360 @@
+#include "problem/pipeline.hpp"
+
+#include <algorithm>
+#include <complex>
+
+#include "assembly/assembler.hpp"
+#include "assembly/essential_conditions.hpp"
+#include "core/errors.hpp"
+#include "core/parallel.hpp"
+#include "quadrature/boundary_quadrature.hpp"
+#include "solvers/condition_estimate.hpp"
+
+namespace pum {
+
+std::vector<QuadratureCell> Discretisation::domain_rule() const {
+  return cells.empty() ? interior_quadrature(smoothing_cells) : cells;
+}
+
+namespace {
+
+template <class Scalar>
+using Matrix = SystemMatrix<Scalar>;
+template <class Scalar>
+using Vector = SystemVector<Scalar>;
+
+// TEMPORARY until the solvers branch lands: the policy by matrix class on today's solvers.
+template <class Scalar>
+SolveReport solve_system(const Matrix<Scalar>& a, const Vector<Scalar>& b, Vector<Scalar>& x, MatrixClass,
+                         const SolverOptions& options) {
+  return solve(a, b, x, options);
+}
+ConditionEstimate estimate_condition(const Matrix<double>& k, MatrixClass cls, const ConditionOptions& options) {
+  if (cls != MatrixClass::spd) return {};
+  return pum::estimate_condition(k, options);
+}
+ConditionEstimate estimate_condition(const Matrix<std::complex<double>>&, MatrixClass, const ConditionOptions&) {
+  return {};
+}
+
+constexpr bool is_complex(double) { return false; }
+constexpr bool is_complex(std::complex<double>) { return true; }
+
+template <class Scalar>
+std::vector<Index> segments_of(const SystemData<Scalar>& data, BoundaryKind kind) {
+  std::vector<Index> segments;
+  for (const BoundaryData<Scalar>& c : data.conditions)
+    if (c.kind == kind) segments.insert(segments.end(), c.segments.begin(), c.segments.end());
+  std::sort(segments.begin(), segments.end());
+  segments.erase(std::unique(segments.begin(), segments.end()), segments.end());
+  return segments;
+}
+
+/// K and f restricted to the unknowns `keep` (ascending): the system without the removed functions.
+template <class Scalar>
+void restrict_system(const Matrix<Scalar>& k, const Vector<Scalar>& f, const std::vector<Index>& keep,
+                     Matrix<Scalar>& k_kept, Vector<Scalar>& f_kept) {
+  std::vector<Index> position(static_cast<std::size_t>(k.rows()), -1);
+  for (std::size_t a = 0; a < keep.size(); ++a) position[static_cast<std::size_t>(keep[a])] = static_cast<Index>(a);
+  std::vector<Eigen::Triplet<Scalar, Index>> triplets;
+  triplets.reserve(static_cast<std::size_t>(k.nonZeros()));
+  for (Index col = 0; col < k.outerSize(); ++col)
+    for (typename Matrix<Scalar>::InnerIterator it(k, col); it; ++it) {
+      const Index r = position[static_cast<std::size_t>(it.row())], c = position[static_cast<std::size_t>(it.col())];
+      if (r >= 0 && c >= 0) triplets.emplace_back(r, c, it.value());
+    }
+  const Index n = static_cast<Index>(keep.size());
+  k_kept.resize(n, n);
+  k_kept.setFromTriplets(triplets.begin(), triplets.end());
+  f_kept.resize(n);
+  for (Index a = 0; a < n; ++a) f_kept[a] = f[keep[static_cast<std::size_t>(a)]];
+}
+
+template <class Scalar>
+std::vector<const Integrand<Scalar>*> pointers(const Terms<Scalar>& terms) {
+  std::vector<const Integrand<Scalar>*> p;
+  for (const auto& t : terms) p.push_back(t.get());
+  return p;
+}
+
+struct Assembled {
+  Index multipliers = 0;
+  std::vector<Index> pieces;
+};
+
+/// Stage 1: the domain, Neumann and weak Dirichlet terms, and the multiplier blocks.
+template <class Scalar>
+Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const SystemData<Scalar>& data,
+                   const PipelineOptions& o, PipelineResult& out, Matrix<Scalar>& k, Vector<Scalar>& f) {
+  const ApproximationSpace& space = *d.space;
+  const int C = form.components();
+  const EssentialMethod method = o.essential.method;
+  Assembled a;
+  std::vector<Index> dirichlet_segments = segments_of(data, BoundaryKind::dirichlet);
+  if (method == EssentialMethod::lagrange && !dirichlet_segments.empty()) {
+    double mean_scale = 0.0;
+    for (Index i = 0; i < space.node_count(); ++i) mean_scale += space.node_scale(i);
+    mean_scale /= double(space.node_count());
+    a.pieces = multiplier_pieces(d.domain, dirichlet_segments, mean_scale);
+    a.multipliers = C * multiplier_count(a.pieces);
+  }
+  Stopwatch watch;
+  Assembler<Scalar> assembler(space, C, a.multipliers);
+  const Terms<Scalar> gradient = form.gradient_terms();
+  const Terms<Scalar> value = form.value_terms(data.source);
+  if (d.smoothing_cells.empty()) {
+    std::vector<const Integrand<Scalar>*> all = pointers(gradient);
+    for (const auto& t : value) all.push_back(t.get());
+    assembler.integrate(d.cells, all);
+  } else {
+    assembler.integrate_smoothed(d.smoothing_cells, pointers(gradient));
+    assembler.integrate(interior_quadrature(d.smoothing_cells), pointers(value));
+  }
+  // Boundary parts in the order given; each condition's own data.
+  for (const BoundaryData<Scalar>& c : data.conditions) {
+    if (c.segments.empty()) continue;
+    if (c.kind == BoundaryKind::neumann) {
+      // With SCNI, on the smoothing cells' own edge points (see boundary_points()).
+      assembler.integrate(d.smoothing_cells.empty() ? boundary_quadrature(d.domain, c.segments, d.boundary_integration)
+                                                    : boundary_points(d.smoothing_cells, d.domain, c.segments),
+                          pointers(form.neumann_terms(c.value)));
+    } else if (method == EssentialMethod::nitsche) {
+      out.nitsche_beta = o.essential.nitsche_beta;
+      assembler.integrate(boundary_quadrature(d.domain, c.segments, d.boundary_integration),
+                          pointers(form.nitsche_terms(space, c.value, o.essential.nitsche_beta)));
+    } else if (method == EssentialMethod::penalty) {
+      assembler.integrate(boundary_quadrature(d.domain, c.segments, d.boundary_integration),
+                          pointers(form.penalty_terms(space, c.value, o.essential.penalty)));
+    }
+  }
+  if (method == EssentialMethod::lagrange && a.multipliers > 0) {
+    // Each boundary point takes the data of the condition that owns its segment.
+    std::vector<const BoundaryData<Scalar>*> owner(d.domain.segments().size(), nullptr);
+    for (const BoundaryData<Scalar>& c : data.conditions)
+      if (c.kind == BoundaryKind::dirichlet)
+        for (Index s : c.segments) owner[static_cast<std::size_t>(s)] = &c;
+    const auto g = [&owner](int comp, const BoundaryQuadraturePoint& q) {
+      return owner[static_cast<std::size_t>(q.segment)]->value[static_cast<std::size_t>(comp)](q.x, q.normal);
+    };
+    add_lagrange_multipliers<Scalar>(assembler, d.domain, dirichlet_segments, a.pieces, g,
+                                     boundary_quadrature(d.domain, dirichlet_segments, d.boundary_integration));
+  }
+  k = assembler.matrix();
+  f = assembler.rhs();
+  out.quadrature_points = assembler.points();
+  out.timings.add("pu_eval", assembler.evaluation_seconds());
+  out.timings.add("assembly", watch.seconds() - assembler.evaluation_seconds());
+  return a;
+}
+
+/// Stage 2 (direct imposition only): u_i = g(x_i) at the nodes on the Dirichlet segments.
+template <class Scalar>
+void impose_direct(const Discretisation& d, const SystemData<Scalar>& data, int C, PipelineResult& out,
+                   Matrix<Scalar>& k, Vector<Scalar>& f) {
+  const ApproximationSpace& space = *d.space;
+  std::vector<Index> dofs;
+  std::vector<Scalar> values;
+  std::vector<char> done(static_cast<std::size_t>(space.node_count()), 0);
+  // Later conditions override earlier ones on shared nodes (the parser made the segments disjoint,
+  // but a corner node lies on two).
+  for (auto c = data.conditions.rbegin(); c != data.conditions.rend(); ++c) {
+    if (c->kind != BoundaryKind::dirichlet || c->segments.empty()) continue;
+    for (Index node : nodes_on_segments(space.pu(), d.domain, c->segments)) {
+      if (done[static_cast<std::size_t>(node)]) continue;
+      done[static_cast<std::size_t>(node)] = 1;
+      for (int comp = 0; comp < C; ++comp) {
+        dofs.push_back(comp * space.dof_count() + node);
+        values.push_back(c->value[static_cast<std::size_t>(comp)](space.pu().node(node), Vec2::Zero()));
+      }
+    }
+  }
+  Vector<Scalar> v(static_cast<Index>(values.size()));
+  for (std::size_t a = 0; a < values.size(); ++a) v[static_cast<Index>(a)] = values[a];
+  impose_nodal_values(k, f, dofs, v);
+  out.constrained_dofs = static_cast<Index>(dofs.size());
+}
+
+/// The unknowns kept when `dependent` space DOFs are removed: each component's kept DOFs, then
+/// the multipliers.
+std::vector<Index> kept_unknowns(const DependencyReport& report, Index dofs, int C, Index unknowns) {
+  std::vector<Index> keep;
+  const std::vector<Index> kept = report.kept_dofs();
+  for (int c = 0; c < C; ++c)
+    for (Index d : kept) keep.push_back(c * dofs + d);
+  for (Index m = C * dofs; m < unknowns; ++m) keep.push_back(m);
+  return keep;
+}
+
+/// Stage 4: the solve, by matrix class. SPD systems of enriched spaces that CHOLMOD rejects are
+/// solved as the semi-definite systems they are, by Babuška's perturbation (below).
+template <class Scalar>
+void solve_stage(const Matrix<Scalar>& a, const Vector<Scalar>& b, Vector<Scalar>& x, MatrixClass cls,
+                 bool enriched, const PipelineOptions& o, PipelineResult& out) {
+  if constexpr (std::is_same_v<Scalar, double>) {
+    // An enriched space keeps near-dependencies below the detector's tolerance (at high p the
+    // smallest genuine residuals and the round-off of exact ones overlap), so a symmetric system
+    // that CHOLMOD rejects is solved as the semi-definite system it is, by Babuška's perturbation,
+    // rather than by UMFPACK/SPQR, whose pivot thresholds then drop genuine columns.
+    if (enriched && cls == MatrixClass::spd && o.solver.kind == SolverKind::automatic) {
+      SolverOptions cholmod = o.solver;
+      cholmod.kind = SolverKind::cholmod;
+      try {
+        out.solve = solve(a, b, x, cholmod);
+        return;
+      } catch (const SolverError& e) {
+        try {
+          out.perturbed = solve_perturbed(a, b, x, o.dependencies.perturbation);
+          out.solve = out.perturbed->solve;
+          out.warnings.push_back("the enriched system is numerically singular (CHOLMOD: " + e.reason + "; " +
+                                 std::to_string(out.dependencies.dependent.size()) +
+                                 " dependent functions were removed before): solved with Babuška's perturbation, " +
+                                 std::to_string(out.perturbed->iterations) + " iterations");
+          return;
+        } catch (const SolverError&) {
+          // indefinite (Nitsche β too small): the general fallback chain below reports it
+        }
+      }
+    }
+  }
+  out.solve = solve_system(a, b, x, cls, o.solver);
+}
+
+/// Stage 5: κ of the system actually solved, by its class.
+template <class Scalar>
+void condition_stage(const Matrix<Scalar>& k, MatrixClass cls, const PipelineOptions& o, PipelineResult& out) {
+  if (o.condition == ConditionMode::none || out.multipliers > 0) return;
+  Stopwatch watch;
+  ConditionOptions options;
+  if (o.condition == ConditionMode::dense) options.dense_limit = k.rows();
+  if (o.condition == ConditionMode::lanczos) options.dense_limit = 0;
+  try {
+    const ConditionEstimate c = estimate_condition(k, cls, options);
+    out.condition = c.condition;
+    out.condition_method = c.method;
+  } catch (const NumericalError& e) {
+    out.condition_method = "failed";
+    out.warnings.push_back(std::string("condition estimate failed: ") + e.what());
+  }
+  out.timings.add("condition", watch.seconds());
+}
+
+}  // namespace
+
+template <class Scalar>
+PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& form, const SystemData<Scalar>& data,
+                            const PipelineOptions& o) {
+  if (!d.space) throw InputError("pu", "no approximation space");
+  const ApproximationSpace& space = *d.space;
+  const int C = form.components();
+  const EssentialMethod method = o.essential.method;
+  if (static_cast<int>(data.source.size()) != C)
+    throw InputError("source", "expected one source per component (" + std::to_string(C) + ")");
+  for (const BoundaryData<Scalar>& c : data.conditions)
+    if (static_cast<int>(c.value.size()) != C)
+      throw InputError("boundary", "expected one boundary datum per component (" + std::to_string(C) + ")");
+  const bool has_dirichlet = !segments_of(data, BoundaryKind::dirichlet).empty();
+  if (method == EssentialMethod::direct && has_dirichlet && (!space.pu().is_interpolating() || !space.is_plain_pu()))
+    throw InputError("essential.method",
+                     "direct imposition needs an interpolating PU without enrichment (Kronecker delta); " +
+                         space.pu().name() + " is not: use nitsche, penalty or lagrange");
+  if (method == EssentialMethod::nitsche && has_dirichlet && !(o.essential.nitsche_beta > 0.0))
+    throw InputError("essential.beta", "expected a positive Nitsche parameter (default_nitsche_beta)");
+
+  PipelineResult out;
+  out.weak_form = form.name();
+  out.components = C;
+  out.parts = is_complex(Scalar{}) ? 2 : C;
+  out.threads = thread_count();
+  out.matrix_class = form.matrix_class(method);
+  out.dofs = space.dof_count();
+
+  Matrix<Scalar> k;
+  Vector<Scalar> f;
+  const Assembled assembled = assemble(d, form, data, o, out, k, f);
+  out.multipliers = assembled.multipliers;
+  out.unknowns = C * out.dofs + out.multipliers;
+  if (method == EssentialMethod::direct && has_dirichlet) impose_direct(d, data, C, out, k, f);
+  out.nonzeros = k.nonZeros();
+
+  // Stage 3: dependencies of an enriched space (the same functions in every component).
+  const DependencyHandling& dep = o.dependencies;
+  const bool enriched = !space.is_plain_pu();
+  if (enriched && (dep.options.local || dep.options.global)) {
+    Stopwatch watch;
+    out.dependencies = detect_linear_dependencies(space, d.domain_rule(), dep.options);
+    out.timings.add("dependencies", watch.seconds());
+  }
+
+  Stopwatch watch;
+  Vector<Scalar> x;
+  if (dep.treatment == DependencyTreatment::perturb && enriched) {
+    if constexpr (!std::is_same_v<Scalar, double>) {
+      throw InputError("enrichment.dependencies.treatment",
+                       "\"perturb\" needs a real positive semi-definite system; " + form.name() +
+                           " is complex: use treatment \"remove\"");
+    } else {
+      if (out.multipliers > 0 || out.matrix_class != MatrixClass::spd)
+        throw InputError("enrichment.dependencies.treatment",
+                         "\"perturb\" needs a positive semi-definite system, and Lagrange multipliers make it "
+                         "indefinite: use essential.method nitsche or penalty, or treatment \"remove\"");
+      out.perturbed = solve_perturbed(k, f, x, dep.perturbation);
+      out.solve = out.perturbed->solve;
+      if (!out.dependencies.dependent.empty()) {
+        // The condition estimate of K itself would be ∞; that of the independent functions is the
+        // number that tells how hard the near-dependencies make the solve.
+        Matrix<Scalar> k_kept;
+        Vector<Scalar> f_kept;
+        restrict_system(k, f, kept_unknowns(out.dependencies, out.dofs, C, out.unknowns), k_kept, f_kept);
+        k = std::move(k_kept);
+      }
+    }
+  } else if (!out.dependencies.dependent.empty()) {
+    const std::vector<Index> keep = kept_unknowns(out.dependencies, out.dofs, C, out.unknowns);
+    Matrix<Scalar> k_kept;
+    Vector<Scalar> f_kept, x_kept;
+    restrict_system(k, f, keep, k_kept, f_kept);
+    out.removed_dofs = out.unknowns - static_cast<Index>(keep.size());
+    solve_stage(k_kept, f_kept, x_kept, out.matrix_class, enriched, o, out);
+    x = Vector<Scalar>::Zero(out.unknowns);
+    for (std::size_t a = 0; a < keep.size(); ++a) x[keep[a]] = x_kept[static_cast<Index>(a)];
+    k = std::move(k_kept);  // the condition estimate is of the system actually solved
+  } else {
+    solve_stage(k, f, x, out.matrix_class, enriched, o, out);
+  }
+  out.timings.add("solve", watch.seconds());
+  if (method == EssentialMethod::nitsche && out.matrix_class == MatrixClass::spd && out.solve.solver != "cholmod" &&
+      o.solver.kind == SolverKind::automatic)
+    out.warnings.push_back("the Nitsche system is not positive definite (" + out.solve.fallback_reason +
+                           "): essential.beta = " + std::to_string(out.nitsche_beta) +
+                           " is below the coercivity bound of this space; raise it");
+  out.coefficients.resize(out.dofs, out.parts);
+  for (int c = 0; c < C; ++c) {
+    const auto block = x.segment(c * out.dofs, out.dofs);
+    if constexpr (std::is_same_v<Scalar, double>) {
+      out.coefficients.col(c) = block;
+    } else {
+      out.coefficients.col(0) = block.real();
+      out.coefficients.col(1) = block.imag();
+    }
+  }
+
+  condition_stage(k, out.matrix_class, o, out);
+
+  // Stage 6: post.
+  watch.restart();
+  const std::vector<QuadratureCell> rule = d.error_cells.empty() ? d.domain_rule() : d.error_cells;
+  const ErrorNorms norms = error_norms(space, out.coefficients, rule, o.exact, form.energy_weights());
+  out.solution_l2 = norms.solution_l2;
+  if (!o.exact.empty()) out.errors = norms;
+  out.timings.add("post", watch.seconds());
+  out.coefficient_ratio = out.solution_l2 > 0 ? out.coefficients.norm() / out.solution_l2 : 0.0;
+  return out;
+}
+
+template PipelineResult run_pipeline<double>(const Discretisation&, const WeakForm<double>&, const SystemData<double>&,
+                                             const PipelineOptions&);
+template PipelineResult run_pipeline<std::complex<double>>(const Discretisation&, const WeakForm<std::complex<double>>&,
+                                                           const SystemData<std::complex<double>>&,
+                                                           const PipelineOptions&);
+
+}  // namespace pum

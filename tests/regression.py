@@ -1,0 +1,78 @@
+#!/usr/bin/env python3
+"""Regression of the problems/ files against recorded errors (tests/data/regression.json).
+
+  regression.py record PUM OUT_JSON FILE...   run each file with PUM and record its errors
+  regression.py check PUM DATA_JSON FILE      run one file and compare with the record
+
+A problem file records dofs and the relative errors {l2, h1, energy}; a study file records the
+same for every row of its results.csv. `check` fails when a DOF count differs or an error differs
+by more than 1e-10 relative (the pipeline may reorder sums, nothing more).
+"""
+import csv
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+TOLERANCE = 1e-10
+
+
+def is_study(path):
+    text = open(path).read()
+    return '"series"' in text or '"refine"' in text
+
+
+def run(pum, path):
+    with tempfile.TemporaryDirectory() as out:
+        command = [pum, "study" if is_study(path) else "run", path, "--out", out]
+        subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
+        if not is_study(path):
+            r = json.load(open(os.path.join(out, "result.json")))
+            return [{"dofs": r["dofs"], **r["errors"]}]
+        rows = []
+        with open(os.path.join(out, "results.csv")) as f:
+            for row in csv.DictReader(f):
+                entry = {"label": row.get("label", ""), "dofs": int(row["dofs"])}
+                for norm in ("l2", "h1", "energy"):
+                    if row.get(norm, "") not in ("", None):
+                        entry[norm] = float(row[norm])
+                rows.append(entry)
+        return rows
+
+
+def main():
+    mode, pum, data = sys.argv[1], sys.argv[2], sys.argv[3]
+    files = sys.argv[4:]
+    if mode == "record":
+        record = json.load(open(data)) if os.path.exists(data) else {}
+        for path in files:
+            record[os.path.basename(path)] = run(pum, path)
+            print("recorded", path)
+        json.dump(record, open(data, "w"), indent=1, sort_keys=True)
+        return 0
+    record = json.load(open(data))
+    failures = 0
+    for path in files:
+        expected = record[os.path.basename(path)]
+        got = run(pum, path)
+        if len(got) != len(expected):
+            print(f"{path}: {len(got)} rows, recorded {len(expected)}")
+            return 1
+        for g, e in zip(got, expected):
+            for key, value in e.items():
+                if key == "label":
+                    continue
+                if key == "dofs":
+                    ok = g.get(key) == value
+                else:
+                    ok = key in g and abs(g[key] - value) <= TOLERANCE * max(abs(value), 1e-300)
+                if not ok:
+                    failures += 1
+                    print(f"{path} {e.get('label', '')} dofs={e['dofs']}: {key} = {g.get(key)}, recorded {value}")
+    print(f"{path}: {'ok' if failures == 0 else str(failures) + ' differences'}")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
