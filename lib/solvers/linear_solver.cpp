@@ -1,25 +1,28 @@
 #include "solvers/linear_solver.hpp"
 
-#include <Eigen/CholmodSupport>
 #include <Eigen/Dense>
 #include <Eigen/SPQRSupport>
-#include <Eigen/UmfPackSupport>
 #include <cmath>
 #include <optional>
 #include <sstream>
 
 #include "core/timer.hpp"
+#include "solvers/suitesparse_factors.hpp"
 
 namespace pum {
 
 namespace {
 
 std::string describe(const std::string& reason, const std::string& solver, Index unknowns,
-                     Index nonzeros, Index rank) {
+                     Index nonzeros, Index rank, double rcond) {
   std::ostringstream s;
   s << "sparse solve failed (" << solver << "): " << reason << " [" << unknowns << " unknowns, "
     << nonzeros << " nonzeros";
   if (rank >= 0) s << ", rank " << rank;
+  if (!std::isnan(rcond)) {
+    s.precision(3);
+    s << ", rcond " << std::scientific << rcond;
+  }
   s << "]";
   return s.str();
 }
@@ -41,23 +44,8 @@ using Matrix = Eigen::SparseMatrix<Scalar, Eigen::ColMajor, int>;
 template <class Scalar>
 using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
 
-// Eigen keeps the CHOLMOD factor and the UMFPACK Info array protected; these expose the numbers
-// the report needs (fill-in, pivot-based rcond) without copying the factors.
-template <class Scalar>
-class CholmodFactor : public Eigen::CholmodSupernodalLLT<Matrix<Scalar>, Eigen::Lower> {
- public:
-  CholmodFactor() { this->cholmod().print = 0; }  // failures are reported, not printed
-  Index factor_nonzeros() { return static_cast<Index>(this->cholmod().lnz); }
-  Index failed_column() const { return static_cast<Index>(this->m_cholmodFactor->minor); }
-  double rcond() { return cholmod_rcond(this->m_cholmodFactor, &this->cholmod()); }
-};
-
-template <class Scalar>
-class UmfpackFactor : public Eigen::UmfPackLU<Matrix<Scalar>> {
- public:
-  double info_entry(int i) const { return this->m_umfpackInfo[i]; }
-  int status() const { return this->m_fact_errorCode; }
-};
+using detail::CholmodFactor;
+using detail::UmfpackFactor;
 
 template <class Scalar>
 double max_abs(const Matrix<Scalar>& A) {
@@ -82,64 +70,34 @@ double relative_residual(const Matrix<Scalar>& A, const Vector<Scalar>& b, const
   return nb > 0.0 ? r / nb : r;
 }
 
-// One attempt: fills x and the solver-specific report fields, or returns why it failed.
-template <class Scalar>
-std::optional<std::string> run_cholmod(const Matrix<Scalar>& A, const Vector<Scalar>& b,
-                                       Vector<Scalar>& x, const SolverOptions& options,
-                                       SolveReport& report) {
+// The one acceptance sequence of a direct factorisation (CholmodFactor or UmfpackFactor,
+// solvers/suitesparse_factors.hpp): factor, reject a failed or numerically singular
+// factorisation by its pivot-based rcond, solve, reject a non-finite x or a residual above
+// tolerance. Fills x and the report, or returns why the attempt was rejected; report.rcond is set
+// even on rejection, for the error message.
+template <class Factor, class Scalar>
+std::optional<std::string> run_factorisation(const Matrix<Scalar>& A, const Vector<Scalar>& b,
+                                             Vector<Scalar>& x, const SolverOptions& options,
+                                             SolveReport& report) {
   Stopwatch watch;
-  CholmodFactor<Scalar> factor;
+  Factor factor;
   factor.compute(A);
   report.factor_seconds = watch.seconds();
-  if (factor.info() != Eigen::Success) {
-    return "not positive definite (factorisation stopped at column " +
-           std::to_string(factor.failed_column()) + ")";
-  }
-  report.factor_nonzeros = factor.factor_nonzeros();
   report.rcond = factor.rcond();
+  if (factor.info() != Eigen::Success) return factor.failure_reason();
+  report.factor_nonzeros = factor.factor_nonzeros();
   if (!(report.rcond >= options.singular_rcond)) {
     return "numerically singular (rcond = " + format(report.rcond) + ")";
   }
   watch.restart();
   x = factor.solve(b);
   report.solve_seconds = watch.seconds();
-  if (factor.info() != Eigen::Success || !x.allFinite()) return "solve phase failed";
+  if (factor.info() != Eigen::Success || !x.allFinite()) return std::string("solve phase failed");
   report.relative_residual = relative_residual(A, b, x);
   if (!(report.relative_residual <= options.residual_tolerance)) {
     return "relative residual " + format(report.relative_residual) + " above tolerance";
   }
-  report.solver = "cholmod";
-  return std::nullopt;
-}
-
-template <class Scalar>
-std::optional<std::string> run_umfpack(const Matrix<Scalar>& A, const Vector<Scalar>& b,
-                                       Vector<Scalar>& x, const SolverOptions& options,
-                                       SolveReport& report) {
-  Stopwatch watch;
-  UmfpackFactor<Scalar> factor;
-  factor.compute(A);
-  report.factor_seconds = watch.seconds();
-  if (factor.info() != Eigen::Success) {
-    return factor.status() == UMFPACK_WARNING_singular_matrix
-               ? std::string("singular matrix")
-               : "factorisation failed (UMFPACK status " + std::to_string(factor.status()) + ")";
-  }
-  report.factor_nonzeros = static_cast<Index>(factor.info_entry(UMFPACK_LNZ) +
-                                              factor.info_entry(UMFPACK_UNZ));
-  report.rcond = factor.info_entry(UMFPACK_RCOND);
-  if (!(report.rcond >= options.singular_rcond)) {
-    return "numerically singular (rcond = " + format(report.rcond) + ")";
-  }
-  watch.restart();
-  x = factor.solve(b);
-  report.solve_seconds = watch.seconds();
-  if (factor.info() != Eigen::Success || !x.allFinite()) return "solve phase failed";
-  report.relative_residual = relative_residual(A, b, x);
-  if (!(report.relative_residual <= options.residual_tolerance)) {
-    return "relative residual " + format(report.relative_residual) + " above tolerance";
-  }
-  report.solver = "umfpack";
+  report.solver = Factor::name;
   return std::nullopt;
 }
 
@@ -201,13 +159,15 @@ std::optional<std::string> run_spqr(const Matrix<Scalar>& A, const Vector<Scalar
 
 template <class Scalar>
 SolveReport solve_impl(const Matrix<Scalar>& A, const Vector<Scalar>& b, Vector<Scalar>& x,
-                       const SolverOptions& options) {
+                       MatrixClass cls, const SolverOptions& options) {
   SolveReport report;
   report.unknowns = A.cols();
   report.matrix_nonzeros = A.nonZeros();
-  const std::string requested = to_string(options.kind);
+  const bool lu_class = cls != MatrixClass::spd && options.kind == SolverKind::automatic;
+  const std::string requested = lu_class ? "umfpack+spqr" : to_string(options.kind);
   auto fail = [&](const std::string& solver, const std::string& reason) {
-    return SolverError(reason, solver, report.unknowns, report.matrix_nonzeros, report.rank);
+    return SolverError(reason, solver, report.unknowns, report.matrix_nonzeros, report.rank,
+                       report.rcond);
   };
 
   if (b.size() != A.rows()) {
@@ -215,9 +175,10 @@ SolveReport solve_impl(const Matrix<Scalar>& A, const Vector<Scalar>& b, Vector<
                               " entries, the matrix has " + std::to_string(A.rows()) + " rows");
   }
   const bool square = A.rows() == A.cols();
-  if (!square && options.kind != SolverKind::spqr && options.kind != SolverKind::automatic) {
-    throw InputError("A", requested + " needs a square matrix, got " + std::to_string(A.rows()) +
-                              " × " + std::to_string(A.cols()));
+  if (!square && (lu_class || (options.kind != SolverKind::spqr && options.kind != SolverKind::automatic))) {
+    throw InputError("A", (lu_class ? "a " + to_string(cls) + " system" : requested) +
+                              " needs a square matrix, got " + std::to_string(A.rows()) + " × " +
+                              std::to_string(A.cols()));
   }
   for (Index j = 0; j < A.outerSize(); ++j)
     for (typename Matrix<Scalar>::InnerIterator it(A, j); it; ++it)
@@ -244,10 +205,10 @@ SolveReport solve_impl(const Matrix<Scalar>& A, const Vector<Scalar>& b, Vector<
   switch (options.kind) {
     case SolverKind::cholmod:
       if (!report.symmetric) throw fail("cholmod", "matrix is not symmetric (Hermitian)");
-      if (auto why = run_cholmod(A, b, x, options, report)) throw fail("cholmod", *why);
+      if (auto why = run_factorisation<CholmodFactor<Scalar>>(A, b, x, options, report)) throw fail("cholmod", *why);
       return finish(report);
     case SolverKind::umfpack:
-      if (auto why = run_umfpack(A, b, x, options, report)) throw fail("umfpack", *why);
+      if (auto why = run_factorisation<UmfpackFactor<Scalar>>(A, b, x, options, report)) throw fail("umfpack", *why);
       return finish(report);
     case SolverKind::spqr:
       if (auto why = run_spqr(A, b, x, options, report)) throw fail("spqr", *why);
@@ -256,14 +217,40 @@ SolveReport solve_impl(const Matrix<Scalar>& A, const Vector<Scalar>& b, Vector<
       break;
   }
 
-  // automatic: cheapest first; each rejection is recorded.
+  if (lu_class) {
+    // LU classes: UMFPACK, then SPQR for a singular but consistent system. CHOLMOD is never
+    // tried: on an indefinite matrix it fails only after factoring up to the first negative
+    // pivot, which for Helmholtz can be most of the matrix.
+    Stopwatch rejected;
+    SolveReport lu = report;
+    const auto lu_why = run_factorisation<UmfpackFactor<Scalar>>(A, b, x, options, lu);
+    if (!lu_why) return finish(lu);
+    const std::string reasons = to_string(cls) + " system: umfpack: " + *lu_why;
+    const double fallback_seconds = rejected.seconds();
+    SolveReport qr = report;
+    auto qr_fail = [&](const std::string& why) {
+      return SolverError(reasons + "; spqr: " + why, "umfpack+spqr", report.unknowns,
+                         report.matrix_nonzeros, qr.rank, lu.rcond);
+    };
+    if (auto qr_why = run_spqr(A, b, x, options, qr)) throw qr_fail(*qr_why);
+    if (!(qr.relative_residual <= options.residual_tolerance)) {
+      throw qr_fail("singular and inconsistent: rank " + std::to_string(qr.rank) + " of " +
+                    std::to_string(A.cols()) + ", least-squares relative residual " +
+                    format(qr.relative_residual) + " above tolerance");
+    }
+    qr.fallback_reason = reasons;
+    qr.fallback_seconds = fallback_seconds;
+    return finish(qr);
+  }
+
+  // automatic (spd class): cheapest first; each rejection is recorded.
   Stopwatch rejected;
   double fallback_seconds = 0.0;
   std::string reasons;
   bool skip_lu = false;
   if (report.symmetric) {
     SolveReport attempt = report;
-    const auto why = run_cholmod(A, b, x, options, attempt);
+    const auto why = run_factorisation<CholmodFactor<Scalar>>(A, b, x, options, attempt);
     if (!why) return finish(attempt);
     reasons = "cholmod: " + *why;
     // A successful Cholesky with a tiny pivot means symmetric semi-definite: LU cannot do better.
@@ -271,7 +258,7 @@ SolveReport solve_impl(const Matrix<Scalar>& A, const Vector<Scalar>& b, Vector<
   }
   if (square && !skip_lu) {
     SolveReport attempt = report;
-    const auto why = run_umfpack(A, b, x, options, attempt);
+    const auto why = run_factorisation<UmfpackFactor<Scalar>>(A, b, x, options, attempt);
     if (!why) {
       attempt.fallback_reason = reasons;
       attempt.fallback_seconds = rejected.seconds() - attempt.factor_seconds - attempt.solve_seconds;
@@ -292,22 +279,33 @@ SolveReport solve_impl(const Matrix<Scalar>& A, const Vector<Scalar>& b, Vector<
 }  // namespace
 
 SolverError::SolverError(const std::string& reason_, std::string solver_, Index unknowns_,
-                         Index nonzeros_, Index rank_)
-    : NumericalError(describe(reason_, solver_, unknowns_, nonzeros_, rank_)),
+                         Index nonzeros_, Index rank_, double rcond_)
+    : NumericalError(describe(reason_, solver_, unknowns_, nonzeros_, rank_, rcond_)),
       solver(std::move(solver_)),
       unknowns(unknowns_),
       nonzeros(nonzeros_),
       rank(rank_),
-      reason(reason_) {}
+      reason(reason_),
+      rcond(rcond_) {}
 
 SolveReport solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                   const SolverOptions& options) {
-  return solve_impl<double>(A, b, x, options);
+  return solve_impl<double>(A, b, x, MatrixClass::spd, options);
 }
 
 SolveReport solve(const ComplexSparseMatrix& A, const Eigen::VectorXcd& b, Eigen::VectorXcd& x,
                   const SolverOptions& options) {
-  return solve_impl<std::complex<double>>(A, b, x, options);
+  return solve_impl<std::complex<double>>(A, b, x, MatrixClass::spd, options);
+}
+
+SolveReport solve_system(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                         MatrixClass cls, const SolverOptions& options) {
+  return solve_impl<double>(A, b, x, cls, options);
+}
+
+SolveReport solve_system(const ComplexSparseMatrix& A, const Eigen::VectorXcd& b,
+                         Eigen::VectorXcd& x, MatrixClass cls, const SolverOptions& options) {
+  return solve_impl<std::complex<double>>(A, b, x, cls, options);
 }
 
 std::string to_string(SolverKind kind) {

@@ -8,6 +8,7 @@
 
 #include "core/errors.hpp"
 #include "core/types.hpp"
+#include "solvers/matrix_class.hpp"
 
 namespace pum {
 
@@ -60,19 +61,27 @@ struct SolveReport {
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 using ComplexSparseMatrix = Eigen::SparseMatrix<std::complex<double>, Eigen::ColMajor, int>;
 
-/// A sparse direct solve failed, or its input holds NaN/Inf.
+/// A sparse direct solve failed, or its input holds NaN/Inf. what() reads
+/// "sparse solve failed (<solver>): <reason> [<n> unknowns, <nnz> nonzeros, rank r, rcond c]",
+/// rank and rcond only where known.
 class SolverError : public NumericalError {
  public:
   SolverError(const std::string& reason, std::string solver, Index unknowns, Index nonzeros,
-              Index rank);
-  std::string solver;  ///< "cholmod", "umfpack", "spqr", "automatic", ...
+              Index rank, double rcond = std::numeric_limits<double>::quiet_NaN());
+  /// "cholmod", "umfpack", "spqr", "automatic" (the spd chain), "umfpack+spqr" (the LU chain of
+  /// solve_system), ...
+  std::string solver;
   Index unknowns;
   Index nonzeros;      ///< nnz(A)
   Index rank;          ///< numerical rank if known, else −1
   std::string reason;
+  /// Pivot-based reciprocal condition of the failed factorisation (SolveReport::rcond); NaN if
+  /// no factorisation got that far.
+  double rcond;
 };
 
-/// Solves A x = b (least squares for SPQR) with the solver chosen by `options.kind`.
+/// Solves A x = b (least squares for SPQR) with the solver chosen by `options.kind`; automatic
+/// is solve_system's spd policy, which also serves matrices of unknown class.
 /// A: m × n sparse (square unless SPQR), b: length m; x is resized to n.
 /// automatic: symmetric A -> CHOLMOD; not positive definite -> UMFPACK; singular, rcond below
 /// options.singular_rcond or residual above options.residual_tolerance -> SPQR (rank reported).
@@ -84,6 +93,27 @@ SolveReport solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::Vector
 /// Complex version: CHOLMOD for Hermitian positive definite A, UMFPACK otherwise, SPQR last.
 SolveReport solve(const ComplexSparseMatrix& A, const Eigen::VectorXcd& b, Eigen::VectorXcd& x,
                   const SolverOptions& options = {});
+
+/// Solves the square system A x = b with the solver the matrix class calls for (matrix_class.hpp).
+/// A: n × n sparse, b: length n; x is resized to n.
+///   options.kind ≠ automatic: that solver, exactly as solve(A, b, x, options);
+///   spd: the automatic chain of solve() (CHOLMOD, UMFPACK, SPQR);
+///   symmetric_indefinite, complex_symmetric, general: UMFPACK LU, never CHOLMOD. When UMFPACK
+///   rejects A (zero pivot, rcond below options.singular_rcond, residual above
+///   options.residual_tolerance) SPQR takes over; its rank-revealing solution is accepted only if
+///   the system is consistent (relative residual ≤ options.residual_tolerance), because a
+///   least-squares answer to a singular PDE system (a Helmholtz resonance, a missing constraint)
+///   is not a solution. report.fallback_reason then says why UMFPACK was rejected.
+/// Throws SolverError (solver "umfpack+spqr", the class and both reasons in `reason`, UMFPACK's
+/// rcond in `rcond`, SPQR's rank in `rank`) when neither gives a solution or A, b hold NaN/Inf;
+/// InputError on mismatched sizes or a non-square A.
+SolveReport solve_system(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                         MatrixClass cls, const SolverOptions& options = {});
+
+/// Complex version: spd means Hermitian positive definite; complex_symmetric (A = Aᵀ) and the
+/// other classes get UMFPACK's complex LU.
+SolveReport solve_system(const ComplexSparseMatrix& A, const Eigen::VectorXcd& b,
+                         Eigen::VectorXcd& x, MatrixClass cls, const SolverOptions& options = {});
 
 /// "automatic", "cholmod", "umfpack" or "spqr".
 std::string to_string(SolverKind kind);

@@ -1,5 +1,7 @@
 #pragma once
 // Model matrices with known structure for the solver tests.
+#include <cmath>
+#include <complex>
 #include <vector>
 
 #include <Eigen/SparseCore>
@@ -53,6 +55,45 @@ inline SparseMatrix laplacian_2d(Index m, bool neumann = false, double convectio
       t.emplace_back(id(i, j), id(i, j), diagonal);
     }
   return from_triplets(offset + m * m, offset + m * m, t);
+}
+
+/// 1D Helmholtz −u'' − k²u on (0, 1), Dirichlet, finite differences on n interior points:
+/// tridiag(−1, 2 − k²h², −1)/h², h = 1/(n + 1). Symmetric; indefinite once k > π.
+/// Eigenvalues (2 − k²h² − 2cos(jπh))/h², j = 1..n.
+inline SparseMatrix helmholtz_1d(Index n, double wave) {
+  const double h = 1.0 / static_cast<double>(n + 1);
+  Triplets t;
+  for (Index i = 0; i < n; ++i) {
+    t.emplace_back(i, i, (2.0 - wave * wave * h * h) / (h * h));
+    if (i > 0) {
+      t.emplace_back(i, i - 1, -1.0 / (h * h));
+      t.emplace_back(i - 1, i, -1.0 / (h * h));
+    }
+  }
+  return from_triplets(n, n, t);
+}
+
+/// 2D Helmholtz with an impedance boundary, K − k²h²I + i k h R on an m × m grid (n = m²), K the
+/// 5-point Dirichlet Laplacian and R the boundary nodes: complex symmetric (A = Aᵀ ≠ Aᴴ) with an
+/// indefinite real part.
+inline ComplexSparseMatrix helmholtz_2d_impedance(Index m, double wave) {
+  const double h = 1.0 / static_cast<double>(m + 1);
+  ComplexSparseMatrix A = laplacian_2d(m).cast<std::complex<double>>();
+  for (Index j = 0; j < m; ++j)
+    for (Index i = 0; i < m; ++i) {
+      std::complex<double> shift(-wave * wave * h * h, 0.0);
+      if (i == 0 || j == 0 || i == m - 1 || j == m - 1) shift += std::complex<double>(0.0, wave * h);
+      A.coeffRef(i + m * j, i + m * j) += shift;
+    }
+  return A;
+}
+
+/// Smooth, non-trivial complex manufactured vector.
+inline Eigen::VectorXcd manufactured_complex(Index n) {
+  Eigen::VectorXcd x(n);
+  for (Index k = 0; k < n; ++k)
+    x[k] = std::polar(1.0 + 0.01 * static_cast<double>(k % 13), 0.1 * static_cast<double>(k));
+  return x;
 }
 
 /// Smooth, non-trivial manufactured vector.
