@@ -57,22 +57,6 @@ Eigen::SparseMatrix<Scalar, Eigen::ColMajor, int> blocks(const std::vector<Scala
   return scaled.sparseView();
 }
 
-// Saddle point [K Bᵀ; B 0], K the 16 × 16-grid Dirichlet Laplacian, 12 averaging constraints:
-// symmetric indefinite with 12 exactly zero diagonal entries.
-SparseMatrix saddle_point() {
-  const Index m = 16, n = m * m, constraints = 12;
-  Triplets t;
-  laplacian_2d(m, false, 0.0, 0, &t);
-  for (Index c = 0; c < constraints; ++c)
-    for (Index k = 0; k < 5; ++k) {
-      const Index node = (37 * c + 11 * k) % n;
-      const double weight = 0.2 * (1.0 + 0.1 * static_cast<double>(k));
-      t.emplace_back(n + c, node, weight);
-      t.emplace_back(node, n + c, weight);
-    }
-  return from_triplets(n + constraints, n + constraints, t);
-}
-
 }  // namespace
 
 TEST_CASE("Dense SVD condition of matrices with known singular values", "[solvers]") {
@@ -163,7 +147,7 @@ TEST_CASE("LU 1-norm estimate lies within [κ₁/10, κ₁] of the exact κ₁",
     CHECK(std::isnan(e.sigma_min));
   };
   check(helmholtz_1d(300, 20.5), MatrixClass::symmetric_indefinite, 0);
-  check(saddle_point(), MatrixClass::symmetric_indefinite, 12);
+  check(saddle_point_2d(16, 12), MatrixClass::symmetric_indefinite, 12);
   check(laplacian_2d(17, false, 5.0), MatrixClass::general, 0);
   check(helmholtz_2d_impedance(17, 12.0), MatrixClass::complex_symmetric, 0);
   // Complex and non-symmetric: convection plus an absorbing (imaginary) diagonal.

@@ -76,17 +76,7 @@ TEST_CASE("A non-symmetric convection-diffusion matrix goes to UMFPACK", "[solve
 
 TEST_CASE("A symmetric saddle-point matrix falls back from CHOLMOD to UMFPACK", "[solvers]") {
   // [K Bᵀ; B 0]: K the Dirichlet Laplacian, B = 12 rows of Lagrange-like averaging constraints.
-  const Index m = 20, n = m * m, constraints = 12;
-  Triplets t;
-  laplacian_2d(m, false, 0.0, 0, &t);
-  for (Index c = 0; c < constraints; ++c)
-    for (Index k = 0; k < 5; ++k) {
-      const Index node = (37 * c + 11 * k) % n;
-      const double weight = 0.2 * (1.0 + 0.1 * static_cast<double>(k));
-      t.emplace_back(n + c, node, weight);
-      t.emplace_back(node, n + c, weight);
-    }
-  const SparseMatrix A = from_triplets(n + constraints, n + constraints, t);
+  const SparseMatrix A = saddle_point_2d(20, 12);
   const Eigen::VectorXd exact = manufactured(A.rows());
   const Eigen::VectorXd b = A * exact;
   Eigen::VectorXd x;

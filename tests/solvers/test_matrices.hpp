@@ -88,6 +88,23 @@ inline ComplexSparseMatrix helmholtz_2d_impedance(Index m, double wave) {
   return A;
 }
 
+/// Saddle point [K Bᵀ; B 0]: K the m × m-grid Dirichlet Laplacian, B `constraints` rows of
+/// Lagrange-like averaging constraints over 5 nodes each. Symmetric indefinite, with
+/// `constraints` exactly zero diagonal entries.
+inline SparseMatrix saddle_point_2d(Index m, Index constraints) {
+  const Index n = m * m;
+  Triplets t;
+  laplacian_2d(m, false, 0.0, 0, &t);
+  for (Index c = 0; c < constraints; ++c)
+    for (Index k = 0; k < 5; ++k) {
+      const Index node = (37 * c + 11 * k) % n;
+      const double weight = 0.2 * (1.0 + 0.1 * static_cast<double>(k));
+      t.emplace_back(n + c, node, weight);
+      t.emplace_back(node, n + c, weight);
+    }
+  return from_triplets(n + constraints, n + constraints, t);
+}
+
 /// Smooth, non-trivial complex manufactured vector.
 inline Eigen::VectorXcd manufactured_complex(Index n) {
   Eigen::VectorXcd x(n);

@@ -50,6 +50,13 @@ TEST_CASE("Each matrix class gets its documented solver", "[solvers]") {
     const SolveReport chain = solve_system(A, b, x, MatrixClass::spd);
     CHECK(chain.solver == "umfpack");
     CHECK(chain.fallback_reason.find("cholmod: not positive definite") != std::string::npos);
+    // A saddle point (zero diagonal block) goes the same way.
+    const SparseMatrix saddle = saddle_point_2d(20, 12);
+    const Eigen::VectorXd bs = saddle * manufactured(saddle.rows());
+    const SolveReport constrained = solve_system(saddle, bs, x, MatrixClass::symmetric_indefinite);
+    CHECK(constrained.solver == "umfpack");
+    CHECK(constrained.fallback_reason.empty());
+    CHECK(constrained.relative_residual <= 1e-12);
   }
   SECTION("complex_symmetric: complex UMFPACK on Helmholtz with an impedance boundary") {
     const ComplexSparseMatrix A = helmholtz_2d_impedance(40, 12.0);
