@@ -6,7 +6,8 @@
 
 A problem file records dofs and the relative errors {l2, h1, energy}; a study file records the
 same for every row of its results.csv. `check` fails when a DOF count differs or an error differs
-by more than 1e-10 relative (the pipeline may reorder sums, nothing more).
+by more than 1e-10 relative + 1e-11 (the pipeline may reorder sums, nothing more; the floor
+covers errors at round-off, such as the patch tests' 1e-13).
 """
 import csv
 import json
@@ -16,6 +17,8 @@ import sys
 import tempfile
 
 TOLERANCE = 1e-10
+# Errors at round-off (patch tests: ~1e-13) carry no digits to compare: below this they agree.
+FLOOR = 1e-11
 
 
 def is_study(path):
@@ -66,7 +69,7 @@ def main():
                 if key == "dofs":
                     ok = g.get(key) == value
                 else:
-                    ok = key in g and abs(g[key] - value) <= TOLERANCE * max(abs(value), 1e-300)
+                    ok = key in g and abs(g[key] - value) <= TOLERANCE * abs(value) + FLOOR
                 if not ok:
                     failures += 1
                     print(f"{path} {e.get('label', '')} dofs={e['dofs']}: {key} = {g.get(key)}, recorded {value}")

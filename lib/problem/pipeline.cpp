@@ -23,20 +23,6 @@ using Matrix = SystemMatrix<Scalar>;
 template <class Scalar>
 using Vector = SystemVector<Scalar>;
 
-// TEMPORARY until the solvers branch lands: the policy by matrix class on today's solvers.
-template <class Scalar>
-SolveReport solve_system(const Matrix<Scalar>& a, const Vector<Scalar>& b, Vector<Scalar>& x, MatrixClass,
-                         const SolverOptions& options) {
-  return solve(a, b, x, options);
-}
-ConditionEstimate estimate_condition(const Matrix<double>& k, MatrixClass cls, const ConditionOptions& options) {
-  if (cls != MatrixClass::spd) return {};
-  return pum::estimate_condition(k, options);
-}
-ConditionEstimate estimate_condition(const Matrix<std::complex<double>>&, MatrixClass, const ConditionOptions&) {
-  return {};
-}
-
 constexpr bool is_complex(double) { return false; }
 constexpr bool is_complex(std::complex<double>) { return true; }
 
@@ -225,6 +211,9 @@ void condition_stage(const Matrix<Scalar>& k, MatrixClass cls, const PipelineOpt
   if (o.condition == ConditionMode::none || out.multipliers > 0) return;
   Stopwatch watch;
   ConditionOptions options;
+  // A dense SVD (the systems that are not SPD) costs ~30 s at 2000 unknowns, the LU 1-norm
+  // estimate 0.02 s: the SVD only for small systems.
+  if (cls != MatrixClass::spd) options.dense_limit = 500;
   if (o.condition == ConditionMode::dense) options.dense_limit = k.rows();
   if (o.condition == ConditionMode::lanczos) options.dense_limit = 0;
   try {

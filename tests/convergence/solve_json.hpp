@@ -44,7 +44,7 @@ inline nlohmann::json solve(nlohmann::json problem) {
     for (const char* norm : {"l2", "h1", "energy"}) {
       const double now = r["errors"][norm].get<double>(), then = before["errors"][norm].get<double>();
       INFO(norm << ": " << now << ", recorded " << then);
-      CHECK(std::abs(now - then) <= 1e-10 * std::abs(then));
+      CHECK(std::abs(now - then) <= 1e-10 * std::abs(then) + 1e-11);  // + round-off floor (patch tests)
     }
   }
   return r;
