@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "geometry/polygon.hpp"
 #include "quadrature/boundary_quadrature.hpp"
 
 namespace pum {
@@ -39,9 +40,8 @@ void add_lagrange_multipliers(Assembler& assembler, const ApproximationSpace& sp
     const auto segment = static_cast<std::size_t>(q.segment);
     if (first[segment] < 0) throw InputError("boundary", "a boundary point lies on a segment without multipliers");
     const auto& seg = domain.segments()[segment];
-    const Vec2 d = seg.b - seg.a;
     // Parameter t ∈ [0, 1] along the segment, the piece holding it and its two hat values.
-    const double t = std::clamp((q.x - seg.a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    const double t = project_to_segment(q.x, seg.a, seg.b).t;
     const Index n = pieces[segment];
     const Index piece = std::min<Index>(n - 1, static_cast<Index>(t * double(n)));
     const double local = t * double(n) - double(piece);
@@ -69,9 +69,7 @@ std::vector<Index> nodes_on_segments(const PartitionOfUnity& pu, const Domain& d
     const Vec2& x = pu.node(i);
     for (Index s : segments) {
       const auto& seg = domain.segments()[static_cast<std::size_t>(s)];
-      const Vec2 d = seg.b - seg.a;
-      const double t = std::clamp((x - seg.a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-      if ((seg.a + t * d - x).norm() <= tol) {
+      if (project_to_segment(x, seg.a, seg.b).distance <= tol) {
         nodes.push_back(i);
         break;
       }

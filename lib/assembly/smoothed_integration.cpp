@@ -6,6 +6,7 @@
 
 #include "core/errors.hpp"
 #include "geometry/domain_geometry.hpp"
+#include "geometry/polygon.hpp"  // signed_area about the node: the cells are small, maybe far from 0
 #include "pu/natural_neighbour.hpp"
 #include "quadrature/gauss_legendre.hpp"
 #include "quadrature/triangle_rule.hpp"
@@ -21,16 +22,6 @@ std::vector<Vec2> merged(const std::vector<Vec2>& ring, double tolerance) {
     if (out.empty() || (p - out.back()).norm() > tolerance) out.push_back(p);
   while (out.size() > 1 && (out.front() - out.back()).norm() <= tolerance) out.pop_back();
   return out;
-}
-
-// Shoelace about the node (the cells are small and may lie far from the origin).
-double signed_area(const std::vector<Vec2>& ring, const Vec2& origin) {
-  double twice = 0.0;
-  for (std::size_t k = 0; k < ring.size(); ++k) {
-    const Vec2 a = ring[k] - origin, b = ring[(k + 1) % ring.size()] - origin;
-    twice += a.x() * b.y() - a.y() * b.x();
-  }
-  return 0.5 * twice;
 }
 
 }  // namespace

@@ -8,37 +8,23 @@
 
 #include "core/errors.hpp"
 #include "geometry/domain_geometry.hpp"
+#include "geometry/polygon.hpp"
 
 namespace pum {
 
 namespace {
 
-// Shoelace formula about the first vertex (about the origin it cancels for rings far from it).
-double signed_area(const std::vector<Vec2>& ring) {
-  double twice = 0.0;
-  for (size_t i = 1; i + 1 < ring.size(); ++i) {
-    const Vec2 a = ring[i] - ring[0], b = ring[i + 1] - ring[0];
-    twice += a.x() * b.y() - a.y() * b.x();
-  }
-  return 0.5 * twice;
-}
-
 std::string ring_name(size_t r) { return r == 0 ? "outer ring" : "hole " + std::to_string(r - 1); }
 
 // Drops a repeated closing vertex and consecutive duplicates; checks finiteness and size.
-std::vector<Vec2> clean_ring(std::vector<Vec2> ring, size_t r) {
+std::vector<Vec2> checked_ring(std::vector<Vec2> ring, size_t r) {
   for (size_t i = 0; i < ring.size(); ++i) {
     if (!std::isfinite(ring[i].x()) || !std::isfinite(ring[i].y())) {
       throw InputError("domain", ring_name(r) + ": vertex " + std::to_string(i) +
                                      " has a non-finite coordinate");
     }
   }
-  std::vector<Vec2> out;
-  out.reserve(ring.size());
-  for (const Vec2& p : ring) {
-    if (out.empty() || p != out.back()) out.push_back(p);
-  }
-  while (out.size() > 1 && out.front() == out.back()) out.pop_back();
+  std::vector<Vec2> out = clean_ring(std::move(ring));
   if (out.size() < 3) {
     throw InputError("domain", ring_name(r) + ": expected at least 3 distinct vertices, got " +
                                    std::to_string(out.size()));
@@ -76,8 +62,8 @@ Domain Domain::rectangle(const Box& box) {
 Domain Domain::polygon(std::vector<Vec2> outer, std::vector<std::vector<Vec2>> holes) {
   Domain d;
   d.rings_.reserve(holes.size() + 1);
-  d.rings_.push_back(clean_ring(std::move(outer), 0));
-  for (size_t k = 0; k < holes.size(); ++k) d.rings_.push_back(clean_ring(std::move(holes[k]), k + 1));
+  d.rings_.push_back(checked_ring(std::move(outer), 0));
+  for (size_t k = 0; k < holes.size(); ++k) d.rings_.push_back(checked_ring(std::move(holes[k]), k + 1));
 
   auto geometry = std::make_shared<DomainGeometry>();
   BgPolygon& poly = geometry->polygon;
@@ -146,10 +132,9 @@ bool Domain::contains(const Vec2& x) const {
   const double tol = 1e-14 * (bbox_.hi - bbox_.lo).norm();
   bool inside = false;
   for (const BoundarySegment& s : segments_) {
-    const Vec2 d = s.b - s.a;
-    const double t = std::clamp((x - s.a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-    if ((s.a + t * d - x).norm() <= tol) return true;
+    if (project_to_segment(x, s.a, s.b).distance <= tol) return true;
     if ((s.a.y() > x.y()) != (s.b.y() > x.y())) {
+      const Vec2 d = s.b - s.a;
       const double x_cross = s.a.x() + (x.y() - s.a.y()) * d.x() / d.y();
       if (x.x() < x_cross) inside = !inside;
     }

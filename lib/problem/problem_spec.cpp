@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "geometry/polygon.hpp"
+
 namespace pum {
 
 bool is_interpolating(PuKind kind) {
@@ -93,23 +95,11 @@ Box bounding_box(const DomainSpec& domain) {
   return box;
 }
 
-namespace {
-double ring_area(const std::vector<Vec2>& ring) {
-  // Shoelace formula, orientation-independent.
-  double twice = 0.0;
-  for (size_t i = 0; i < ring.size(); ++i) {
-    const Vec2& a = ring[i];
-    const Vec2& b = ring[(i + 1) % ring.size()];
-    twice += a.x() * b.y() - b.x() * a.y();
-  }
-  return 0.5 * std::abs(twice);
-}
-}  // namespace
-
 double domain_area(const DomainSpec& domain) {
   if (domain.kind == DomainKind::rectangle) return domain.box.width() * domain.box.height();
-  double area = ring_area(domain.outer);
-  for (const auto& hole : domain.holes) area -= ring_area(hole);
+  // Either orientation is accepted: the rings' absolute areas.
+  double area = std::abs(signed_area(domain.outer));
+  for (const auto& hole : domain.holes) area -= std::abs(signed_area(hole));
   return area;
 }
 

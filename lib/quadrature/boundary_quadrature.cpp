@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "geometry/polygon.hpp"
 #include "quadrature/cell_quadrature.hpp"
 #include "quadrature/gauss_legendre.hpp"
 
@@ -49,8 +50,9 @@ void grade_towards_singular_points(const BoundarySegment& seg, const Integration
   if (!(length2 > 0.0)) return;
   std::vector<double> extra;
   for (const Vec2& x : options.singular_points) {
-    const double t = std::clamp((x - seg.a).dot(d) / length2, 0.0, 1.0);
-    if ((seg.a + t * d - x).squaredNorm() > 1e-24 * length2) continue;  // not on this segment
+    const SegmentProjection p = project_to_segment(x, seg.a, seg.b);
+    const double t = p.t;
+    if ((p.point - x).squaredNorm() > 1e-24 * length2) continue;  // not on this segment
     for (size_t c = 0; c + 1 < cuts.size(); ++c) {
       const double lo = cuts[c], hi = cuts[c + 1];
       if (t < lo - 1e-14 || t > hi + 1e-14) continue;

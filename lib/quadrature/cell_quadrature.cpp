@@ -7,6 +7,7 @@
 
 #include "core/errors.hpp"
 #include "geometry/domain_geometry.hpp"
+#include "geometry/polygon.hpp"
 #include "quadrature/gauss_legendre.hpp"
 #include "quadrature/polygon_triangulation.hpp"
 #include "quadrature/triangle_rule.hpp"
@@ -94,21 +95,12 @@ std::vector<Vec2> clip_ring(const BgPolygon::ring_type& ring, const Box& box) {
   return poly;
 }
 
-// Shoelace formula about the first vertex (about the origin it cancels for small cells far away).
-double signed_ring_area(const std::vector<Vec2>& p) {
-  double twice = 0.0;
-  for (size_t i = 1; i + 1 < p.size(); ++i) {
-    const Vec2 a = p[i] - p[0], b = p[i + 1] - p[0];
-    twice += a.x() * b.y() - a.y() * b.x();
-  }
-  return 0.5 * twice;
-}
-
 // |box ∩ polygon| without Boost's overlay: Σ over rings of the signed area of the clipped ring
 // (holes are clockwise, so they subtract).
 double clipped_area(const BgPolygon& polygon, const Box& box) {
-  double area = signed_ring_area(clip_ring(polygon.outer(), box));
-  for (const auto& inner : polygon.inners()) area += signed_ring_area(clip_ring(inner, box));
+  // signed_area about a vertex of each clipped ring: small cells far from the origin keep their digits.
+  double area = signed_area(clip_ring(polygon.outer(), box));
+  for (const auto& inner : polygon.inners()) area += signed_area(clip_ring(inner, box));
   return area;
 }
 

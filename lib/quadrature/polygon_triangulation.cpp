@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "geometry/polygon.hpp"
 
 namespace pum {
 
@@ -12,14 +13,6 @@ namespace {
 
 double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
-// Shoelace formula about the first vertex: about the origin it cancels catastrophically for
-// small pieces far from it.
-double signed_area(const std::vector<Vec2>& p) {
-  double twice = 0.0;
-  for (size_t i = 1; i + 1 < p.size(); ++i) twice += cross(p[0], p[i], p[i + 1]);
-  return 0.5 * twice;
 }
 
 // r in the closed triangle (a, b, c), counter-clockwise.
@@ -30,12 +23,7 @@ bool in_triangle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& r) {
 }  // namespace
 
 std::vector<std::array<Vec2, 3>> triangulate_simple_polygon(const std::vector<Vec2>& ring) {
-  std::vector<Vec2> p;
-  p.reserve(ring.size());
-  for (const Vec2& v : ring) {
-    if (p.empty() || v != p.back()) p.push_back(v);
-  }
-  while (p.size() > 1 && p.front() == p.back()) p.pop_back();
+  std::vector<Vec2> p = clean_ring(ring);
   std::vector<std::array<Vec2, 3>> out;
   if (p.size() < 3) return out;
   const double area = signed_area(p);
