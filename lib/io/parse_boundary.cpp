@@ -1,0 +1,75 @@
+#include "io/parse_sections.hpp"
+
+#include <algorithm>
+
+#include "io/parse_helpers.hpp"
+
+namespace pum::parse {
+
+std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain) {
+  if (value.is_null()) return {BoundarySpec{}};
+  if (!value.is_array() || value.empty())
+    throw InputError("boundary", "expected a non-empty list of {\"part\": ..., \"kind\": ...}" +
+                                     got(value));
+  std::vector<BoundarySpec> out;
+  bool any_dirichlet = false;
+  for (size_t i = 0; i < value.size(); ++i) {
+    const Section s(value[i], "boundary." + std::to_string(i));
+    if (value[i].is_null()) throw InputError(s.path(), "expected an object {\"part\": ..., \"kind\": ...}, got null");
+    s.check_keys({{"part", {}}, {"kind", {}}});
+    BoundarySpec b;
+    const json* part = s.get("part");
+    if (!part) throw InputError(s.path("part"), "required: a boundary part name such as \"all\", \"left\", \"edge:0\"");
+    b.part = read_string(*part, s.path("part"));
+    domain.boundary_part(b.part, s.path("part"));  // throws InputError listing the names
+    b.kind = s.kind("kind", boundary_kinds, BoundaryKind::dirichlet);
+    any_dirichlet = any_dirichlet || b.kind == BoundaryKind::dirichlet;
+    out.push_back(b);
+  }
+  if (!any_dirichlet)
+    throw InputError("boundary", "every part is neumann: the Poisson problem then has no unique "
+                                 "solution; make at least one part dirichlet");
+  return out;
+}
+
+EssentialOptions parse_essential(const json& value, PuKind pu, int order, const EnrichmentSectionSpec& enrichment) {
+  const Section s(value, "essential");
+  EssentialOptions e;
+  const int degree = enrichment_needs(enrichment).first;
+  // Resolved here, so the echo shows the value used. An enriched space has traces of degree
+  // order + p: the inverse trace inequality constant, and with it the coercivity bound, grows
+  // like the square of the degree (Warburton & Hesthaven 2003).
+  e.nitsche_beta = default_nitsche_beta(order) * std::max(1.0, 0.25 * (degree + 1) * (degree + 1));
+  const bool enriched = !enrichment.functions.empty();
+  const EssentialMethod fallback = is_interpolating(pu) && !enriched ? EssentialMethod::direct : EssentialMethod::nitsche;
+  e.method = s.kind("method", essential_methods, fallback);
+  s.check_keys({{"method", {}}, {"beta", {"nitsche"}}, {"penalty", {"penalty"}}},
+               name_in(essential_methods, e.method), "method");
+  if (e.method == EssentialMethod::direct && !is_interpolating(pu))
+    throw InputError(s.path("method"),
+                     "\"direct\" imposition needs an interpolating PU (fe_hats, sibson, laplace); pu.kind is \"" +
+                         std::string(name_in(pu_kinds, pu)) + "\": use nitsche, penalty or lagrange");
+  if (e.method == EssentialMethod::direct && enriched)
+    throw InputError(s.path("method"), "\"direct\" imposition sets nodal values, which an enriched space does not "
+                                       "have (its enrichment functions do not vanish on the boundary): use nitsche, "
+                                       "penalty or lagrange");
+  if (const json* v = s.get("beta")) e.nitsche_beta = read_positive(*v, s.path("beta"));
+  if (const json* v = s.get("penalty")) e.penalty = read_positive(*v, s.path("penalty"));
+  return e;
+}
+
+json boundary_json(const std::vector<BoundarySpec>& boundary) {
+  json out = json::array();
+  for (const BoundarySpec& b : boundary) out.push_back({{"part", b.part}, {"kind", name_in(boundary_kinds, b.kind)}});
+  return out;
+}
+
+json essential_json(const EssentialOptions& spec) {
+  json essential;
+  essential["method"] = name_in(essential_methods, spec.method);
+  if (spec.method == EssentialMethod::nitsche) essential["beta"] = spec.nitsche_beta;
+  if (spec.method == EssentialMethod::penalty) essential["penalty"] = spec.penalty;
+  return essential;
+}
+
+}  // namespace pum::parse

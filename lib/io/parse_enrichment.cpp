@@ -1,0 +1,176 @@
+#include "io/parse_sections.hpp"
+
+#include <algorithm>
+
+#include "geometry/polygon.hpp"
+#include "io/parse_helpers.hpp"
+
+namespace pum::parse {
+
+// The enrichment section (docs/problem-format.md, "enrichment"): its names, its parser and its echo.
+namespace {
+
+constexpr Named<ApproximationForm> approximation_forms[] = {{"pum", ApproximationForm::pum},
+                                                            {"hp_cloud", ApproximationForm::hp_cloud}};
+constexpr Named<EnrichmentKind> enrichment_kinds[] = {{"polynomial", EnrichmentKind::polynomial},
+                                                      {"harmonic", EnrichmentKind::harmonic},
+                                                      {"corner_singular", EnrichmentKind::corner_singular}};
+constexpr Named<PolynomialFamily> polynomial_families[] = {{"legendre", PolynomialFamily::legendre},
+                                                           {"monomial", PolynomialFamily::monomial}};
+constexpr Named<NodeRegionKind> region_kinds[] = {{"all", NodeRegionKind::all},
+                                                  {"circle", NodeRegionKind::circle},
+                                                  {"box", NodeRegionKind::box},
+                                                  {"near", NodeRegionKind::near}};
+constexpr Named<DependencyTreatment> dependency_treatments[] = {{"remove", DependencyTreatment::remove},
+                                                                {"perturb", DependencyTreatment::perturb}};
+enum class DependencyDetection { all, local, global, none };
+constexpr Named<DependencyDetection> dependency_detections[] = {{"all", DependencyDetection::all},
+                                                                {"local", DependencyDetection::local},
+                                                                {"global", DependencyDetection::global},
+                                                                {"none", DependencyDetection::none}};
+
+/// x in the closed domain: inside, or within 1e-12 of its size from a boundary segment.
+bool inside_or_on_boundary(const Domain& domain, const Vec2& x) {
+  if (domain.contains(x)) return true;
+  const Box box = domain.bounding_box();
+  const double tolerance = 1e-12 * std::max(box.width(), box.height());
+  for (const BoundarySegment& segment : domain.segments())
+    if (project_to_segment(x, segment.a, segment.b).distance <= tolerance) return true;
+  return false;
+}
+
+NodeRegionSpec parse_region(const json& value, const std::string& path, const Domain& domain) {
+  const Section s(value, path);
+  NodeRegionSpec r;
+  r.kind = s.kind("kind", region_kinds, r.kind);
+  s.check_keys({{"kind", {}}, {"centre", {"circle"}}, {"radius", {"circle", "near"}}, {"box", {"box"}}, {"point", {"near"}}},
+               name_in(region_kinds, r.kind));
+  switch (r.kind) {
+    case NodeRegionKind::all: break;
+    case NodeRegionKind::circle: {
+      const json* centre = s.get("centre");
+      const json* radius = s.get("radius");
+      if (!centre || !radius) throw InputError(s.path(centre ? "radius" : "centre"), "required for kind \"circle\"");
+      r.centre = read_point(*centre, s.path("centre"));
+      r.radius = read_positive(*radius, s.path("radius"));
+      break;
+    }
+    case NodeRegionKind::box: {
+      const json* box = s.get("box");
+      if (!box) throw InputError(s.path("box"), "required for kind \"box\": [[x0, y0], [x1, y1]]");
+      r.box = read_box(*box, s.path("box"));
+      break;
+    }
+    case NodeRegionKind::near: {
+      const json* point = s.get("point");
+      read_domain_point(point ? *point : json("reentrant"), s.path("point"), domain, r.point);
+      if (!inside_or_on_boundary(domain, r.point))
+        throw InputError(s.path("point"), "expected a point of the domain (inside or on its boundary), got [" +
+                                              std::to_string(r.point.x()) + ", " + std::to_string(r.point.y()) + "]");
+      if (const json* v = s.get("radius"))
+        r.radius = read_number(*v, s.path("radius"), ">= 0", [](double x) { return x >= 0.0; });
+      break;
+    }
+  }
+  return r;
+}
+
+EnrichmentSpec parse_enrichment_function(const json& value, const std::string& path, const Domain& domain) {
+  if (!value.is_object()) throw InputError(path, "expected an object {\"kind\": ..., \"where\": ...}" + got(value));
+  const Section s(value, path);
+  EnrichmentSpec e;
+  Enrichment& f = e.functions;
+  f.kind = s.kind("kind", enrichment_kinds, f.kind);
+  s.check_keys({{"kind", {}},
+                {"degree", {"polynomial", "harmonic"}},
+                {"family", {"polynomial"}},
+                {"corner", {"corner_singular"}},
+                {"theta0", {"corner_singular"}},
+                {"interior_angle", {"corner_singular"}},
+                {"where", {}}},
+               name_in(enrichment_kinds, f.kind));
+  if (const json* v = s.get("degree")) f.degree = read_int(*v, s.path("degree"), 1, 10);
+  if (const json* v = s.get("family")) f.family = read_enum(*v, s.path("family"), polynomial_families);
+  if (f.kind == EnrichmentKind::corner_singular) read_corner(s, domain, f.corner, f.theta0, f.interior_angle);
+  const json* where = s.get("where");
+  e.where = parse_region(where ? *where : json(), s.path("where"), domain);
+  return e;
+}
+
+DependencyHandling parse_dependencies(const json& value, const std::string& path) {
+  const Section s(value, path);
+  DependencyHandling d;
+  d.treatment = s.kind("treatment", dependency_treatments, d.treatment);
+  s.check_keys({{"detect", {}}, {"tolerance", {}}, {"greedy_limit", {}}, {"treatment", {}}, {"epsilon", {"perturb"}},
+                {"max_iterations", {"perturb"}}},
+               name_in(dependency_treatments, d.treatment), "treatment");
+  const DependencyDetection detect = s.kind("detect", dependency_detections, DependencyDetection::all);
+  d.options.local = detect == DependencyDetection::all || detect == DependencyDetection::local;
+  d.options.global = detect == DependencyDetection::all || detect == DependencyDetection::global;
+  if (const json* v = s.get("tolerance"))
+    d.options.tolerance = read_number(*v, s.path("tolerance"), "in (0, 1)", [](double t) { return t > 0.0 && t < 1.0; });
+  if (const json* v = s.get("greedy_limit")) d.options.greedy_limit = read_index(*v, s.path("greedy_limit"), 0, max_nodes);
+  if (const json* v = s.get("epsilon"))
+    d.perturbation.epsilon = read_number(*v, s.path("epsilon"), "in (0, 1)", [](double t) { return t > 0.0 && t < 1.0; });
+  if (const json* v = s.get("max_iterations")) d.perturbation.max_iterations = read_int(*v, s.path("max_iterations"), 1, 10'000);
+  return d;
+}
+
+}  // namespace
+
+EnrichmentSectionSpec parse_enrichment(const json& value, const Domain& domain) {
+  const Section s(value, "enrichment");
+  s.check_keys({{"form", {}}, {"functions", {}}, {"dependencies", {}}});
+  EnrichmentSectionSpec e;
+  e.form = s.kind("form", approximation_forms, e.form);
+  if (const json* v = s.get("functions")) {
+    if (!v->is_array())
+      throw InputError(s.path("functions"), "expected a list of {\"kind\": ..., \"where\": ...}" + got(*v));
+    for (size_t k = 0; k < v->size(); ++k)
+      e.functions.push_back(parse_enrichment_function((*v)[k], s.path("functions") + "." + std::to_string(k), domain));
+  }
+  const json* dependencies = s.get("dependencies");
+  e.dependencies = parse_dependencies(dependencies ? *dependencies : json(), s.path("dependencies"));
+  return e;
+}
+
+json enrichment_json(const EnrichmentSectionSpec& spec) {
+  json enrichment;
+  enrichment["form"] = name_in(approximation_forms, spec.form);
+  enrichment["functions"] = json::array();
+  for (const EnrichmentSpec& e : spec.functions) {
+    const Enrichment& f = e.functions;
+    json entry = {{"kind", name_in(enrichment_kinds, f.kind)}};
+    if (f.kind == EnrichmentKind::polynomial) entry["family"] = name_in(polynomial_families, f.family);
+    if (f.kind != EnrichmentKind::corner_singular) entry["degree"] = f.degree;
+    else entry.update({{"corner", point_json(f.corner)}, {"theta0", f.theta0}, {"interior_angle", f.interior_angle}});
+    json& where = entry["where"];
+    where["kind"] = name_in(region_kinds, e.where.kind);
+    switch (e.where.kind) {
+      case NodeRegionKind::all: break;
+      case NodeRegionKind::circle: where.update({{"centre", point_json(e.where.centre)}, {"radius", e.where.radius}}); break;
+      case NodeRegionKind::box:
+        where["box"] = json::array({point_json(e.where.box.lo), point_json(e.where.box.hi)});
+        break;
+      case NodeRegionKind::near: where.update({{"point", point_json(e.where.point)}, {"radius", e.where.radius}}); break;
+    }
+    enrichment["functions"].push_back(entry);
+  }
+  const DependencyHandling& d = spec.dependencies;
+  json& dependencies = enrichment["dependencies"];
+  dependencies["detect"] = name_in(dependency_detections, d.options.local && d.options.global ? DependencyDetection::all
+                                                          : d.options.local                    ? DependencyDetection::local
+                                                          : d.options.global                   ? DependencyDetection::global
+                                                                                               : DependencyDetection::none);
+  dependencies["tolerance"] = d.options.tolerance;
+  dependencies["greedy_limit"] = d.options.greedy_limit;
+  dependencies["treatment"] = name_in(dependency_treatments, d.treatment);
+  if (d.treatment == DependencyTreatment::perturb) {
+    dependencies["epsilon"] = d.perturbation.epsilon;
+    dependencies["max_iterations"] = d.perturbation.max_iterations;
+  }
+
+  return enrichment;
+}
+
+}  // namespace pum::parse

@@ -1,0 +1,79 @@
+#include "io/parse_sections.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "io/parse_helpers.hpp"
+
+namespace pum::parse {
+
+IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const NodesSpec& nodes, const Domain& domain,
+                                     const EnrichmentSectionSpec& enrichment, const AnalyticFieldParams& exact) {
+  const Box box = domain.bounding_box();
+  const Section s(value, "integration");
+  s.check_keys({{"scheme", {}}, {"cells", {}}, {"degree", {}}, {"boundary_degree", {}}, {"singular_points", {}},
+                {"singular_levels", {}}});
+  Index node_count = 0;
+  if (nodes.kind == NodesKind::halton) node_count = nodes.count + 4 * nodes.boundary_per_edge;
+  const auto [enrichment_degree, singular] = enrichment_needs(enrichment);
+  IntegrationOptions o = default_integration(pu, node_intervals(nodes, box, node_count), enrichment_degree, singular);
+  if (nodes.kind == NodesKind::csv) o.cells_x = o.cells_y = 0;  // the runner sizes these
+  o.scheme = s.kind("scheme", integration_schemes, o.scheme);
+  if (o.scheme == IntegrationScheme::stabilized_nodal && pu.kind != PuKind::sibson && pu.kind != PuKind::laplace)
+    throw InputError(s.path("scheme"),
+                     "\"nodal\" (stabilized conforming nodal integration on Voronoi cells) needs a natural-neighbour "
+                     "PU (sibson, laplace); pu.kind is \"" + std::string(name_in(pu_kinds, pu.kind)) + "\": use \"cells\"");
+  if (const json* v = s.get("cells")) {
+    const auto cells = read_index_pair(*v, s.path("cells"), "[cx, cy]", 1, 100'000);
+    if (cells[0] * cells[1] > max_cells)
+      throw InputError(s.path("cells"), "expected at most " + std::to_string(max_cells) +
+                                            " cells in all" + got(*v));
+    o.cells_x = cells[0];
+    o.cells_y = cells[1];
+  }
+  if (const json* v = s.get("degree")) o.degree = read_int(*v, s.path("degree"), 1, 30);
+  o.boundary_degree = o.degree;
+  if (const json* v = s.get("boundary_degree"))
+    o.boundary_degree = read_int(*v, s.path("boundary_degree"), 1, 30);
+  // Graded cells towards the points where the solution or an enrichment function is singular
+  // (their gradients are unbounded there): the corners of corner functions and of the exact field.
+  if (const json* v = s.get("singular_points")) {
+    if (!v->is_array())
+      throw InputError(s.path("singular_points"), "expected a list of points [x, y], \"reentrant\" or \"vertex:K\"" + got(*v));
+    for (size_t k = 0; k < v->size(); ++k) {
+      Vec2 x;
+      read_domain_point((*v)[k], s.path("singular_points") + "." + std::to_string(k), domain, x);
+      o.singular_points.push_back(x);
+    }
+  } else {
+    for (const EnrichmentSpec& e : enrichment.functions)
+      if (e.functions.kind == EnrichmentKind::corner_singular) o.singular_points.push_back(e.functions.corner);
+    if (exact.kind == AnalyticFieldKind::corner_singular) o.singular_points.push_back(exact.corner);
+    std::sort(o.singular_points.begin(), o.singular_points.end(),
+              [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+    o.singular_points.erase(std::unique(o.singular_points.begin(), o.singular_points.end()), o.singular_points.end());
+  }
+  // Default depth: innermost cells of size ≈ h² (h the cell size relative to the box), enough
+  // for r^{2λ−2} integrands with λ ≥ 1/2 (measured on the L-shape, docs/results-enrichment.md).
+  if (!o.singular_points.empty() && o.cells_x > 0) {
+    const double cells = static_cast<double>(std::max(o.cells_x, o.cells_y));
+    o.singular_levels = std::clamp(static_cast<int>(std::ceil(std::log2(cells))), 2, 12);
+  }
+  if (const json* v = s.get("singular_levels")) o.singular_levels = read_int(*v, s.path("singular_levels"), 0, 30);
+  return o;
+}
+
+json integration_json(const IntegrationOptions& spec) {
+  json integration;
+  if (spec.cells_x > 0 && spec.cells_y > 0) integration["cells"] = json::array({spec.cells_x, spec.cells_y});
+  integration["scheme"] = name_in(integration_schemes, spec.scheme);
+  integration["degree"] = spec.degree;
+  integration["boundary_degree"] = spec.boundary_degree;
+  if (!spec.singular_points.empty()) {
+    integration["singular_points"] = ring_json(spec.singular_points);
+    integration["singular_levels"] = spec.singular_levels;
+  }
+  return integration;
+}
+
+}  // namespace pum::parse
