@@ -4,17 +4,22 @@
 //   pum run                                   # the bundled default problem (problems/default.json)
 //   pum run problems/mls_patch_test.json --out out/patch
 //   pum study problems/mls_h_convergence.json --out out/mls-h
+//   pum run problems/l_shape.json --threads 2      # or PUM_THREADS=2 pum run ...
 //
 // Description: `run` parses a problem file (docs/problem-format.md), solves it and writes
 // DIR/result.json and DIR/solution.vtu; `study` runs a base problem under sweeps and writes
 // results.csv, rates.md and convergence.png. Bad input: a message naming the JSON path, exit
 // code 2, nothing written. Numerical failure: a message with its context, exit code 3.
+#include <charconv>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/parallel.hpp"
 #include "io/problem_parser.hpp"
 #include "io/runner.hpp"
 #include "io/study.hpp"
@@ -28,30 +33,56 @@ commands:
   study FILE.json [--out DIR]    run a convergence study (a base problem plus sweeps)
   help [command]                 this text, or a command's help
 
+options of run and study:
+  --threads N    threads of the parallel loops (an integer >= 1; default: the environment
+                 variable PUM_THREADS if set, else every hardware thread). Results do not
+                 depend on N: result.json is the same with 1 or 64 threads.
+
 Problem files: docs/problem-format.md. Exit codes: 0 success, 2 bad input, 3 numerical failure.
 )";
 
-constexpr const char* run_help = R"(usage: pum run [FILE.json] [--out DIR]
+constexpr const char* run_help = R"(usage: pum run [FILE.json] [--out DIR] [--threads N]
 
 Parses FILE.json (default problems/default.json), fills in defaults, solves, and prints a
 one-line summary. With --out, writes DIR/result.json (nodes, dofs, nonzeros, relative errors
 {l2, h1, energy}, timings per stage in seconds, solver, condition estimate, resolved problem)
 and DIR/solution.vtu (ParaView: u_h, grad u_h, exact solution, error). Without --out nothing
 is written. --print-problem prints the resolved problem (all defaults) and exits.
+--threads N (an integer >= 1, or the environment variable PUM_THREADS) sets the number of
+threads; the results do not depend on it.
 )";
 
-constexpr const char* study_help = R"(usage: pum study FILE.json [--out DIR]
+constexpr const char* study_help = R"(usage: pum study FILE.json [--out DIR] [--threads N]
 
 A study file holds a base problem, series of overrides addressed by JSON path and a list of
 refinements (docs/problem-format.md, "Studies"). Prints one progress line per run and writes
 DIR/results.csv, DIR/rates.md (fitted convergence rates) and DIR/convergence.png.
-Default DIR: out/<study file name without .json>.
+Default DIR: out/<study file name without .json>. --threads N as for run.
 )";
 
 struct Arguments {
   std::string command, file, out;
+  std::optional<std::string> threads;  // --threads as given
   bool print_problem = false, help = false;
 };
+
+/// A thread count as given on the command line or in PUM_THREADS: an integer >= 1.
+int parse_thread_count(const std::string& text, const std::string& name) {
+  int n = 0;
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  const auto [end, ec] = std::from_chars(first, last, n);
+  if (text.empty() || ec != std::errc() || end != last || n < 1)
+    throw pum::InputError(name, "expected an integer >= 1 (the number of threads), got \"" + text + "\"");
+  return n;
+}
+
+/// --threads wins over PUM_THREADS; both are validated before anything runs.
+void set_threads(const Arguments& a) {
+  if (const char* env = std::getenv("PUM_THREADS"))
+    pum::set_thread_count(parse_thread_count(env, "PUM_THREADS"));
+  if (a.threads) pum::set_thread_count(parse_thread_count(*a.threads, "--threads"));
+}
 
 Arguments parse_arguments(int argc, char** argv) {
   Arguments a;
@@ -62,6 +93,9 @@ Arguments parse_arguments(int argc, char** argv) {
     else if (s == "--out") {
       if (k + 1 >= args.size()) throw pum::InputError("--out", "expected a directory after --out");
       a.out = args[++k];
+    } else if (s == "--threads") {
+      if (k + 1 >= args.size()) throw pum::InputError("--threads", "expected an integer >= 1 after --threads");
+      a.threads = args[++k];
     } else if (s == "--print-problem") a.print_problem = true;
     else if (!s.empty() && s[0] == '-') throw pum::InputError(s, "unknown option (see pum --help)");
     else if (a.command.empty()) a.command = s;
@@ -112,10 +146,12 @@ int main(int argc, char** argv) {
     }
     if (a.command == "run") {
       if (a.help) return std::cout << run_help, 0;
+      set_threads(a);
       return run(a);
     }
     if (a.command == "study") {
       if (a.help) return std::cout << study_help, 0;
+      set_threads(a);
       return study(a);
     }
     throw pum::InputError(a.command, "unknown command; expected run, study or help");

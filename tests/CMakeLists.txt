@@ -58,4 +58,21 @@ if(TARGET pum)
                      -DOUT=${CMAKE_BINARY_DIR}/cli/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_input_error.cmake)
     set_tests_properties(cli.malformed.${name} PROPERTIES LABELS quick)
   endforeach()
+  # Thread counts: --threads and PUM_THREADS must be integers >= 1 (exit 2, nothing written).
+  foreach(case "zero;--threads;0;" "negative;--threads;-1;" "text;--threads;x;" "env_zero;PUM_THREADS;;PUM_THREADS=0"
+               "env_text;PUM_THREADS;;PUM_THREADS=two")
+    list(GET case 0 name)
+    list(GET case 1 named)
+    list(GET case 2 value)
+    list(GET case 3 env)
+    set(args "")
+    if(NOT "${value}" STREQUAL "")  # (if(value) is false for "0")
+      set(args "--threads;${value}")
+    endif()
+    add_test(NAME cli.threads.${name}
+             COMMAND ${CMAKE_COMMAND} -DPUM=$<TARGET_FILE:pum> -DFILE=${PROJECT_SOURCE_DIR}/tests/io/valid/base_problem.json
+                     "-DARGS=${args}" -DENV=${env} -DNAMED=${named} -DOUT=${CMAKE_BINARY_DIR}/cli/threads_${name}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_bad_threads.cmake)
+    set_tests_properties(cli.threads.${name} PROPERTIES LABELS quick)
+  endforeach()
 endif()
