@@ -1,13 +1,22 @@
 #include "io/parse_sections.hpp"
 
 #include <algorithm>
+#include <complex>
+#include <string>
 
 #include "io/parse_helpers.hpp"
 
 namespace pum::parse {
 
-std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain) {
-  if (value.is_null()) return {BoundarySpec{}};
+// The boundary conditions and how essential ones are imposed (docs/problem-format.md,
+// "boundary", "essential").
+
+std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain, const PdeSpec& pde, bool has_exact) {
+  if (value.is_null()) {
+    BoundarySpec all;
+    all.value = parse_data(json(), "boundary.0.value", data_parts(pde), has_exact);
+    return {all};
+  }
   if (!value.is_array() || value.empty())
     throw InputError("boundary", "expected a non-empty list of {\"part\": ..., \"kind\": ...}" +
                                      got(value));
@@ -16,19 +25,25 @@ std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain
   for (size_t i = 0; i < value.size(); ++i) {
     const Section s(value[i], "boundary." + std::to_string(i));
     if (value[i].is_null()) throw InputError(s.path(), "expected an object {\"part\": ..., \"kind\": ...}, got null");
-    s.check_keys({{"part", {}}, {"kind", {}}});
+    s.check_keys({{"part", {}}, {"kind", {}}, {"value", {}}});
     BoundarySpec b;
     const json* part = s.get("part");
     if (!part) throw InputError(s.path("part"), "required: a boundary part name such as \"all\", \"left\", \"edge:0\"");
     b.part = read_string(*part, s.path("part"));
     domain.boundary_part(b.part, s.path("part"));  // throws InputError listing the names
     b.kind = s.kind("kind", boundary_kinds, BoundaryKind::dirichlet);
+    const json* data = s.get("value");
+    b.value = parse_data(data ? *data : json(), s.path("value"), data_parts(pde), has_exact);
     any_dirichlet = any_dirichlet || b.kind == BoundaryKind::dirichlet;
     out.push_back(b);
   }
-  if (!any_dirichlet)
-    throw InputError("boundary", "every part is neumann: the Poisson problem then has no unique "
-                                 "solution; make at least one part dirichlet");
+  // −Δu + c·u = f with Neumann data alone is well posed for c ≠ 0 (the constants are no longer
+  // in the kernel); the Poisson problem is not.
+  const bool reaction = pde.kind == PdeKind::reaction_diffusion && pde.reaction != std::complex<double>(0.0, 0.0);
+  if (!any_dirichlet && !reaction)
+    throw InputError("boundary", std::string("every part is neumann: the ") +
+                                     (pde.kind == PdeKind::poisson ? "Poisson problem" : "problem with reaction 0") +
+                                     " then has no unique solution; make at least one part dirichlet");
   return out;
 }
 
@@ -60,7 +75,8 @@ EssentialOptions parse_essential(const json& value, PuKind pu, int order, const 
 
 json boundary_json(const std::vector<BoundarySpec>& boundary) {
   json out = json::array();
-  for (const BoundarySpec& b : boundary) out.push_back({{"part", b.part}, {"kind", name_in(boundary_kinds, b.kind)}});
+  for (const BoundarySpec& b : boundary)
+    out.push_back({{"part", b.part}, {"kind", name_in(boundary_kinds, b.kind)}, {"value", data_json(b.value)}});
   return out;
 }
 

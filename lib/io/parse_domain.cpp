@@ -1,6 +1,5 @@
 #include "io/parse_sections.hpp"
 
-
 #include "io/parse_helpers.hpp"
 
 namespace pum::parse {

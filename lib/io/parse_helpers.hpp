@@ -57,7 +57,8 @@ inline constexpr Named<DilatationKind> dilatation_kinds[] = {{"spacing", Dilatat
                                                              {"neighbour", DilatationKind::neighbour}};
 inline constexpr Named<FeElement> fe_elements[] = {{"p1_triangle", FeElement::p1_triangle},
                                                    {"q1_quadrilateral", FeElement::q1_quadrilateral}};
-inline constexpr Named<PdeKind> pde_kinds[] = {{"poisson", PdeKind::poisson}};
+inline constexpr Named<PdeKind> pde_kinds[] = {{"poisson", PdeKind::poisson},
+                                                {"reaction_diffusion", PdeKind::reaction_diffusion}};
 inline constexpr Named<AnalyticFieldKind> field_kinds[] = {
     {"polynomial", AnalyticFieldKind::polynomial},
     {"sin_sinh", AnalyticFieldKind::sin_sinh},
@@ -94,7 +95,10 @@ std::string list_names(const Named<E> (&table)[N]) {
   std::string out;
   for (size_t i = 0; i < N; ++i) {
     out += i == 0 ? "" : (i + 1 == N ? " or " : ", ");
-    out += "\"" + std::string(table[i].name) + "\"";
+    // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "\"" + string.
+    out += '"';
+    out += table[i].name;
+    out += '"';
   }
   return out;
 }

@@ -8,7 +8,8 @@
 namespace pum::parse {
 
 IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const NodesSpec& nodes, const Domain& domain,
-                                     const EnrichmentSectionSpec& enrichment, const AnalyticFieldParams& exact) {
+                                     const EnrichmentSectionSpec& enrichment,
+                                     const std::vector<AnalyticFieldParams>& exact) {
   const Box box = domain.bounding_box();
   const Section s(value, "integration");
   s.check_keys({{"scheme", {}}, {"cells", {}}, {"degree", {}}, {"boundary_degree", {}}, {"singular_points", {}},
@@ -48,7 +49,8 @@ IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const 
   } else {
     for (const EnrichmentSpec& e : enrichment.functions)
       if (e.functions.kind == EnrichmentKind::corner_singular) o.singular_points.push_back(e.functions.corner);
-    if (exact.kind == AnalyticFieldKind::corner_singular) o.singular_points.push_back(exact.corner);
+    for (const AnalyticFieldParams& part : exact)
+      if (part.kind == AnalyticFieldKind::corner_singular) o.singular_points.push_back(part.corner);
     std::sort(o.singular_points.begin(), o.singular_points.end(),
               [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
     o.singular_points.erase(std::unique(o.singular_points.begin(), o.singular_points.end()), o.singular_points.end());

@@ -1,19 +1,56 @@
 #include "io/parse_sections.hpp"
 
+#include <cmath>
+
 #include "io/parse_helpers.hpp"
+#include "post/expression.hpp"
 
 namespace pum::parse {
+
+// The PDE, its exact solution and its source (docs/problem-format.md, "pde", "exact", "source").
 
 PdeSpec parse_pde(const json& value) {
   const Section s(value, "pde");
   PdeSpec p;
   p.kind = s.kind("kind", pde_kinds, p.kind);
-  s.check_keys({{"kind", {}}}, name_in(pde_kinds, p.kind));
+  s.check_keys({{"kind", {}}, {"components", {"poisson"}}, {"reaction", {"reaction_diffusion"}}},
+               name_in(pde_kinds, p.kind));
+  if (const json* v = s.get("components")) p.components = read_int(*v, s.path("components"), 1, 2);
+  if (const json* v = s.get("reaction")) {
+    const std::string expected = "expected a finite number c or [re, im]";
+    if (v->is_number()) {
+      p.reaction = read_finite(*v, s.path("reaction"));
+    } else if (v->is_array() && v->size() == 2 && (*v)[0].is_number() && (*v)[1].is_number()) {
+      p.reaction = {(*v)[0].get<double>(), (*v)[1].get<double>()};
+      if (!std::isfinite(p.reaction.real()) || !std::isfinite(p.reaction.imag()))
+        throw InputError(s.path("reaction"), expected + got(*v));
+    } else {
+      throw InputError(s.path("reaction"), expected + got(*v));
+    }
+  }
   return p;
 }
 
-AnalyticFieldParams parse_exact(const json& value, const Domain& domain) {
-  const Section s(value, "exact");
+json pde_json(const PdeSpec& spec) {
+  json pde = {{"kind", name_in(pde_kinds, spec.kind)}};
+  if (spec.kind == PdeKind::poisson) pde["components"] = spec.components;
+  if (spec.kind == PdeKind::reaction_diffusion) pde["reaction"] = json::array({spec.reaction.real(), spec.reaction.imag()});
+  return pde;
+}
+
+std::size_t exact_parts(const PdeSpec& pde) {
+  return pde.kind == PdeKind::poisson ? static_cast<std::size_t>(pde.components) : 2;
+}
+
+std::size_t data_parts(const PdeSpec& pde) {
+  return pde.kind == PdeKind::poisson ? static_cast<std::size_t>(pde.components) : 1;
+}
+
+namespace {
+
+AnalyticFieldParams parse_field(const json& value, const std::string& path, const Domain& domain) {
+  if (!value.is_object()) throw InputError(path, "expected an object {\"kind\": ...}" + got(value));
+  const Section s(value, path);
   AnalyticFieldParams e;
   e.kind = s.kind("kind", field_kinds, e.kind);
   s.check_keys({{"kind", {}},
@@ -37,9 +74,19 @@ AnalyticFieldParams parse_exact(const json& value, const Domain& domain) {
   return e;
 }
 
-json pde_json(const PdeSpec& spec) { return {{"kind", name_in(pde_kinds, spec.kind)}}; }
+/// The zero field: a part that a single "exact" object leaves out.
+AnalyticFieldParams zero_field() {
+  AnalyticFieldParams zero;
+  zero.kind = AnalyticFieldKind::linear;
+  zero.c0 = zero.c1 = zero.c2 = 0.0;
+  return zero;
+}
 
-json exact_json(const AnalyticFieldParams& field) {
+std::string parts_name(const PdeSpec& pde) {
+  return pde.kind == PdeKind::poisson ? "one per component" : "the real and the imaginary part";
+}
+
+json field_json(const AnalyticFieldParams& field) {
   json exact;
   exact["kind"] = name_in(field_kinds, field.kind);
   switch (field.kind) {
@@ -61,6 +108,111 @@ json exact_json(const AnalyticFieldParams& field) {
     case AnalyticFieldKind::sin_sinh: break;
   }
   return exact;
+}
+
+}  // namespace
+
+std::vector<AnalyticFieldParams> parse_exact(const json* value, const Domain& domain, const PdeSpec& pde) {
+  const std::size_t parts = exact_parts(pde);
+  std::vector<AnalyticFieldParams> exact(parts, zero_field());
+  if (!value) {
+    exact.front() = AnalyticFieldParams{};
+  } else if (value->is_null()) {
+    exact.clear();
+  } else if (value->is_array()) {
+    if (value->size() != parts)
+      throw InputError("exact", "expected " + std::to_string(parts) + (parts == 1 ? " object" : " objects") +
+                                    " {\"kind\": ...} (" + parts_name(pde) + ")" + got(*value));
+    for (std::size_t k = 0; k < parts; ++k) exact[k] = parse_field((*value)[k], "exact." + std::to_string(k), domain);
+  } else if (value->is_object()) {
+    exact.front() = parse_field(*value, "exact", domain);
+  } else {
+    throw InputError("exact", "expected an object {\"kind\": ...}, a list of them (" + parts_name(pde) + ") or null" +
+                                  got(*value));
+  }
+  return exact;
+}
+
+json exact_json(const std::vector<AnalyticFieldParams>& exact) {
+  if (exact.empty()) return nullptr;
+  if (exact.size() == 1) return field_json(exact.front());
+  json out = json::array();
+  for (const AnalyticFieldParams& field : exact) out.push_back(field_json(field));
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Data: sources and boundary values.
+
+namespace {
+
+/// muparser's message with the position at the end: "Unexpected token "z" found at position 4."
+/// and "Missing parenthesis" (position 6) become "... at position P" without saying it twice.
+std::string expression_message(const ExpressionError& e) {
+  std::string message = e.what();
+  if (!message.empty() && message.back() == '.') message.pop_back();
+  const std::string at = " at position " + std::to_string(e.position);
+  if (message.size() >= at.size() && message.compare(message.size() - at.size(), at.size(), at) == 0)
+    message.erase(message.size() - at.size());
+  return message + at;
+}
+
+ScalarData read_datum(const json& value, const std::string& path, bool has_exact) {
+  ScalarData d;
+  if (value.is_number()) {
+    d.kind = DataKind::constant;
+    d.value = read_finite(value, path);
+  } else if (value.is_string()) {
+    const std::string& text = value.get_ref<const std::string&>();
+    if (text == "exact") {
+      if (!has_exact) throw InputError(path, "\"exact\" needs an exact solution (the problem's \"exact\" is null)");
+      d.kind = DataKind::exact;
+    } else {
+      d.kind = DataKind::expression;
+      try {
+        d.expression = Expression::compile(text);
+      } catch (const ExpressionError& e) {
+        throw InputError(path, "cannot parse the expression \"" + text + "\": " + expression_message(e));
+      }
+    }
+  } else {
+    throw InputError(path, "expected a number, an expression of x and y or \"exact\"" + got(value));
+  }
+  return d;
+}
+
+json datum_json(const ScalarData& d) {
+  switch (d.kind) {
+    case DataKind::constant: return d.value;
+    case DataKind::expression: return d.expression->text();
+    case DataKind::exact: break;
+  }
+  return "exact";
+}
+
+}  // namespace
+
+std::vector<ScalarData> parse_data(const json& value, const std::string& path, std::size_t parts, bool has_exact) {
+  if (value.is_null()) {
+    ScalarData fallback;
+    fallback.kind = has_exact ? DataKind::exact : DataKind::constant;
+    return std::vector<ScalarData>(parts, fallback);
+  }
+  if (!value.is_array()) return std::vector<ScalarData>(parts, read_datum(value, path, has_exact));
+  if (value.size() != parts)
+    throw InputError(path, "expected " + std::to_string(parts) + " values (one per component), or one for all" +
+                               got(value));
+  std::vector<ScalarData> data;
+  for (std::size_t k = 0; k < parts; ++k)
+    data.push_back(read_datum(value[k], path + "." + std::to_string(k), has_exact));
+  return data;
+}
+
+json data_json(const std::vector<ScalarData>& data) {
+  if (data.size() == 1) return datum_json(data.front());
+  json out = json::array();
+  for (const ScalarData& d : data) out.push_back(datum_json(d));
+  return out;
 }
 
 }  // namespace pum::parse

@@ -3,6 +3,8 @@
 // (internal to io; parse_problem() and to_json() in problem_parser.cpp call them in order).
 // Every parse_* throws InputError with the JSON path; every *_json writes only the keys that
 // apply to the chosen kind, so that parsing the echo reproduces the section.
+#include <cstddef>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -29,17 +31,30 @@ json enrichment_json(const EnrichmentSectionSpec& spec);
 PdeSpec parse_pde(const json& value);
 json pde_json(const PdeSpec& spec);
 
-AnalyticFieldParams parse_exact(const json& value, const Domain& domain);
-json exact_json(const AnalyticFieldParams& field);
+/// Scalar parts of the exact solution: poisson, its components; reaction_diffusion, 2 (the
+/// real and the imaginary part).
+std::size_t exact_parts(const PdeSpec& pde);
+/// Data (source, boundary values) per field: poisson, its components; reaction_diffusion, 1 (real).
+std::size_t data_parts(const PdeSpec& pde);
 
-std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain);
+/// `value` nullptr: the key is absent (the default field as part 0); null: no exact solution.
+std::vector<AnalyticFieldParams> parse_exact(const json* value, const Domain& domain, const PdeSpec& pde);
+json exact_json(const std::vector<AnalyticFieldParams>& exact);
+
+/// A source or a boundary value at `path`: a number, an expression string, "exact", or a list of
+/// those, one per part (data_parts); absent or null: "exact" with an exact solution, else 0.
+std::vector<ScalarData> parse_data(const json& value, const std::string& path, std::size_t parts, bool has_exact);
+json data_json(const std::vector<ScalarData>& data);
+
+std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain, const PdeSpec& pde, bool has_exact);
 json boundary_json(const std::vector<BoundarySpec>& boundary);
 
 EssentialOptions parse_essential(const json& value, PuKind pu, int order, const EnrichmentSectionSpec& enrichment);
 json essential_json(const EssentialOptions& spec);
 
 IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const NodesSpec& nodes, const Domain& domain,
-                                     const EnrichmentSectionSpec& enrichment, const AnalyticFieldParams& exact);
+                                     const EnrichmentSectionSpec& enrichment,
+                                     const std::vector<AnalyticFieldParams>& exact);
 json integration_json(const IntegrationOptions& spec);
 
 SolverOptions parse_solver(const json& value);

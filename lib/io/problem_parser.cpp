@@ -29,6 +29,7 @@ ProblemSpec parse_problem(const json& problem) {
                   {"enrichment", {}},
                   {"pde", {}},
                   {"exact", {}},
+                  {"source", {}},
                   {"boundary", {}},
                   {"essential", {}},
                   {"integration", {}},
@@ -49,8 +50,10 @@ ProblemSpec parse_problem(const json& problem) {
                                     std::string(name_in(nodes_kinds, spec.nodes.kind)) + "\"");
   spec.enrichment = parse_enrichment(member(problem, "enrichment"), domain);
   spec.pde = parse_pde(member(problem, "pde"));
-  spec.exact = {parse_exact(member(problem, "exact"), domain)};
-  spec.boundary = parse_boundary(member(problem, "boundary"), domain);
+  spec.exact = parse_exact(top.get("exact"), domain, spec.pde);
+  const bool has_exact = !spec.exact.empty();
+  spec.source = parse_data(member(problem, "source"), "source", data_parts(spec.pde), has_exact);
+  spec.boundary = parse_boundary(member(problem, "boundary"), domain, spec.pde, has_exact);
   spec.essential = parse_essential(member(problem, "essential"), spec.pu.kind, spec.pu.order, spec.enrichment);
   if (spec.enrichment.dependencies.treatment == DependencyTreatment::perturb &&
       spec.essential.method == EssentialMethod::lagrange)
@@ -58,7 +61,7 @@ ProblemSpec parse_problem(const json& problem) {
                      "\"perturb\" needs a positive semi-definite system, and Lagrange multipliers make it "
                      "indefinite: use essential.method nitsche or penalty, or treatment \"remove\"");
   spec.integration =
-      parse_integration(member(problem, "integration"), spec.pu, spec.nodes, domain, spec.enrichment, spec.exact.front());
+      parse_integration(member(problem, "integration"), spec.pu, spec.nodes, domain, spec.enrichment, spec.exact);
   spec.solver = parse_solver(member(problem, "solver"));
   spec.output = parse_output(member(problem, "output"));
   return spec;
@@ -72,7 +75,8 @@ json to_json(const ProblemSpec& spec) {
   j["pu"] = pu_json(spec.pu);
   j["enrichment"] = enrichment_json(spec.enrichment);
   j["pde"] = pde_json(spec.pde);
-  j["exact"] = exact_json(spec.exact.front());
+  j["exact"] = exact_json(spec.exact);
+  j["source"] = data_json(spec.source);
   j["boundary"] = boundary_json(spec.boundary);
   j["essential"] = essential_json(spec.essential);
   j["integration"] = integration_json(spec.integration);

@@ -52,7 +52,9 @@ const std::map<std::string, Malformed> malformed_files = {
     {"solver_tolerance_for_cholmod", {"solver.spqr_tolerance", "only meaningful for kind automatic or spqr"}},
     {"output_vtu_string", {"output.vtu", "expected true or false, got \"yes\""}},
     {"output_resolution_small", {"output.resolution", "each an integer 2..10000"}},
-    {"pde_unknown_kind", {"pde.kind", "expected \"poisson\", got \"helmholtz\""}},
+    {"pde_unknown_kind", {"pde.kind", "expected \"poisson\" or \"reaction_diffusion\", got \"helmholtz\""}},
+    {"boundary_bad_expression", {"boundary.1.value", "cannot parse the expression \"2*x + \": Unexpected end of expression at position"}},
+    {"source_unknown_variable", {"source", "cannot parse the expression \"sin(pi*x) * q\": Unexpected token \"q\" found at position 12"}},
     {"enrichment_degree_range", {"enrichment.functions.0.degree", "expected an integer 1..10, got 11"}},
     {"enrichment_unknown_kind", {"enrichment.functions.0.kind", "expected \"polynomial\", \"harmonic\" or \"corner_singular\", got \"wavelet\""}},
     {"enrichment_reentrant_on_rectangle", {"enrichment.functions.0.corner", "the domain has no re-entrant corner"}},
@@ -242,7 +244,7 @@ TEST_CASE("to_json echoes every default and round-trips exactly", "[io][parser]"
     const ProblemSpec spec = parse_problem(json::parse(text));
     const json once = to_json(spec);
     // Every section is echoed, resolved.
-    for (const char* key : {"description", "domain", "nodes", "pu", "enrichment", "pde", "exact", "boundary",
+    for (const char* key : {"description", "domain", "nodes", "pu", "enrichment", "pde", "exact", "source", "boundary",
                             "essential", "integration", "solver", "output"})
       CHECK(once.contains(key));
     const ProblemSpec again = parse_problem(once);

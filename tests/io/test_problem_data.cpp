@@ -1,0 +1,217 @@
+// The PDE kinds and the data of a problem file: pde.kind/components/reaction, exact as an object,
+// a list or null, source and boundary values as numbers, expressions or "exact".
+#include <catch2/catch.hpp>
+
+#include <complex>
+#include <numbers>
+
+#include "core/errors.hpp"
+#include "io/problem_parser.hpp"
+
+using namespace pum;
+using nlohmann::json;
+
+namespace {
+
+ProblemSpec parsed(const std::string& text) { return parse_problem(json::parse(text)); }
+
+/// The InputError of parsing `text` (fails the test if none is thrown).
+InputError error_of(const std::string& text) {
+  try {
+    parsed(text);
+  } catch (const InputError& e) {
+    return e;
+  }
+  FAIL("no InputError for " << text);
+  return InputError("", "");
+}
+
+void check_error(const std::string& text, const std::string& path, const std::string& message) {
+  const InputError e = error_of(text);
+  INFO(text << "\n-> " << e.what());
+  CHECK(e.path() == path);
+  CHECK_THAT(e.what(), Catch::Contains(message));
+}
+
+bool is_zero_field(const AnalyticFieldParams& f) {
+  return f.kind == AnalyticFieldKind::linear && f.c0 == 0.0 && f.c1 == 0.0 && f.c2 == 0.0;
+}
+
+}  // namespace
+
+TEST_CASE("pde: kinds, components and reaction", "[io][parser][pde]") {
+  const ProblemSpec plain = parsed("{}");
+  CHECK(plain.pde.kind == PdeKind::poisson);
+  CHECK(plain.pde.components == 1);
+  CHECK(parsed(R"({"pde": {"components": 2}})").pde.components == 2);
+
+  const ProblemSpec rd = parsed(R"({"pde": {"kind": "reaction_diffusion"}})");
+  CHECK(rd.pde.kind == PdeKind::reaction_diffusion);
+  CHECK(rd.pde.reaction == std::complex<double>(0.0, 1.0));
+  CHECK(parsed(R"({"pde": {"kind": "reaction_diffusion", "reaction": 2.5}})").pde.reaction ==
+        std::complex<double>(2.5, 0.0));
+  CHECK(parsed(R"({"pde": {"kind": "reaction_diffusion", "reaction": [1, -2]}})").pde.reaction ==
+        std::complex<double>(1.0, -2.0));
+
+  check_error(R"({"pde": {"kind": "helmholtz"}})", "pde.kind",
+              "expected \"poisson\" or \"reaction_diffusion\", got \"helmholtz\"");
+  check_error(R"({"pde": {"components": 3}})", "pde.components", "expected an integer 1..2, got 3");
+  check_error(R"({"pde": {"kind": "reaction_diffusion", "components": 2}})", "pde.components",
+              "only meaningful for kind poisson");
+  check_error(R"({"pde": {"reaction": 1}})", "pde.reaction", "only meaningful for kind reaction_diffusion");
+  check_error(R"({"pde": {"kind": "reaction_diffusion", "reaction": [1]}})", "pde.reaction",
+              "expected a finite number c or [re, im], got [1]");
+  check_error(R"({"pde": {"kind": "reaction_diffusion", "reaction": "i"}})", "pde.reaction", "expected a finite number");
+}
+
+TEST_CASE("exact: an object, one per scalar part, or null", "[io][parser][pde]") {
+  // One object: part 0, the other parts zero.
+  REQUIRE(parsed("{}").exact.size() == 1);
+  const ProblemSpec two = parsed(R"({"pde": {"components": 2}, "exact": {"kind": "polynomial", "degree": 3}})");
+  REQUIRE(two.exact.size() == 2);
+  CHECK(two.exact[0].kind == AnalyticFieldKind::polynomial);
+  CHECK(two.exact[0].degree == 3);
+  CHECK(is_zero_field(two.exact[1]));
+  const ProblemSpec rd = parsed(R"({"pde": {"kind": "reaction_diffusion"}})");
+  REQUIRE(rd.exact.size() == 2);  // real and imaginary part
+  CHECK(rd.exact[0].kind == AnalyticFieldKind::sin_sinh);
+  CHECK(is_zero_field(rd.exact[1]));
+
+  // A list: one per part, its length checked.
+  const ProblemSpec listed = parsed(R"({"pde": {"kind": "reaction_diffusion"},
+      "exact": [{"kind": "linear", "c0": 1, "c1": 0, "c2": 0}, {"kind": "exponential", "a": 3}]})");
+  CHECK(listed.exact[0].c0 == 1.0);
+  CHECK(listed.exact[1].a == 3.0);
+  check_error(R"({"exact": [{}, {}]})", "exact", "expected 1 object {");
+  check_error(R"({"pde": {"components": 2}, "exact": [{}]})", "exact", "expected 2 objects {\"kind\": ...} (one per component)");
+  check_error(R"({"pde": {"components": 2}, "exact": [{}, {"kind": "sin_sinh", "a": 1}]})", "exact.1.a",
+              "only meaningful for kind exponential");
+  check_error(R"({"pde": {"components": 2}, "exact": [{}, 3]})", "exact.1", "expected an object");
+  check_error(R"({"exact": "sin"})", "exact", "expected an object {\"kind\": ...}, a list of them (one per component) or null");
+
+  // null: no exact solution, so every datum defaults to 0.
+  const ProblemSpec none = parsed(R"({"exact": null, "boundary": [{"part": "left"}, {"part": "right", "kind": "neumann"}]})");
+  CHECK(none.exact.empty());
+  REQUIRE(none.source.size() == 1);
+  CHECK(none.source[0].kind == DataKind::constant);
+  CHECK(none.source[0].value == 0.0);
+  for (const BoundarySpec& b : none.boundary) {
+    REQUIRE(b.value.size() == 1);
+    CHECK(b.value[0].kind == DataKind::constant);
+    CHECK(b.value[0].value == 0.0);
+  }
+  CHECK(parsed(R"({"exact": null})").boundary.at(0).value.at(0).kind == DataKind::constant);
+  check_error(R"({"exact": null, "source": "exact"})", "source", "\"exact\" needs an exact solution");
+}
+
+TEST_CASE("source and boundary values: numbers, expressions, one per component", "[io][parser][pde]") {
+  const ProblemSpec plain = parsed("{}");
+  REQUIRE(plain.source.size() == 1);
+  CHECK(plain.source[0].kind == DataKind::exact);
+  CHECK(plain.boundary.at(0).value.at(0).kind == DataKind::exact);
+
+  const ProblemSpec constant = parsed(R"({"source": 2.5, "boundary": [{"part": "all", "value": -1}]})");
+  CHECK(constant.source[0].kind == DataKind::constant);
+  CHECK(constant.source[0].value == 2.5);
+  CHECK(constant.boundary[0].value[0].value == -1.0);
+
+  const ProblemSpec expression = parsed(R"j({"exact": null, "source": "2*pi^2*sin(pi*x)*sin(pi*y)",
+      "boundary": [{"part": "all", "value": "x*y"}, {"part": "top", "kind": "neumann", "value": "x"}]})j");
+  REQUIRE(expression.source[0].kind == DataKind::expression);
+  CHECK((*expression.source[0].expression)(Vec2(0.5, 0.5)) == Approx(2.0 * std::numbers::pi * std::numbers::pi));
+  CHECK((*expression.boundary[0].value[0].expression)(Vec2(2.0, 3.0)) == 6.0);
+  CHECK(expression.boundary[1].value[0].expression->text() == "x");
+
+  // Two components: one value for both, or one each.
+  const ProblemSpec both = parsed(R"({"pde": {"components": 2}, "source": 1})");
+  REQUIRE(both.source.size() == 2);
+  CHECK(both.source[1].value == 1.0);
+  const ProblemSpec each = parsed(R"({"pde": {"components": 2}, "source": [1, "exact"],
+      "boundary": [{"part": "all", "value": ["y", 0]}]})");
+  CHECK(each.source[0].kind == DataKind::constant);
+  CHECK(each.source[1].kind == DataKind::exact);
+  CHECK(each.boundary[0].value[0].kind == DataKind::expression);
+  CHECK(each.boundary[0].value[1].kind == DataKind::constant);
+  // reaction_diffusion data are real: one each.
+  CHECK(parsed(R"({"pde": {"kind": "reaction_diffusion"}, "source": 1})").source.size() == 1);
+
+  check_error(R"({"pde": {"components": 2}, "source": [1, 2, 3]})", "source", "expected 2 values (one per component)");
+  check_error(R"({"source": true})", "source", "expected a number, an expression of x and y or \"exact\", got true");
+  check_error(R"({"boundary": [{"part": "all", "value": {}}]})", "boundary.0.value", "expected a number");
+}
+
+TEST_CASE("bad expressions are input errors at their path, with muparser's message", "[io][parser][pde]") {
+  const InputError syntax = error_of(R"({"boundary": [{"part": "all"}, {"part": "top", "value": "sin(x"}]})");
+  CHECK(syntax.path() == "boundary.1.value");
+  CHECK_THAT(syntax.what(), Catch::StartsWith("boundary.1.value: cannot parse the expression \"sin(x\": "));
+  CHECK_THAT(syntax.what(), Catch::Contains(" at position "));
+
+  const InputError unknown = error_of(R"({"pde": {"components": 2}, "source": ["x + z", 0]})");
+  CHECK(unknown.path() == "source.0");
+  CHECK_THAT(unknown.what(), Catch::Contains("cannot parse the expression \"x + z\""));
+  CHECK_THAT(unknown.what(), Catch::EndsWith("at position 4"));
+  check_error(R"({"source": ""})", "source", "cannot parse the expression \"\"");
+}
+
+TEST_CASE("all-Neumann boundaries: rejected for Poisson, accepted with a reaction", "[io][parser][pde]") {
+  const std::string neumann = R"("boundary": [{"part": "all", "kind": "neumann"}])";
+  check_error("{" + neumann + "}", "boundary", "make at least one part dirichlet");
+  check_error(R"({"pde": {"components": 2}, )" + neumann + "}", "boundary", "make at least one part dirichlet");
+  CHECK_NOTHROW(parsed(R"({"pde": {"kind": "reaction_diffusion"}, )" + neumann + "}"));
+  CHECK_NOTHROW(parsed(R"({"pde": {"kind": "reaction_diffusion", "reaction": 4}, )" + neumann + "}"));
+  check_error(R"({"pde": {"kind": "reaction_diffusion", "reaction": [0, 0]}, )" + neumann + "}", "boundary",
+              "make at least one part dirichlet");
+}
+
+TEST_CASE("pde, exact, source and boundary values round-trip through to_json", "[io][parser][pde]") {
+  const std::vector<std::string> problems = {
+      "{}",
+      R"j({"exact": null, "source": "2*pi^2*sin(pi*x)*sin(pi*y)", "boundary": [{"part": "all", "value": 0.125}]})j",
+      R"({"pde": {"components": 2}, "exact": {"kind": "polynomial", "degree": 3},
+          "source": [1e-3, "exact"], "boundary": [{"part": "all", "value": ["x^2 - y", "exact"]}]})",
+      R"({"pde": {"kind": "reaction_diffusion", "reaction": [-1.5, 0.25]},
+          "exact": [{"kind": "exponential", "a": 3}, {"kind": "linear", "c0": 0.5}],
+          "boundary": [{"part": "all", "kind": "neumann", "value": "cos(x)*_e"}]})",
+      R"({"domain": {"kind": "polygon", "outer": [[-1, -1], [0, -1], [0, 0], [1, 0], [1, 1], [-1, 1]]},
+          "pde": {"kind": "reaction_diffusion"}, "exact": [{"kind": "linear"}, {"kind": "corner_singular"}]})",
+  };
+  for (const std::string& text : problems) {
+    INFO(text);
+    const ProblemSpec spec = parsed(text);
+    const json once = to_json(spec);
+    for (const char* key : {"pde", "exact", "source", "boundary"}) CHECK(once.contains(key));
+    const ProblemSpec again = parse_problem(json::parse(once.dump()));
+    CHECK(to_json(again) == once);
+    CHECK(again.pde.kind == spec.pde.kind);
+    CHECK(again.pde.components == spec.pde.components);
+    CHECK(again.pde.reaction == spec.pde.reaction);
+    REQUIRE(again.exact.size() == spec.exact.size());
+    for (std::size_t k = 0; k < spec.exact.size(); ++k) {
+      CHECK(again.exact[k].kind == spec.exact[k].kind);
+      CHECK(again.exact[k].c0 == spec.exact[k].c0);
+      CHECK(again.exact[k].a == spec.exact[k].a);
+    }
+    REQUIRE(again.source.size() == spec.source.size());
+    for (std::size_t k = 0; k < spec.source.size(); ++k) {
+      CHECK(again.source[k].kind == spec.source[k].kind);
+      CHECK(again.source[k].value == spec.source[k].value);
+      if (spec.source[k].kind == DataKind::expression)
+        CHECK(again.source[k].expression->text() == spec.source[k].expression->text());
+    }
+    REQUIRE(again.boundary.size() == spec.boundary.size());
+    for (std::size_t b = 0; b < spec.boundary.size(); ++b) REQUIRE(again.boundary[b].value.size() == spec.boundary[b].value.size());
+  }
+  // The echo's forms: the exact field as an object for one part, null for none; the data as
+  // written (expressions by their text).
+  const json echo = to_json(parsed(problems[1]));
+  CHECK(echo["exact"].is_null());
+  CHECK(echo["source"] == "2*pi^2*sin(pi*x)*sin(pi*y)");
+  CHECK(echo["boundary"][0]["value"] == 0.125);
+  CHECK(echo["pde"] == json::parse(R"({"kind": "poisson", "components": 1})"));
+  const json plain = to_json(parsed("{}"));
+  CHECK(plain["exact"].is_object());
+  CHECK(plain["source"] == "exact");
+  CHECK(to_json(parsed(problems[3]))["pde"] == json::parse(R"({"kind": "reaction_diffusion", "reaction": [-1.5, 0.25]})"));
+  // The corner of a corner_singular part grades the integration cells.
+  CHECK(parsed(problems[4]).integration.singular_points.size() == 1);
+}
