@@ -74,14 +74,6 @@ AnalyticFieldParams parse_field(const json& value, const std::string& path, cons
   return e;
 }
 
-/// The zero field: a part that a single "exact" object leaves out.
-AnalyticFieldParams zero_field() {
-  AnalyticFieldParams zero;
-  zero.kind = AnalyticFieldKind::linear;
-  zero.c0 = zero.c1 = zero.c2 = 0.0;
-  return zero;
-}
-
 std::string parts_name(const PdeSpec& pde) {
   return pde.kind == PdeKind::poisson ? "one per component" : "the real and the imaginary part";
 }
