@@ -33,13 +33,6 @@ std::vector<double> dilatation_from_neighbour(const NodeCloud& nodes, double fac
   return r;
 }
 
-bool Supports::contains(Index i, const Vec2& x) const {
-  const Vec2 d = x - nodes.points[static_cast<std::size_t>(i)];
-  const double r = radius[static_cast<std::size_t>(i)];
-  if (shape == SupportShape::circle) return d.squaredNorm() < r * r;
-  return std::abs(d.x()) < r && std::abs(d.y()) < r;
-}
-
 Box Supports::bounding_box(Index i) const {
   const Vec2& c = nodes.points[static_cast<std::size_t>(i)];
   const double r = radius[static_cast<std::size_t>(i)];
@@ -75,6 +68,12 @@ void NeighbourSearch::find(const Vec2& x, std::vector<Index>& out) const {
   for (auto it = tree_->rtree.qbegin(bgi::intersects(p)); it != tree_->rtree.qend(); ++it)
     if (supports_->contains(it->second, x)) out.push_back(it->second);
   std::sort(out.begin(), out.end());
+}
+
+void NeighbourSearch::find(const Vec2& x, std::span<const Index> candidates, std::vector<Index>& out) const {
+  out.clear();
+  for (Index i : candidates)
+    if (supports_->contains(i, x)) out.push_back(i);
 }
 
 void NeighbourSearch::find_intersecting(const Box& box, std::vector<Index>& out) const {

@@ -22,6 +22,7 @@ class FiniteElementHats final : public PartitionOfUnity {
   /// elements belongs to the element of locate(). Outside the closed box: PartitionOfUnityError.
   /// Hessians: zero for P1; for Q1 only ∂xy ≠ 0 inside an element.
   void evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const override;
+  using PartitionOfUnity::evaluate;  // the candidates overload: no cell-wise search here
 
   Index node_count() const override { return nodes_.size(); }
   const Vec2& node(Index i) const override { return nodes_.points[static_cast<std::size_t>(i)]; }

@@ -47,12 +47,9 @@ struct Scratch {
 
 }  // namespace
 
-MovingLeastSquares::MovingLeastSquares(Supports supports, WeightParams weight, int order, MlsTolerances tol)
-    : supports_(std::make_unique<const Supports>(std::move(supports))),
-      search_(*supports_),
-      weight_(weight, supports_->shape),
-      order_(order),
-      tol_(tol) {
+MovingLeastSquares::MovingLeastSquares(Supports supports, WeightParams weight, int order, MlsTolerances tol,
+                                       std::shared_ptr<const DistanceCriterion> criterion)
+    : WeightedPartitionOfUnity(std::move(supports), weight, std::move(criterion)), order_(order), tol_(tol) {
   if (order < 0 || order > 3)
     throw InputError("pu.order", "MLS order must be 0, 1, 2 or 3 in 2D, got " + std::to_string(order));
   if (!(tol.min_rcond >= 0.0 && tol.min_rcond < 1.0))
@@ -62,52 +59,40 @@ MovingLeastSquares::MovingLeastSquares(Supports supports, WeightParams weight, i
 }
 
 std::string MovingLeastSquares::name() const {
-  return "mls(order=" + std::to_string(order_) + ", weight=" + to_string(weight_.params().kind) +
-         ", support=" + (supports_->shape == SupportShape::circle ? "circle" : "rectangle") + ")";
+  return "mls(order=" + std::to_string(order_) + ", " + description() + ")";
 }
 
-void MovingLeastSquares::evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const {
+void MovingLeastSquares::check_neighbour_count(const Vec2& x, Index n) const {
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   const int k = basis_size(order_);
-  search_.find(x, out.nodes);
-  const Index n = out.size();
-  const bool grad = wants(what, Derivatives::gradients), hess = wants(what, Derivatives::hessians);
-  out.values.resize(n);
-  out.gradients.resize(grad ? n : 0, 2);
-  out.hessians.resize(hess ? n : 0, 3);
   if (n < k)
     throw PartitionOfUnityError("MLS: fewer neighbours than the basis size " + std::to_string(k), x, n,
                                 order_, nan, nan);
+}
 
-  // Singular weight: on (or within q^k ≤ ε of) the nearest node, the Kronecker-delta limit.
-  const WeightReference reference = weight_reference(weight_, *supports_, x, out.nodes);
-  if (reference.at_node) {
-    out.set_kronecker_delta(reference.local);
-    return;
-  }
+void MovingLeastSquares::combine_weights(const Vec2& x, Derivatives what, PuEvaluation& out) const {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  const int k = basis_size(order_);
+  const Index n = out.size();
+  const bool grad = wants(what, Derivatives::gradients), hess = wants(what, Derivatives::hessians);
 
+  // The weights arrive in `out`, which is overwritten with φ below: keep them in the scratch.
   thread_local Scratch sc;
   sc.P.resize(k, n);
   sc.Pw.resize(k, n);
-  sc.w.resize(n);
-  sc.dw.resize(grad ? n : 0, 2);
-  sc.d2w.resize(hess ? n : 0, 3);
+  sc.w = out.values;
+  sc.dw = out.gradients;
+  sc.d2w = out.hessians;
 
   // Fries & Matthies 2004, §4.6: basis shifted to the evaluation point and scaled by the mean
   // dilatation, p((x_i − x)/s). Any fixed affine change of basis gives the same φ, so with the
   // centre frozen at x the derivatives follow eqs. 4.2–4.3 with p_,k = e_k / s.
   double s = 0.0;
-  for (Index a = 0; a < n; ++a) s += supports_->radius[static_cast<std::size_t>(out.nodes[static_cast<std::size_t>(a)])];
+  for (Index a = 0; a < n; ++a) s += radius(out.nodes[static_cast<std::size_t>(a)]);
   s /= double(n);
   const double inv_s = 1.0 / s;
   for (Index a = 0; a < n; ++a) {
-    const std::size_t i = static_cast<std::size_t>(out.nodes[static_cast<std::size_t>(a)]);
-    const Vec2 d = x - supports_->nodes.points[i];
-    const NodeWeight w = weight_.evaluate_relative(d, supports_->radius[i], reference.offset, reference.radius,
-                                                   a == reference.local, what);
-    sc.w(a) = w.value;
-    if (grad) sc.dw.row(a) = w.gradient.transpose();
-    if (hess) sc.d2w.row(a) = w.hessian.transpose();
+    const Vec2 d = x - node(out.nodes[static_cast<std::size_t>(a)]);
     monomials(order_, -d.x() * inv_s, -d.y() * inv_s, sc.P.col(a));
   }
 

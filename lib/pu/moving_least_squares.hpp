@@ -1,11 +1,10 @@
 #pragma once
 // Moving least-squares partition of unity of order n = 0..3 in 2D (Fries & Matthies 2004, §4.2.1,
-// §4.6): φ_i(x) = pᵀ(x) M(x)⁻¹ w_i(x) p(x_i), M(x) = Σ_j w_j(x) p(x_j) pᵀ(x_j).
+// §4.6): φ_i(x) = pᵀ(x) M(x)⁻¹ w_i(x) p(x_i), M(x) = Σ_j w_j(x) p(x_j) pᵀ(x_j). Supports,
+// search, weights and the distance criterion: WeightedPartitionOfUnity.
 #include <memory>
 
-#include "geometry/supports.hpp"
-#include "pu/partition_of_unity.hpp"
-#include "pu/weight_function.hpp"
+#include "pu/weighted_partition_of_unity.hpp"
 
 namespace pum {
 
@@ -26,25 +25,23 @@ struct MlsTolerances {
   double max_consistency_residual = 1e-8;
 };
 
-class MovingLeastSquares final : public PartitionOfUnity {
+class MovingLeastSquares final : public WeightedPartitionOfUnity {
  public:
   /// `supports`: N nodes, N radii ρ_i (length), one shape; the PU owns them and builds the rtree.
   /// `weight`: validated (InputError "pu.weight.*"). `order`: n ∈ {0, 1, 2, 3}, basis size
   /// k = (n+1)(n+2)/2 (InputError "pu.order"). `tol`: see MlsTolerances (InputError "pu.mls.*").
-  MovingLeastSquares(Supports supports, WeightParams weight, int order, MlsTolerances tol = {});
+  /// `criterion`: optional support modification (§6.4; circular supports only, InputError
+  /// "pu.support"); modified supports overlap less, so the k × k system may need larger ρ (§6.4.1).
+  ///
+  /// evaluate() throws PartitionOfUnityError (point, neighbour count, order, rcond, residual)
+  /// where fewer than k supports hold x, where D M D is not positive definite or
+  /// rcond < min_rcond, and where the consistency residual exceeds max_consistency_residual.
+  /// Derivatives by the product rule, eqs. 4.2–4.3, with one Cholesky factorisation of D M D.
+  /// With the singular weight, within q^k ≤ ε of a node the Kronecker-delta limit is returned
+  /// (values e_j, zero derivatives).
+  MovingLeastSquares(Supports supports, WeightParams weight, int order, MlsTolerances tol = {},
+                     std::shared_ptr<const DistanceCriterion> criterion = nullptr);
 
-  /// Throws PartitionOfUnityError (point, neighbour count, order, rcond, residual) where fewer
-  /// than k supports hold x, where D M D is not positive definite or rcond < min_rcond, and where
-  /// the consistency residual exceeds max_consistency_residual. Derivatives by the product rule,
-  /// eqs. 4.2–4.3, with one Cholesky factorisation of D M D. With the singular weight, within
-  /// q^k ≤ ε of a node the Kronecker-delta limit is returned (values e_j, zero derivatives).
-  void evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const override;
-
-  Index node_count() const override { return supports_->size(); }
-  const Vec2& node(Index i) const override { return supports_->nodes.points[static_cast<std::size_t>(i)]; }
-  Box support_box(Index i) const override { return supports_->bounding_box(i); }
-  bool is_interpolating() const override { return weight_.params().kind == WeightKind::singular; }
-  Derivatives smoothness() const override { return weight_smoothness(weight_.params()); }
   int consistency_order() const override { return order_; }
   std::string name() const override;
 
@@ -52,14 +49,11 @@ class MovingLeastSquares final : public PartitionOfUnity {
   static int basis_size(int order) { return (order + 1) * (order + 2) / 2; }
   int order() const { return order_; }
   const MlsTolerances& tolerances() const { return tol_; }
-  const Supports& supports() const { return *supports_; }
-  const WeightFunction& weight() const { return weight_; }
-  const NeighbourSearch& search() const { return search_; }
 
  private:
-  std::unique_ptr<const Supports> supports_;  // heap-held: search_ keeps a pointer to it
-  NeighbourSearch search_;
-  WeightFunction weight_;
+  void check_neighbour_count(const Vec2& x, Index n) const override;
+  void combine_weights(const Vec2& x, Derivatives what, PuEvaluation& out) const override;
+
   int order_;
   MlsTolerances tol_;
 };

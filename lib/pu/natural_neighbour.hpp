@@ -70,6 +70,7 @@ class NaturalNeighbour final : public PartitionOfUnity {
   /// out: nodes ascending, values (n), gradients (n×2, 1/length). See the file comment for
   /// nodes, hull and outside.
   void evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const override;
+  using PartitionOfUnity::evaluate;  // the candidates overload: no cell-wise search here
 
   Index node_count() const override { return nodes_.size(); }
   const Vec2& node(Index i) const override { return nodes_.points[static_cast<size_t>(i)]; }

@@ -3,6 +3,7 @@
 // evaluate at a point x, get the nodes whose functions are non-zero there, their values and,
 // on request, gradients and Hessians. Everything above (spaces, assembly, enrichment) sees
 // only this interface, so any PU combines with any local basis.
+#include <span>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,22 @@ class PartitionOfUnity {
   /// cannot be formed at x (too few neighbours, singular moment matrix, outside the mesh).
   /// Thread-safe: const and without shared scratch.
   virtual void evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const = 0;
+
+  /// Cell-wise neighbour search: one tree query per integration cell, then a cheap filter per
+  /// point. Candidate nodes for every point of `box`: ascending, a superset of the nodes whose
+  /// functions are non-zero anywhere in the box. Empty: this PU has no cell-wise search
+  /// (evaluate searches per point), or no support reaches the box; the per-point evaluate is
+  /// right in both cases.
+  virtual void candidates(const Box& /*box*/, std::vector<Index>& out) const { out.clear(); }
+  /// evaluate(x, what, out) with the neighbour search restricted to `candidates` (from
+  /// candidates() of a box that contains x). Same nodes in the same order and the same numbers
+  /// as evaluate(x, what, out). A point outside that box is the caller's error and is not
+  /// detected: the result is then the PU of the candidates only (nodes may be missing).
+  /// The default ignores `candidates` and calls evaluate(x, what, out). Thread-safe alike.
+  virtual void evaluate(const Vec2& x, Derivatives what, PuEvaluation& out,
+                        std::span<const Index> /*candidates*/) const {
+    evaluate(x, what, out);
+  }
 
   virtual Index node_count() const = 0;
   virtual const Vec2& node(Index i) const = 0;

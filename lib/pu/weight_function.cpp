@@ -44,6 +44,29 @@ Gaussian gaussian(double q, double c, int k) {
   return {g, soq, d2g};
 }
 
+// The reference node's weight times c: c · (q^{−k} − 1) = 1 − q^k (evaluate_relative).
+NodeWeight reference_weight(const NodeWeight& c) {
+  NodeWeight w;
+  w.value = 1.0 - c.value;
+  w.gradient = -c.gradient;
+  w.hessian = -c.hessian;
+  return w;
+}
+
+// c · g with the product rule (evaluate_relative for the other nodes).
+NodeWeight scaled_weight(const NodeWeight& c, const NodeWeight& g, Derivatives what) {
+  NodeWeight w;
+  w.value = c.value * g.value;
+  if (!wants(what, Derivatives::gradients)) return w;
+  w.gradient = c.value * g.gradient + g.value * c.gradient;
+  if (!wants(what, Derivatives::hessians)) return w;
+  w.hessian = c.value * g.hessian + g.value * c.hessian +
+              Eigen::Vector3d(2.0 * c.gradient.x() * g.gradient.x(),
+                              c.gradient.x() * g.gradient.y() + c.gradient.y() * g.gradient.x(),
+                              2.0 * c.gradient.y() * g.gradient.y());
+  return w;
+}
+
 }  // namespace
 
 void validate(const WeightParams& p) {
@@ -239,24 +262,43 @@ NodeWeight WeightFunction::evaluate_relative(const Vec2& offset, double radius, 
     const Vec2 n = reference_offset / r;
     c.hessian = Eigen::Vector3d(soq + a * n.x() * n.x(), a * n.x() * n.y(), soq + a * n.y() * n.y());
   }
-  if (is_reference) {  // c · (q^{−k} − 1) = 1 − q^k
-    NodeWeight w;
-    w.value = 1.0 - c.value;
-    w.gradient = -c.gradient;
-    w.hessian = -c.hessian;
-    return w;
+  if (is_reference) return reference_weight(c);
+  return scaled_weight(c, evaluate(offset, radius, what), what);
+}
+
+bool WeightFunction::is_at_node(double q) const {
+  return params_.kind == WeightKind::singular && ipow(q, params_.k) <= std::numeric_limits<double>::epsilon();
+}
+
+NodeWeight WeightFunction::evaluate(const WeightArgument& q, Derivatives what) const {
+  NodeWeight out;
+  if (!(q.value < 1.0)) return out;
+  const WeightValue v = evaluate_weight(params_, q.value);
+  out.value = v.w;
+  if (!wants(what, Derivatives::gradients)) return out;
+  out.gradient = v.dw * q.gradient;
+  if (!wants(what, Derivatives::hessians)) return out;
+  const Vec2& g = q.gradient;
+  out.hessian = v.d2w * Eigen::Vector3d(g.x() * g.x(), g.x() * g.y(), g.y() * g.y()) + v.dw * q.hessian;
+  return out;
+}
+
+NodeWeight WeightFunction::evaluate_relative(const WeightArgument& q, const WeightArgument& reference_q,
+                                             bool is_reference, Derivatives what) const {
+  if (params_.kind != WeightKind::singular) return evaluate(q, what);
+  // c = q_m^k by the chain rule: ∇c = k q_m^{k−1} ∇q_m, ∇²c = k(k−1) q_m^{k−2} ∇q_m ∇q_mᵀ + k q_m^{k−1} ∇²q_m.
+  const int k = params_.k;
+  const double qm = reference_q.value;
+  NodeWeight c;
+  c.value = ipow(qm, k);
+  if (wants(what, Derivatives::gradients)) {
+    const double d1 = k * ipow(qm, k - 1), d2 = k >= 2 ? k * (k - 1) * ipow(qm, k - 2) : 0.0;
+    const Vec2& g = reference_q.gradient;
+    c.gradient = d1 * g;
+    c.hessian = d2 * Eigen::Vector3d(g.x() * g.x(), g.x() * g.y(), g.y() * g.y()) + d1 * reference_q.hessian;
   }
-  const NodeWeight g = evaluate(offset, radius, what);
-  NodeWeight w;
-  w.value = c.value * g.value;
-  if (!wants(what, Derivatives::gradients)) return w;
-  w.gradient = c.value * g.gradient + g.value * c.gradient;
-  if (!wants(what, Derivatives::hessians)) return w;
-  w.hessian = c.value * g.hessian + g.value * c.hessian +
-              Eigen::Vector3d(2.0 * c.gradient.x() * g.gradient.x(),
-                              c.gradient.x() * g.gradient.y() + c.gradient.y() * g.gradient.x(),
-                              2.0 * c.gradient.y() * g.gradient.y());
-  return w;
+  if (is_reference) return reference_weight(c);
+  return scaled_weight(c, evaluate(q, what), what);
 }
 
 WeightReference weight_reference(const WeightFunction& weight, const Supports& supports, const Vec2& x,

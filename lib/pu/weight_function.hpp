@@ -63,6 +63,15 @@ struct NodeWeight {
   Eigen::Vector3d hessian = Eigen::Vector3d::Zero();
 };
 
+/// A supplied argument of the weight, q_i(x) = d_i(x)/ρ_i, with its gradient and Hessian in x
+/// (dimensionless, 1/length, 1/length²; Hessian as (∂xx, ∂xy, ∂yy)). A support-modification
+/// criterion (pu/distance_criterion.hpp) provides d_i in place of |x − x_i|.
+struct WeightArgument {
+  double value = 0.0;
+  Vec2 gradient = Vec2::Zero();
+  Eigen::Vector3d hessian = Eigen::Vector3d::Zero();
+};
+
 /// The 2D weight of one node on its support (Fries & Matthies 2004, §4.5):
 ///   circle:    w_i(x) = w(|x − x_i| / ρ_i),
 ///   rectangle: w_i(x) = w(|x − x_i|_x / ρ_i) · w(|x − x_i|_y / ρ_i)  (tensor product).
@@ -93,6 +102,18 @@ class WeightFunction {
   /// `is_reference`: this node is m.
   NodeWeight evaluate_relative(const Vec2& offset, double radius, const Vec2& reference_offset,
                                double reference_radius, bool is_reference, Derivatives what) const;
+
+  /// w(q(x)) for a supplied argument q (circle semantics: zero for q ≥ 1), by the chain rule
+  /// ∇w = w'(q) ∇q, ∇²w = w''(q) ∇q ∇qᵀ + w'(q) ∇²q. With q = |x − x_i|/ρ_i this is
+  /// evaluate(offset, radius, what) up to rounding (∇²q is singular at the node, so the supplied
+  /// form is for modified distances; the offset form stays the fast path).
+  NodeWeight evaluate(const WeightArgument& q, Derivatives what) const;
+  /// evaluate_relative for supplied arguments: the common factor is c = q_m^k of the reference
+  /// argument (singular weight only; every other kind returns evaluate(q, what)).
+  NodeWeight evaluate_relative(const WeightArgument& q, const WeightArgument& reference_q, bool is_reference,
+                               Derivatives what) const;
+  /// is_at_node for a supplied q = d_i/ρ_i: q^k ≤ ε for the singular weight, else false.
+  bool is_at_node(double q) const;
 
   const WeightParams& params() const { return params_; }
   SupportShape shape() const { return shape_; }
