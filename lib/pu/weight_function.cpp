@@ -301,6 +301,17 @@ NodeWeight WeightFunction::evaluate_relative(const WeightArgument& q, const Weig
   return scaled_weight(c, evaluate(q, what), what);
 }
 
+WeightArgument euclidean_argument(const Vec2& offset, double radius, Derivatives what) {
+  WeightArgument q;
+  const double r = offset.norm(), inv_r = 1.0 / radius;
+  q.value = r * inv_r;
+  if (!wants(what, Derivatives::gradients) || r == 0.0) return q;
+  const Vec2 n = offset / r;
+  q.gradient = n * inv_r;
+  q.hessian = Eigen::Vector3d(1.0 - n.x() * n.x(), -n.x() * n.y(), 1.0 - n.y() * n.y()) * (inv_r / r);
+  return q;
+}
+
 WeightReference weight_reference(const WeightFunction& weight, const Supports& supports, const Vec2& x,
                                  const std::vector<Index>& nodes) {
   WeightReference ref;

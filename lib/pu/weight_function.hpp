@@ -72,6 +72,11 @@ struct WeightArgument {
   Eigen::Vector3d hessian = Eigen::Vector3d::Zero();
 };
 
+/// The Euclidean argument q = |offset|/ρ with ∇q = n/ρ and ∇²q = (I − n nᵀ)/(ρ |offset|),
+/// n = offset/|offset| (`offset` = x − x_i, `radius` = ρ_i); zero derivatives at offset 0, where
+/// ∇²q does not exist. For building modified distances (DistanceCriterion) from s_0 = |x − x_i|.
+WeightArgument euclidean_argument(const Vec2& offset, double radius, Derivatives what);
+
 /// The 2D weight of one node on its support (Fries & Matthies 2004, §4.5):
 ///   circle:    w_i(x) = w(|x − x_i| / ρ_i),
 ///   rectangle: w_i(x) = w(|x − x_i|_x / ρ_i) · w(|x − x_i|_y / ρ_i)  (tensor product).

@@ -41,20 +41,35 @@ void WeightedPartitionOfUnity::evaluate(const Vec2& x, Derivatives what, PuEvalu
 void WeightedPartitionOfUnity::evaluate_neighbours(const Vec2& x, Derivatives what, PuEvaluation& out) const {
   const bool grad = wants(what, Derivatives::gradients), hess = wants(what, Derivatives::hessians);
 
-  // Fries & Matthies 2004, §6.4: the criterion replaces d_i = |x − x_i|; q_i = d_i/ρ_i and its
-  // derivatives are kept per surviving neighbour, invisible nodes and q_i ≥ 1 are dropped.
-  thread_local std::vector<WeightArgument> args;
+  // Fries & Matthies 2004, §6.4: the criterion replaces d_i = |x − x_i| or hides node i. Kept per
+  // surviving neighbour: q_i = d_i/ρ_i with its derivatives for the modified distances, and for
+  // every node with the singular weight, whose common factor c = q_m^k needs them in one form.
+  struct Argument {
+    WeightArgument q;
+    bool euclidean = true;
+  };
+  thread_local std::vector<Argument> args;
+  const bool singular = weight_.params().kind == WeightKind::singular;
+  bool any_modified = false;  // false: the plain path below, bit for bit
   if (criterion_) {
     args.clear();
     std::size_t kept = 0;
     for (const Index i : out.nodes) {
       NodeDistance d;
-      if (!criterion_->distance(i, node(i), x, what, d)) continue;
-      const double inv_r = 1.0 / radius(i);
-      const WeightArgument q{d.value * inv_r, d.gradient * inv_r, d.hessian * inv_r};
-      if (!(q.value < 1.0)) continue;
+      const DistanceStatus status = criterion_->distance(i, node(i), x, what, d);
+      if (status == DistanceStatus::invisible) continue;
+      Argument arg;
+      if (status == DistanceStatus::modified) {
+        const double inv_r = 1.0 / radius(i);
+        arg.q = WeightArgument{d.value * inv_r, d.gradient * inv_r, d.hessian * inv_r};
+        arg.euclidean = false;
+        if (!(arg.q.value < 1.0)) continue;
+        any_modified = true;
+      } else if (singular) {
+        arg.q = euclidean_argument(x - node(i), radius(i), what);
+      }
       out.nodes[kept++] = i;
-      args.push_back(q);
+      args.push_back(arg);
     }
     out.nodes.resize(kept);
   }
@@ -68,12 +83,12 @@ void WeightedPartitionOfUnity::evaluate_neighbours(const Vec2& x, Derivatives wh
   // Singular weight: on (or within q^k ≤ ε of) the nearest node, the Kronecker-delta limit.
   // Every other kind: the first neighbour, unused.
   WeightReference reference;
-  if (criterion_) {
-    if (weight_.params().kind == WeightKind::singular)
+  if (any_modified) {
+    if (singular)
       for (Index a = 1; a < n; ++a)
-        if (args[static_cast<std::size_t>(a)].value < args[static_cast<std::size_t>(reference.local)].value)
+        if (args[static_cast<std::size_t>(a)].q.value < args[static_cast<std::size_t>(reference.local)].q.value)
           reference.local = a;
-    reference.at_node = weight_.is_at_node(args[static_cast<std::size_t>(reference.local)].value);
+    reference.at_node = singular && weight_.is_at_node(args[static_cast<std::size_t>(reference.local)].q.value);
   } else {
     reference = weight_reference(weight_, *supports_, x, out.nodes);
   }
@@ -84,12 +99,15 @@ void WeightedPartitionOfUnity::evaluate_neighbours(const Vec2& x, Derivatives wh
 
   for (Index a = 0; a < n; ++a) {
     const Index i = out.nodes[static_cast<std::size_t>(a)];
+    // The offset form for the Euclidean distances (exact at x = x_i), unless the singular
+    // weight's common factor comes from a modified distance.
+    const bool offset_form = !any_modified || (!singular && args[static_cast<std::size_t>(a)].euclidean);
     const NodeWeight w =
-        criterion_ ? weight_.evaluate_relative(args[static_cast<std::size_t>(a)],
-                                               args[static_cast<std::size_t>(reference.local)],
-                                               a == reference.local, what)
-                   : weight_.evaluate_relative(x - node(i), radius(i), reference.offset, reference.radius,
-                                               a == reference.local, what);
+        offset_form ? weight_.evaluate_relative(x - node(i), radius(i), reference.offset, reference.radius,
+                                                a == reference.local, what)
+                    : weight_.evaluate_relative(args[static_cast<std::size_t>(a)].q,
+                                                args[static_cast<std::size_t>(reference.local)].q,
+                                                a == reference.local, what);
     out.values(a) = w.value;
     if (grad) out.gradients.row(a) = w.gradient.transpose();
     if (hess) out.hessians.row(a) = w.hessian.transpose();

@@ -29,6 +29,16 @@ ApproximationSpace::ApproximationSpace(std::shared_ptr<const PartitionOfUnity> p
 
 void ApproximationSpace::evaluate(const Vec2& x, Derivatives what, ShapeEvaluation& out) const {
   pu_->evaluate(x, what, out.pu);
+  multiply_bases(x, what, out);
+}
+
+void ApproximationSpace::evaluate(const Vec2& x, Derivatives what, ShapeEvaluation& out,
+                                  std::span<const Index> candidates) const {
+  pu_->evaluate(x, what, out.pu, candidates);
+  multiply_bases(x, what, out);
+}
+
+void ApproximationSpace::multiply_bases(const Vec2& x, Derivatives what, ShapeEvaluation& out) const {
   const PuEvaluation& p = out.pu;
   if (plain_) {  // ψ_i = φ_i: no copies of the basis {1}
     out.dofs.assign(p.nodes.begin(), p.nodes.end());

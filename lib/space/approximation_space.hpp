@@ -3,6 +3,7 @@
 //   u_h(x) = Σ_i φ_i(x) Σ_k L_ik(x) c_ik      (Fries & Matthies 2004, §5.7, eq. for PUM),
 // with the global DOF numbering (node-major: node i's k functions are consecutive).
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "enrichment/local_basis.hpp"
@@ -45,12 +46,18 @@ class ApproximationSpace {
   /// Evaluates every shape function that is non-zero at x (product rule on φ_i L_ik).
   /// Throws what the PU throws (PartitionOfUnityError).
   void evaluate(const Vec2& x, Derivatives what, ShapeEvaluation& out) const;
+  /// The same with the PU's cell-wise neighbour search: `candidates` from pu().candidates(box)
+  /// of a box that holds x (PartitionOfUnity::evaluate with candidates: same DOFs, same numbers).
+  void evaluate(const Vec2& x, Derivatives what, ShapeEvaluation& out, std::span<const Index> candidates) const;
 
   /// u_h(x), ∇u_h(x) for a coefficient vector c (dof_count()).
   double value(const Eigen::VectorXd& c, const ShapeEvaluation& s) const;
   Vec2 gradient(const Eigen::VectorXd& c, const ShapeEvaluation& s) const;
 
  private:
+  // ψ_ik = φ_i L_ik from the PU evaluation already in out.pu.
+  void multiply_bases(const Vec2& x, Derivatives what, ShapeEvaluation& out) const;
+
   std::shared_ptr<const PartitionOfUnity> pu_;
   std::vector<std::shared_ptr<const LocalBasis>> bases_;
   std::vector<Index> offsets_;

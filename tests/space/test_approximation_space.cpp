@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "pu/moving_least_squares.hpp"
 #include "space/approximation_space.hpp"
 
 using namespace pum;
@@ -107,4 +108,30 @@ TEST_CASE("enriched space: product rule against exact values and finite differen
   }
   const Eigen::Vector4d c(0.3, -1.0, 2.0, 0.5);
   CHECK(space.value(c, s) == Approx(s.values.dot(c)).epsilon(1e-15));
+}
+
+TEST_CASE("the cell-wise evaluate gives the per-point shape functions bit for bit", "[space][cells]") {
+  Supports supports{perturbed_grid(Box{}, 11, 11, 0.3, 5), {}, SupportShape::circle};
+  supports.radius = dilatation_from_spacing(supports.nodes, 2.5, 0.1);
+  const auto pu = std::make_shared<const MovingLeastSquares>(std::move(supports), WeightParams{}, 1);
+  std::vector<std::shared_ptr<const LocalBasis>> bases(static_cast<std::size_t>(pu->node_count()));
+  for (std::size_t i = 0; i < bases.size(); i += 3) bases[i] = std::make_shared<TestBasis>();
+  const bool enriched = GENERATE(false, true);
+  const ApproximationSpace space = enriched ? ApproximationSpace(pu, bases) : ApproximationSpace(pu);
+  std::vector<Index> candidates;
+  ShapeEvaluation a, b;
+  for (int cell = 0; cell < 25; ++cell) {
+    const Box box{Vec2(0.2 * (cell % 5), 0.2 * (cell / 5)), Vec2(0.2 * (cell % 5 + 1), 0.2 * (cell / 5 + 1))};
+    space.pu().candidates(box, candidates);
+    REQUIRE(!candidates.empty());
+    for (int p = 0; p < 16; ++p) {
+      const Vec2 x = box.lo + Vec2(box.width() * ((p % 4) + 0.5) / 4, box.height() * ((p / 4) + 0.5) / 4);
+      space.evaluate(x, Derivatives::hessians, a);
+      space.evaluate(x, Derivatives::hessians, b, candidates);
+      REQUIRE(a.dofs == b.dofs);
+      CHECK(a.values == b.values);
+      CHECK(a.gradients == b.gradients);
+      CHECK(a.hessians == b.hessians);
+    }
+  }
 }
