@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <thread>
 
 #include "core/errors.hpp"
 #include "pu/fe_hats.hpp"
@@ -418,4 +419,26 @@ TEST_CASE("distance hook: circular supports only", "[pu][weighted][distance]") {
     CHECK(e.path() == "pu.support");
   }
   CHECK_THROWS_AS(MovingLeastSquares(s, cubic, 1, MlsTolerances{}, hook), InputError);
+}
+
+TEST_CASE("cell-wise and hooked evaluation are thread-safe", "[pu][weighted][cells][distance]") {
+  const auto pu = make_pu(2, singular, SupportShape::circle, 3.0, std::make_shared<WallDistance>());
+  std::vector<Index> candidates;
+  const Box box{Vec2(0.4, 0.55), Vec2(0.6, 0.75)};  // across the wall
+  pu->candidates(box, candidates);
+  const auto points = random_points(2000, 25, box);
+  auto run = [&](std::vector<double>& sums) {
+    PuEvaluation ev;
+    for (const Vec2& x : points) {
+      pu->evaluate(x, Derivatives::hessians, ev, candidates);
+      sums.push_back(ev.values.dot(ev.values) + ev.gradients.squaredNorm() + ev.hessians.squaredNorm());
+    }
+  };
+  std::vector<double> serial, par1, par2;
+  run(serial);
+  std::thread t1([&] { run(par1); }), t2([&] { run(par2); });
+  t1.join();
+  t2.join();
+  CHECK(par1 == serial);
+  CHECK(par2 == serial);
 }
