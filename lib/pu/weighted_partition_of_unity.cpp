@@ -79,6 +79,7 @@ void WeightedPartitionOfUnity::evaluate_neighbours(const Vec2& x, Derivatives wh
   out.gradients.resize(grad ? n : 0, 2);
   out.hessians.resize(hess ? n : 0, 3);
   check_neighbour_count(x, n);
+  if (n == 0) return;  // accepted by the derived PU (Shepard and MLS throw): nothing to weigh
 
   // Singular weight: on (or within q^k ≤ ε of) the nearest node, the Kronecker-delta limit.
   // Every other kind: the first neighbour, unused.
