@@ -43,16 +43,19 @@ class PartitionOfUnity {
   /// Thread-safe: const and without shared scratch.
   virtual void evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const = 0;
 
-  /// Candidate nodes for every point of `box`: ascending, a superset of the nodes whose functions are
-  /// non-zero anywhere in the box. Empty: this PU has no cell-wise search (evaluate searches per point).
-  virtual void candidates(const Box& box, std::vector<Index>& out) const {
-    (void)box;
-    out.clear();
-  }
-  /// evaluate(x, what, out) with the neighbour search restricted to `candidates` (from candidates() of a box
-  /// that contains x). Same nodes in the same order and the same numbers as evaluate(x, what, out).
-  virtual void evaluate(const Vec2& x, Derivatives what, PuEvaluation& out, std::span<const Index> candidates) const {
-    (void)candidates;
+  /// Cell-wise neighbour search: one tree query per integration cell, then a cheap filter per
+  /// point. Candidate nodes for every point of `box`: ascending, a superset of the nodes whose
+  /// functions are non-zero anywhere in the box. Empty: this PU has no cell-wise search
+  /// (evaluate searches per point), or no support reaches the box; the per-point evaluate is
+  /// right in both cases.
+  virtual void candidates(const Box& /*box*/, std::vector<Index>& out) const { out.clear(); }
+  /// evaluate(x, what, out) with the neighbour search restricted to `candidates` (from
+  /// candidates() of a box that contains x). Same nodes in the same order and the same numbers
+  /// as evaluate(x, what, out). A point outside that box is the caller's error and is not
+  /// detected: the result is then the PU of the candidates only (nodes may be missing).
+  /// The default ignores `candidates` and calls evaluate(x, what, out). Thread-safe alike.
+  virtual void evaluate(const Vec2& x, Derivatives what, PuEvaluation& out,
+                        std::span<const Index> /*candidates*/) const {
     evaluate(x, what, out);
   }
 

@@ -46,8 +46,8 @@ class ApproximationSpace {
   /// Evaluates every shape function that is non-zero at x (product rule on φ_i L_ik).
   /// Throws what the PU throws (PartitionOfUnityError).
   void evaluate(const Vec2& x, Derivatives what, ShapeEvaluation& out) const;
-  /// The same with the PU's neighbour search restricted to `candidates` (PartitionOfUnity::candidates
-  /// of a box containing x): the assembly loop's one query per cell.
+  /// The same with the PU's cell-wise neighbour search: `candidates` from pu().candidates(box)
+  /// of a box that holds x (PartitionOfUnity::evaluate with candidates: same DOFs, same numbers).
   void evaluate(const Vec2& x, Derivatives what, ShapeEvaluation& out, std::span<const Index> candidates) const;
 
   /// u_h(x), ∇u_h(x) for a coefficient vector c (dof_count()).
@@ -55,6 +55,7 @@ class ApproximationSpace {
   Vec2 gradient(const Eigen::VectorXd& c, const ShapeEvaluation& s) const;
 
  private:
+  // ψ_ik = φ_i L_ik from the PU evaluation already in out.pu.
   void multiply_bases(const Vec2& x, Derivatives what, ShapeEvaluation& out) const;
 
   std::shared_ptr<const PartitionOfUnity> pu_;
