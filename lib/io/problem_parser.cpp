@@ -915,7 +915,7 @@ json to_json(const ProblemSpec& spec) {
   j["pde"] = {{"kind", name_in(pde_kinds, spec.pde.kind)}};
 
   json& exact = j["exact"];
-  const AnalyticFieldParams& field = field.front();
+  const AnalyticFieldParams& field = spec.exact.front();
   exact["kind"] = name_in(field_kinds, field.kind);
   switch (field.kind) {
     case AnalyticFieldKind::polynomial: exact["degree"] = field.degree; break;
