@@ -1,6 +1,8 @@
 #pragma once
-// Which nodes get which extrinsic functions, as typed data (what io makes of a problem file's
-// "enrichment" section), and the per-node local bases ApproximationSpace takes.
+// Which nodes get which extrinsic functions, and the per-node local bases ApproximationSpace
+// takes. An entry is a kind's functions (enrichment_functions.hpp: the contract, and how to add a
+// kind) on a set of nodes; the kinds are polynomial_enrichment.hpp, harmonic_enrichment.hpp and
+// corner_singular_enrichment.hpp.
 //
 // The two approximation forms of the overview (Fries & Matthies 2004):
 //  * PUM (§5.7):      u_h = Σ_i φ_i p_iᵀ v_i. The local basis p_i is the whole polynomial (or
@@ -15,48 +17,36 @@
 // without a constant of their own, after the polynomial part. A node never enriched keeps the
 // plain PU function (basis {1}).
 #include <memory>
-#include <numbers>
 #include <vector>
 
+#include "enrichment/enrichment_functions.hpp"
 #include "enrichment/local_basis.hpp"
-#include "enrichment/polynomial_basis.hpp"
 
 namespace pum {
 
-enum class ApproximationForm { pum, hp_cloud };
-
-enum class EnrichmentKind {
-  polynomial,       ///< PolynomialBasis of `degree` and `family`
-  harmonic,         ///< HarmonicBasis of `degree`
-  corner_singular,  ///< r^λ sin(λθ) about `corner` (CornerSingularBasis, without constant)
-};
-
-/// One enrichment: a kind of functions on a set of nodes.
+/// One enrichment: a kind's functions on a set of nodes.
 struct Enrichment {
-  EnrichmentKind kind = EnrichmentKind::polynomial;
-  int degree = 2;                                        ///< polynomial, harmonic: 1..10
-  PolynomialFamily family = PolynomialFamily::legendre;  ///< polynomial
-  Vec2 corner{0.0, 0.0};                                 ///< corner_singular (length units)
-  double theta0 = 0.0;                                   ///< corner_singular: first edge direction (rad)
-  double interior_angle = 1.5 * std::numbers::pi;        ///< corner_singular: ω in (0, 2π]
+  std::shared_ptr<const EnrichmentFunctions> functions;  ///< never null in a plan
   std::vector<Index> nodes;                              ///< the enriched nodes, each in 0..node_count−1
 };
 
 /// The per-node bases of `enrichments` (node_count entries; nullptr = the plain PU function).
-/// A node holds at most one enrichment of each kind: a later one of the same kind replaces an
-/// earlier one on its nodes, so "degree 2 everywhere, then degree 5 near the corner" gives p
-/// varying per node. The parts of a node are ordered polynomial, harmonic, corner_singular, and
-/// every node's first function is its PU function times a constant (the dependency detector
-/// relies on this to keep PU functions before enrichment functions). Nodes with the same parts
-/// share one basis object. `pu_order` k is the consistency order of the PU (hp_cloud form).
-/// InputError "enrichment.<k>.where" for a node index out of range, "enrichment.<k>.degree" for a
-/// degree outside 1..10.
+/// A node holds at most one enrichment of each kind (EnrichmentFunctions::kind()): a later one of
+/// the same kind replaces an earlier one on its nodes, so "degree 2 everywhere, then degree 5 near
+/// the corner" gives p varying per node. The parts of a node are ordered by the kinds'
+/// basis_place() (polynomial, harmonic, corner_singular), and every node's first function is its
+/// PU function times a constant (the dependency detector relies on this to keep PU functions
+/// before enrichment functions): the hp-cloud form puts {1} first, the PUM form lets the first
+/// part hold it and puts {1} first when it does not. Nodes with the same entries share one basis
+/// object. `pu_order` k is the consistency order of the PU (BasisContext). EnrichmentError
+/// "nodes" (value: the index, entry: the enrichment's index) for a node outside 0..node_count−1;
+/// std::invalid_argument for null functions or a kind breaking the constant rule.
 std::vector<std::shared_ptr<const LocalBasis>> build_node_bases(Index node_count,
                                                                 const std::vector<Enrichment>& enrichments,
                                                                 ApproximationForm form, int pu_order);
 
-/// The largest polynomial or harmonic degree any node carries after replacement (0: none), which
-/// sizes the integration rule and the Nitsche parameter.
+/// The largest EnrichmentFunctions::polynomial_degree() any node carries after replacement (0:
+/// none), which sizes the Nitsche parameter. EnrichmentError as build_node_bases.
 int max_enrichment_degree(Index node_count, const std::vector<Enrichment>& enrichments);
 
 }  // namespace pum

@@ -90,7 +90,7 @@ void PolynomialBasis::evaluate(const Vec2& x, const Vec2& centre, double scale, 
 
 std::string PolynomialBasis::name() const {
   return "polynomial(degree=" + std::to_string(degree_) +
-         ", family=" + (family_ == PolynomialFamily::monomial ? "monomial" : "legendre") +
+         ", family=" + std::string(family_name(family_)) +
          (lowest_ <= 1 ? std::string(", constant=") + (lowest_ == 0 ? "true" : "false")
                        : ", lowest=" + std::to_string(lowest_)) +
          ")";

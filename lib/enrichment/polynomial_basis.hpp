@@ -17,6 +17,7 @@
 // both families span all polynomials of degree ≤ p; without it they span different complements of
 // {1} (monomials vanish at the node, P_2(ξ) = (3ξ² − 1)/2 does not), so only the full bases agree.
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -28,6 +29,11 @@ enum class PolynomialFamily {
   monomial,  ///< ξ^a η^b
   legendre,  ///< P_a(ξ) P_b(η), Legendre polynomials on [−1, 1]: same span, better conditioned Gram matrices
 };
+
+/// "monomial" or "legendre": the family's name in basis names and problem files.
+constexpr std::string_view family_name(PolynomialFamily family) {
+  return family == PolynomialFamily::monomial ? "monomial" : "legendre";
+}
 
 class PolynomialBasis final : public LocalBasis {
  public:

@@ -8,8 +8,13 @@
 #include <numbers>
 #include <optional>
 #include <sstream>
+#include <type_traits>
+#include <variant>
 
 #include "core/errors.hpp"
+#include "enrichment/corner_singular_enrichment.hpp"
+#include "enrichment/harmonic_enrichment.hpp"
+#include "enrichment/polynomial_enrichment.hpp"
 #include "io/json_path.hpp"
 
 namespace pum {
@@ -53,11 +58,6 @@ constexpr Named<FeElement> fe_elements[] = {{"p1_triangle", FeElement::p1_triang
                                             {"q1_quadrilateral", FeElement::q1_quadrilateral}};
 constexpr Named<ApproximationForm> approximation_forms[] = {{"pum", ApproximationForm::pum},
                                                             {"hp_cloud", ApproximationForm::hp_cloud}};
-constexpr Named<EnrichmentKind> enrichment_kinds[] = {{"polynomial", EnrichmentKind::polynomial},
-                                                      {"harmonic", EnrichmentKind::harmonic},
-                                                      {"corner_singular", EnrichmentKind::corner_singular}};
-constexpr Named<PolynomialFamily> polynomial_families[] = {{"legendre", PolynomialFamily::legendre},
-                                                           {"monomial", PolynomialFamily::monomial}};
 constexpr Named<NodeRegionKind> region_kinds[] = {{"all", NodeRegionKind::all},
                                                   {"circle", NodeRegionKind::circle},
                                                   {"box", NodeRegionKind::box},
@@ -601,26 +601,111 @@ NodeRegionSpec parse_region(const json& value, const std::string& path, const Do
   return r;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Enrichment kinds: one entry per kind in `enrichment_kinds`, its JSON name, its keys and a
+// function reading them into the kind's object (lib/enrichment/enrichment_functions.hpp). The
+// kind's constructor checks the ranges (EnrichmentError naming the parameter); the entry's path
+// is added here. to_json writes any kind from EnrichmentFunctions::describe().
+
+constexpr Named<PolynomialFamily> polynomial_families[] = {
+    {family_name(PolynomialFamily::legendre), PolynomialFamily::legendre},
+    {family_name(PolynomialFamily::monomial), PolynomialFamily::monomial}};
+
+/// An integer parameter whose range the kind checks.
+int read_kind_integer(const json& value, const std::string& path) {
+  try {
+    return read_int(value, path, std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+  } catch (const InputError&) {
+    throw InputError(path, "expected an integer" + got(value));
+  }
+}
+
+std::shared_ptr<const EnrichmentFunctions> parse_polynomial_enrichment(const Section& s, const Domain&) {
+  int degree = PolynomialEnrichment::default_degree;
+  PolynomialFamily family = PolynomialEnrichment::default_family;
+  if (const json* v = s.get("degree")) degree = read_kind_integer(*v, s.path("degree"));
+  if (const json* v = s.get("family")) family = read_enum(*v, s.path("family"), polynomial_families);
+  return std::make_shared<PolynomialEnrichment>(degree, family);
+}
+
+std::shared_ptr<const EnrichmentFunctions> parse_harmonic_enrichment(const Section& s, const Domain&) {
+  int degree = HarmonicEnrichment::default_degree;
+  if (const json* v = s.get("degree")) degree = read_kind_integer(*v, s.path("degree"));
+  return std::make_shared<HarmonicEnrichment>(degree);
+}
+
+std::shared_ptr<const EnrichmentFunctions> parse_corner_singular_enrichment(const Section& s, const Domain& domain) {
+  Vec2 corner(0.0, 0.0);
+  double theta0 = 0.0, interior_angle = 1.5 * std::numbers::pi;
+  read_corner(s, domain, corner, theta0, interior_angle);
+  // read_corner accepts 2π typed to 12 digits; the function is defined up to 2π exactly.
+  return std::make_shared<CornerSingularEnrichment>(corner, theta0, std::min(interior_angle, 2.0 * std::numbers::pi));
+}
+
+struct EnrichmentKindEntry {
+  std::string_view name;
+  std::vector<std::string_view> keys;  ///< the keys it reads, besides "kind" and "where"
+  std::shared_ptr<const EnrichmentFunctions> (*parse)(const Section&, const Domain&);
+};
+
+const EnrichmentKindEntry enrichment_kinds[] = {
+    {"polynomial", {"degree", "family"}, parse_polynomial_enrichment},
+    {"harmonic", {"degree"}, parse_harmonic_enrichment},
+    {"corner_singular", {"corner", "theta0", "interior_angle"}, parse_corner_singular_enrichment},
+};
+
+const EnrichmentKindEntry& read_enrichment_kind(const json* value, const std::string& path) {
+  if (!value) return enrichment_kinds[0];
+  if (value->is_string())
+    for (const EnrichmentKindEntry& entry : enrichment_kinds)
+      if (entry.name == value->get_ref<const std::string&>()) return entry;
+  std::string names;
+  for (std::size_t i = 0; i < std::size(enrichment_kinds); ++i) {
+    names += i == 0 ? "" : (i + 1 == std::size(enrichment_kinds) ? " or " : ", ");
+    names.append(1, '"').append(enrichment_kinds[i].name).append(1, '"');
+  }
+  throw InputError(path, "expected " + names + got(*value));
+}
+
+/// "kind", every kind's keys (each allowed for the kinds that read it) and "where".
+std::vector<KeyRule> enrichment_key_rules() {
+  std::vector<KeyRule> rules{{"kind", {}}};
+  for (const EnrichmentKindEntry& entry : enrichment_kinds)
+    for (std::string_view key : entry.keys) {
+      auto rule = std::find_if(rules.begin(), rules.end(), [&](const KeyRule& r) { return r.key == key; });
+      if (rule == rules.end()) rule = rules.insert(rules.end(), KeyRule{key, {}});
+      rule->kinds.push_back(entry.name);
+    }
+  rules.push_back({"where", {}});
+  return rules;
+}
+
 EnrichmentSpec parse_enrichment_function(const json& value, const std::string& path, const Domain& domain) {
   if (!value.is_object()) throw InputError(path, "expected an object {\"kind\": ..., \"where\": ...}" + got(value));
   const Section s(value, path);
+  const EnrichmentKindEntry& kind = read_enrichment_kind(s.get("kind"), s.path("kind"));
+  s.check_keys(enrichment_key_rules(), kind.name);
   EnrichmentSpec e;
-  Enrichment& f = e.functions;
-  f.kind = s.kind("kind", enrichment_kinds, f.kind);
-  s.check_keys({{"kind", {}},
-                {"degree", {"polynomial", "harmonic"}},
-                {"family", {"polynomial"}},
-                {"corner", {"corner_singular"}},
-                {"theta0", {"corner_singular"}},
-                {"interior_angle", {"corner_singular"}},
-                {"where", {}}},
-               name_in(enrichment_kinds, f.kind));
-  if (const json* v = s.get("degree")) f.degree = read_int(*v, s.path("degree"), 1, 10);
-  if (const json* v = s.get("family")) f.family = read_enum(*v, s.path("family"), polynomial_families);
-  if (f.kind == EnrichmentKind::corner_singular) read_corner(s, domain, f.corner, f.theta0, f.interior_angle);
+  try {
+    e.functions.functions = kind.parse(s, domain);
+  } catch (const EnrichmentError& error) {
+    throw InputError(s.path(error.parameter()), error.detail());
+  }
   const json* where = s.get("where");
   e.where = parse_region(where ? *where : json(), s.path("where"), domain);
   return e;
+}
+
+json enrichment_functions_json(const EnrichmentFunctions& functions) {
+  json entry = {{"kind", functions.kind()}};
+  for (const EnrichmentParameter& p : functions.describe())
+    std::visit(
+        [&](const auto& v) {
+          if constexpr (std::is_same_v<std::decay_t<decltype(v)>, Vec2>) entry[p.name] = json::array({v.x(), v.y()});
+          else entry[p.name] = v;
+        },
+        p.value);
+  return entry;
 }
 
 DependencyHandling parse_dependencies(const json& value, const std::string& path) {
@@ -661,7 +746,7 @@ EnrichmentSectionSpec parse_enrichment(const json& value, const Domain& domain) 
 EssentialOptions parse_essential(const json& value, PuKind pu, int order, const EnrichmentSectionSpec& enrichment) {
   const Section s(value, "essential");
   EssentialOptions e;
-  const int degree = enrichment_needs(enrichment).first;
+  const int degree = enrichment_needs(enrichment).polynomial_degree;
   // Resolved here, so the echo shows the value used. An enriched space has traces of degree
   // order + p: the inverse trace inequality constant, and with it the coercivity bound, grows
   // like the square of the degree (Warburton & Hesthaven 2003).
@@ -693,8 +778,8 @@ IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const 
                 {"singular_levels", {}}});
   Index node_count = 0;
   if (nodes.kind == NodesKind::halton) node_count = nodes.count + 4 * nodes.boundary_per_edge;
-  const auto [enrichment_degree, singular] = enrichment_needs(enrichment);
-  IntegrationOptions o = default_integration(pu, node_intervals(nodes, box, node_count), enrichment_degree, singular);
+  const EnrichmentNeeds needs = enrichment_needs(enrichment);
+  IntegrationOptions o = default_integration(pu, node_intervals(nodes, box, node_count), needs.integration);
   if (nodes.kind == NodesKind::csv) o.cells_x = o.cells_y = 0;  // the runner sizes these
   o.scheme = s.kind("scheme", integration_schemes, o.scheme);
   if (o.scheme == IntegrationScheme::stabilized_nodal && pu.kind != PuKind::sibson && pu.kind != PuKind::laplace)
@@ -724,8 +809,7 @@ IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const 
       o.singular_points.push_back(x);
     }
   } else {
-    for (const EnrichmentSpec& e : enrichment.functions)
-      if (e.functions.kind == EnrichmentKind::corner_singular) o.singular_points.push_back(e.functions.corner);
+    o.singular_points = needs.integration.singular_points;
     if (exact.kind == AnalyticFieldKind::corner_singular) o.singular_points.push_back(exact.corner);
     std::sort(o.singular_points.begin(), o.singular_points.end(),
               [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
@@ -881,11 +965,7 @@ json to_json(const ProblemSpec& spec) {
   enrichment["form"] = name_in(approximation_forms, spec.enrichment.form);
   enrichment["functions"] = json::array();
   for (const EnrichmentSpec& e : spec.enrichment.functions) {
-    const Enrichment& f = e.functions;
-    json entry = {{"kind", name_in(enrichment_kinds, f.kind)}};
-    if (f.kind == EnrichmentKind::polynomial) entry["family"] = name_in(polynomial_families, f.family);
-    if (f.kind != EnrichmentKind::corner_singular) entry["degree"] = f.degree;
-    else entry.update({{"corner", point_json(f.corner)}, {"theta0", f.theta0}, {"interior_angle", f.interior_angle}});
+    json entry = enrichment_functions_json(*e.functions.functions);
     json& where = entry["where"];
     where["kind"] = name_in(region_kinds, e.where.kind);
     switch (e.where.kind) {

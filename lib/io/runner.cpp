@@ -128,8 +128,7 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
   const std::array<Index, 2> intervals = node_intervals(spec.nodes, p.domain.bounding_box(), nodes.size());
   IntegrationOptions integration = spec.integration;
   if (integration.cells_x == 0 || integration.degree == 0) {
-    const auto [enrichment_degree, singular] = enrichment_needs(spec.enrichment);
-    const IntegrationOptions d = default_integration(spec.pu, intervals, enrichment_degree, singular);
+    const IntegrationOptions d = default_integration(spec.pu, intervals, enrichment_needs(spec.enrichment).integration);
     if (integration.cells_x == 0) integration.cells_x = d.cells_x, integration.cells_y = d.cells_y;
     if (integration.degree == 0) integration.degree = d.degree;
     if (integration.boundary_degree == 0) integration.boundary_degree = d.boundary_degree;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <vector>
 
 namespace pum {
 
@@ -36,7 +37,7 @@ std::array<Index, 2> node_intervals(const NodesSpec& nodes, const Box& box, Inde
 }
 
 IntegrationOptions default_integration(const PuSpec& pu, const std::array<Index, 2>& intervals,
-                                       int enrichment_degree, bool singular_enrichment) {
+                                       const IntegrationNeeds& enrichment) {
   IntegrationOptions options;
   options.cells_x = std::max<Index>(1, intervals[0]);
   options.cells_y = std::max<Index>(1, intervals[1]);
@@ -66,21 +67,22 @@ IntegrationOptions default_integration(const PuSpec& pu, const std::array<Index,
   }
   // SCNI's smoothed gradients are exact for linear fields only: with an enriched space it gives
   // up what the enrichment adds (Sibson 9×9 × P1: H1 7.5e-2 with SCNI, 5.9e-3 on cells).
-  if (enrichment_degree > 0 || singular_enrichment) options.scheme = IntegrationScheme::background_cells;
-  options.degree += 2 * enrichment_degree + (singular_enrichment ? 4 : 0);
+  if (enrichment.degree_increase > 0 || enrichment.singular) options.scheme = IntegrationScheme::background_cells;
+  options.degree += enrichment.degree_increase;
   options.degree = std::min(options.degree, 30);
   options.boundary_degree = options.degree;
   return options;
 }
 
-std::pair<int, bool> enrichment_needs(const EnrichmentSectionSpec& enrichment) {
-  int degree = 0;
-  bool singular = false;
+EnrichmentNeeds enrichment_needs(const EnrichmentSectionSpec& enrichment) {
+  EnrichmentNeeds out;
+  std::vector<IntegrationNeeds> needs;
   for (const EnrichmentSpec& e : enrichment.functions) {
-    if (e.functions.kind == EnrichmentKind::corner_singular) singular = true;
-    else degree = std::max(degree, e.functions.degree);
+    out.polynomial_degree = std::max(out.polynomial_degree, e.functions.functions->polynomial_degree());
+    needs.push_back(e.functions.functions->integration_needs());
   }
-  return {degree, singular};
+  out.integration = combine(needs);
+  return out;
 }
 
 Box bounding_box(const DomainSpec& domain) {

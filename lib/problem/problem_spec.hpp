@@ -181,18 +181,24 @@ double default_dilatation_factor(PuKind kind, int order);
 /// √(count·w/h) − 1 and √(count·h/w) − 1 (at least 1) for scattered nodes.
 std::array<Index, 2> node_intervals(const NodesSpec& nodes, const Box& box, Index node_count);
 
+/// What the enrichment section asks of the defaults, from its kinds (EnrichmentFunctions), over
+/// all entries whichever nodes they reach: the largest polynomial degree (0: none), which sizes
+/// the Nitsche parameter, and the entries' integration needs together (combine()).
+struct EnrichmentNeeds {
+  int polynomial_degree = 0;
+  IntegrationNeeds integration;
+};
+EnrichmentNeeds enrichment_needs(const EnrichmentSectionSpec& enrichment);
+
 /// Default integration, sized to the PU: cells = node intervals per direction; degree
 /// 4, 4, 10, 14 for shepard/mls of order 0..3, 2 for fe_hats P1, 3 for Q1, 4 for sibson/laplace;
 /// boundary_degree = degree; scheme stabilized_nodal for sibson/laplace, background_cells otherwise.
-/// The largest polynomial/harmonic degree any entry of the section asks for (0: none) and whether
-/// it has a singular (corner) function: what sizes the default integration rule and Nitsche β.
-std::pair<int, bool> enrichment_needs(const EnrichmentSectionSpec& enrichment);
-
-/// With enrichment of polynomial degree p (max over nodes, 0 without), the degree grows by 2p: the
-/// integrands are products of two enriched functions. A corner (singular) enrichment adds 4.
-/// Enriched natural-neighbour spaces default to background cells (SCNI is exact for linears only).
+/// `enrichment` (enrichment_needs().integration) adds its degree_increase (2p for polynomial
+/// degree p: the integrands are products of two enriched functions; 4 more for a corner
+/// function), capped at 30. An enriched space (degree_increase > 0 or singular) integrates on
+/// background cells: SCNI is exact for linears only. The singular points are left to the caller.
 IntegrationOptions default_integration(const PuSpec& pu, const std::array<Index, 2>& intervals,
-                                       int enrichment_degree = 0, bool singular_enrichment = false);
+                                       const IntegrationNeeds& enrichment = {});
 
 /// The bounding box of the domain (the box itself for rectangles).
 Box bounding_box(const DomainSpec& domain);

@@ -7,28 +7,24 @@
 #include "basis_checks.hpp"
 #include "core/errors.hpp"
 #include "enrichment/composite_basis.hpp"
+#include "enrichment/corner_singular_enrichment.hpp"
 #include "enrichment/enrichment_plan.hpp"
 #include "enrichment/harmonic_basis.hpp"
 #include "enrichment/polynomial_basis.hpp"
+#include "enrichment/polynomial_enrichment.hpp"
 
 using namespace pum;
 
 namespace {
 
 Enrichment polynomial(int degree, std::vector<Index> nodes) {
-  Enrichment e;
-  e.kind = EnrichmentKind::polynomial;
-  e.degree = degree;
-  e.nodes = std::move(nodes);
-  return e;
+  return {std::make_shared<PolynomialEnrichment>(degree), std::move(nodes)};
 }
 
 }  // namespace
 
 TEST_CASE("build_node_bases: sizes by form, replacement and sharing", "[enrichment][plan]") {
-  Enrichment corner;
-  corner.kind = EnrichmentKind::corner_singular;
-  corner.nodes = {3, 4};
+  const Enrichment corner{std::make_shared<CornerSingularEnrichment>(Vec2(0.0, 0.0), 0.0), {3, 4}};
   // Degree 2 everywhere, then degree 4 on nodes 0 and 1 (replaces), corner function on 3 and 4.
   const std::vector<Enrichment> plan = {polynomial(2, {0, 1, 2, 3}), polynomial(4, {0, 1}), corner};
   const auto pum = build_node_bases(6, plan, ApproximationForm::pum, 1);
@@ -62,11 +58,22 @@ TEST_CASE("build_node_bases: sizes by form, replacement and sharing", "[enrichme
 
   CHECK_THROWS_AS(build_node_bases(2, {polynomial(2, {2})}, ApproximationForm::pum, 1), InputError);
   CHECK_THROWS_AS(build_node_bases(2, {polynomial(11, {0})}, ApproximationForm::pum, 1), InputError);
+  // The kind rejects the degree when it is made, naming the parameter and the value (io adds the
+  // JSON path); a node index outside the node range names the entry.
   try {
     build_node_bases(2, {polynomial(2, {0}), polynomial(0, {1})}, ApproximationForm::pum, 1);
     FAIL("no error for degree 0");
-  } catch (const InputError& err) {
-    CHECK(err.path() == "enrichment.1.degree");
+  } catch (const EnrichmentError& err) {
+    CHECK(err.parameter() == "degree");
+    CHECK(err.value == 0.0);
+  }
+  try {
+    build_node_bases(2, {polynomial(2, {0}), polynomial(3, {2})}, ApproximationForm::pum, 1);
+    FAIL("no error for node 2 of 2");
+  } catch (const EnrichmentError& err) {
+    CHECK(err.parameter() == "nodes");
+    CHECK(err.value == 2.0);
+    CHECK(err.entry == 1);
   }
 }
 

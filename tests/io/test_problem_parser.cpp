@@ -7,6 +7,8 @@
 #include <set>
 
 #include "core/errors.hpp"
+#include "enrichment/corner_singular_enrichment.hpp"
+#include "enrichment/polynomial_enrichment.hpp"
 #include "io/json_path.hpp"
 #include "io/problem_parser.hpp"
 
@@ -367,11 +369,12 @@ TEST_CASE("enrichment: named corners, graded integration and degree-dependent de
        {"exact", {{"kind", "corner_singular"}}},
        {"enrichment", {{"functions", {{{"kind", "corner_singular"}, {"where", {{"kind", "near"}, {"radius", 0.5}}}}}}}}});
   REQUIRE(corner.enrichment.functions.size() == 1);
-  const Enrichment& f = corner.enrichment.functions[0].functions;
+  const auto* f = dynamic_cast<const CornerSingularEnrichment*>(corner.enrichment.functions[0].functions.functions.get());
+  REQUIRE(f);
   // The re-entrant corner of the L: the domain starts along +x and turns through 3π/2.
-  CHECK(f.corner.norm() == 0.0);
-  CHECK(std::abs(f.theta0) < 1e-15);
-  CHECK(std::abs(f.interior_angle - 1.5 * std::numbers::pi) < 1e-14);
+  CHECK(f->corner().norm() == 0.0);
+  CHECK(std::abs(f->theta0()) < 1e-15);
+  CHECK(std::abs(f->interior_angle() - 1.5 * std::numbers::pi) < 1e-14);
   CHECK(corner.exact.front().corner.norm() == 0.0);
   CHECK(corner.enrichment.functions[0].where.kind == NodeRegionKind::near);
   CHECK(corner.enrichment.functions[0].where.radius == 0.5);
@@ -391,7 +394,9 @@ TEST_CASE("enrichment: named corners, graded integration and degree-dependent de
   CHECK(p3.essential.method == EssentialMethod::nitsche);
   CHECK(p3.essential.nitsche_beta == Approx(default_nitsche_beta(1) * 4.0).epsilon(1e-15));
   CHECK(p3.enrichment.form == ApproximationForm::pum);
-  CHECK(p3.enrichment.functions[0].functions.family == PolynomialFamily::legendre);
+  const auto* p = dynamic_cast<const PolynomialEnrichment*>(p3.enrichment.functions[0].functions.functions.get());
+  REQUIRE(p);
+  CHECK(p->family() == PolynomialFamily::legendre);
   CHECK(p3.enrichment.dependencies.treatment == DependencyTreatment::remove);
   CHECK(p3.enrichment.dependencies.options.local);
   CHECK(p3.enrichment.dependencies.options.global);

@@ -1,0 +1,100 @@
+// The enrichment section through its kinds: the parser adds the JSON path to a kind's typed
+// error, the section's needs (Nitsche degree, integration rule, singular points) come from the
+// kinds, and to_json writes any kind, one defined here too, from its describe().
+#include <catch2/catch.hpp>
+#include <numbers>
+
+#include "core/errors.hpp"
+#include "enrichment/corner_singular_enrichment.hpp"
+#include "enrichment/polynomial_enrichment.hpp"
+#include "io/problem_parser.hpp"
+
+using namespace pum;
+using nlohmann::json;
+
+namespace {
+
+/// A kind known only to this file: one function, no basis needed for these checks.
+class MarkerEnrichment final : public EnrichmentFunctions {
+ public:
+  std::string_view kind() const override { return "marker"; }
+  int basis_place() const override { return 40; }
+  BasisPart local_basis(const BasisContext&) const override { return {}; }
+  IntegrationNeeds integration_needs() const override { return {3, true, {Vec2(0.25, 0.75)}}; }
+  int polynomial_degree() const override { return 0; }
+  std::vector<EnrichmentParameter> describe() const override {
+    return {{"count", 7}, {"weight", 0.5}, {"at", Vec2(0.25, 0.75)}, {"style", std::string("plain")}};
+  }
+};
+
+InputError parse_error(const json& problem) {
+  try {
+    parse_problem(problem);
+  } catch (const InputError& e) {
+    return e;
+  }
+  FAIL("no InputError");
+  return InputError("", "");
+}
+
+json with_functions(json functions) { return {{"enrichment", {{"functions", std::move(functions)}}}}; }
+
+}  // namespace
+
+TEST_CASE("enrichment kinds: the parser puts the entry's path on a kind's error", "[io][enrichment]") {
+  const InputError degree = parse_error(with_functions({{{"kind", "polynomial"}}, {{"kind", "harmonic"}, {"degree", 0}}}));
+  CHECK(degree.path() == "enrichment.functions.1.degree");
+  CHECK(std::string(degree.what()).find("expected an integer 1..10, got 0") != std::string::npos);
+  const InputError fraction = parse_error(with_functions({{{"degree", 2.5}}}));
+  CHECK(fraction.path() == "enrichment.functions.0.degree");
+  CHECK(std::string(fraction.what()).find("expected an integer, got 2.5") != std::string::npos);
+  const InputError key = parse_error(with_functions({{{"kind", "harmonic"}, {"family", "monomial"}}}));
+  CHECK(key.path() == "enrichment.functions.0.family");
+  CHECK(std::string(key.what()).find("only meaningful for kind polynomial (kind is \"harmonic\")") != std::string::npos);
+  // 2π typed to 12 digits is 2π (the crack-tip function), not an error of the kind.
+  const ProblemSpec crack = parse_problem(with_functions(
+      {{{"kind", "corner_singular"}, {"corner", {0.5, 0.5}}, {"interior_angle", 6.28318530718}}}));
+  const auto* f = dynamic_cast<const CornerSingularEnrichment*>(crack.enrichment.functions[0].functions.functions.get());
+  REQUIRE(f);
+  CHECK(f->interior_angle() == 2.0 * std::numbers::pi);
+}
+
+TEST_CASE("enrichment kinds: the section's needs come from its kinds", "[io][enrichment]") {
+  const ProblemSpec spec = parse_problem(with_functions(
+      {{{"kind", "polynomial"}, {"degree", 3}}, {{"kind", "corner_singular"}, {"corner", {0.5, 0.0}}},
+       {{"kind", "harmonic"}, {"degree", 4}}}));
+  const EnrichmentNeeds needs = enrichment_needs(spec.enrichment);
+  CHECK(needs.polynomial_degree == 4);
+  CHECK(needs.integration.degree_increase == 8 + 4);
+  CHECK(needs.integration.singular);
+  CHECK(needs.integration.singular_points == std::vector<Vec2>{Vec2(0.5, 0.0)});
+  CHECK(spec.integration.degree == 4 + 8 + 4);  // MLS order 1
+  CHECK(spec.integration.singular_points == std::vector<Vec2>{Vec2(0.5, 0.0)});
+
+  // A kind the library does not know counts the same way.
+  EnrichmentSectionSpec section;
+  section.functions.push_back({{std::make_shared<PolynomialEnrichment>(2), {}}, {}});
+  section.functions.push_back({{std::make_shared<MarkerEnrichment>(), {}}, {}});
+  const EnrichmentNeeds marked = enrichment_needs(section);
+  CHECK(marked.polynomial_degree == 2);
+  CHECK(marked.integration.degree_increase == 4 + 3);
+  CHECK(marked.integration.singular_points == std::vector<Vec2>{Vec2(0.25, 0.75)});
+  PuSpec sibson;
+  sibson.kind = PuKind::sibson;
+  const IntegrationOptions o = default_integration(sibson, {8, 8}, marked.integration);
+  CHECK(o.degree == 4 + 7);
+  CHECK(o.scheme == IntegrationScheme::background_cells);
+  CHECK(default_integration(sibson, {8, 8}).scheme == IntegrationScheme::stabilized_nodal);
+}
+
+TEST_CASE("enrichment kinds: to_json writes any kind from its parameters", "[io][enrichment]") {
+  ProblemSpec spec;
+  spec.enrichment.functions.push_back({{std::make_shared<MarkerEnrichment>(), {}}, {}});
+  const json entry = to_json(spec)["enrichment"]["functions"][0];
+  CHECK(entry["kind"] == "marker");
+  CHECK(entry["count"] == 7);
+  CHECK(entry["weight"] == 0.5);
+  CHECK(entry["at"] == json::array({0.25, 0.75}));
+  CHECK(entry["style"] == "plain");
+  CHECK(entry["where"]["kind"] == "all");
+}
