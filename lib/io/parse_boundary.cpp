@@ -50,7 +50,7 @@ std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain
 EssentialOptions parse_essential(const json& value, PuKind pu, int order, const EnrichmentSectionSpec& enrichment) {
   const Section s(value, "essential");
   EssentialOptions e;
-  const int degree = enrichment_needs(enrichment).first;
+  const int degree = enrichment_needs(enrichment).polynomial_degree;
   // Resolved here, so the echo shows the value used. An enriched space has traces of degree
   // order + p: the inverse trace inequality constant, and with it the coercivity bound, grows
   // like the square of the degree (Warburton & Hesthaven 2003).

@@ -16,8 +16,8 @@ IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const 
                 {"singular_levels", {}}});
   Index node_count = 0;
   if (nodes.kind == NodesKind::halton) node_count = nodes.count + 4 * nodes.boundary_per_edge;
-  const auto [enrichment_degree, singular] = enrichment_needs(enrichment);
-  IntegrationOptions o = default_integration(pu, node_intervals(nodes, box, node_count), enrichment_degree, singular);
+  const EnrichmentNeeds needs = enrichment_needs(enrichment);
+  IntegrationOptions o = default_integration(pu, node_intervals(nodes, box, node_count), needs.integration);
   if (nodes.kind == NodesKind::csv) o.cells_x = o.cells_y = 0;  // the runner sizes these
   o.scheme = s.kind("scheme", integration_schemes, o.scheme);
   if (o.scheme == IntegrationScheme::stabilized_nodal && pu.kind != PuKind::sibson && pu.kind != PuKind::laplace)
@@ -47,8 +47,7 @@ IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const 
       o.singular_points.push_back(x);
     }
   } else {
-    for (const EnrichmentSpec& e : enrichment.functions)
-      if (e.functions.kind == EnrichmentKind::corner_singular) o.singular_points.push_back(e.functions.corner);
+    o.singular_points = needs.integration.singular_points;
     for (const AnalyticFieldParams& part : exact)
       if (part.kind == AnalyticFieldKind::corner_singular) o.singular_points.push_back(part.corner);
     std::sort(o.singular_points.begin(), o.singular_points.end(),
