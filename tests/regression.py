@@ -57,6 +57,9 @@ def main():
     record = json.load(open(data))
     failures = 0
     for path in files:
+        if os.path.basename(path) not in record:
+            print(f"{path}: not recorded (added after the record was made): nothing to compare")
+            continue
         expected = record[os.path.basename(path)]
         got = run(pum, path)
         if len(got) != len(expected):
@@ -66,7 +69,9 @@ def main():
             for key, value in e.items():
                 if key == "label":
                     continue
-                if key == "dofs":
+                if key != "dofs" and e[key] is None:
+                    ok = g.get(key) is None
+                elif key == "dofs":
                     ok = g.get(key) == value
                 else:
                     ok = key in g and abs(g[key] - value) <= TOLERANCE * abs(value) + FLOOR

@@ -21,7 +21,9 @@ enum class EssentialMethod {
 /// the unit square (MLS, cubic spline, circular supports, 9² to 33² nodes) K stops being
 /// positive definite below β ≈ 5 (order 1), 10–20 (order 2) and 20–40 (order 3). The defaults
 /// keep a factor of about four: 40, 40, 80, 160 for orders 0, 1, 2, 3 (and 160 above).
-double default_nitsche_beta(int order);
+/// With local bases of polynomial degree p (enrichment) the value is multiplied by
+/// max(1, (p + 1)²/4). The one place this default is set: the parser and build_problem call it.
+double default_nitsche_beta(int order, int enrichment_degree = 0);
 
 struct EssentialOptions {
   EssentialMethod method = EssentialMethod::nitsche;

@@ -51,10 +51,8 @@ EssentialOptions parse_essential(const json& value, PuKind pu, int order, const 
   const Section s(value, "essential");
   EssentialOptions e;
   const int degree = enrichment_needs(enrichment).polynomial_degree;
-  // Resolved here, so the echo shows the value used. An enriched space has traces of degree
-  // order + p: the inverse trace inequality constant, and with it the coercivity bound, grows
-  // like the square of the degree (Warburton & Hesthaven 2003).
-  e.nitsche_beta = default_nitsche_beta(order) * std::max(1.0, 0.25 * (degree + 1) * (degree + 1));
+  // Resolved here, so the echo shows the value used.
+  e.nitsche_beta = default_nitsche_beta(order, degree);
   const bool enriched = !enrichment.functions.empty();
   const EssentialMethod fallback = is_interpolating(pu) && !enriched ? EssentialMethod::direct : EssentialMethod::nitsche;
   e.method = s.kind("method", essential_methods, fallback);

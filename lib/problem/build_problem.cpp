@@ -212,7 +212,8 @@ PipelineOptions pipeline_options(const ProblemSpec& spec, const ApproximationSpa
   PipelineOptions o;
   o.essential = spec.essential;
   if (o.essential.method == EssentialMethod::nitsche && !(o.essential.nitsche_beta > 0.0))
-    o.essential.nitsche_beta = default_nitsche_beta(space.pu().consistency_order());
+    o.essential.nitsche_beta =
+        default_nitsche_beta(space.pu().consistency_order(), enrichment_needs(spec.enrichment).polynomial_degree);
   o.solver = spec.solver;
   o.condition = spec.output.condition;
   o.dependencies = spec.enrichment.dependencies;

@@ -65,10 +65,24 @@ TEST_CASE("complex reaction-diffusion -Δu + i·u = f converges at the Poisson r
   CHECK(coarse.result.parts == 2);
   CHECK(coarse.result.solve.solver == "umfpack");
   CHECK(coarse.result.solve.relative_residual < 1e-12);
-  const Rates r = fitted_rates(make, {9, 17, 33});
-  INFO("rates: l2 " << r.l2 << ", h1 " << r.h1);
-  CHECK(r.l2 == Approx(2.0).margin(0.25));
-  CHECK(r.h1 == Approx(1.0).margin(0.15));
+  // The same two fields as the components of a real Poisson problem: the reaction term is of
+  // lower order, so the fitted rates must agree (MLS n = 1 on grids converges faster than the
+  // asymptotic 2 and 1 over these refinements; it is the agreement that is asserted).
+  const auto poisson = [](Index n) {
+    ProblemSpec spec = mls_problem(n);
+    spec.pde.components = 2;
+    spec.exact = {AnalyticFieldParams{}, exponential_bump()};
+    spec.source = {ScalarData{}, ScalarData{}};
+    spec.boundary.front().value = {ScalarData{}, ScalarData{}};
+    spec.output.condition = ConditionMode::none;
+    return spec;
+  };
+  const Rates r = fitted_rates(make, {9, 17, 33}), p = fitted_rates(poisson, {9, 17, 33});
+  INFO("rates: l2 " << r.l2 << ", h1 " << r.h1 << "; Poisson: l2 " << p.l2 << ", h1 " << p.h1);
+  CHECK(r.l2 == Approx(p.l2).margin(0.05));
+  CHECK(r.h1 == Approx(p.h1).margin(0.05));
+  CHECK(r.l2 > 1.9);
+  CHECK(r.h1 > 0.95);
 }
 
 TEST_CASE("two independent Poisson components give each the scalar run's errors", "[problem][components]") {
@@ -107,8 +121,9 @@ TEST_CASE("a problem without an exact solution: constant source and Neumann data
                    BoundarySpec{"top", BoundaryKind::neumann, {ScalarData{DataKind::constant, 0.0, nullptr}}}};
   const ProblemSolution s = solve_problem(spec);
   CHECK_FALSE(s.result.errors);
-  // ‖u‖_L2 of x(1 − x)/2 over the unit square is 1/√480.
-  CHECK(s.result.solution_l2 == Approx(1.0 / std::sqrt(480.0)).epsilon(1e-6));
+  // ‖u‖_L2 of x(1 − x)/2 over the unit square is 1/√120; MLS n = 2 reproduces u up to the
+  // quadrature error of its rational shape functions (measured 9e-6 relative).
+  CHECK(s.result.solution_l2 == Approx(1.0 / std::sqrt(120.0)).epsilon(5e-5));
 }
 
 TEST_CASE("the threaded loops give the same numbers for 1 and 2 threads", "[problem][threads]") {
@@ -130,4 +145,20 @@ TEST_CASE("the threaded loops give the same numbers for 1 and 2 threads", "[prob
 TEST_CASE("set_thread_count rejects non-positive counts", "[problem][threads]") {
   CHECK_THROWS_AS(set_thread_count(0), InputError);
   CHECK_THROWS_AS(set_thread_count(-1), InputError);
+}
+
+TEST_CASE("expression data reproduce the data derived from the exact solution", "[problem][data]") {
+  // u = sin(πx)·sinh(πy)/sinh(π) is harmonic: f = 0; g = u on the sides, and on the top the flux
+  // ∂u/∂y = π·sin(πx)·cosh(π)/sinh(π), both written as muparser expressions.
+  ProblemSpec exact = mls_problem(11);
+  exact.output.condition = ConditionMode::none;
+  exact.boundary = {BoundarySpec{"all", BoundaryKind::dirichlet, {ScalarData{}}},
+                    BoundarySpec{"top", BoundaryKind::neumann, {ScalarData{}}}};
+  ProblemSpec typed = exact;
+  typed.source = {ScalarData{DataKind::constant, 0.0, nullptr}};
+  typed.boundary[0].value = {ScalarData{DataKind::expression, 0.0, Expression::compile("sin(pi*x)*sinh(pi*y)/sinh(pi)")}};
+  typed.boundary[1].value = {ScalarData{DataKind::expression, 0.0, Expression::compile("pi*sin(pi*x)*cosh(pi)/sinh(pi)")}};
+  const PipelineResult a = solve_problem(exact).result, b = solve_problem(typed).result;
+  CHECK((a.coefficients - b.coefficients).cwiseAbs().maxCoeff() <= 1e-12 * a.coefficients.cwiseAbs().maxCoeff());
+  CHECK(b.errors->l2 == Approx(a.errors->l2).epsilon(1e-10));
 }
