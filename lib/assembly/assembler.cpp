@@ -203,17 +203,16 @@ void Assembler<Scalar>::merge(ChunkOutput& out) {
 }
 
 template <class Scalar>
-void Assembler<Scalar>::integrate(const std::vector<QuadratureCell>& cells,
-                                  std::span<const Integrand<Scalar>* const> terms) {
+template <class FillGroup>
+void Assembler<Scalar>::integrate_groups(Index groups, FillGroup&& fill, std::span<const Integrand<Scalar>* const> terms) {
   const TermFlags flags = flags_of(terms);
-  run_chunks(static_cast<Index>(cells.size()), groups_per_chunk, [&](Index begin, Index end, ChunkOutput& out) {
+  run_chunks(groups, groups_per_chunk, [&](Index begin, Index end, ChunkOutput& out) {
     Workspace<Scalar>& w = workspace<Scalar>();
     w.prepare(space_);
-    for (Index k = begin; k < end; ++k) {
-      const QuadratureCell& cell = cells[static_cast<std::size_t>(k)];
-      if (cell.points.empty()) continue;
+    for (Index g = begin; g < end; ++g) {
       w.group.clear();
-      for (const QuadraturePoint& q : cell.points) w.group.push_back({q.x, q.weight, Vec2::Zero(), -1, cell.region});
+      fill(g, w.group);
+      if (w.group.empty()) continue;
       Stopwatch watch;
       evaluate_group(space_, w.group, flags.need, w);
       out.evaluation_seconds += watch.seconds();
@@ -225,26 +224,28 @@ void Assembler<Scalar>::integrate(const std::vector<QuadratureCell>& cells,
 }
 
 template <class Scalar>
+void Assembler<Scalar>::integrate(const std::vector<QuadratureCell>& cells,
+                                  std::span<const Integrand<Scalar>* const> terms) {
+  integrate_groups(
+      static_cast<Index>(cells.size()),
+      [&](Index k, std::vector<IntegrationPoint>& group) {
+        const QuadratureCell& cell = cells[static_cast<std::size_t>(k)];
+        for (const QuadraturePoint& q : cell.points) group.push_back({q.x, q.weight, Vec2::Zero(), -1, cell.region});
+      },
+      terms);
+}
+
+template <class Scalar>
 void Assembler<Scalar>::integrate(const std::vector<BoundaryQuadraturePoint>& points,
                                   std::span<const Integrand<Scalar>* const> terms) {
-  const TermFlags flags = flags_of(terms);
-  const Index groups = chunk_count(static_cast<Index>(points.size()), boundary_group);
-  run_chunks(groups, groups_per_chunk, [&](Index begin, Index end, ChunkOutput& out) {
-    Workspace<Scalar>& w = workspace<Scalar>();
-    w.prepare(space_);
-    for (Index g = begin; g < end; ++g) {
-      w.group.clear();
-      const std::size_t first = static_cast<std::size_t>(g) * boundary_group;
-      for (std::size_t k = first; k < std::min(points.size(), first + boundary_group); ++k)
-        w.group.push_back({points[k].x, points[k].weight, points[k].normal, points[k].segment, 0});
-      Stopwatch watch;
-      evaluate_group(space_, w.group, flags.need, w);
-      out.evaluation_seconds += watch.seconds();
-      add_group<Scalar>(space_, components_, w.group, std::span<const ShapeEvaluation>(w.shapes.data(), w.group.size()),
-                        terms, flags, w, out);
-      out.points += static_cast<Index>(w.group.size());
-    }
-  });
+  integrate_groups(
+      chunk_count(static_cast<Index>(points.size()), boundary_group),
+      [&](Index g, std::vector<IntegrationPoint>& group) {
+        const std::size_t first = static_cast<std::size_t>(g) * boundary_group;
+        for (std::size_t k = first; k < std::min(points.size(), first + boundary_group); ++k)
+          group.push_back({points[k].x, points[k].weight, points[k].normal, points[k].segment, 0});
+      },
+      terms);
 }
 
 template <class Scalar>

@@ -66,6 +66,9 @@ class Assembler {
   struct Group;
   template <class Work>
   void run_chunks(Index items, Index chunk_size, Work&& work);
+  /// The loop over groups of points sharing one local matrix: fill(g, points) lists group g's.
+  template <class FillGroup>
+  void integrate_groups(Index groups, FillGroup&& fill, std::span<const Integrand<Scalar>* const> terms);
   void merge(ChunkOutput& out);
   void flush();
 

@@ -6,41 +6,43 @@
 
 namespace pum {
 
+namespace {
+
+/// A term list of one integrand.
+template <class Scalar, class Term, class... Args>
+Terms<Scalar> one(Args&&... args) {
+  Terms<Scalar> t;
+  t.push_back(std::make_unique<Term>(std::forward<Args>(args)...));
+  return t;
+}
+
+}  // namespace
+
 template <class Scalar>
 Terms<Scalar> DiffusionForm<Scalar>::gradient_terms() const {
-  Terms<Scalar> t;
-  t.push_back(std::make_unique<DiffusionIntegrand<Scalar>>(components_));
-  return t;
+  return one<Scalar, DiffusionIntegrand<Scalar>>(components_);
 }
 
 template <class Scalar>
 Terms<Scalar> DiffusionForm<Scalar>::value_terms(const ComponentData<Scalar>& source) const {
-  Terms<Scalar> t;
-  t.push_back(std::make_unique<LoadIntegrand<Scalar>>(source));
-  return t;
+  return one<Scalar, LoadIntegrand<Scalar>>(source);
 }
 
 template <class Scalar>
 Terms<Scalar> DiffusionForm<Scalar>::neumann_terms(const ComponentData<Scalar>& flux) const {
-  Terms<Scalar> t;
-  t.push_back(std::make_unique<LoadIntegrand<Scalar>>(flux));
-  return t;
+  return one<Scalar, LoadIntegrand<Scalar>>(flux);
 }
 
 template <class Scalar>
 Terms<Scalar> DiffusionForm<Scalar>::nitsche_terms(const ApproximationSpace& space, const ComponentData<Scalar>& g,
                                                    double beta) const {
-  Terms<Scalar> t;
-  t.push_back(std::make_unique<NitscheIntegrand<Scalar>>(space, g, beta));
-  return t;
+  return one<Scalar, NitscheIntegrand<Scalar>>(space, g, beta);
 }
 
 template <class Scalar>
 Terms<Scalar> DiffusionForm<Scalar>::penalty_terms(const ApproximationSpace& space, const ComponentData<Scalar>& g,
                                                    double alpha) const {
-  Terms<Scalar> t;
-  t.push_back(std::make_unique<PenaltyIntegrand<Scalar>>(space, g, alpha));
-  return t;
+  return one<Scalar, PenaltyIntegrand<Scalar>>(space, g, alpha);
 }
 
 template class DiffusionForm<double>;
