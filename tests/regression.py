@@ -17,6 +17,11 @@ import sys
 import tempfile
 
 TOLERANCE = 1e-10
+# A system with κ above this (or numerically singular, κ = inf: solved by the perturbation) turns
+# a reordering of sums in K (1e-16 relative) into changes of u_h of κ·1e-16: its errors sit at the
+# rounding plateau and are compared to 50% only (p_enrichment's Shepard p ≥ 5 rows, for example).
+ILL_CONDITIONED = 1e12
+ROUNDING_TOLERANCE = 0.5
 # Errors at round-off (patch tests: ~1e-13) carry no digits to compare: below this they agree.
 FLOOR = 1e-11
 
@@ -32,11 +37,13 @@ def run(pum, path):
         subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
         if not is_study(path):
             r = json.load(open(os.path.join(out, "result.json")))
-            return [{"dofs": r["dofs"], **r["errors"]}]
+            errors = r["errors"] or {"l2": None, "h1": None, "energy": None}
+            return [{"dofs": r["dofs"], "condition": r.get("condition"), **errors}]
         rows = []
         with open(os.path.join(out, "results.csv")) as f:
             for row in csv.DictReader(f):
-                entry = {"label": row.get("label", ""), "dofs": int(row["dofs"])}
+                entry = {"label": row.get("label", ""), "dofs": int(row["dofs"]),
+                         "condition": float(row["condition"]) if row.get("condition") else None}
                 for norm in ("l2", "h1", "energy"):
                     if row.get(norm, "") not in ("", None):
                         entry[norm] = float(row[norm])
@@ -66,15 +73,21 @@ def main():
             print(f"{path}: {len(got)} rows, recorded {len(expected)}")
             return 1
         for g, e in zip(got, expected):
+            condition = g.get("condition")
+            ill = condition is not None and not condition < ILL_CONDITIONED
+            if ill:
+                print(f"{path} {e.get('label', '')} dofs={e['dofs']}: condition {condition}: errors compared to "
+                      f"{ROUNDING_TOLERANCE:.0%}")
             for key, value in e.items():
-                if key == "label":
+                if key in ("label", "condition"):
                     continue
                 if key != "dofs" and e[key] is None:
                     ok = g.get(key) is None
                 elif key == "dofs":
                     ok = g.get(key) == value
                 else:
-                    ok = key in g and abs(g[key] - value) <= TOLERANCE * abs(value) + FLOOR
+                    tolerance = ROUNDING_TOLERANCE if ill else TOLERANCE
+                    ok = key in g and abs(g[key] - value) <= tolerance * abs(value) + FLOOR
                 if not ok:
                     failures += 1
                     print(f"{path} {e.get('label', '')} dofs={e['dofs']}: {key} = {g.get(key)}, recorded {value}")

@@ -15,8 +15,9 @@ constexpr std::size_t boundary_group = 8;         // boundary points sharing one
 // Work is cut into chunks of this many groups (cells) and run in batches of this many chunks:
 // a batch's outputs are merged in chunk order before the next starts, which bounds the memory of
 // the per-chunk triplet lists. Both are fixed numbers, never derived from the thread count.
-constexpr Index groups_per_chunk = 16;
-constexpr Index chunks_per_batch = 128;
+constexpr Index groups_per_chunk = 32;
+constexpr Index chunks_per_batch = 64;
+constexpr Index column_blocks = 64;  // of the final matrix, built in parallel (flush)
 
 struct TermFlags {
   Derivatives need = Derivatives::values;
@@ -33,6 +34,26 @@ TermFlags flags_of(std::span<const Integrand<Scalar>* const> terms) {
     f.vector = f.vector || t->has_vector();
   }
   return f;
+}
+
+/// Sorts triplets by column, then row, and sums duplicates (the single entries of add(), before
+/// they join the chunk lists in flush()). The stable sort keeps the order among duplicates, so
+/// the sums are formed in the same order on every run.
+template <class Scalar>
+void compress(std::vector<Eigen::Triplet<Scalar, int>>& t) {
+  std::stable_sort(t.begin(), t.end(), [](const auto& a, const auto& b) {
+    return a.col() < b.col() || (a.col() == b.col() && a.row() < b.row());
+  });
+  std::size_t out = 0;
+  for (std::size_t k = 0; k < t.size();) {
+    const int row = t[k].row(), col = t[k].col();
+    Scalar sum = t[k].value();
+    std::size_t next = k + 1;
+    for (; next < t.size() && t[next].row() == row && t[next].col() == col; ++next) sum += t[next].value();
+    t[out++] = Eigen::Triplet<Scalar, int>(row, col, sum);
+    k = next;
+  }
+  t.resize(out);
 }
 
 Box bounds_of(std::span<const IntegrationPoint> group) {
@@ -55,6 +76,12 @@ struct Workspace {
   std::vector<Index> local;
   LocalMatrix<Scalar> cell_matrix, point_matrix;
   LocalVector<Scalar> cell_vector, point_vector;
+  // The chunk's DOFs (space DOF -> chunk index in chunk_of, −1 if absent) and its dense block.
+  std::vector<Index> chunk_of;
+  std::vector<Index> chunk_dofs;
+  std::vector<Index> order;
+  LocalMatrix<Scalar> chunk_matrix;
+  LocalVector<Scalar> chunk_vector;
   // SCNI
   ShapeEvaluation point, smoothed;
   std::vector<double> values;
@@ -63,6 +90,35 @@ struct Workspace {
   void prepare(const ApproximationSpace& space) {
     if (local_of.size() != static_cast<std::size_t>(space.dof_count()))
       local_of.assign(static_cast<std::size_t>(space.dof_count()), -1);
+    if (chunk_of.size() != static_cast<std::size_t>(space.dof_count()))
+      chunk_of.assign(static_cast<std::size_t>(space.dof_count()), -1);
+  }
+
+  /// The chunk index of space DOF d, adding it (and growing the block, zero-filled) if new.
+  Index chunk_index(Index d, int C) {
+    Index& k = chunk_of[static_cast<std::size_t>(d)];
+    if (k < 0) {
+      k = static_cast<Index>(chunk_dofs.size());
+      chunk_dofs.push_back(d);
+      const Index needed = C * static_cast<Index>(chunk_dofs.size());
+      if (needed > chunk_matrix.rows()) {
+        const Index old = chunk_matrix.rows(), grown = std::max<Index>(2 * old, std::max<Index>(needed, 64));
+        chunk_matrix.conservativeResize(grown, grown);
+        chunk_matrix.rightCols(grown - old).setZero();
+        chunk_matrix.bottomRows(grown - old).setZero();
+        chunk_vector.conservativeResize(grown);
+        chunk_vector.tail(grown - old).setZero();
+      }
+    }
+    return k;
+  }
+
+  void reset_chunk(int C) {
+    const Index used = C * static_cast<Index>(chunk_dofs.size());
+    chunk_matrix.topLeftCorner(used, used).setZero();
+    chunk_vector.head(used).setZero();
+    for (Index d : chunk_dofs) chunk_of[static_cast<std::size_t>(d)] = -1;
+    chunk_dofs.clear();
   }
 };
 
@@ -96,24 +152,12 @@ Assembler<Scalar>::Assembler(const ApproximationSpace& space, int components, In
 
 namespace {
 
-/// Adds the local block of one group (the cell's points, or a smoothed cell's one point) to `out`.
-/// `shapes` are already evaluated, one per point of `group`.
-template <class Scalar, class Output>
-void add_group(const ApproximationSpace& space, int C, std::span<const IntegrationPoint> group,
-               std::span<const ShapeEvaluation> shapes, std::span<const Integrand<Scalar>* const> terms,
-               const TermFlags& flags, Workspace<Scalar>& w, Output& out) {
-  const Index n_space = space.dof_count();
-  std::vector<Index>& dofs = w.dofs;
-  dofs.clear();
-  for (const ShapeEvaluation& s : shapes)
-    for (Index d : s.dofs)
-      if (w.local_of[static_cast<std::size_t>(d)] < 0) {
-        w.local_of[static_cast<std::size_t>(d)] = static_cast<Index>(dofs.size());
-        dofs.push_back(d);
-      }
-  const Index n = static_cast<Index>(dofs.size());
-  if (flags.matrix) w.cell_matrix.setZero(C * n, C * n);
-  if (flags.vector) w.cell_vector.setZero(C * n);
+/// Adds one group's terms (the cell's points, or a smoothed cell's one point) into the chunk's
+/// dense block: every point's local matrix goes straight into the rows and columns of its DOFs
+/// among the chunk's. `shapes` are already evaluated, one per point of `group`.
+template <class Scalar>
+void add_group(int C, std::span<const IntegrationPoint> group, std::span<const ShapeEvaluation> shapes,
+               std::span<const Integrand<Scalar>* const> terms, const TermFlags& flags, Workspace<Scalar>& w) {
   for (std::size_t p = 0; p < group.size(); ++p) {
     const ShapeEvaluation& s = shapes[p];
     const Index m = s.size();
@@ -124,30 +168,47 @@ void add_group(const ApproximationSpace& space, int C, std::span<const Integrati
       if (t->has_vector()) t->add_vector(s, group[p], w.point_vector);
     }
     w.local.resize(static_cast<std::size_t>(m));
-    for (Index a = 0; a < m; ++a) w.local[static_cast<std::size_t>(a)] = w.local_of[static_cast<std::size_t>(s.dofs[static_cast<std::size_t>(a)])];
+    for (Index a = 0; a < m; ++a) w.local[static_cast<std::size_t>(a)] = w.chunk_index(s.dofs[static_cast<std::size_t>(a)], C);
+    // Chunk layout: (chunk DOF k, component c) at k·C + c.
     for (int c = 0; c < C; ++c)
       for (Index a = 0; a < m; ++a) {
-        const Index row = c * n + w.local[static_cast<std::size_t>(a)];
-        if (flags.vector) w.cell_vector[row] += w.point_vector[c * m + a];
+        const Index row = w.local[static_cast<std::size_t>(a)] * C + c;
+        if (flags.vector) w.chunk_vector[row] += w.point_vector[c * m + a];
         if (flags.matrix)
           for (int d = 0; d < C; ++d)
             for (Index b = 0; b < m; ++b)
-              w.cell_matrix(row, d * n + w.local[static_cast<std::size_t>(b)]) += w.point_matrix(c * m + a, d * m + b);
+              w.chunk_matrix(row, w.local[static_cast<std::size_t>(b)] * C + d) += w.point_matrix(c * m + a, d * m + b);
       }
   }
-  for (int c = 0; c < C; ++c)
-    for (Index a = 0; a < n; ++a) {
-      const Index row = c * n_space + dofs[static_cast<std::size_t>(a)];
-      if (flags.vector) out.rhs.emplace_back(row, w.cell_vector[c * n + a]);
-      if (flags.matrix)
-        for (int d = 0; d < C; ++d)
-          for (Index b = 0; b < n; ++b) {
-            const Scalar v = w.cell_matrix(c * n + a, d * n + b);
-            if (v != Scalar(0))
-              out.triplets.emplace_back(static_cast<int>(row), static_cast<int>(d * n_space + dofs[static_cast<std::size_t>(b)]), v);
-          }
+}
+
+/// Emits the chunk's block as triplets sorted by column, then row (global unknown c·n + d), and
+/// its right-hand-side entries; resets the block.
+template <class Scalar, class Output>
+void emit_chunk(Index n_space, int C, Workspace<Scalar>& w, Output& out) {
+  const Index n = static_cast<Index>(w.chunk_dofs.size());
+  std::vector<Index>& order = w.order;
+  order.resize(static_cast<std::size_t>(n));
+  for (Index k = 0; k < n; ++k) order[static_cast<std::size_t>(k)] = k;
+  std::sort(order.begin(), order.end(), [&](Index a, Index b) {
+    return w.chunk_dofs[static_cast<std::size_t>(a)] < w.chunk_dofs[static_cast<std::size_t>(b)];
+  });
+  for (int d = 0; d < C; ++d)
+    for (Index kb : order) {
+      const Index col_local = kb * C + d;
+      const int col = static_cast<int>(d * n_space + w.chunk_dofs[static_cast<std::size_t>(kb)]);
+      for (int c = 0; c < C; ++c)
+        for (Index ka : order) {
+          const Scalar v = w.chunk_matrix(ka * C + c, col_local);
+          if (v != Scalar(0))
+            out.triplets.emplace_back(static_cast<int>(c * n_space + w.chunk_dofs[static_cast<std::size_t>(ka)]), col, v);
+        }
     }
-  for (Index d : dofs) w.local_of[static_cast<std::size_t>(d)] = -1;
+  for (int c = 0; c < C; ++c)
+    for (Index ka : order)
+      if (w.chunk_vector[ka * C + c] != Scalar(0))
+        out.rhs.emplace_back(c * n_space + w.chunk_dofs[static_cast<std::size_t>(ka)], w.chunk_vector[ka * C + c]);
+  w.reset_chunk(C);
 }
 
 /// Evaluates the space at the group's points, with one candidate query for the group's bounds
@@ -179,7 +240,10 @@ void Assembler<Scalar>::run_chunks(Index items, Index chunk_size, Work&& work) {
       ChunkOutput& out = outputs[static_cast<std::size_t>(c)];
       Stopwatch watch;
       const Index begin = (first + c) * chunk_size;
+      Workspace<Scalar>& w = workspace<Scalar>();
+      w.prepare(space_);
       work(begin, std::min(items, begin + chunk_size), out);
+      emit_chunk(space_.dof_count(), components_, w, out);
       out.seconds = watch.seconds();
     });
     for (ChunkOutput& out : outputs) {
@@ -196,10 +260,11 @@ void Assembler<Scalar>::run_chunks(Index items, Index chunk_size, Work&& work) {
 template <class Scalar>
 void Assembler<Scalar>::merge(ChunkOutput& out) {
   for (const auto& [row, value] : out.rhs) rhs_[row] += value;
-  triplets_.insert(triplets_.end(), out.triplets.begin(), out.triplets.end());
+  pending_count_ += out.triplets.size();
+  pending_.push_back(std::move(out.triplets));
   points_ += out.points;
   out = ChunkOutput{};
-  if (triplets_.size() > flush_threshold) flush();
+  if (pending_count_ > flush_threshold) flush();
 }
 
 template <class Scalar>
@@ -216,8 +281,8 @@ void Assembler<Scalar>::integrate_groups(Index groups, FillGroup&& fill, std::sp
       Stopwatch watch;
       evaluate_group(space_, w.group, flags.need, w);
       out.evaluation_seconds += watch.seconds();
-      add_group<Scalar>(space_, components_, w.group, std::span<const ShapeEvaluation>(w.shapes.data(), w.group.size()),
-                        terms, flags, w, out);
+      add_group<Scalar>(components_, w.group, std::span<const ShapeEvaluation>(w.shapes.data(), w.group.size()), terms,
+                        flags, w);
       out.points += static_cast<Index>(w.group.size());
     }
   });
@@ -292,11 +357,11 @@ void Assembler<Scalar>::integrate_smoothed(const std::vector<SmoothingCell>& cel
         smoothed.values[a] = w.values[static_cast<std::size_t>(a)];
         smoothed.gradients.row(a) = w.integrals[static_cast<std::size_t>(a)].transpose() / cell.area;
       }
-      // add_group renumbers the (already unique) DOFs in the same order.
+      // add_group adds the smoothed shapes into the chunk block like a one-point group.
       for (Index d : dofs) w.local_of[static_cast<std::size_t>(d)] = -1;
       const IntegrationPoint p{cell.x, cell.area, Vec2::Zero(), -1, 0};
-      add_group<Scalar>(space_, components_, std::span<const IntegrationPoint>(&p, 1),
-                        std::span<const ShapeEvaluation>(&smoothed, 1), terms, flags, w, out);
+      add_group<Scalar>(components_, std::span<const IntegrationPoint>(&p, 1), std::span<const ShapeEvaluation>(&smoothed, 1),
+                        terms, flags, w);
       out.points += static_cast<Index>(cell.edge_points.size()) + 1;
     }
   });
@@ -304,16 +369,60 @@ void Assembler<Scalar>::integrate_smoothed(const std::vector<SmoothingCell>& cel
 
 template <class Scalar>
 void Assembler<Scalar>::add(Index row, Index col, Scalar value) {
-  triplets_.emplace_back(static_cast<int>(row), static_cast<int>(col), value);
-  if (triplets_.size() > flush_threshold) flush();
+  single_.emplace_back(static_cast<int>(row), static_cast<int>(col), value);
+  if (single_.size() > flush_threshold) flush();
 }
 
 template <class Scalar>
 void Assembler<Scalar>::flush() {
-  SystemMatrix<Scalar> chunk(rows_, rows_);
-  chunk.setFromTriplets(triplets_.begin(), triplets_.end());
-  accumulated_ += chunk;
-  triplets_.clear();
+  // The single entries (multipliers) go last, as one more sorted list.
+  if (!single_.empty()) {
+    compress(single_);
+    pending_count_ += single_.size();
+    pending_.push_back(std::move(single_));
+    single_.clear();
+  }
+  if (pending_.empty()) return;
+  // Every pending list is sorted by column: column block b of the matrix is built from the
+  // block's slice of each list, taken in list (chunk) order, so duplicates are summed in the same
+  // order as one setFromTriplets over all lists would. The blocks are independent: built in
+  // parallel, then laid side by side (the matrix is column-major).
+  const Index cols = rows_;
+  const Index block_width = std::max<Index>(1, (cols + column_blocks - 1) / column_blocks);
+  const Index blocks = chunk_count(cols, block_width);
+  std::vector<SystemMatrix<Scalar>> parts(static_cast<std::size_t>(blocks));
+  for_each_chunk(blocks, 1, [&](Index b, ChunkRange) {
+    const int lo = static_cast<int>(b * block_width), hi = static_cast<int>(std::min(cols, (b + 1) * block_width));
+    std::vector<Eigen::Triplet<Scalar, int>> slice;
+    for (const auto& list : pending_) {
+      const auto by_col = [](const Eigen::Triplet<Scalar, int>& t, int c) { return t.col() < c; };
+      const auto first = std::lower_bound(list.begin(), list.end(), lo, by_col);
+      const auto last = std::lower_bound(first, list.end(), hi, by_col);
+      for (auto t = first; t != last; ++t) slice.emplace_back(t->row(), t->col() - lo, t->value());
+    }
+    SystemMatrix<Scalar>& part = parts[static_cast<std::size_t>(b)];
+    part.resize(rows_, hi - lo);
+    part.setFromTriplets(slice.begin(), slice.end());
+    part.makeCompressed();
+  });
+  pending_.clear();
+  pending_count_ = 0;
+  std::vector<int> outer(static_cast<std::size_t>(cols) + 1, 0);
+  Index nnz = 0;
+  for (const auto& part : parts) nnz += part.nonZeros();
+  std::vector<int> inner(static_cast<std::size_t>(nnz));
+  std::vector<Scalar> values(static_cast<std::size_t>(nnz));
+  Index col = 0, at = 0;
+  for (const auto& part : parts) {
+    for (Index c = 0; c < part.cols(); ++c, ++col) outer[static_cast<std::size_t>(col)] = static_cast<int>(at + part.outerIndexPtr()[c]);
+    std::copy(part.innerIndexPtr(), part.innerIndexPtr() + part.nonZeros(), inner.begin() + at);
+    std::copy(part.valuePtr(), part.valuePtr() + part.nonZeros(), values.begin() + at);
+    at += part.nonZeros();
+  }
+  outer[static_cast<std::size_t>(cols)] = static_cast<int>(nnz);
+  const Eigen::Map<const SystemMatrix<Scalar>> built(rows_, cols, nnz, outer.data(), inner.data(), values.data());
+  if (accumulated_.nonZeros() == 0) accumulated_ = built;
+  else accumulated_ += built;
 }
 
 template <class Scalar>

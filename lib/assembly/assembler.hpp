@@ -4,10 +4,12 @@
 // term, every PU and every enrichment goes through this loop, for real and complex systems of
 // one or two components (DOF layout: assembly/integrand.hpp).
 //
-// Threading: the cells (boundary groups, smoothing cells) are cut into chunks of fixed size; each
-// chunk assembles into its own triplet list and right-hand-side entries on a thread's workspace,
-// and the chunks are merged in chunk order (core/parallel.hpp). The assembled matrix and vector
-// are therefore bitwise identical for any thread count.
+// Threading: the cells (boundary groups, smoothing cells) are cut into chunks of a fixed number
+// of cells; each chunk sums its points' local matrices into one dense block over the chunk's
+// DOFs on a thread's workspace and emits it as triplets sorted by column, and the chunks' lists
+// are merged in chunk order (core/parallel.hpp); the sparse matrix is then built column block by
+// column block in parallel. Every sum is formed in the same order for any thread count, so the
+// assembled matrix and vector are bitwise identical with 1 or 2 threads (docs/pipeline.md).
 #include <complex>
 #include <span>
 #include <vector>
@@ -25,7 +27,7 @@ template <class Scalar>
 using SystemVector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
 
 /// Accumulates a sparse system of components·dofs + extra_rows unknowns (extra rows hold
-/// multipliers). Triplets are flushed into the matrix in bounded batches.
+/// multipliers). Triplets are flushed into the matrix when more than 2^24 are pending.
 template <class Scalar>
 class Assembler {
  public:
@@ -75,7 +77,9 @@ class Assembler {
   const ApproximationSpace& space_;
   int components_;
   Index rows_;
-  std::vector<Eigen::Triplet<Scalar, int>> triplets_;
+  std::vector<std::vector<Eigen::Triplet<Scalar, int>>> pending_;  // chunk outputs, each sorted by column
+  std::size_t pending_count_ = 0;
+  std::vector<Eigen::Triplet<Scalar, int>> single_;  // add()
   SystemMatrix<Scalar> accumulated_;
   SystemVector<Scalar> rhs_;
   Index points_ = 0;
