@@ -321,6 +321,10 @@ StudyResult run_study(const StudySpec& spec, const std::function<json(const json
       out.runs.push_back(std::move(r));
       continue;
     }
+    if (const json* errors = find_json_path(r.result, "errors"); errors && errors->is_null())
+      throw InputError("exact", "run \"" + r.run.label + "\" step " + std::to_string(r.run.step) +
+                                    " has no exact solution (\"exact\": null), so no errors to fit rates to: a "
+                                    "study needs an exact solution");
     const double nodes = number_at(r.result, "nodes", r.run);
     const double dofs = number_at(r.result, "dofs", r.run);
     number_at(r.result, "nonzeros", r.run);
