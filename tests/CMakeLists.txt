@@ -36,33 +36,22 @@ pum_test(io LIBS pum_io)
 pum_test(convergence LIBS pum_io)
 
 # Driver tests. Every problems/*.json runs as a smoke test (label "smoke"; studies, recognised
-# by their "series"/"refine" keys, run with `pum study` and are labelled "slow" too), and every
-# malformed problem file must give exit code 2, a message and no output (label "quick").
+# by their "series"/"refine" keys, run with `pum study` and are labelled "slow" too) that is also
+# its regression test (issue 9): tests/regression.py runs it and compares its DOFs and errors with
+# tests/data/regression.json (recorded before the pipeline was made generic) to 1e-10 relative.
+# Every malformed problem file must give exit code 2, a message and no output (label "quick").
 if(TARGET pum)
   file(GLOB problem_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/problems/*.json)
   foreach(f ${problem_files})
     get_filename_component(name ${f} NAME_WE)
     file(READ ${f} content)
-    if(content MATCHES "\"series\"|\"refine\"")
-      add_test(NAME smoke.${name} COMMAND pum study ${f} --out ${CMAKE_BINARY_DIR}/smoke/${name})
-      set_tests_properties(smoke.${name} PROPERTIES LABELS "smoke;slow")
-    else()
-      add_test(NAME smoke.${name} COMMAND pum run ${f} --out ${CMAKE_BINARY_DIR}/smoke/${name})
-      set_tests_properties(smoke.${name} PROPERTIES LABELS "smoke;quick")
-    endif()
-  endforeach()
-  # Regression (issue 9): every problems/ file gives the errors recorded in tests/data/regression.json
-  # (recorded before the pipeline was made generic) to 1e-10 relative.
-  foreach(f ${problem_files})
-    get_filename_component(name ${f} NAME_WE)
-    file(READ ${f} content)
-    add_test(NAME regression.${name}
+    add_test(NAME smoke.${name}
              COMMAND ${PUM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/regression.py check $<TARGET_FILE:pum>
                      ${CMAKE_CURRENT_SOURCE_DIR}/data/regression.json ${f})
     if(content MATCHES "\"series\"|\"refine\"")
-      set_tests_properties(regression.${name} PROPERTIES LABELS slow)
+      set_tests_properties(smoke.${name} PROPERTIES LABELS "smoke;slow")
     else()
-      set_tests_properties(regression.${name} PROPERTIES LABELS quick)
+      set_tests_properties(smoke.${name} PROPERTIES LABELS "smoke;quick")
     endif()
   endforeach()
   file(GLOB malformed_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/malformed/*.json)

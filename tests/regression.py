@@ -2,7 +2,8 @@
 """Regression of the problems/ files against recorded errors (tests/data/regression.json).
 
   regression.py record PUM OUT_JSON FILE...   run each file with PUM and record its errors
-  regression.py check PUM DATA_JSON FILE      run one file and compare with the record
+  regression.py check PUM DATA_JSON FILE      run one file and compare with the record (a file
+                                              not recorded must still run with exit 0)
 
 A problem file records dofs and the relative errors {l2, h1, energy}; a study file records the
 same for every row of its results.csv. `check` fails when a DOF count differs or an error differs
@@ -64,11 +65,11 @@ def main():
     record = json.load(open(data))
     failures = 0
     for path in files:
+        got = run(pum, path)  # raises (the test fails) unless pum exits 0
         if os.path.basename(path) not in record:
-            print(f"{path}: not recorded (added after the record was made): nothing to compare")
+            print(f"{path}: ran; not recorded (added after the record was made): nothing to compare")
             continue
         expected = record[os.path.basename(path)]
-        got = run(pum, path)
         if len(got) != len(expected):
             print(f"{path}: {len(got)} rows, recorded {len(expected)}")
             return 1
