@@ -31,7 +31,9 @@ struct EssentialOptions {
   double penalty = 1e6;        ///< dimensionless; scaled by 1/ρ like Nitsche's parameter
 };
 
-enum class BoundaryKind { dirichlet, neumann };
+/// dirichlet u = g; neumann ∂u/∂n = h; impedance (Helmholtz only, first-order absorbing)
+/// ∂u/∂n − i·k·u = g (WeakForm::impedance_terms).
+enum class BoundaryKind { dirichlet, neumann, impedance };
 
 /// One condition on a set of boundary segments (Domain::segments() indices). The data
 /// (g for Dirichlet, ∂u/∂n for Neumann) come from the problem's exact solution.

@@ -29,6 +29,7 @@ IntegrationNeeds combine(const std::vector<IntegrationNeeds>& needs) {
     int& largest = n.singular ? singular : smooth;
     largest = std::max(largest, n.degree_increase);
     out.singular = out.singular || n.singular;
+    out.wave_number = std::max(out.wave_number, n.wave_number);
     for (const Vec2& p : n.singular_points)
       if (std::find(out.singular_points.begin(), out.singular_points.end(), p) == out.singular_points.end())
         out.singular_points.push_back(p);

@@ -70,12 +70,16 @@ struct IntegrationNeeds {
   bool singular = false;
   /// Where the gradients are unbounded (length units): corners, crack tips.
   std::vector<Vec2> singular_points;
+  /// The functions oscillate with this wave number (1/length; 0: they do not): the rule adds
+  /// Gauss points per cell from k·h_cell (default_integration, problem/problem_spec.hpp).
+  double wave_number = 0.0;
 };
 
 /// The needs of several entries together: the largest increase of the smooth entries plus the
 /// largest of the singular ones (a rule for the products of the highest-degree smooth functions
 /// fits the lower ones; a singular function is multiplied with the smooth parts of its node),
-/// `singular` if any entry is, and the singular points of all, in entry order without repeats.
+/// `singular` if any entry is, the singular points of all, in entry order without repeats, and the
+/// largest wave number.
 IntegrationNeeds combine(const std::vector<IntegrationNeeds>& needs);
 
 /// What a kind is told about the node whose basis it contributes to.
@@ -121,7 +125,7 @@ class EnrichmentFunctions {
   /// each kind.
   virtual std::string_view kind() const = 0;
   /// The place of the kind's part in a node's basis: parts are concatenated by ascending place
-  /// (equal places by kind name). Today: polynomial 10, harmonic 20, corner_singular 30. Singular
+  /// (equal places by kind name). Today: polynomial 10, harmonic 20, corner_singular 30, plane_wave 40. Singular
   /// and discontinuous functions go after the polynomial parts, which may hold the constant.
   virtual int basis_place() const = 0;
   /// The part this entry adds to a node's basis in `context`. Called once per distinct

@@ -32,6 +32,9 @@ std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain
     b.part = read_string(*part, s.path("part"));
     domain.boundary_part(b.part, s.path("part"));  // throws InputError listing the names
     b.kind = s.kind("kind", boundary_kinds, BoundaryKind::dirichlet);
+    if (b.kind == BoundaryKind::impedance && pde.kind != PdeKind::helmholtz)
+      throw InputError(s.path("kind"), "\"impedance\" (∂u/∂n − i·k·u = g) needs pde.kind \"helmholtz\"; pde.kind is \"" +
+                                           std::string(name_in(pde_kinds, pde.kind)) + "\"");
     const json* data = s.get("value");
     b.value = parse_data(data ? *data : json(), s.path("value"), data_parts(pde), has_exact);
     any_dirichlet = any_dirichlet || b.kind == BoundaryKind::dirichlet;
@@ -40,7 +43,9 @@ std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain
   // −Δu + c·u = f with Neumann data alone is well posed for c ≠ 0 (the constants are no longer
   // in the kernel); the Poisson problem is not.
   const bool reaction = pde.kind == PdeKind::reaction_diffusion && pde.reaction != std::complex<double>(0.0, 0.0);
-  if (!any_dirichlet && !reaction)
+  // Helmholtz without a Dirichlet part is well posed with an impedance part (and, with Neumann
+  // data alone, unless k² is a Neumann eigenvalue, which the solve then reports).
+  if (!any_dirichlet && !reaction && pde.kind != PdeKind::helmholtz)
     throw InputError("boundary", std::string("every part is neumann: the ") +
                                      (pde.kind == PdeKind::poisson ? "Poisson problem" : "problem with reaction 0") +
                                      " then has no unique solution; make at least one part dirichlet");

@@ -8,6 +8,7 @@
 
 #include "enrichment/corner_singular_enrichment.hpp"
 #include "enrichment/harmonic_enrichment.hpp"
+#include "enrichment/plane_wave_enrichment.hpp"
 #include "enrichment/polynomial_enrichment.hpp"
 #include "geometry/polygon.hpp"
 #include "io/parse_helpers.hpp"
@@ -117,6 +118,17 @@ std::shared_ptr<const EnrichmentFunctions> parse_corner_singular_enrichment(cons
   return std::make_shared<CornerSingularEnrichment>(corner, theta0, std::min(interior_angle, 2.0 * std::numbers::pi));
 }
 
+std::shared_ptr<const EnrichmentFunctions> parse_plane_wave_enrichment(const Section& s, const Domain&) {
+  int directions = PlaneWaveEnrichment::default_directions;
+  double theta0 = 0.0;
+  if (const json* v = s.get("directions")) directions = read_kind_integer(*v, s.path("directions"));
+  const json* k = s.get("k");
+  if (!k) throw InputError(s.path("k"), "required for kind \"plane_wave\": the waves' wave number k > 0 (1/length)");
+  const double wave_number = read_positive(*k, s.path("k"));
+  if (const json* v = s.get("theta0")) theta0 = read_finite(*v, s.path("theta0"));
+  return std::make_shared<PlaneWaveEnrichment>(directions, wave_number, theta0);
+}
+
 struct EnrichmentKindEntry {
   std::string_view name;
   std::vector<std::string_view> keys;  ///< the keys it reads, besides "kind" and "where"
@@ -127,6 +139,7 @@ const EnrichmentKindEntry enrichment_kinds[] = {
     {"polynomial", {"degree", "family"}, parse_polynomial_enrichment},
     {"harmonic", {"degree"}, parse_harmonic_enrichment},
     {"corner_singular", {"corner", "theta0", "interior_angle"}, parse_corner_singular_enrichment},
+    {"plane_wave", {"directions", "k", "theta0"}, parse_plane_wave_enrichment},
 };
 
 const EnrichmentKindEntry& read_enrichment_kind(const json* value, const std::string& path) {

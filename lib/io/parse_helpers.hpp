@@ -58,15 +58,19 @@ inline constexpr Named<DilatationKind> dilatation_kinds[] = {{"spacing", Dilatat
 inline constexpr Named<FeElement> fe_elements[] = {{"p1_triangle", FeElement::p1_triangle},
                                                    {"q1_quadrilateral", FeElement::q1_quadrilateral}};
 inline constexpr Named<PdeKind> pde_kinds[] = {{"poisson", PdeKind::poisson},
-                                                {"reaction_diffusion", PdeKind::reaction_diffusion}};
+                                                {"reaction_diffusion", PdeKind::reaction_diffusion},
+                                                {"helmholtz", PdeKind::helmholtz}};
 inline constexpr Named<AnalyticFieldKind> field_kinds[] = {
     {"polynomial", AnalyticFieldKind::polynomial},
     {"sin_sinh", AnalyticFieldKind::sin_sinh},
     {"exponential", AnalyticFieldKind::exponential},
     {"linear", AnalyticFieldKind::linear},
-    {"corner_singular", AnalyticFieldKind::corner_singular}};
+    {"corner_singular", AnalyticFieldKind::corner_singular},
+    {"plane_wave", AnalyticFieldKind::plane_wave}};
+inline constexpr Named<FieldPart> field_parts[] = {{"real", FieldPart::real}, {"imaginary", FieldPart::imaginary}};
 inline constexpr Named<BoundaryKind> boundary_kinds[] = {{"dirichlet", BoundaryKind::dirichlet},
-                                                         {"neumann", BoundaryKind::neumann}};
+                                                         {"neumann", BoundaryKind::neumann},
+                                                         {"impedance", BoundaryKind::impedance}};
 inline constexpr Named<EssentialMethod> essential_methods[] = {{"nitsche", EssentialMethod::nitsche},
                                                                {"penalty", EssentialMethod::penalty},
                                                                {"lagrange", EssentialMethod::lagrange},

@@ -17,7 +17,7 @@ IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const 
   Index node_count = 0;
   if (nodes.kind == NodesKind::halton) node_count = nodes.count + 4 * nodes.boundary_per_edge;
   const EnrichmentNeeds needs = enrichment_needs(enrichment);
-  IntegrationOptions o = default_integration(pu, node_intervals(nodes, box, node_count), needs.integration);
+  IntegrationOptions o = default_integration(pu, node_intervals(nodes, box, node_count), needs.integration, box);
   if (nodes.kind == NodesKind::csv) o.cells_x = o.cells_y = 0;  // the runner sizes these
   o.scheme = s.kind("scheme", integration_schemes, o.scheme);
   if (o.scheme == IntegrationScheme::stabilized_nodal && pu.kind != PuKind::sibson && pu.kind != PuKind::laplace)

@@ -13,8 +13,13 @@ PdeSpec parse_pde(const json& value) {
   const Section s(value, "pde");
   PdeSpec p;
   p.kind = s.kind("kind", pde_kinds, p.kind);
-  s.check_keys({{"kind", {}}, {"components", {"poisson"}}, {"reaction", {"reaction_diffusion"}}},
+  s.check_keys({{"kind", {}}, {"components", {"poisson"}}, {"reaction", {"reaction_diffusion"}}, {"k", {"helmholtz"}}},
                name_in(pde_kinds, p.kind));
+  if (p.kind == PdeKind::helmholtz) {
+    const json* k = s.get("k");
+    if (!k) throw InputError(s.path("k"), "required for kind \"helmholtz\": the wave number k > 0 (1/length)");
+    p.k = read_positive(*k, s.path("k"));
+  }
   if (const json* v = s.get("components")) p.components = read_int(*v, s.path("components"), 1, 2);
   if (const json* v = s.get("reaction")) {
     const std::string expected = "expected a finite number c or [re, im]";
@@ -35,15 +40,16 @@ json pde_json(const PdeSpec& spec) {
   json pde = {{"kind", name_in(pde_kinds, spec.kind)}};
   if (spec.kind == PdeKind::poisson) pde["components"] = spec.components;
   if (spec.kind == PdeKind::reaction_diffusion) pde["reaction"] = json::array({spec.reaction.real(), spec.reaction.imag()});
+  if (spec.kind == PdeKind::helmholtz) pde["k"] = spec.k;
   return pde;
 }
 
 std::size_t exact_parts(const PdeSpec& pde) {
-  return pde.kind == PdeKind::poisson ? static_cast<std::size_t>(pde.components) : 2;
+  return is_complex(pde.kind) ? 2 : static_cast<std::size_t>(pde.components);
 }
 
 std::size_t data_parts(const PdeSpec& pde) {
-  return pde.kind == PdeKind::poisson ? static_cast<std::size_t>(pde.components) : 1;
+  return is_complex(pde.kind) ? 1 : static_cast<std::size_t>(pde.components);
 }
 
 namespace {
@@ -62,8 +68,18 @@ AnalyticFieldParams parse_field(const json& value, const std::string& path, cons
                 {"c2", {"linear"}},
                 {"corner", {"corner_singular"}},
                 {"theta0", {"corner_singular"}},
-                {"interior_angle", {"corner_singular"}}},
+                {"interior_angle", {"corner_singular"}},
+                {"k", {"plane_wave"}},
+                {"angle", {"plane_wave"}},
+                {"part", {"plane_wave"}}},
                name_in(field_kinds, e.kind));
+  if (e.kind == AnalyticFieldKind::plane_wave) {
+    const json* k = s.get("k");
+    if (!k) throw InputError(s.path("k"), "required for kind \"plane_wave\": the wave number k > 0 (1/length)");
+    e.k = read_positive(*k, s.path("k"));
+    if (const json* v = s.get("angle")) e.angle = read_finite(*v, s.path("angle"));
+    e.part = s.kind("part", field_parts, e.part);
+  }
   if (e.kind == AnalyticFieldKind::corner_singular) read_corner(s, domain, e.corner, e.theta0, e.interior_angle);
   if (const json* v = s.get("degree")) e.degree = read_int(*v, s.path("degree"), 0, 10);
   if (const json* v = s.get("a")) e.a = read_positive(*v, s.path("a"));
@@ -75,7 +91,7 @@ AnalyticFieldParams parse_field(const json& value, const std::string& path, cons
 }
 
 std::string parts_name(const PdeSpec& pde) {
-  return pde.kind == PdeKind::poisson ? "one per component" : "the real and the imaginary part";
+  return is_complex(pde.kind) ? "the real and the imaginary part" : "one per component";
 }
 
 json field_json(const AnalyticFieldParams& field) {
@@ -96,6 +112,11 @@ json field_json(const AnalyticFieldParams& field) {
       exact["corner"] = point_json(field.corner);
       exact["theta0"] = field.theta0;
       exact["interior_angle"] = field.interior_angle;
+      break;
+    case AnalyticFieldKind::plane_wave:
+      exact["k"] = field.k;
+      exact["angle"] = field.angle;
+      exact["part"] = name_in(field_parts, field.part);
       break;
     case AnalyticFieldKind::sin_sinh: break;
   }
@@ -118,6 +139,14 @@ std::vector<AnalyticFieldParams> parse_exact(const json* value, const Domain& do
     for (std::size_t k = 0; k < parts; ++k) exact[k] = parse_field((*value)[k], "exact." + std::to_string(k), domain);
   } else if (value->is_object()) {
     exact.front() = parse_field(*value, "exact", domain);
+    // A complex field's plane wave is written once: the object gives both parts of e^{i k d·x}.
+    if (parts == 2 && exact.front().kind == AnalyticFieldKind::plane_wave) {
+      if (value->contains("part"))
+        throw InputError("exact.part", "a single \"plane_wave\" object gives both parts of e^{i k d·x} for pde.kind \"" +
+                                           std::string(name_in(pde_kinds, pde.kind)) +
+                                           "\"; give a list [re, im] to set the parts one by one");
+      exact = plane_wave_parts(exact.front().k, exact.front().angle);
+    }
   } else {
     throw InputError("exact", "expected an object {\"kind\": ...}, a list of them (" + parts_name(pde) + ") or null" +
                                   got(*value));
@@ -128,6 +157,15 @@ std::vector<AnalyticFieldParams> parse_exact(const json* value, const Domain& do
 json exact_json(const std::vector<AnalyticFieldParams>& exact) {
   if (exact.empty()) return nullptr;
   if (exact.size() == 1) return field_json(exact.front());
+  const auto is_wave = [](const AnalyticFieldParams& f, FieldPart part) {
+    return f.kind == AnalyticFieldKind::plane_wave && f.part == part;
+  };
+  if (exact.size() == 2 && is_wave(exact[0], FieldPart::real) && is_wave(exact[1], FieldPart::imaginary) &&
+      exact[0].k == exact[1].k && exact[0].angle == exact[1].angle) {
+    json wave = field_json(exact[0]);
+    wave.erase("part");
+    return wave;
+  }
   json out = json::array();
   for (const AnalyticFieldParams& field : exact) out.push_back(field_json(field));
   return out;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "assembly/boundary_conditions.hpp"
+#include "core/errors.hpp"
 #include "physics/diffusion_terms.hpp"
 #include "post/error_norms.hpp"
 #include "solvers/matrix_class.hpp"
@@ -35,6 +36,12 @@ class WeakForm {
   virtual Terms<Scalar> value_terms(const ComponentData<Scalar>& source) const = 0;
   /// ∫ h·v ds on a Neumann part (h per component).
   virtual Terms<Scalar> neumann_terms(const ComponentData<Scalar>& flux) const = 0;
+  /// A Robin-type part ∂u/∂n − α·u = g (the form knows α; Helmholtz: α = i·k): −α∫u v ds on the
+  /// left, ∫ g v ds on the right. Forms without one throw InputError("boundary", ...); io rejects
+  /// the boundary kind before that, with the entry's path.
+  virtual Terms<Scalar> impedance_terms(const ComponentData<Scalar>& /*g*/) const {
+    throw InputError("boundary", "an impedance boundary needs pde.kind \"helmholtz\"; " + name() + " has none");
+  }
   /// Weak imposition of u = g on a Dirichlet part by Nitsche (parameter β) or a penalty (α).
   virtual Terms<Scalar> nitsche_terms(const ApproximationSpace& space, const ComponentData<Scalar>& g,
                                       double beta) const = 0;

@@ -83,6 +83,20 @@ FieldValue corner_singular(const AnalyticFieldParams& p, const Vec2& x) {
   return f;
 }
 
+// Fries & Matthies 2004, §5.7: the plane waves Melenk & Babuška's PUM puts in the basis.
+FieldValue plane_wave(const AnalyticFieldParams& p, const Vec2& x) {
+  const Vec2 d(std::cos(p.angle), std::sin(p.angle));
+  const double phase = p.k * d.dot(x), c = std::cos(phase), s = std::sin(phase);
+  const bool re = p.part == FieldPart::real;
+  FieldValue f;
+  f.value = re ? c : s;
+  // d/dx cos = −k d sin, d/dx sin = k d cos; second derivatives −k² d dᵀ u.
+  f.gradient = (re ? -s : c) * p.k * d;
+  const double kk = -p.k * p.k * f.value;
+  f.hessian = Eigen::Vector3d(kk * d.x() * d.x(), kk * d.x() * d.y(), kk * d.y() * d.y());
+  return f;
+}
+
 void require_finite(double v, const std::string& path) {
   if (!std::isfinite(v)) throw InputError(path, "expected a finite number, got " + std::to_string(v));
 }
@@ -120,7 +134,22 @@ void validate(const AnalyticFieldParams& params) {
       break;
     case AnalyticFieldKind::sin_sinh:
       break;
+    case AnalyticFieldKind::plane_wave:
+      if (!(params.k > 0.0) || !std::isfinite(params.k))
+        throw InputError("exact.k", "expected a positive finite wave number, got " + std::to_string(params.k));
+      require_finite(params.angle, "exact.angle");
+      break;
   }
+}
+
+std::vector<AnalyticFieldParams> plane_wave_parts(double k, double angle) {
+  AnalyticFieldParams re;
+  re.kind = AnalyticFieldKind::plane_wave;
+  re.k = k;
+  re.angle = angle;
+  AnalyticFieldParams im = re;
+  im.part = FieldPart::imaginary;
+  return {re, im};
 }
 
 FieldValue evaluate(const AnalyticFieldParams& params, const Vec2& x) {
@@ -132,6 +161,7 @@ FieldValue evaluate(const AnalyticFieldParams& params, const Vec2& x) {
     case AnalyticFieldKind::sin_sinh: f = sin_sinh(x); break;
     case AnalyticFieldKind::exponential: f = exponential(params.a, params.centre, x); break;
     case AnalyticFieldKind::corner_singular: f = corner_singular(params, x); break;
+    case AnalyticFieldKind::plane_wave: f = plane_wave(params, x); break;
     case AnalyticFieldKind::linear:
       f.value = params.c0 + params.c1 * x.x() + params.c2 * x.y();
       f.gradient = Vec2(params.c1, params.c2);

@@ -2,6 +2,7 @@
 // Named analytic fields with derivatives: exact solutions, and the sources and boundary data
 // derived from them (for −Δu = f: f = −(u_xx + u_yy)).
 #include <numbers>
+#include <vector>
 
 #include "core/types.hpp"
 
@@ -14,7 +15,12 @@ enum class AnalyticFieldKind {
   linear,           ///< a0 + a1 x + a2 y: the patch test field
   corner_singular,  ///< r^λ sin(λθ), λ = π/ω, about `corner`: harmonic, zero on both corner edges
                     ///< (exactly CornerSingularBasis's g, same θ branch)
+  plane_wave,       ///< one scalar part of e^{i k d·x}, d = (cos angle, sin angle): cos(k d·x)
+                    ///< (part real) or sin(k d·x) (part imaginary); −Δu − k²u = 0
 };
+
+/// Which scalar part of a complex field a plane_wave is.
+enum class FieldPart { real, imaginary };
 
 struct AnalyticFieldParams {
   AnalyticFieldKind kind = AnalyticFieldKind::sin_sinh;
@@ -29,7 +35,14 @@ struct AnalyticFieldParams {
   Vec2 corner{0.0, 0.0};
   double theta0 = 0.0;
   double interior_angle = 1.5 * std::numbers::pi;
+  /// plane_wave: wave number k (> 0, 1/length), propagation angle (radians from +x), the part.
+  double k = 1.0;
+  double angle = 0.0;
+  FieldPart part = FieldPart::real;
 };
+
+/// The two parts {re, im} of the plane wave e^{i k d·x} (a complex problem's exact solution).
+std::vector<AnalyticFieldParams> plane_wave_parts(double k, double angle);
 
 /// u ≡ 0 (a linear field with zero coefficients): the part a problem's exact solution leaves out.
 inline AnalyticFieldParams zero_field() {
@@ -50,7 +63,7 @@ struct FieldValue {
 /// Throws InputError("exact.degree" | "exact.a" | "exact.centre" | "exact.c0".. | "exact.corner" |
 /// "exact.theta0" | "exact.interior_angle", ...) unless 0 ≤ degree ≤ 20 (polynomial), a > 0 and
 /// finite (exponential), centre and c0..c2 finite, corner and theta0 finite and ω ∈ (0, 2π]
-/// (corner_singular).
+/// (corner_singular), k > 0 and finite, angle finite (plane_wave: "exact.k", "exact.angle").
 void validate(const AnalyticFieldParams& params);
 
 /// Value, gradient and Hessian of the field at x (2-vector, same length unit as the domain).

@@ -7,6 +7,7 @@
 #include "core/errors.hpp"
 #include "enrichment/node_selection.hpp"
 #include "physics/diffusion_forms.hpp"
+#include "physics/helmholtz_form.hpp"
 #include "pu/fe_hats.hpp"
 #include "pu/moving_least_squares.hpp"
 #include "pu/natural_neighbour.hpp"
@@ -147,7 +148,8 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
   IntegrationOptions integration = spec.integration;
   // Left 0: csv nodes (the count is known only now) or a spec filled in from C++.
   if (integration.cells_x == 0 || integration.degree == 0) {
-    const IntegrationOptions d = default_integration(spec.pu, intervals, enrichment_needs(spec.enrichment).integration);
+    const IntegrationOptions d =
+        default_integration(spec.pu, intervals, enrichment_needs(spec.enrichment).integration, built.discretisation.domain.bounding_box());
     if (integration.cells_x == 0) integration.cells_x = d.cells_x, integration.cells_y = d.cells_y;
     if (integration.degree == 0) integration.degree = d.degree;
     if (integration.boundary_degree == 0) integration.boundary_degree = d.boundary_degree;
@@ -196,17 +198,25 @@ PointData<double> real_datum(const ScalarData& datum, PointData<double> from_exa
 
 /// What a datum of kind exact is for field u (one scalar part): the source −Δu (+ c·u, added by
 /// the complex case), the Dirichlet value u, the Neumann flux ∇u·n.
-enum class Role { source, dirichlet, neumann };
+enum class Role { source, dirichlet, neumann, impedance };
 PointData<double> exact_datum(const AnalyticFieldParams& u, Role role) {
   switch (role) {
     case Role::source: return [u](const Vec2& x, const Vec2&) { return -evaluate(u, x).laplacian(); };
     case Role::dirichlet: return [u](const Vec2& x, const Vec2&) { return evaluate(u, x).value; };
-    case Role::neumann: break;
+    case Role::neumann:
+    case Role::impedance: break;  // the real part of g = ∇u·n − i·k·u; complex_datum adds −i·k·u
   }
   return [u](const Vec2& x, const Vec2& n) { return evaluate(u, x).gradient.dot(n); };
 }
 
-Role role_of(BoundaryKind kind) { return kind == BoundaryKind::dirichlet ? Role::dirichlet : Role::neumann; }
+Role role_of(BoundaryKind kind) {
+  switch (kind) {
+    case BoundaryKind::dirichlet: return Role::dirichlet;
+    case BoundaryKind::neumann: return Role::neumann;
+    case BoundaryKind::impedance: break;
+  }
+  return Role::impedance;
+}
 
 PipelineOptions pipeline_options(const ProblemSpec& spec, const ApproximationSpace& space) {
   PipelineOptions o;
@@ -220,7 +230,7 @@ PipelineOptions pipeline_options(const ProblemSpec& spec, const ApproximationSpa
   // One exact field per scalar part (components, or re and im of a complex field), zero where the
   // spec gives fewer.
   if (!spec.exact.empty()) {
-    const std::size_t parts = spec.pde.kind == PdeKind::reaction_diffusion ? 2 : static_cast<std::size_t>(spec.pde.components);
+    const std::size_t parts = is_complex(spec.pde.kind) ? 2 : static_cast<std::size_t>(spec.pde.components);
     for (std::size_t p = 0; p < parts; ++p) o.exact.push_back(exact_part(spec, p));
   }
   return o;
@@ -245,15 +255,25 @@ SystemData<double> real_data(const ProblemSpec& spec, const Domain& domain, int 
 
 using Complex = std::complex<double>;
 
+/// The lower-order coefficients of a complex PDE: the reaction c of −Δu + c·u = f and the α of
+/// an impedance part ∂u/∂n − α·u = g (Helmholtz: c = −k², α = i·k).
+struct ComplexCoefficients {
+  Complex reaction{0.0, 0.0};
+  Complex impedance{0.0, 0.0};
+};
+
 /// A complex datum: the real datum as the real part, except for data from the exact solution
-/// u = u_re + i·u_im, which use both parts (and add c·u to the source).
-PointData<Complex> complex_datum(const ScalarData& datum, const ProblemSpec& spec, Role role, Complex c) {
+/// u = u_re + i·u_im, which use both parts (and add c·u to the source, −α·u to impedance data).
+PointData<Complex> complex_datum(const ScalarData& datum, const ProblemSpec& spec, Role role,
+                                 const ComplexCoefficients& coefficients) {
   if (datum.kind != DataKind::exact) {
     const PointData<double> re = real_datum(datum, nullptr);
     return [re](const Vec2& x, const Vec2& n) { return Complex(re(x, n), 0.0); };
   }
   const PointData<double> re = exact_datum(exact_part(spec, 0), role), im = exact_datum(exact_part(spec, 1), role);
-  if (role != Role::source) return [re, im](const Vec2& x, const Vec2& n) { return Complex(re(x, n), im(x, n)); };
+  if (role != Role::source && role != Role::impedance)
+    return [re, im](const Vec2& x, const Vec2& n) { return Complex(re(x, n), im(x, n)); };
+  const Complex c = role == Role::source ? coefficients.reaction : -coefficients.impedance;
   const AnalyticFieldParams ure = exact_part(spec, 0), uim = exact_part(spec, 1);
   return [re, im, ure, uim, c](const Vec2& x, const Vec2& n) {
     const Complex u(evaluate(ure, x).value, evaluate(uim, x).value);
@@ -261,7 +281,7 @@ PointData<Complex> complex_datum(const ScalarData& datum, const ProblemSpec& spe
   };
 }
 
-SystemData<Complex> complex_data(const ProblemSpec& spec, const Domain& domain, Complex c) {
+SystemData<Complex> complex_data(const ProblemSpec& spec, const Domain& domain, const ComplexCoefficients& c) {
   SystemData<Complex> data;
   data.source.push_back(complex_datum(spec.source.at(0), spec, Role::source, c));
   const auto segments = condition_segments(spec, domain);
@@ -285,7 +305,13 @@ ProblemSolution solve_problem(const ProblemSpec& spec) {
     }
     case PdeKind::reaction_diffusion: {
       const ReactionDiffusionForm form(spec.pde.reaction);
-      s.result = run_pipeline(d, form, complex_data(spec, d.domain, spec.pde.reaction), options);
+      s.result = run_pipeline(d, form, complex_data(spec, d.domain, {spec.pde.reaction, {}}), options);
+      break;
+    }
+    case PdeKind::helmholtz: {
+      const HelmholtzForm form(spec.pde.k);
+      const double k = spec.pde.k;
+      s.result = run_pipeline(d, form, complex_data(spec, d.domain, {Complex(-k * k, 0.0), Complex(0.0, k)}), options);
       break;
     }
   }

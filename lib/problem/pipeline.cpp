@@ -104,6 +104,10 @@ Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const 
       assembler.integrate(d.smoothing_cells.empty() ? boundary_quadrature(d.domain, c.segments, d.boundary_integration)
                                                     : boundary_points(d.smoothing_cells, d.domain, c.segments),
                           pointers(form.neumann_terms(c.value)));
+    } else if (c.kind == BoundaryKind::impedance) {
+      // A mass term on the boundary: the boundary rule in either integration scheme.
+      assembler.integrate(boundary_quadrature(d.domain, c.segments, d.boundary_integration),
+                          pointers(form.impedance_terms(c.value)));
     } else if (method == EssentialMethod::nitsche) {
       out.nitsche_beta = o.essential.nitsche_beta;
       assembler.integrate(boundary_quadrature(d.domain, c.segments, d.boundary_integration),

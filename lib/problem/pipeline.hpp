@@ -44,7 +44,7 @@ struct Discretisation {
 };
 
 /// One boundary condition with its data, one function per component: Dirichlet g(x) (the normal
-/// argument is unused) or Neumann h(x, n).
+/// argument is unused), Neumann h(x, n) or impedance g(x, n) (∂u/∂n − i·k·u = g).
 template <class Scalar>
 struct BoundaryData {
   BoundaryKind kind = BoundaryKind::dirichlet;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "geometry/polygon.hpp"
@@ -39,7 +40,7 @@ std::array<Index, 2> node_intervals(const NodesSpec& nodes, const Box& box, Inde
 }
 
 IntegrationOptions default_integration(const PuSpec& pu, const std::array<Index, 2>& intervals,
-                                       const IntegrationNeeds& enrichment) {
+                                       const IntegrationNeeds& enrichment, const Box& box) {
   IntegrationOptions options;
   options.cells_x = std::max<Index>(1, intervals[0]);
   options.cells_y = std::max<Index>(1, intervals[1]);
@@ -69,9 +70,26 @@ IntegrationOptions default_integration(const PuSpec& pu, const std::array<Index,
   }
   // SCNI's smoothed gradients are exact for linear fields only: with an enriched space it gives
   // up what the enrichment adds (Sibson 9×9 × P1: H1 7.5e-2 with SCNI, 5.9e-3 on cells).
-  if (enrichment.degree_increase > 0 || enrichment.singular) options.scheme = IntegrationScheme::background_cells;
+  const bool waves = enrichment.wave_number > 0.0;
+  if (enrichment.degree_increase > 0 || enrichment.singular || waves) options.scheme = IntegrationScheme::background_cells;
   options.degree += enrichment.degree_increase;
   options.degree = std::min(options.degree, 30);
+  if (waves) {
+    constexpr int max_degree = 30;
+    const auto wave_points = [&](Index cx, Index cy) {
+      const double h = std::max(box.width() / double(cx), box.height() / double(cy));
+      return static_cast<int>(std::ceil(integration_points_per_wavelength * enrichment.wave_number * h /
+                                        (2.0 * std::numbers::pi)));
+    };
+    const int room = std::max(1, (max_degree - options.degree) / 2);  // wave points that fit
+    const int n = wave_points(options.cells_x, options.cells_y);
+    if (n > room && pu.kind != PuKind::fe_hats) {
+      const Index split = (n + room - 1) / room;
+      options.cells_x *= split;
+      options.cells_y *= split;
+    }
+    options.degree = std::min(max_degree, options.degree + 2 * wave_points(options.cells_x, options.cells_y));
+  }
   options.boundary_degree = options.degree;
   return options;
 }

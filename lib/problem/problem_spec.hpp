@@ -75,7 +75,11 @@ struct PuSpec {
 enum class PdeKind {
   poisson,             ///< −Δu = f: real, symmetric positive definite (Nitsche with β large enough)
   reaction_diffusion,  ///< −Δu + c·u = f with a complex constant c (`reaction`): complex symmetric
+  helmholtz,           ///< −Δu − k²u = f, wave number `k`, e^{−iωt}: complex symmetric, indefinite
 };
+
+/// One complex field (reaction_diffusion, helmholtz): exact solutions have two parts {re, im}.
+inline bool is_complex(PdeKind kind) { return kind != PdeKind::poisson; }
 
 /// The PDE. A field has `components` (1 or 2) scalar parts: for poisson, 2 independent fields
 /// (the vector path of the pipeline); for reaction_diffusion, 1 complex field.
@@ -83,11 +87,13 @@ struct PdeSpec {
   PdeKind kind = PdeKind::poisson;
   int components = 1;                           ///< poisson: 1 or 2
   std::complex<double> reaction{0.0, 1.0};      ///< reaction_diffusion: c (finite)
+  double k = 1.0;                               ///< helmholtz: wave number k > 0, finite (1/length)
 };
 
 /// Where a datum (a source, a Dirichlet value g, a Neumann flux h) comes from.
 enum class DataKind {
-  exact,       ///< from the exact solution: f = −Δu + c·u, g = u, h = ∇u·n
+  exact,       ///< from the exact solution: f = −Δu + c·u (helmholtz: c = −k²), g = u, h = ∇u·n,
+               ///< impedance g = ∇u·n − i·k·u
   constant,    ///< `value`
   expression,  ///< `expression` of x, y (post/expression.hpp)
 };
@@ -198,8 +204,16 @@ EnrichmentNeeds enrichment_needs(const EnrichmentSectionSpec& enrichment);
 /// degree p: the integrands are products of two enriched functions; 4 more for a corner
 /// function), capped at 30. An enriched space (degree_increase > 0 or singular) integrates on
 /// background cells: SCNI is exact for linears only. The singular points are left to the caller.
+/// Oscillating enrichments (wave_number k > 0, plane waves) are sized by points per wavelength
+/// instead: with h_cell the larger cell side of `box` / cells, each direction gets
+/// n_wave = ⌈10·k·h_cell/(2π)⌉ Gauss points more than the PU's rule (degree + 2·n_wave), 10 points
+/// per wavelength of k. Where that would pass degree 30, the background cells are subdivided
+/// instead (fe_hats integrate on their elements: there the degree stops at 30).
 IntegrationOptions default_integration(const PuSpec& pu, const std::array<Index, 2>& intervals,
-                                       const IntegrationNeeds& enrichment = {});
+                                       const IntegrationNeeds& enrichment = {}, const Box& box = Box{});
+
+/// Points per wavelength of an oscillating enrichment's rule (default_integration).
+inline constexpr double integration_points_per_wavelength = 10.0;
 
 /// The domain a spec describes (Domain::rectangle or Domain::polygon; InputError "domain" for an
 /// invalid polygon).
