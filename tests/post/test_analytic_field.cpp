@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <complex>
 #include <limits>
 #include <numbers>
 
@@ -245,4 +246,33 @@ TEST_CASE("corner_singular: parameters are validated with their JSON path", "[po
   CHECK(error_path(corner_field(Vec2(0.0, std::numeric_limits<double>::infinity())), Vec2(0.5, 0.5)) == "exact.corner");
   CHECK(error_path(corner_field(Vec2::Zero(), std::nan("")), Vec2(0.5, 0.5)) == "exact.theta0");
   CHECK(error_path(corner_field(), Vec2(std::nan(""), 0.5)) == "x");
+}
+
+TEST_CASE("plane_wave field: the parts of e^{i k d·x}, derivatives against differences", "[post][plane_wave]") {
+  const double k = 9.0, angle = 0.7;
+  const auto parts = plane_wave_parts(k, angle);
+  REQUIRE(parts.size() == 2);
+  CHECK(parts[0].part == FieldPart::real);
+  CHECK(parts[1].part == FieldPart::imaginary);
+  const Vec2 d(std::cos(angle), std::sin(angle));
+  for (const Vec2& x : {Vec2(0.1, 0.2), Vec2(0.8, -0.4), Vec2(2.0, 3.0)}) {
+    const std::complex<double> u = std::exp(std::complex<double>(0.0, k * d.dot(x)));
+    const FieldValue re = evaluate(parts[0], x), im = evaluate(parts[1], x);
+    CHECK(re.value == Approx(u.real()).margin(1e-14));
+    CHECK(im.value == Approx(u.imag()).margin(1e-14));
+    // −Δu − k²u = 0 for each part.
+    CHECK(std::abs(re.laplacian() + k * k * re.value) <= 1e-12 * k * k);
+    CHECK(std::abs(im.laplacian() + k * k * im.value) <= 1e-12 * k * k);
+    // Central differences with h = 1e-5: O((kh)²) ≈ 1e-8 relative.
+    check_against_finite_differences(parts[0], x);
+    check_against_finite_differences(parts[1], x);
+  }
+  AnalyticFieldParams bad = parts[0];
+  bad.k = 0.0;
+  CHECK_THROWS_AS(evaluate(bad, Vec2(0, 0)), InputError);
+  bad.k = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_AS(validate(bad), InputError);
+  bad = parts[0];
+  bad.angle = std::nan("");
+  CHECK_THROWS_AS(validate(bad), InputError);
 }

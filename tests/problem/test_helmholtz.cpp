@@ -1,0 +1,195 @@
+// The Helmholtz problem −Δu − k²u = 0 with impedance data ∂u/∂n − i·k·u = g from a plane wave
+// u = e^{i k d·x}, through the one pipeline: a plane-wave enriched space that holds the wave
+// reproduces it to rounding; the sign of the impedance term is the one that makes the exact wave
+// the solution; FE P1 converges at rate 2 in L2; Dirichlet parts work by every method; and the
+// integration default resolves the waves.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "enrichment/plane_wave_enrichment.hpp"
+#include "physics/diffusion_forms.hpp"
+#include "physics/helmholtz_form.hpp"
+#include "post/convergence_rate.hpp"
+#include "problem/build_problem.hpp"
+
+using namespace pum;
+
+namespace {
+
+using Complex = std::complex<double>;
+
+/// Unit square, n × n FE hats, helmholtz k, exact wave at `angle`, impedance on the whole boundary.
+ProblemSpec wave_problem(Index n, double k, double angle, FeElement element = FeElement::p1_triangle) {
+  ProblemSpec spec;
+  spec.nodes.n = {n, n};
+  spec.pu.kind = PuKind::fe_hats;
+  spec.pu.order = 1;
+  spec.pu.element = element;
+  spec.pde.kind = PdeKind::helmholtz;
+  spec.pde.k = k;
+  spec.exact = plane_wave_parts(k, angle);
+  spec.boundary = {BoundarySpec{"all", BoundaryKind::impedance, {ScalarData{}}}};
+  spec.essential.method = EssentialMethod::nitsche;
+  spec.essential.nitsche_beta = 40.0;
+  spec.output.condition = ConditionMode::none;
+  return spec;
+}
+
+/// The Helmholtz form with the impedance term's sign flipped (+i·k∫u v ds: the condition
+/// ∂u/∂n + i·k·u = g, which for e^{−iωt} absorbs incoming instead of outgoing waves).
+class FlippedImpedance final : public WeakForm<Complex> {
+ public:
+  explicit FlippedImpedance(double k) : form_(k), k_(k) {}
+  std::string name() const override { return "helmholtz(flipped impedance)"; }
+  int components() const override { return 1; }
+  MatrixClass matrix_class(EssentialMethod m) const override { return form_.matrix_class(m); }
+  Terms<Complex> gradient_terms() const override { return form_.gradient_terms(); }
+  Terms<Complex> value_terms(const ComponentData<Complex>& f) const override { return form_.value_terms(f); }
+  Terms<Complex> neumann_terms(const ComponentData<Complex>& h) const override { return form_.neumann_terms(h); }
+  Terms<Complex> impedance_terms(const ComponentData<Complex>& g) const override {
+    Terms<Complex> t;
+    t.push_back(std::make_unique<ReactionIntegrand<Complex>>(1, Complex(0.0, +k_)));
+    t.push_back(std::make_unique<LoadIntegrand<Complex>>(g));
+    return t;
+  }
+  Terms<Complex> nitsche_terms(const ApproximationSpace& s, const ComponentData<Complex>& g, double b) const override {
+    return form_.nitsche_terms(s, g, b);
+  }
+  Terms<Complex> penalty_terms(const ApproximationSpace& s, const ComponentData<Complex>& g, double a) const override {
+    return form_.penalty_terms(s, g, a);
+  }
+  EnergyWeights energy_weights() const override { return form_.energy_weights(); }
+
+ private:
+  HelmholtzForm form_;
+  double k_;
+};
+
+}  // namespace
+
+TEST_CASE("helmholtz: a wave whose direction is in the plane-wave basis is reproduced", "[problem][helmholtz]") {
+  // FE Q1 hats (4 × 4 cells) × 8 plane waves at θ₀ = 0.3; the exact wave travels at 0.3, so
+  // u = Σ φ_i · e^{i k d·x_i} · (cos + i sin)(k d·(x − x_i)) lies in the space and Galerkin returns
+  // it, up to the quadrature of the identity a(u, v) = l(v): degree 20 Gauss rules on 4 × 4 cells
+  // (k h = 2.5) bring that below 1e-13 (the default, 10 points per wavelength, gives 6e-8).
+  const double k = 10.0, theta0 = 0.3;
+  ProblemSpec spec = wave_problem(5, k, theta0, FeElement::q1_quadrilateral);
+  spec.enrichment.functions.push_back({Enrichment{std::make_shared<PlaneWaveEnrichment>(8, k, theta0), {}}, {}});
+  spec.integration.degree = 20;
+  spec.integration.boundary_degree = 20;
+  const ProblemSolution s = solve_problem(spec);
+  REQUIRE(s.result.errors);
+  INFO("L2 " << s.result.errors->l2 << ", H1 " << s.result.errors->h1);
+  CHECK(s.result.matrix_class == MatrixClass::complex_symmetric);
+  CHECK(s.result.solve.solver == "umfpack");
+  CHECK(s.result.dofs == 25 * 9);
+  CHECK(s.result.errors->l2 < 1e-10);
+  CHECK(s.result.errors->h1 < 1e-9);
+}
+
+TEST_CASE("helmholtz: the impedance sign makes the exact wave the solution", "[problem][helmholtz]") {
+  // Same data g = ∇u·n − i·k·u both times. With −i·k∫u v ds the exact wave satisfies the weak
+  // form and the FE P1 error is the discretisation error; with +i·k the discrete problem solves
+  // ∂u/∂n + i·k·u = g instead, whose solution differs from u by a field of the size of u itself
+  // (the difference w solves ∂w/∂n + i·k·w = −2i·k·u on Γ): an O(1) error that no refinement removes.
+  const double k = 4.0;
+  const ProblemSpec spec = wave_problem(17, k, 0.3);
+  const BuiltProblem built = build_problem(spec);
+  const Discretisation& d = built.discretisation;
+  const auto parts = plane_wave_parts(k, 0.3);
+  const auto u = [parts](const Vec2& x) { return Complex(evaluate(parts[0], x).value, evaluate(parts[1], x).value); };
+  const auto du = [parts](const Vec2& x, const Vec2& n) {
+    return Complex(evaluate(parts[0], x).gradient.dot(n), evaluate(parts[1], x).gradient.dot(n));
+  };
+  SystemData<Complex> data;
+  data.source = {[](const Vec2&, const Vec2&) { return Complex(0.0, 0.0); }};
+  std::vector<Index> all(d.domain.segments().size());
+  for (std::size_t s = 0; s < all.size(); ++s) all[s] = static_cast<Index>(s);
+  data.conditions.push_back({BoundaryKind::impedance, all,
+                             {[=](const Vec2& x, const Vec2& n) { return du(x, n) - Complex(0.0, k) * u(x); }}});
+  PipelineOptions o;
+  o.exact = parts;
+  o.condition = ConditionMode::none;
+  const PipelineResult right = run_pipeline(d, HelmholtzForm(k), data, o);
+  const PipelineResult flipped = run_pipeline(d, FlippedImpedance(k), data, o);
+  REQUIRE(right.errors);
+  REQUIRE(flipped.errors);
+  INFO("L2: right sign " << right.errors->l2 << ", flipped " << flipped.errors->l2);
+  CHECK(right.errors->l2 < 0.02);
+  CHECK(flipped.errors->l2 > 0.3);
+  // The same problem through solve_problem (data of kind exact) gives the right sign's numbers.
+  const ProblemSolution via_spec = solve_problem(spec);
+  CHECK(via_spec.result.errors->l2 == Approx(right.errors->l2).epsilon(1e-10));
+}
+
+TEST_CASE("helmholtz: FE P1 converges at rate 2 in L2 and 1 in H1 at k = 4", "[problem][helmholtz]") {
+  std::vector<double> h, l2, h1;
+  for (Index n : {9, 17, 33, 65}) {
+    const ProblemSolution s = solve_problem(wave_problem(n, 4.0, 0.3));
+    REQUIRE(s.result.errors);
+    h.push_back(1.0 / double(n - 1));
+    l2.push_back(s.result.errors->l2);
+    h1.push_back(s.result.errors->h1);
+  }
+  const double r2 = fit_rate(h, l2), r1 = fit_rate(h, h1);
+  INFO("L2 " << l2.front() << " .. " << l2.back() << " rate " << r2 << "; H1 rate " << r1);
+  CHECK(r2 == Approx(2.0).margin(0.15));
+  CHECK(r1 == Approx(1.0).margin(0.1));
+}
+
+TEST_CASE("helmholtz: Dirichlet parts by Nitsche, penalty, Lagrange and direct values", "[problem][helmholtz]") {
+  // Dirichlet on the left, impedance elsewhere: every method gives the discretisation error of
+  // the all-impedance problem's order (FE P1, 17², k = 4). (One Dirichlet edge: with two edges
+  // meeting at a corner the multiplier space of assembly/essential_conditions has one redundant
+  // constraint there, which non-zero data make inconsistent — a limitation of the multipliers,
+  // not of the Helmholtz form.)
+  const double reference = solve_problem(wave_problem(17, 4.0, 0.3)).result.errors->l2;
+  for (EssentialMethod m : {EssentialMethod::nitsche, EssentialMethod::penalty, EssentialMethod::lagrange,
+                            EssentialMethod::direct}) {
+    ProblemSpec spec = wave_problem(17, 4.0, 0.3);
+    spec.boundary = {BoundarySpec{"all", BoundaryKind::impedance, {ScalarData{}}},
+                     BoundarySpec{"left", BoundaryKind::dirichlet, {ScalarData{}}}};
+    spec.essential.method = m;
+    const ProblemSolution s = solve_problem(spec);
+    REQUIRE(s.result.errors);
+    INFO("method " << int(m) << ": L2 " << s.result.errors->l2 << " (all impedance " << reference << ")");
+    CHECK(s.result.errors->l2 < 2.0 * reference);
+    CHECK(s.result.matrix_class == MatrixClass::complex_symmetric);
+  }
+}
+
+TEST_CASE("helmholtz: impedance needs a form with one; k must be positive", "[problem][helmholtz]") {
+  ProblemSpec spec = wave_problem(5, 4.0, 0.0);
+  spec.pde.kind = PdeKind::poisson;
+  spec.exact = {plane_wave_parts(4.0, 0.0)[0]};
+  CHECK_THROWS_AS(solve_problem(spec), InputError);
+  CHECK_THROWS_AS(HelmholtzForm(0.0), InputError);
+  CHECK_THROWS_AS(HelmholtzForm(-2.0), InputError);
+  CHECK_THROWS_AS(HelmholtzForm(std::numeric_limits<double>::infinity()), InputError);
+  CHECK(HelmholtzForm(3.0).name() == "helmholtz(k=3)");
+}
+
+TEST_CASE("integration default: at least 10 Gauss points per wavelength, degree at most 30", "[problem][helmholtz]") {
+  const Box box{Vec2(0.0, 0.0), Vec2(2.0, 1.0)};
+  for (PuKind kind : {PuKind::mls, PuKind::shepard, PuKind::fe_hats})
+    for (double k : {1.0, 10.0, 40.0, 160.0}) {
+      PuSpec pu;
+      pu.kind = kind;
+      pu.order = kind == PuKind::shepard ? 0 : 1;
+      pu.element = FeElement::q1_quadrilateral;
+      const std::array<Index, 2> intervals{8, 4};
+      const IntegrationOptions plain = default_integration(pu, intervals, {}, box);
+      IntegrationNeeds waves;
+      waves.wave_number = k;
+      const IntegrationOptions o = default_integration(pu, intervals, waves, box);
+      const double h = std::max(box.width() / double(o.cells_x), box.height() / double(o.cells_y));
+      const int added = (o.degree + 1) / 2 - (plain.degree + 1) / 2;  // Gauss points per direction
+      INFO("pu " << int(kind) << ", k " << k << ": cells " << o.cells_x << "x" << o.cells_y << ", degree " << o.degree);
+      CHECK(o.degree <= 30);
+      CHECK(o.boundary_degree == o.degree);
+      CHECK(o.scheme == IntegrationScheme::background_cells);
+      // fe_hats integrate on their elements: the degree stops at 30 (15 added points).
+      if (kind != PuKind::fe_hats || o.degree < 30) CHECK(added * 2.0 * std::numbers::pi / (k * h) >= 10.0);
+    }
+}
