@@ -98,3 +98,28 @@ TEST_CASE("enrichment kinds: to_json writes any kind from its parameters", "[io]
   CHECK(entry["style"] == "plain");
   CHECK(entry["where"]["kind"] == "all");
 }
+
+TEST_CASE("enrichment kinds: plane_wave reads Q, k, θ₀ and sizes the rule by points per wavelength",
+          "[io][enrichment][plane_wave]") {
+  // MLS n = 1 on 11 × 11 nodes of the unit square: 10 cells of h = 0.1; k = 40 is 0.64
+  // wavelengths per cell, so ⌈10 · 0.64⌉ = 7 Gauss points per direction are added to the PU's
+  // degree-4 rule (3 points): degree 4 + 14.
+  const ProblemSpec spec = parse_problem(
+      {{"pde", {{"kind", "helmholtz"}, {"k", 40}}},
+       {"exact", {{"kind", "plane_wave"}, {"k", 40}}},
+       {"enrichment", {{"functions", {{{"kind", "plane_wave"}, {"directions", 16}, {"k", 40}, {"theta0", 0.1}}}}}}});
+  const EnrichmentNeeds needs = enrichment_needs(spec.enrichment);
+  CHECK(needs.integration.wave_number == 40.0);
+  CHECK(needs.polynomial_degree == 0);
+  CHECK(spec.integration.degree == 4 + 2 * 7);
+  CHECK(spec.integration.cells_x == 10);
+  const json echo = to_json(spec)["enrichment"]["functions"][0];
+  CHECK(echo["kind"] == "plane_wave");
+  CHECK(echo["directions"] == 16);
+  CHECK(echo["k"] == 40.0);
+  CHECK(echo["theta0"] == 0.1);
+  CHECK(parse_error(with_functions({{{"kind", "plane_wave"}, {"k", 2}, {"theta0", "north"}}})).path() ==
+        "enrichment.functions.0.theta0");
+  CHECK(parse_error(with_functions({{{"kind", "plane_wave"}, {"k", 2}, {"degree", 2}}})).path() ==
+        "enrichment.functions.0.degree");
+}

@@ -53,8 +53,8 @@ TEST_CASE("pde: kinds, components and reaction", "[io][parser][pde]") {
   CHECK(parsed(R"({"pde": {"kind": "reaction_diffusion", "reaction": [1, -2]}})").pde.reaction ==
         std::complex<double>(1.0, -2.0));
 
-  check_error(R"({"pde": {"kind": "helmholtz"}})", "pde.kind",
-              "expected \"poisson\" or \"reaction_diffusion\", got \"helmholtz\"");
+  check_error(R"({"pde": {"kind": "maxwell"}})", "pde.kind",
+              "expected \"poisson\", \"reaction_diffusion\" or \"helmholtz\", got \"maxwell\"");
   check_error(R"({"pde": {"components": 3}})", "pde.components", "expected an integer 1..2, got 3");
   check_error(R"({"pde": {"kind": "reaction_diffusion", "components": 2}})", "pde.components",
               "only meaningful for kind poisson");
@@ -172,6 +172,10 @@ TEST_CASE("pde, exact, source and boundary values round-trip through to_json", "
       R"({"pde": {"kind": "reaction_diffusion", "reaction": [-1.5, 0.25]},
           "exact": [{"kind": "exponential", "a": 3}, {"kind": "linear", "c0": 0.5}],
           "boundary": [{"part": "all", "kind": "neumann", "value": "cos(x)*_e"}]})",
+      R"({"pde": {"kind": "helmholtz", "k": 6}, "exact": {"kind": "plane_wave", "k": 6, "angle": 0.5},
+          "boundary": [{"part": "all", "kind": "impedance"}, {"part": "left", "kind": "neumann"}]})",
+      R"({"pde": {"kind": "helmholtz", "k": 6},
+          "exact": [{"kind": "plane_wave", "k": 6, "part": "imaginary"}, {"kind": "linear"}]})",
       R"({"domain": {"kind": "polygon", "outer": [[-1, -1], [0, -1], [0, 0], [1, 0], [1, 1], [-1, 1]]},
           "pde": {"kind": "reaction_diffusion"}, "exact": [{"kind": "linear"}, {"kind": "corner_singular"}]})",
   };
@@ -213,5 +217,36 @@ TEST_CASE("pde, exact, source and boundary values round-trip through to_json", "
   CHECK(plain["source"] == "exact");
   CHECK(to_json(parsed(problems[3]))["pde"] == json::parse(R"({"kind": "reaction_diffusion", "reaction": [-1.5, 0.25]})"));
   // The corner of a corner_singular part grades the integration cells.
-  CHECK(parsed(problems[4]).integration.singular_points.size() == 1);
+  CHECK(parsed(problems.back()).integration.singular_points.size() == 1);
+}
+
+TEST_CASE("helmholtz: k, one plane_wave object for both parts, impedance boundaries", "[io][parser][pde][helmholtz]") {
+  const ProblemSpec h = parsed(R"({"pde": {"kind": "helmholtz", "k": 12.5},
+      "exact": {"kind": "plane_wave", "k": 12.5, "angle": 0.25},
+      "boundary": [{"part": "all", "kind": "impedance"}]})");
+  CHECK(h.pde.kind == PdeKind::helmholtz);
+  CHECK(h.pde.k == 12.5);
+  REQUIRE(h.exact.size() == 2);
+  for (std::size_t p = 0; p < 2; ++p) {
+    CHECK(h.exact[p].kind == AnalyticFieldKind::plane_wave);
+    CHECK(h.exact[p].k == 12.5);
+    CHECK(h.exact[p].angle == 0.25);
+  }
+  CHECK(h.exact[0].part == FieldPart::real);
+  CHECK(h.exact[1].part == FieldPart::imaginary);
+  CHECK(h.source.size() == 1);
+  REQUIRE(h.boundary.size() == 1);
+  CHECK(h.boundary[0].kind == BoundaryKind::impedance);
+  // Written once in the echo too.
+  const json echo = to_json(h);
+  CHECK(echo["exact"] == json::parse(R"({"kind": "plane_wave", "k": 12.5, "angle": 0.25})"));
+  CHECK(echo["pde"] == json::parse(R"({"kind": "helmholtz", "k": 12.5})"));
+  // Neumann data alone are accepted for Helmholtz (unique unless k² is a Neumann eigenvalue).
+  CHECK_NOTHROW(parsed(R"({"pde": {"kind": "helmholtz", "k": 3}, "exact": {"kind": "plane_wave", "k": 3},
+      "boundary": [{"part": "all", "kind": "neumann"}]})"));
+  check_error(R"({"pde": {"kind": "reaction_diffusion"}, "boundary": [{"part": "all", "kind": "impedance"}]})",
+              "boundary.0.kind", "needs pde.kind \"helmholtz\"; pde.kind is \"reaction_diffusion\"");
+  check_error(R"({"pde": {"kind": "helmholtz", "k": 1}, "exact": {"kind": "plane_wave", "k": 1, "angle": "east"}})",
+              "exact.angle", "expected a number");
+  check_error(R"({"pde": {"k": 1}})", "pde.k", "only meaningful for kind helmholtz");
 }
