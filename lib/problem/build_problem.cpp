@@ -118,7 +118,9 @@ std::shared_ptr<ApproximationSpace> make_space(const ProblemSpec& spec, std::sha
 void make_rules(const IntegrationOptions& integration, const PartitionOfUnity& pu, Discretisation& d) {
   d.cells = pu.element_quadrature(integration.degree);
   if (!d.cells.empty()) {
-    d.error_cells = pu.element_quadrature(integration.degree + 2);
+    // Element rules stop at degree 30 (pu/fe_quadrature.hpp); the oscillating enrichments'
+    // default reaches it at large k·h.
+    d.error_cells = pu.element_quadrature(std::min(integration.degree + 2, 30));
   } else {
     if (integration.scheme == IntegrationScheme::stabilized_nodal) {
       // Sub-cell smoothing: plain SCNI (one cell per node) leaves the H1 rate erratic on
