@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 
 #include "core/errors.hpp"
@@ -159,6 +160,20 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
   const auto pu = make_pu(spec, d.domain, std::move(nodes), intervals);
   d.space = make_space(spec, pu, built);
   make_rules(integration, *pu, d);
+  if (const double k = enrichment_needs(spec.enrichment).integration.wave_number; k > 0.0) {
+    // Where the degree cap (or a degree given in the file) leaves the waves under-resolved, the
+    // quadrature error of the wave products can dominate: say so with the number.
+    const Box box = d.domain.bounding_box();
+    const double h = std::max(box.width() / double(integration.cells_x), box.height() / double(integration.cells_y));
+    const int pu_points = (default_integration(spec.pu, intervals).degree + 1) / 2;
+    const double per_wavelength = (double((integration.degree + 1) / 2) - pu_points) * 2.0 * std::numbers::pi / (k * h);
+    if (per_wavelength < integration_points_per_wavelength)
+      built.warnings.push_back("integration: " + std::to_string(per_wavelength).substr(0, 4) +
+                               " Gauss points per wavelength of the plane waves (k·h_cell = " +
+                               std::to_string(k * h).substr(0, 5) + ", degree " + std::to_string(integration.degree) +
+                               "), below " + std::to_string(int(integration_points_per_wavelength)) +
+                               ": the quadrature error may show; refine the PU (fe_hats integrate on their elements) or raise integration.cells");
+  }
   built.setup_seconds = watch.seconds();
   return built;
 }

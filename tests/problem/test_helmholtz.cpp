@@ -193,3 +193,21 @@ TEST_CASE("integration default: at least 10 Gauss points per wavelength, degree 
       if (kind != PuKind::fe_hats || o.degree < 30) CHECK(added * 2.0 * std::numbers::pi / (k * h) >= 10.0);
     }
 }
+
+TEST_CASE("helmholtz: under-resolved plane waves give a warning, not silence", "[problem][helmholtz]") {
+  // FE hats integrate on their elements: at k = 200 on 4 × 4 elements (k·h = 50) the degree cap
+  // of 30 leaves about 2 points per wavelength. The run completes (no NaN) and says why its error is O(1).
+  const double k = 200.0;
+  ProblemSpec spec = wave_problem(5, k, 0.3, FeElement::q1_quadrilateral);
+  spec.enrichment.functions.push_back({Enrichment{std::make_shared<PlaneWaveEnrichment>(8, k, 0.0), {}}, {}});
+  spec.enrichment.dependencies.options.global = false;
+  spec.integration.cells_x = spec.integration.degree = 0;  // the defaults
+  const BuiltProblem built = build_problem(spec);
+  REQUIRE(built.warnings.size() == 1);
+  CHECK_THAT(built.warnings.front(), Catch::Contains("Gauss points per wavelength"));
+  // Resolved (k = 10 on the same mesh): no warning.
+  ProblemSpec fine = wave_problem(5, 10.0, 0.3, FeElement::q1_quadrilateral);
+  fine.enrichment.functions.push_back({Enrichment{std::make_shared<PlaneWaveEnrichment>(8, 10.0, 0.0), {}}, {}});
+  fine.integration.cells_x = fine.integration.degree = 0;
+  CHECK(build_problem(fine).warnings.empty());
+}
