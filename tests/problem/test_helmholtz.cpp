@@ -211,3 +211,42 @@ TEST_CASE("helmholtz: under-resolved plane waves give a warning, not silence", "
   fine.integration.cells_x = fine.integration.degree = 0;
   CHECK(build_problem(fine).warnings.empty());
 }
+
+TEST_CASE("helmholtz: Shepard x plane waves reproduces the wave too; MLS with Nitsche converges",
+          "[problem][helmholtz]") {
+  // Shepard on 5 × 5 nodes with quartic-spline rectangle supports (ρ = 1.5 h): on 8 × 8 cells every
+  // support edge is a cell line, so the rule sees smooth integrands and the reproduction is exact
+  // to the quadrature of the waves (degree 20).
+  const double k = 10.0, theta0 = 0.3;
+  ProblemSpec spec = wave_problem(5, k, theta0);
+  spec.pu.kind = PuKind::shepard;
+  spec.pu.order = 0;
+  spec.pu.support = SupportShape::rectangle;
+  spec.pu.weight.kind = WeightKind::quartic_spline;
+  spec.pu.dilatation.factor = 1.5;
+  spec.enrichment.functions.push_back({Enrichment{std::make_shared<PlaneWaveEnrichment>(8, k, theta0), {}}, {}});
+  spec.enrichment.dependencies.options.global = false;
+  spec.integration.cells_x = spec.integration.cells_y = 8;
+  spec.integration.degree = spec.integration.boundary_degree = 20;
+  const ProblemSolution s = solve_problem(spec);
+  REQUIRE(s.result.errors);
+  INFO("Shepard x waves: L2 " << s.result.errors->l2);
+  CHECK(s.result.errors->l2 < 1e-10);
+
+  // MLS n = 1, Nitsche on the left, impedance elsewhere, k = 4: the L2 error falls at least
+  // like h² (MLS on grids converges faster than its asymptotic rate over these meshes).
+  std::vector<double> h, l2;
+  for (Index n : {9, 17, 33}) {
+    ProblemSpec m = wave_problem(n, 4.0, 0.3);
+    m.pu = PuSpec{};
+    m.pu.dilatation.factor = default_dilatation_factor(PuKind::mls, 1);
+    m.boundary.push_back(BoundarySpec{"left", BoundaryKind::dirichlet, {ScalarData{}}});
+    const ProblemSolution r = solve_problem(m);
+    REQUIRE(r.result.errors);
+    h.push_back(1.0 / double(n - 1));
+    l2.push_back(r.result.errors->l2);
+  }
+  INFO("MLS: L2 " << l2.front() << " .. " << l2.back() << ", rate " << fit_rate(h, l2));
+  CHECK(fit_rate(h, l2) > 1.9);
+  CHECK(l2.back() < 2e-4);
+}
