@@ -66,7 +66,8 @@ inline constexpr Named<AnalyticFieldKind> field_kinds[] = {
     {"exponential", AnalyticFieldKind::exponential},
     {"linear", AnalyticFieldKind::linear},
     {"corner_singular", AnalyticFieldKind::corner_singular},
-    {"plane_wave", AnalyticFieldKind::plane_wave}};
+    {"plane_wave", AnalyticFieldKind::plane_wave},
+    {"point_source", AnalyticFieldKind::point_source}};
 inline constexpr Named<FieldPart> field_parts[] = {{"real", FieldPart::real}, {"imaginary", FieldPart::imaginary}};
 inline constexpr Named<BoundaryKind> boundary_kinds[] = {{"dirichlet", BoundaryKind::dirichlet},
                                                          {"neumann", BoundaryKind::neumann},

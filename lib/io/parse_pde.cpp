@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "geometry/polygon.hpp"
 #include "io/parse_helpers.hpp"
 #include "post/expression.hpp"
 
@@ -69,16 +70,33 @@ AnalyticFieldParams parse_field(const json& value, const std::string& path, cons
                 {"corner", {"corner_singular"}},
                 {"theta0", {"corner_singular"}},
                 {"interior_angle", {"corner_singular"}},
-                {"k", {"plane_wave"}},
+                {"k", {"plane_wave", "point_source"}},
                 {"angle", {"plane_wave"}},
-                {"part", {"plane_wave"}}},
+                {"source", {"point_source"}},
+                {"part", {"plane_wave", "point_source"}}},
                name_in(field_kinds, e.kind));
-  if (e.kind == AnalyticFieldKind::plane_wave) {
+  if (e.kind == AnalyticFieldKind::plane_wave || e.kind == AnalyticFieldKind::point_source) {
     const json* k = s.get("k");
-    if (!k) throw InputError(s.path("k"), "required for kind \"plane_wave\": the wave number k > 0 (1/length)");
+    if (!k)
+      throw InputError(s.path("k"), "required for kind \"" + std::string(name_in(field_kinds, e.kind)) +
+                                        "\": the wave number k > 0 (1/length)");
     e.k = read_positive(*k, s.path("k"));
     if (const json* v = s.get("angle")) e.angle = read_finite(*v, s.path("angle"));
     e.part = s.kind("part", field_parts, e.part);
+  }
+  if (e.kind == AnalyticFieldKind::point_source) {
+    const json* v = s.get("source");
+    if (!v) throw InputError(s.path("source"), "required for kind \"point_source\": a point [x, y] outside the domain");
+    e.source = read_point(*v, s.path("source"));
+    // The field is singular at the source: it must lie outside the closed domain.
+    const Box box = domain.bounding_box();
+    const double tolerance = 1e-9 * std::max(box.width(), box.height());
+    bool on_boundary = false;
+    for (const BoundarySegment& segment : domain.segments())
+      on_boundary = on_boundary || project_to_segment(e.source, segment.a, segment.b).distance <= tolerance;
+    if (domain.contains(e.source) || on_boundary)
+      throw InputError(s.path("source"), "expected a point outside the domain (the field is singular there), got [" +
+                                             std::to_string(e.source.x()) + ", " + std::to_string(e.source.y()) + "]");
   }
   if (e.kind == AnalyticFieldKind::corner_singular) read_corner(s, domain, e.corner, e.theta0, e.interior_angle);
   if (const json* v = s.get("degree")) e.degree = read_int(*v, s.path("degree"), 0, 10);
@@ -118,6 +136,11 @@ json field_json(const AnalyticFieldParams& field) {
       exact["angle"] = field.angle;
       exact["part"] = name_in(field_parts, field.part);
       break;
+    case AnalyticFieldKind::point_source:
+      exact["k"] = field.k;
+      exact["source"] = point_json(field.source);
+      exact["part"] = name_in(field_parts, field.part);
+      break;
     case AnalyticFieldKind::sin_sinh: break;
   }
   return exact;
@@ -140,12 +163,15 @@ std::vector<AnalyticFieldParams> parse_exact(const json* value, const Domain& do
   } else if (value->is_object()) {
     exact.front() = parse_field(*value, "exact", domain);
     // A complex field's plane wave is written once: the object gives both parts of e^{i k d·x}.
-    if (parts == 2 && exact.front().kind == AnalyticFieldKind::plane_wave) {
+    const AnalyticFieldKind kind = exact.front().kind;
+    if (parts == 2 && (kind == AnalyticFieldKind::plane_wave || kind == AnalyticFieldKind::point_source)) {
       if (value->contains("part"))
-        throw InputError("exact.part", "a single \"plane_wave\" object gives both parts of e^{i k d·x} for pde.kind \"" +
+        throw InputError("exact.part", "a single \"" + std::string(name_in(field_kinds, kind)) +
+                                           "\" object gives both parts of the complex field for pde.kind \"" +
                                            std::string(name_in(pde_kinds, pde.kind)) +
                                            "\"; give a list [re, im] to set the parts one by one");
-      exact = plane_wave_parts(exact.front().k, exact.front().angle);
+      exact = kind == AnalyticFieldKind::plane_wave ? plane_wave_parts(exact.front().k, exact.front().angle)
+                                                     : point_source_parts(exact.front().k, exact.front().source);
     }
   } else {
     throw InputError("exact", "expected an object {\"kind\": ...}, a list of them (" + parts_name(pde) + ") or null" +
@@ -157,11 +183,13 @@ std::vector<AnalyticFieldParams> parse_exact(const json* value, const Domain& do
 json exact_json(const std::vector<AnalyticFieldParams>& exact) {
   if (exact.empty()) return nullptr;
   if (exact.size() == 1) return field_json(exact.front());
-  const auto is_wave = [](const AnalyticFieldParams& f, FieldPart part) {
-    return f.kind == AnalyticFieldKind::plane_wave && f.part == part;
+  // Both parts of one complex wave field: written once, as it is read.
+  const auto complex_pair = [](const AnalyticFieldParams& re, const AnalyticFieldParams& im) {
+    const bool wave = re.kind == AnalyticFieldKind::plane_wave || re.kind == AnalyticFieldKind::point_source;
+    return wave && im.kind == re.kind && re.part == FieldPart::real && im.part == FieldPart::imaginary &&
+           re.k == im.k && re.angle == im.angle && re.source == im.source;
   };
-  if (exact.size() == 2 && is_wave(exact[0], FieldPart::real) && is_wave(exact[1], FieldPart::imaginary) &&
-      exact[0].k == exact[1].k && exact[0].angle == exact[1].angle) {
+  if (exact.size() == 2 && complex_pair(exact[0], exact[1])) {
     json wave = field_json(exact[0]);
     wave.erase("part");
     return wave;

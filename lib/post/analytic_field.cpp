@@ -97,6 +97,26 @@ FieldValue plane_wave(const AnalyticFieldParams& p, const Vec2& x) {
   return f;
 }
 
+// (i/4)·H₀⁽¹⁾(kr) = −Y₀(kr)/4 + i·J₀(kr)/4 with the C++17 cylinder functions. For Z₀ = J₀ or Y₀ of
+// kr: d/dr Z₀ = −k Z₁, d²/dr² Z₀ = −k² (Z₀ − Z₁/(kr)); the Hessian is f'' e eᵀ + (f'/r)(I − e eᵀ).
+FieldValue point_source(const AnalyticFieldParams& p, const Vec2& x) {
+  const Vec2 d = x - p.source;
+  const double r = d.norm(), kr = p.k * r;
+  const bool re = p.part == FieldPart::real;
+  const double scale = re ? -0.25 : 0.25;
+  const double z0 = re ? std::cyl_neumann(0.0, kr) : std::cyl_bessel_j(0.0, kr);
+  const double z1 = re ? std::cyl_neumann(1.0, kr) : std::cyl_bessel_j(1.0, kr);
+  const double f = scale * z0, df = -scale * p.k * z1, ddf = -scale * p.k * p.k * (z0 - z1 / kr);
+  const Vec2 e = d / r;
+  FieldValue out;
+  out.value = f;
+  out.gradient = df * e;
+  const double t = df / r;
+  out.hessian = Eigen::Vector3d(ddf * e.x() * e.x() + t * (1.0 - e.x() * e.x()), (ddf - t) * e.x() * e.y(),
+                                ddf * e.y() * e.y() + t * (1.0 - e.y() * e.y()));
+  return out;
+}
+
 void require_finite(double v, const std::string& path) {
   if (!std::isfinite(v)) throw InputError(path, "expected a finite number, got " + std::to_string(v));
 }
@@ -139,7 +159,23 @@ void validate(const AnalyticFieldParams& params) {
         throw InputError("exact.k", "expected a positive finite wave number, got " + std::to_string(params.k));
       require_finite(params.angle, "exact.angle");
       break;
+    case AnalyticFieldKind::point_source:
+      if (!(params.k > 0.0) || !std::isfinite(params.k))
+        throw InputError("exact.k", "expected a positive finite wave number, got " + std::to_string(params.k));
+      require_finite(params.source.x(), "exact.source");
+      require_finite(params.source.y(), "exact.source");
+      break;
   }
+}
+
+std::vector<AnalyticFieldParams> point_source_parts(double k, const Vec2& source) {
+  AnalyticFieldParams re;
+  re.kind = AnalyticFieldKind::point_source;
+  re.k = k;
+  re.source = source;
+  AnalyticFieldParams im = re;
+  im.part = FieldPart::imaginary;
+  return {re, im};
 }
 
 std::vector<AnalyticFieldParams> plane_wave_parts(double k, double angle) {
@@ -162,6 +198,7 @@ FieldValue evaluate(const AnalyticFieldParams& params, const Vec2& x) {
     case AnalyticFieldKind::exponential: f = exponential(params.a, params.centre, x); break;
     case AnalyticFieldKind::corner_singular: f = corner_singular(params, x); break;
     case AnalyticFieldKind::plane_wave: f = plane_wave(params, x); break;
+    case AnalyticFieldKind::point_source: f = point_source(params, x); break;
     case AnalyticFieldKind::linear:
       f.value = params.c0 + params.c1 * x.x() + params.c2 * x.y();
       f.gradient = Vec2(params.c1, params.c2);

@@ -17,6 +17,9 @@ enum class AnalyticFieldKind {
                     ///< (exactly CornerSingularBasis's g, same θ branch)
   plane_wave,       ///< one scalar part of e^{i k d·x}, d = (cos angle, sin angle): cos(k d·x)
                     ///< (part real) or sin(k d·x) (part imaginary); −Δu − k²u = 0
+  point_source,     ///< one scalar part of (i/4)·H₀⁽¹⁾(k|x − source|), the outgoing (e^{−iωt})
+                    ///< field of a unit point source: −Y₀(kr)/4 (real), J₀(kr)/4 (imaginary);
+                    ///< −Δu − k²u = 0 away from the source
 };
 
 /// Which scalar part of a complex field a plane_wave is.
@@ -38,11 +41,16 @@ struct AnalyticFieldParams {
   /// plane_wave: wave number k (> 0, 1/length), propagation angle (radians from +x), the part.
   double k = 1.0;
   double angle = 0.0;
-  FieldPart part = FieldPart::real;
+  FieldPart part = FieldPart::real;  ///< plane_wave, point_source
+  /// point_source: where the source is (outside the domain: the field is singular there).
+  Vec2 source{-0.5, -0.5};
 };
 
 /// The two parts {re, im} of the plane wave e^{i k d·x} (a complex problem's exact solution).
 std::vector<AnalyticFieldParams> plane_wave_parts(double k, double angle);
+
+/// The two parts {re, im} of (i/4)·H₀⁽¹⁾(k|x − source|).
+std::vector<AnalyticFieldParams> point_source_parts(double k, const Vec2& source);
 
 /// u ≡ 0 (a linear field with zero coefficients): the part a problem's exact solution leaves out.
 inline AnalyticFieldParams zero_field() {
@@ -63,7 +71,8 @@ struct FieldValue {
 /// Throws InputError("exact.degree" | "exact.a" | "exact.centre" | "exact.c0".. | "exact.corner" |
 /// "exact.theta0" | "exact.interior_angle", ...) unless 0 ≤ degree ≤ 20 (polynomial), a > 0 and
 /// finite (exponential), centre and c0..c2 finite, corner and theta0 finite and ω ∈ (0, 2π]
-/// (corner_singular), k > 0 and finite, angle finite (plane_wave: "exact.k", "exact.angle").
+/// (corner_singular), k > 0 and finite, angle finite (plane_wave: "exact.k", "exact.angle"),
+/// k > 0 and source finite (point_source: "exact.k", "exact.source").
 void validate(const AnalyticFieldParams& params);
 
 /// Value, gradient and Hessian of the field at x (2-vector, same length unit as the domain).

@@ -250,3 +250,20 @@ TEST_CASE("helmholtz: k, one plane_wave object for both parts, impedance boundar
               "exact.angle", "expected a number");
   check_error(R"({"pde": {"k": 1}})", "pde.k", "only meaningful for kind helmholtz");
 }
+
+TEST_CASE("helmholtz: a point source written once, outside the domain", "[io][parser][pde][helmholtz]") {
+  const ProblemSpec h = parsed(R"({"pde": {"kind": "helmholtz", "k": 5},
+      "exact": {"kind": "point_source", "k": 5, "source": [-0.5, 0.5]},
+      "boundary": [{"part": "all", "kind": "impedance"}]})");
+  REQUIRE(h.exact.size() == 2);
+  CHECK(h.exact[0].kind == AnalyticFieldKind::point_source);
+  CHECK(h.exact[1].part == FieldPart::imaginary);
+  CHECK(h.exact[1].source == Vec2(-0.5, 0.5));
+  CHECK(to_json(h)["exact"] == json::parse(R"({"kind": "point_source", "k": 5.0, "source": [-0.5, 0.5]})"));
+  check_error(R"({"pde": {"kind": "helmholtz", "k": 5}, "exact": {"kind": "point_source", "k": 5, "source": [0.5, 0.5]}})",
+              "exact.source", "expected a point outside the domain");
+  check_error(R"({"pde": {"kind": "helmholtz", "k": 5}, "exact": {"kind": "point_source", "k": 5, "source": [1, 0.5]}})",
+              "exact.source", "expected a point outside the domain");
+  check_error(R"({"pde": {"kind": "helmholtz", "k": 5}, "exact": {"kind": "point_source", "k": 5}})",
+              "exact.source", "required for kind \"point_source\"");
+}

@@ -276,3 +276,26 @@ TEST_CASE("plane_wave field: the parts of e^{i k d·x}, derivatives against diff
   bad.angle = std::nan("");
   CHECK_THROWS_AS(validate(bad), InputError);
 }
+
+TEST_CASE("point_source field: (i/4)·H0(kr), derivatives against differences, a Helmholtz solution",
+          "[post][point_source]") {
+  const double k = 6.0;
+  const Vec2 xs(-0.3, 1.4);
+  const auto parts = point_source_parts(k, xs);
+  REQUIRE(parts.size() == 2);
+  for (const Vec2& x : {Vec2(0.1, 0.2), Vec2(0.8, 0.9), Vec2(0.5, 0.0)}) {
+    const double r = (x - xs).norm();
+    const FieldValue re = evaluate(parts[0], x), im = evaluate(parts[1], x);
+    CHECK(re.value == Approx(-0.25 * std::cyl_neumann(0.0, k * r)).margin(1e-15));
+    CHECK(im.value == Approx(0.25 * std::cyl_bessel_j(0.0, k * r)).margin(1e-15));
+    CHECK(std::abs(re.laplacian() + k * k * re.value) <= 1e-11 * k * k);
+    CHECK(std::abs(im.laplacian() + k * k * im.value) <= 1e-11 * k * k);
+    check_against_finite_differences(parts[0], x);
+    check_against_finite_differences(parts[1], x);
+  }
+  // At the source itself the field overflows: an error naming the point, never NaN.
+  CHECK_THROWS_AS(evaluate(parts[0], xs), InputError);
+  AnalyticFieldParams bad = parts[1];
+  bad.k = -1.0;
+  CHECK_THROWS_AS(validate(bad), InputError);
+}

@@ -250,3 +250,20 @@ TEST_CASE("helmholtz: Shepard x plane waves reproduces the wave too; MLS with Ni
   CHECK(fit_rate(h, l2) > 1.9);
   CHECK(l2.back() < 2e-4);
 }
+
+TEST_CASE("helmholtz: FE P1 converges to a point-source field from outside the square", "[problem][helmholtz]") {
+  // u = (i/4)·H0(k|x − x_s|), x_s = (−0.25, 0.5) outside the unit square, impedance data from it on
+  // the whole boundary (the field is not a plane wave, so the impedance condition is not exact
+  // for it: the data g = ∇u·n − i·k·u carry the difference).
+  std::vector<double> h, l2;
+  for (Index n : {9, 17, 33, 65}) {
+    ProblemSpec spec = wave_problem(n, 4.0, 0.0);
+    spec.exact = point_source_parts(4.0, Vec2(-0.25, 0.5));
+    const ProblemSolution s = solve_problem(spec);
+    REQUIRE(s.result.errors);
+    h.push_back(1.0 / double(n - 1));
+    l2.push_back(s.result.errors->l2);
+  }
+  INFO("L2 " << l2.front() << " .. " << l2.back() << ", rate " << fit_rate(h, l2));
+  CHECK(fit_rate(h, l2) == Approx(2.0).margin(0.2));
+}
