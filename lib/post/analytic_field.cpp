@@ -168,14 +168,24 @@ void validate(const AnalyticFieldParams& params) {
   }
 }
 
+namespace {
+
+/// {real part, imaginary part} of a complex field given by its real-part parameters.
+std::vector<AnalyticFieldParams> complex_parts(AnalyticFieldParams re) {
+  re.part = FieldPart::real;
+  AnalyticFieldParams im = re;
+  im.part = FieldPart::imaginary;
+  return {re, im};
+}
+
+}  // namespace
+
 std::vector<AnalyticFieldParams> point_source_parts(double k, const Vec2& source) {
   AnalyticFieldParams re;
   re.kind = AnalyticFieldKind::point_source;
   re.k = k;
   re.source = source;
-  AnalyticFieldParams im = re;
-  im.part = FieldPart::imaginary;
-  return {re, im};
+  return complex_parts(re);
 }
 
 std::vector<AnalyticFieldParams> plane_wave_parts(double k, double angle) {
@@ -183,9 +193,7 @@ std::vector<AnalyticFieldParams> plane_wave_parts(double k, double angle) {
   re.kind = AnalyticFieldKind::plane_wave;
   re.k = k;
   re.angle = angle;
-  AnalyticFieldParams im = re;
-  im.part = FieldPart::imaginary;
-  return {re, im};
+  return complex_parts(re);
 }
 
 FieldValue evaluate(const AnalyticFieldParams& params, const Vec2& x) {
