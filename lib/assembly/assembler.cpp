@@ -13,8 +13,8 @@ namespace {
 constexpr std::size_t flush_threshold = 1 << 24;  // triplets (16–24 bytes each)
 constexpr std::size_t boundary_group = 8;         // boundary points sharing one local matrix
 // Work is cut into chunks of this many groups (cells) and run in batches of this many chunks:
-// a batch's outputs are merged in chunk order before the next starts, which bounds the memory of
-// the per-chunk triplet lists. Both are fixed numbers, never derived from the thread count.
+// a batch's outputs are merged in chunk order before the next starts. Both are fixed numbers,
+// never derived from the thread count.
 constexpr Index groups_per_chunk = 32;
 constexpr Index chunks_per_batch = 64;
 constexpr Index column_blocks = 64;  // of the final matrix, built in parallel (flush)
@@ -68,14 +68,13 @@ Box bounds_of(std::span<const IntegrationPoint> group) {
 /// A thread's scratch, reused across chunks and calls (one per thread and scalar type).
 template <class Scalar>
 struct Workspace {
-  std::vector<Index> local_of;  // space DOF -> local index in the current group, −1 if absent
+  std::vector<Index> local_of;  // SCNI: space DOF -> index in the smoothed cell, −1 if absent
   std::vector<ShapeEvaluation> shapes;
   std::vector<IntegrationPoint> group;
   std::vector<Index> candidates;
-  std::vector<Index> dofs;
-  std::vector<Index> local;
-  LocalMatrix<Scalar> cell_matrix, point_matrix;
-  LocalVector<Scalar> cell_vector, point_vector;
+  std::vector<Index> local;  // a point's shapes -> chunk indices
+  LocalMatrix<Scalar> point_matrix;
+  LocalVector<Scalar> point_vector;
   // The chunk's DOFs (space DOF -> chunk index in chunk_of, −1 if absent) and its dense block.
   std::vector<Index> chunk_of;
   std::vector<Index> chunk_dofs;
