@@ -85,12 +85,8 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir) 
   if (!out_dir.empty() && spec.output.vtu) {
     Stopwatch watch;
     const std::vector<std::string> suffixes = part_suffixes(s);
-    std::vector<AnalyticFieldParams> exact;
-    if (!spec.exact.empty())
-      for (int p = 0; p < s.parts; ++p)
-        exact.push_back(p < static_cast<int>(spec.exact.size()) ? spec.exact[static_cast<std::size_t>(p)] : zero_field());
-    vtu = solution_vtu(space, s.coefficients, suffixes, built.discretisation.domain, exact, spec.output.resolution[0],
-                       spec.output.resolution[1]);
+    vtu = solution_vtu(space, s.coefficients, suffixes, built.discretisation.domain, s.exact,
+                       spec.output.resolution[0], spec.output.resolution[1]);
     r["vtu_seconds"] = watch.seconds();
   }
   nlohmann::json t = {{"setup", built.setup_seconds}};

@@ -339,6 +339,7 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
   const ErrorNorms norms = error_norms(space, out.coefficients, rule, o.exact, form.energy_weights());
   out.solution_l2 = norms.solution_l2;
   if (!o.exact.empty()) out.errors = norms;
+  out.exact = o.exact;
   out.timings.add("post", watch.seconds());
   out.coefficient_ratio = out.solution_l2 > 0 ? out.coefficients.norm() / out.solution_l2 : 0.0;
   return out;

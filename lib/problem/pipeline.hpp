@@ -80,6 +80,8 @@ struct PipelineResult {
   Eigen::MatrixXd coefficients;
   SolveReport solve;
   std::optional<ErrorNorms> errors;  ///< empty without an exact solution
+  /// The exact field per scalar part the errors were measured against (PipelineOptions::exact).
+  std::vector<AnalyticFieldParams> exact;
   double solution_l2 = 0.0;          ///< ‖u_h‖_L2 over all parts
   Index dofs = 0;       ///< of the space
   Index unknowns = 0;   ///< components·dofs + multipliers
