@@ -54,7 +54,11 @@ if(TARGET pum)
       set_tests_properties(smoke.${name} PROPERTIES LABELS "smoke;quick")
     endif()
   endforeach()
-  file(GLOB malformed_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/malformed/*.json)
+  # malformed/: rejected by the parser (tests/io/test_problem_parser.cpp lists each one's path);
+  # invalid_data/: valid files whose data fail where they are used (an expression that is not
+  # finite in the domain): exit 2 all the same.
+  file(GLOB malformed_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/malformed/*.json
+       ${CMAKE_CURRENT_SOURCE_DIR}/io/invalid_data/*.json)
   foreach(f ${malformed_files})
     get_filename_component(name ${f} NAME_WE)
     add_test(NAME cli.malformed.${name}

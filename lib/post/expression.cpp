@@ -69,7 +69,7 @@ std::string point_text(const Vec2& x) {
 }  // namespace
 
 ExpressionError::ExpressionError(const std::string& message, std::string expression_text, int error_position)
-    : Error(message), text(std::move(expression_text)), position(error_position) {}
+    : InputError("", message), text(std::move(expression_text)), position(error_position) {}
 
 Expression::Expression(std::string text) : text_(std::move(text)), id_(next_id.fetch_add(1)) {}
 

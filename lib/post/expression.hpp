@@ -11,8 +11,9 @@
 namespace pum {
 
 /// An expression that does not compile, or whose value is not finite where it is evaluated.
-/// `position` is muparser's 0-based character position of the error (−1: not known).
-class ExpressionError : public Error {
+/// Both are the user's input (exit 2), not a numerical failure of pum. `position` is muparser's
+/// 0-based character position of the error (−1: not known).
+class ExpressionError : public InputError {
  public:
   ExpressionError(const std::string& message, std::string text, int position);
   std::string text;
