@@ -147,6 +147,14 @@ struct EnrichmentSectionSpec {
   DependencyHandling dependencies;
 };
 
+/// One crack (the "cracks" section): a polyline of ≥ 2 points in length units, from the first
+/// point to the last. An end strictly inside Ω is a crack tip; an end on ∂Ω starts an edge crack.
+/// Its faces are the boundary part "crack:K" (traction-free, ∂u/∂n = 0, unless a boundary entry
+/// says otherwise). Validated by the parser against the domain (geometry/crack.hpp).
+struct CrackSpec {
+  std::vector<Vec2> points;
+};
+
 struct OutputSpec {
   bool vtu = true;
   std::array<Index, 2> resolution{101, 101};  ///< evaluation grid of solution.vtu, ≥ 2 each
@@ -159,6 +167,8 @@ struct ProblemSpec {
   NodesSpec nodes;
   PuSpec pu;
   EnrichmentSectionSpec enrichment;
+  /// Cracks in Ω (empty: none), see CrackSpec.
+  std::vector<CrackSpec> cracks;
   PdeSpec pde;
   /// The exact solution, one field per scalar part: poisson, one per component; reaction_diffusion,
   /// {real part, imaginary part}. Empty: no exact solution (no error norms; the data default to 0).

@@ -17,6 +17,20 @@ namespace pum {
 /// The non-zero PU functions at one point. Shapes: n = nodes.size();
 /// values n, gradients n×2 (∂x, ∂y), hessians n×3 (∂xx, ∂xy, ∂yy).
 /// Only what was asked for (Derivatives) is filled in; the rest is left sized 0.
+/// The exact support of one PU function, for geometric tests (does a crack cut it, does it hold
+/// a tip). `box` contains the support for every shape. circle: {|x − centre| < radius};
+/// box: the open box itself; polygon: the open polygon `polygon` (counter-clockwise, open ring),
+/// e.g. the union of an FE node's elements. The default of PartitionOfUnity::support_geometry
+/// is the support box: exact for rectangular supports, conservative (too large) otherwise.
+struct SupportGeometry {
+  enum class Shape { circle, box, polygon };
+  Shape shape = Shape::box;
+  Box box;
+  Vec2 centre{0.0, 0.0};       ///< circle
+  double radius = 0.0;         ///< circle
+  std::vector<Vec2> polygon;   ///< polygon
+};
+
 struct PuEvaluation {
   std::vector<Index> nodes;
   Eigen::VectorXd values;
@@ -63,6 +77,13 @@ class PartitionOfUnity {
   virtual const Vec2& node(Index i) const = 0;
   /// A box that contains the support of node i (for integration and enrichment Gram matrices).
   virtual Box support_box(Index i) const = 0;
+  /// The support of node i as exactly as the PU knows it (SupportGeometry); the default is
+  /// support_box(i). Circles for circular MLS/Shepard supports, polygons for FE hats.
+  virtual SupportGeometry support_geometry(Index i) const {
+    SupportGeometry g;
+    g.box = support_box(i);
+    return g;
+  }
   /// Kronecker-delta property φ_i(x_j) = δ_ij: essential BCs may be imposed directly.
   virtual bool is_interpolating() const = 0;
   /// Highest derivative the functions have almost everywhere (FE P1 hats: 1 with zero Hessian).
