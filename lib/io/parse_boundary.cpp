@@ -11,7 +11,30 @@ namespace pum::parse {
 // The boundary conditions and how essential ones are imposed (docs/problem-format.md,
 // "boundary", "essential").
 
-std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain, const PdeSpec& pde, bool has_exact) {
+namespace {
+
+/// "crack:K" with K < crack_count, traction-free: the only crack-face condition implemented (it is
+/// the natural one and needs no integral; data on the faces need points on both faces).
+void check_crack_part(const Section& s, const BoundarySpec& b, std::size_t crack_count) {
+  const std::string number = b.part.substr(6);
+  const bool digits = !number.empty() && number.size() < 9 && number.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits || std::stoul(number) >= crack_count)
+    throw InputError(s.path("part"), "\"" + b.part + "\" names no crack: the problem has " + std::to_string(crack_count) +
+                                         (crack_count == 1 ? " crack (\"crack:0\")" : " cracks (\"crack:0\" ...)"));
+  const bool traction_free = b.kind == BoundaryKind::neumann &&
+                             std::all_of(b.value.begin(), b.value.end(), [](const ScalarData& d) {
+                               return d.kind == DataKind::constant && d.value == 0.0;
+                             });
+  if (!traction_free)
+    throw InputError(s.path(b.kind == BoundaryKind::neumann ? "value" : "kind"),
+                     "crack faces take only the traction-free condition (kind \"neumann\", value 0) for now: other "
+                     "conditions on crack faces are not implemented yet");
+}
+
+}  // namespace
+
+std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain, const PdeSpec& pde, bool has_exact,
+                                         std::size_t crack_count) {
   if (value.is_null()) {
     BoundarySpec all;
     all.value = parse_data(json(), "boundary.0.value", data_parts(pde), has_exact);
@@ -30,13 +53,14 @@ std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain
     const json* part = s.get("part");
     if (!part) throw InputError(s.path("part"), "required: a boundary part name such as \"all\", \"left\", \"edge:0\"");
     b.part = read_string(*part, s.path("part"));
-    domain.boundary_part(b.part, s.path("part"));  // throws InputError listing the names
+    if (!is_crack_part(b.part)) domain.boundary_part(b.part, s.path("part"));  // throws InputError listing the names
     b.kind = s.kind("kind", boundary_kinds, BoundaryKind::dirichlet);
     if (b.kind == BoundaryKind::impedance && pde.kind != PdeKind::helmholtz)
       throw InputError(s.path("kind"), "\"impedance\" (∂u/∂n − i·k·u = g) needs pde.kind \"helmholtz\"; pde.kind is \"" +
                                            std::string(name_in(pde_kinds, pde.kind)) + "\"");
     const json* data = s.get("value");
     b.value = parse_data(data ? *data : json(), s.path("value"), data_parts(pde), has_exact);
+    if (is_crack_part(b.part)) check_crack_part(s, b, crack_count);
     any_dirichlet = any_dirichlet || b.kind == BoundaryKind::dirichlet;
     out.push_back(b);
   }

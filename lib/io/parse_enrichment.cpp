@@ -7,6 +7,8 @@
 #include <variant>
 
 #include "enrichment/corner_singular_enrichment.hpp"
+#include "enrichment/crack_tip_enrichment.hpp"
+#include "enrichment/heaviside_enrichment.hpp"
 #include "enrichment/harmonic_enrichment.hpp"
 #include "enrichment/plane_wave_enrichment.hpp"
 #include "enrichment/polynomial_enrichment.hpp"
@@ -49,6 +51,8 @@ NodeRegionSpec parse_region(const json& value, const std::string& path, const Do
   s.check_keys({{"kind", {}}, {"centre", {"circle"}}, {"radius", {"circle", "near"}}, {"box", {"box"}}, {"point", {"near"}}},
                name_in(region_kinds, r.kind));
   switch (r.kind) {
+    case NodeRegionKind::crack_cut:
+    case NodeRegionKind::crack_tip:  // not in region_kinds: never read from a file
     case NodeRegionKind::all: break;
     case NodeRegionKind::circle: {
       const json* centre = s.get("centre");
@@ -129,10 +133,81 @@ std::shared_ptr<const EnrichmentFunctions> parse_plane_wave_enrichment(const Sec
   return std::make_shared<PlaneWaveEnrichment>(directions, wave_number, theta0);
 }
 
+// The crack kinds select their nodes from the crack (enrichment/crack_selection.hpp), not from a
+// "where": their parsers make the entries with their regions, one per tip for crack_tip.
+
+constexpr Named<BranchFunctions> branch_functions[] = {{"scalar", BranchFunctions::scalar},
+                                                       {"elastic", BranchFunctions::elastic}};
+enum class TipChoice { start, end, all };
+constexpr Named<TipChoice> tip_choices[] = {{"start", TipChoice::start}, {"end", TipChoice::end}, {"all", TipChoice::all}};
+
+int read_crack_index(const Section& s, const ParsedCracks& cracks) {
+  const json* v = s.get("crack");
+  const int count = static_cast<int>(cracks.geometry.size());
+  if (count == 0)
+    throw InputError(s.path("crack"), "the problem has no cracks: add a \"cracks\" section to enrich along one");
+  if (!v) return 0;
+  return read_int(*v, s.path("crack"), 0, count - 1);
+}
+
+std::vector<EnrichmentSpec> heaviside_entries(int crack, const ParsedCracks& cracks) {
+  EnrichmentSpec e;
+  e.functions.functions = std::make_shared<HeavisideEnrichment>(crack, cracks.geometry[static_cast<std::size_t>(crack)]);
+  e.where.kind = NodeRegionKind::crack_cut;
+  e.where.crack = crack;
+  return {e};
+}
+
+std::vector<EnrichmentSpec> crack_tip_entries(int crack, const std::vector<CrackEnd>& ends, BranchFunctions functions,
+                                              int terms, double radius, const ParsedCracks& cracks) {
+  std::vector<EnrichmentSpec> out;
+  const Crack& geometry = *cracks.geometry[static_cast<std::size_t>(crack)];
+  for (CrackEnd end : ends) {
+    EnrichmentSpec e;
+    e.functions.functions = std::make_shared<CrackTipEnrichment>(crack, end, geometry.frame(end), functions, terms);
+    e.where.kind = NodeRegionKind::crack_tip;
+    e.where.crack = crack;
+    e.where.tip = end;
+    e.where.radius = radius;
+    out.push_back(e);
+  }
+  return out;
+}
+
+std::vector<EnrichmentSpec> parse_heaviside_enrichment(const Section& s, const ParsedCracks& cracks) {
+  return heaviside_entries(read_crack_index(s, cracks), cracks);
+}
+
+std::vector<EnrichmentSpec> parse_crack_tip_enrichment(const Section& s, const ParsedCracks& cracks) {
+  const int crack = read_crack_index(s, cracks);
+  const Crack& geometry = *cracks.geometry[static_cast<std::size_t>(crack)];
+  const TipChoice choice = s.kind("tip", tip_choices, TipChoice::all);
+  std::vector<CrackEnd> ends;
+  if (choice == TipChoice::all) {
+    ends = geometry.tip_ends();
+    if (ends.empty())
+      throw InputError(s.path("tip"), "crack " + std::to_string(crack) +
+                                          " has no tip: both its ends lie on the domain's boundary");
+  } else {
+    const CrackEnd end = choice == TipChoice::start ? CrackEnd::start : CrackEnd::end;
+    if (!geometry.is_tip(end))
+      throw InputError(s.path("tip"), "the " + std::string(end_name(end)) + " of crack " + std::to_string(crack) +
+                                          " lies on the domain's boundary (an edge crack starts there): it is not a tip");
+    ends.push_back(end);
+  }
+  const BranchFunctions functions = s.kind("functions", branch_functions, BranchFunctions::scalar);
+  const int terms = s.get("terms") ? read_kind_integer(*s.get("terms"), s.path("terms")) : 1;
+  double radius = 0.0;
+  if (const json* v = s.get("radius")) radius = read_positive(*v, s.path("radius"));
+  return crack_tip_entries(crack, ends, functions, terms, radius, cracks);
+}
+
 struct EnrichmentKindEntry {
   std::string_view name;
   std::vector<std::string_view> keys;  ///< the keys it reads, besides "kind" and "where"
   std::shared_ptr<const EnrichmentFunctions> (*parse)(const Section&, const Domain&);
+  /// The crack kinds instead (no "where").
+  std::vector<EnrichmentSpec> (*parse_crack)(const Section&, const ParsedCracks&) = nullptr;
 };
 
 const EnrichmentKindEntry enrichment_kinds[] = {
@@ -140,6 +215,8 @@ const EnrichmentKindEntry enrichment_kinds[] = {
     {"harmonic", {"degree"}, parse_harmonic_enrichment},
     {"corner_singular", {"corner", "theta0", "interior_angle"}, parse_corner_singular_enrichment},
     {"plane_wave", {"directions", "k", "theta0"}, parse_plane_wave_enrichment},
+    {"heaviside", {"crack"}, nullptr, parse_heaviside_enrichment},
+    {"crack_tip", {"crack", "tip", "functions", "terms", "radius"}, nullptr, parse_crack_tip_enrichment},
 };
 
 const EnrichmentKindEntry& read_enrichment_kind(const json* value, const std::string& path) {
@@ -164,24 +241,47 @@ std::vector<KeyRule> enrichment_key_rules() {
       if (rule == rules.end()) rule = rules.insert(rules.end(), KeyRule{key, {}});
       rule->kinds.push_back(entry.name);
     }
-  rules.push_back({"where", {}});
+  KeyRule where{"where", {}};
+  for (const EnrichmentKindEntry& entry : enrichment_kinds)
+    if (entry.parse) where.kinds.push_back(entry.name);
+  rules.push_back(where);
   return rules;
 }
 
-EnrichmentSpec parse_enrichment_function(const json& value, const std::string& path, const Domain& domain) {
+std::vector<EnrichmentSpec> parse_enrichment_function(const json& value, const std::string& path, const Domain& domain,
+                                                      const ParsedCracks& cracks) {
   if (!value.is_object()) throw InputError(path, "expected an object {\"kind\": ..., \"where\": ...}" + got(value));
   const Section s(value, path);
   const EnrichmentKindEntry& kind = read_enrichment_kind(s.get("kind"), s.path("kind"));
   s.check_keys(enrichment_key_rules(), kind.name);
-  EnrichmentSpec e;
   try {
+    if (kind.parse_crack) return kind.parse_crack(s, cracks);
+    EnrichmentSpec e;
     e.functions.functions = kind.parse(s, domain);
+    const json* where = s.get("where");
+    e.where = parse_region(where ? *where : json(), s.path("where"), domain);
+    return {e};
   } catch (const EnrichmentError& error) {
     throw InputError(s.path(error.parameter()), error.detail());
   }
-  const json* where = s.get("where");
-  e.where = parse_region(where ? *where : json(), s.path("where"), domain);
-  return e;
+}
+
+/// The entries a crack gets when the file gives none for it (CrackEnrichment::automatic): the jump
+/// and the leading scalar tip term at every tip, topological or within the crack's tip_radius.
+void add_default_crack_enrichment(EnrichmentSectionSpec& e, const ParsedCracks& cracks) {
+  for (std::size_t k = 0; k < cracks.specs.size(); ++k) {
+    if (cracks.specs[k].enrichment != CrackEnrichment::automatic) continue;
+    const int crack = static_cast<int>(k);
+    const bool explicit_entry = std::any_of(e.functions.begin(), e.functions.end(), [&](const EnrichmentSpec& f) {
+      return (f.where.kind == NodeRegionKind::crack_cut || f.where.kind == NodeRegionKind::crack_tip) &&
+             f.where.crack == crack;
+    });
+    if (explicit_entry) continue;
+    for (EnrichmentSpec& f : heaviside_entries(crack, cracks)) e.functions.push_back(std::move(f));
+    const std::vector<CrackEnd> ends = cracks.geometry[k]->tip_ends();
+    for (EnrichmentSpec& f : crack_tip_entries(crack, ends, BranchFunctions::scalar, 1, cracks.tip_radius[k], cracks))
+      e.functions.push_back(std::move(f));
+  }
 }
 
 json enrichment_functions_json(const EnrichmentFunctions& functions) {
@@ -217,7 +317,7 @@ DependencyHandling parse_dependencies(const json& value, const std::string& path
 
 }  // namespace
 
-EnrichmentSectionSpec parse_enrichment(const json& value, const Domain& domain) {
+EnrichmentSectionSpec parse_enrichment(const json& value, const Domain& domain, const ParsedCracks& cracks) {
   const Section s(value, "enrichment");
   s.check_keys({{"form", {}}, {"functions", {}}, {"dependencies", {}}});
   EnrichmentSectionSpec e;
@@ -226,8 +326,11 @@ EnrichmentSectionSpec parse_enrichment(const json& value, const Domain& domain) 
     if (!v->is_array())
       throw InputError(s.path("functions"), "expected a list of {\"kind\": ..., \"where\": ...}" + got(*v));
     for (size_t k = 0; k < v->size(); ++k)
-      e.functions.push_back(parse_enrichment_function((*v)[k], s.path("functions") + "." + std::to_string(k), domain));
+      for (EnrichmentSpec& f :
+           parse_enrichment_function((*v)[k], s.path("functions") + "." + std::to_string(k), domain, cracks))
+        e.functions.push_back(std::move(f));
   }
+  add_default_crack_enrichment(e, cracks);
   const json* dependencies = s.get("dependencies");
   e.dependencies = parse_dependencies(dependencies ? *dependencies : json(), s.path("dependencies"));
   return e;
@@ -239,6 +342,11 @@ json enrichment_json(const EnrichmentSectionSpec& spec) {
   enrichment["functions"] = json::array();
   for (const EnrichmentSpec& e : spec.functions) {
     json entry = enrichment_functions_json(*e.functions.functions);
+    if (e.where.kind == NodeRegionKind::crack_cut || e.where.kind == NodeRegionKind::crack_tip) {
+      if (e.where.kind == NodeRegionKind::crack_tip && e.where.radius > 0.0) entry["radius"] = e.where.radius;
+      enrichment["functions"].push_back(entry);
+      continue;
+    }
     json& where = entry["where"];
     where["kind"] = name_in(region_kinds, e.where.kind);
     switch (e.where.kind) {
@@ -248,6 +356,8 @@ json enrichment_json(const EnrichmentSectionSpec& spec) {
         where["box"] = json::array({point_json(e.where.box.lo), point_json(e.where.box.hi)});
         break;
       case NodeRegionKind::near: where.update({{"point", point_json(e.where.point)}, {"radius", e.where.radius}}); break;
+      case NodeRegionKind::crack_cut:
+      case NodeRegionKind::crack_tip: break;  // written above
     }
     enrichment["functions"].push_back(entry);
   }

@@ -73,7 +73,12 @@ AnalyticFieldParams parse_field(const json& value, const std::string& path, cons
                 {"k", {"plane_wave", "point_source"}},
                 {"angle", {"plane_wave"}},
                 {"source", {"point_source"}},
-                {"part", {"plane_wave", "point_source"}}},
+                {"part", {"plane_wave", "point_source"}},
+                {"tip", {"crack_antiplane"}},
+                {"direction", {"crack_antiplane"}},
+                {"k_iii", {"crack_antiplane"}},
+                {"mu", {"crack_antiplane"}},
+                {"next_term", {"crack_antiplane"}}},
                name_in(field_kinds, e.kind));
   if (e.kind == AnalyticFieldKind::plane_wave || e.kind == AnalyticFieldKind::point_source) {
     const json* k = s.get("k");
@@ -99,6 +104,13 @@ AnalyticFieldParams parse_field(const json& value, const std::string& path, cons
                                              std::to_string(e.source.x()) + ", " + std::to_string(e.source.y()) + "]");
   }
   if (e.kind == AnalyticFieldKind::corner_singular) read_corner(s, domain, e.corner, e.theta0, e.interior_angle);
+  if (e.kind == AnalyticFieldKind::crack_antiplane) {
+    if (const json* v = s.get("tip")) e.tip = read_point(*v, s.path("tip"));
+    if (const json* v = s.get("direction")) e.direction = read_finite(*v, s.path("direction"));
+    if (const json* v = s.get("k_iii")) e.k_iii = read_finite(*v, s.path("k_iii"));
+    if (const json* v = s.get("mu")) e.mu = read_positive(*v, s.path("mu"));
+    if (const json* v = s.get("next_term")) e.next_term = read_finite(*v, s.path("next_term"));
+  }
   if (const json* v = s.get("degree")) e.degree = read_int(*v, s.path("degree"), 0, 10);
   if (const json* v = s.get("a")) e.a = read_positive(*v, s.path("a"));
   if (const json* v = s.get("centre")) e.centre = read_point(*v, s.path("centre"));
@@ -140,6 +152,13 @@ json field_json(const AnalyticFieldParams& field) {
       exact["k"] = field.k;
       exact["source"] = point_json(field.source);
       exact["part"] = name_in(field_parts, field.part);
+      break;
+    case AnalyticFieldKind::crack_antiplane:
+      exact["tip"] = point_json(field.tip);
+      exact["direction"] = field.direction;
+      exact["k_iii"] = field.k_iii;
+      exact["mu"] = field.mu;
+      exact["next_term"] = field.next_term;
       break;
     case AnalyticFieldKind::sin_sinh: break;
   }

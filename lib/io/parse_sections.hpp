@@ -4,11 +4,13 @@
 // Every parse_* throws InputError with the JSON path; every *_json writes only the keys that
 // apply to the chosen kind, so that parsing the echo reproduces the section.
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "geometry/crack.hpp"
 #include "geometry/domain.hpp"
 #include "problem/problem_spec.hpp"
 
@@ -25,7 +27,18 @@ json nodes_json(const NodesSpec& spec);
 PuSpec parse_pu(const json& value);
 json pu_json(const PuSpec& spec);
 
-EnrichmentSectionSpec parse_enrichment(const json& value, const Domain& domain);
+/// The cracks, their geometry (validated against the domain) and each one's "tip_radius" (0: none
+/// given), which only the default enrichment entries use.
+struct ParsedCracks {
+  std::vector<CrackSpec> specs;
+  std::vector<std::shared_ptr<const Crack>> geometry;
+  std::vector<double> tip_radius;
+};
+ParsedCracks parse_cracks(const json& value, const Domain& domain);
+json cracks_json(const std::vector<CrackSpec>& cracks);
+
+/// The enrichment entries, then the default crack enrichments (CrackEnrichment::automatic).
+EnrichmentSectionSpec parse_enrichment(const json& value, const Domain& domain, const ParsedCracks& cracks);
 json enrichment_json(const EnrichmentSectionSpec& spec);
 
 PdeSpec parse_pde(const json& value);
@@ -46,7 +59,9 @@ json exact_json(const std::vector<AnalyticFieldParams>& exact);
 std::vector<ScalarData> parse_data(const json& value, const std::string& path, std::size_t parts, bool has_exact);
 json data_json(const std::vector<ScalarData>& data);
 
-std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain, const PdeSpec& pde, bool has_exact);
+/// `crack_count`: the parts "crack:K" with K < crack_count are the crack faces.
+std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain, const PdeSpec& pde, bool has_exact,
+                                         std::size_t crack_count = 0);
 json boundary_json(const std::vector<BoundarySpec>& boundary);
 
 EssentialOptions parse_essential(const json& value, PuKind pu, int order, const EnrichmentSectionSpec& enrichment);

@@ -22,6 +22,7 @@ ProblemSpec parse_problem(const json& problem) {
                   {"nodes", {}},
                   {"pu", {}},
                   {"enrichment", {}},
+                  {"cracks", {}},
                   {"pde", {}},
                   {"exact", {}},
                   {"source", {}},
@@ -43,12 +44,14 @@ ProblemSpec parse_problem(const json& problem) {
                                     std::string(name_in(domain_kinds, spec.domain.kind)) +
                                     "\" and nodes.kind \"" +
                                     std::string(name_in(nodes_kinds, spec.nodes.kind)) + "\"");
-  spec.enrichment = parse_enrichment(member(problem, "enrichment"), domain);
+  const ParsedCracks cracks = parse_cracks(member(problem, "cracks"), domain);
+  spec.cracks = cracks.specs;
+  spec.enrichment = parse_enrichment(member(problem, "enrichment"), domain, cracks);
   spec.pde = parse_pde(member(problem, "pde"));
   spec.exact = parse_exact(top.get("exact"), domain, spec.pde);
   const bool has_exact = !spec.exact.empty();
   spec.source = parse_data(member(problem, "source"), "source", data_parts(spec.pde), has_exact);
-  spec.boundary = parse_boundary(member(problem, "boundary"), domain, spec.pde, has_exact);
+  spec.boundary = parse_boundary(member(problem, "boundary"), domain, spec.pde, has_exact, spec.cracks.size());
   spec.essential = parse_essential(member(problem, "essential"), spec.pu.kind, spec.pu.order, spec.enrichment);
   if (spec.enrichment.dependencies.treatment == DependencyTreatment::perturb &&
       spec.essential.method == EssentialMethod::lagrange)
@@ -69,6 +72,7 @@ json to_json(const ProblemSpec& spec) {
   j["nodes"] = nodes_json(spec.nodes);
   j["pu"] = pu_json(spec.pu);
   j["enrichment"] = enrichment_json(spec.enrichment);
+  if (!spec.cracks.empty()) j["cracks"] = cracks_json(spec.cracks);
   j["pde"] = pde_json(spec.pde);
   j["exact"] = exact_json(spec.exact);
   j["source"] = data_json(spec.source);

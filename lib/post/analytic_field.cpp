@@ -6,6 +6,7 @@
 
 #include "core/errors.hpp"
 #include "enrichment/corner_singular_basis.hpp"
+#include "enrichment/crack_tip_enrichment.hpp"
 
 namespace pum {
 
@@ -80,6 +81,21 @@ FieldValue corner_singular(const AnalyticFieldParams& p, const Vec2& x) {
   f.value = e.values[0];
   f.gradient = e.gradients.row(0).transpose();
   f.hessian = e.hessians.row(0).transpose();
+  return f;
+}
+
+// The crack-tip enrichment's own functions (one formula, one θ branch), so that the enriched space
+// reproduces the field to round-off.
+FieldValue crack_antiplane(const AnalyticFieldParams& p, const Vec2& x) {
+  const CrackTip tip{p.tip, Vec2(std::cos(p.direction), std::sin(p.direction))};
+  const CrackTipBasis g(tip, BranchFunctions::scalar, 2);
+  thread_local BasisEvaluation e;
+  g.evaluate(x, p.tip, 1.0, Derivatives::hessians, e);
+  const double c1 = p.k_iii / p.mu * std::sqrt(2.0 / std::numbers::pi), c2 = p.next_term;
+  FieldValue f;
+  f.value = c1 * e.values[0] + c2 * e.values[1];
+  f.gradient = (c1 * e.gradients.row(0) + c2 * e.gradients.row(1)).transpose();
+  f.hessian = (c1 * e.hessians.row(0) + c2 * e.hessians.row(1)).transpose();
   return f;
 }
 
@@ -159,6 +175,15 @@ void validate(const AnalyticFieldParams& params) {
         throw InputError("exact.k", "expected a positive finite wave number, got " + std::to_string(params.k));
       require_finite(params.angle, "exact.angle");
       break;
+    case AnalyticFieldKind::crack_antiplane:
+      require_finite(params.tip.x(), "exact.tip");
+      require_finite(params.tip.y(), "exact.tip");
+      require_finite(params.direction, "exact.direction");
+      require_finite(params.k_iii, "exact.k_iii");
+      require_finite(params.next_term, "exact.next_term");
+      if (!(params.mu > 0.0) || !std::isfinite(params.mu))
+        throw InputError("exact.mu", "expected a positive finite shear modulus, got " + std::to_string(params.mu));
+      break;
     case AnalyticFieldKind::point_source:
       if (!(params.k > 0.0) || !std::isfinite(params.k))
         throw InputError("exact.k", "expected a positive finite wave number, got " + std::to_string(params.k));
@@ -207,6 +232,7 @@ FieldValue evaluate(const AnalyticFieldParams& params, const Vec2& x) {
     case AnalyticFieldKind::corner_singular: f = corner_singular(params, x); break;
     case AnalyticFieldKind::plane_wave: f = plane_wave(params, x); break;
     case AnalyticFieldKind::point_source: f = point_source(params, x); break;
+    case AnalyticFieldKind::crack_antiplane: f = crack_antiplane(params, x); break;
     case AnalyticFieldKind::linear:
       f.value = params.c0 + params.c1 * x.x() + params.c2 * x.y();
       f.gradient = Vec2(params.c1, params.c2);

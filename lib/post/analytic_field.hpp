@@ -20,6 +20,11 @@ enum class AnalyticFieldKind {
   point_source,     ///< one scalar part of (i/4)·H₀⁽¹⁾(k|x − source|), the outgoing (e^{−iωt})
                     ///< field of a unit point source: −Y₀(kr)/4 (real), J₀(kr)/4 (imaginary);
                     ///< −Δu − k²u = 0 away from the source
+  crack_antiplane,  ///< the antiplane (mode III) crack-tip field about `tip` with the crack
+                    ///< extending in direction `direction`: u = (K_III/μ)·√(2r/π)·sin(θ/2)
+                    ///< + next_term·r^{3/2}·sin(3θ/2); harmonic, ∂u/∂n = 0 on the crack faces;
+                    ///< θ ∈ (−π, π] from the extension direction, cut along the crack (exactly
+                    ///< CrackTipBasis's functions, same θ branch: +π on the faces' line)
 };
 
 /// Which scalar part of a complex field a plane_wave is.
@@ -44,6 +49,14 @@ struct AnalyticFieldParams {
   FieldPart part = FieldPart::real;  ///< plane_wave, point_source
   /// point_source: where the source is (outside the domain: the field is singular there).
   Vec2 source{-0.5, -0.5};
+  /// crack_antiplane: the tip (length units), the direction of extension (radians from +x), the
+  /// stress intensity factor K_III (stress·√length), the shear modulus μ (> 0, stress) and the
+  /// coefficient of the next term r^{3/2} sin(3θ/2) (0: the leading term alone).
+  Vec2 tip{0.0, 0.0};
+  double direction = 0.0;
+  double k_iii = 1.0;
+  double mu = 1.0;
+  double next_term = 0.0;
 };
 
 /// The two parts {re, im} of the plane wave e^{i k d·x} (a complex problem's exact solution).
@@ -72,7 +85,9 @@ struct FieldValue {
 /// "exact.theta0" | "exact.interior_angle", ...) unless 0 ≤ degree ≤ 20 (polynomial), a > 0 and
 /// finite (exponential), centre and c0..c2 finite, corner and theta0 finite and ω ∈ (0, 2π]
 /// (corner_singular), k > 0 and finite, angle finite (plane_wave: "exact.k", "exact.angle"),
-/// k > 0 and source finite (point_source: "exact.k", "exact.source").
+/// k > 0 and source finite (point_source: "exact.k", "exact.source"), tip, direction, k_iii and
+/// next_term finite and mu > 0 (crack_antiplane: "exact.tip", "exact.direction", "exact.k_iii",
+/// "exact.mu", "exact.next_term").
 void validate(const AnalyticFieldParams& params);
 
 /// Value, gradient and Hessian of the field at x (2-vector, same length unit as the domain).

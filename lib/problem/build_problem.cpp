@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "core/errors.hpp"
+#include "enrichment/crack_selection.hpp"
 #include "enrichment/node_selection.hpp"
 #include "physics/diffusion_forms.hpp"
 #include "physics/helmholtz_form.hpp"
@@ -67,7 +68,8 @@ std::shared_ptr<const PartitionOfUnity> make_pu(const ProblemSpec& spec, const D
   return std::make_shared<MovingLeastSquares>(std::move(supports), pu.weight, pu.order);
 }
 
-std::vector<Index> select_nodes(const PartitionOfUnity& pu, const NodeRegionSpec& where) {
+std::vector<Index> select_nodes(const PartitionOfUnity& pu, const NodeRegionSpec& where,
+                                const std::vector<Crack>& cracks) {
   switch (where.kind) {
     case NodeRegionKind::all: {
       std::vector<Index> all(static_cast<std::size_t>(pu.node_count()));
@@ -84,13 +86,28 @@ std::vector<Index> select_nodes(const PartitionOfUnity& pu, const NodeRegionSpec
       nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
       return nodes;
     }
+    case NodeRegionKind::crack_cut: return nodes_cut_by_crack(pu, cracks.at(static_cast<std::size_t>(where.crack)));
+    case NodeRegionKind::crack_tip:
+      return nodes_near_tip(pu, cracks.at(static_cast<std::size_t>(where.crack)).frame(where.tip).point, where.radius);
   }
   return {};
 }
 
+/// The cracks of a spec in its domain (validated by the parser already; a spec filled in from C++
+/// gets the same CrackError, an InputError naming the crack).
+std::vector<Crack> make_cracks(const ProblemSpec& spec, const Domain& domain) {
+  std::vector<std::vector<Vec2>> polylines;
+  for (const CrackSpec& c : spec.cracks) polylines.push_back(c.points);
+  try {
+    return place_cracks(polylines, domain);
+  } catch (const CrackError& e) {
+    throw InputError("cracks." + std::to_string(e.crack) + "." + e.path(), e.detail());
+  }
+}
+
 /// The space: the PU alone, or the PU times the per-node bases of the enrichment section.
 std::shared_ptr<ApproximationSpace> make_space(const ProblemSpec& spec, std::shared_ptr<const PartitionOfUnity> pu,
-                                               BuiltProblem& built) {
+                                               const std::vector<Crack>& cracks, BuiltProblem& built) {
   if (spec.enrichment.functions.empty()) return std::make_shared<ApproximationSpace>(pu);
   std::vector<Enrichment> enrichments;
   for (std::size_t k = 0; k < spec.enrichment.functions.size(); ++k) {
@@ -98,14 +115,34 @@ std::shared_ptr<ApproximationSpace> make_space(const ProblemSpec& spec, std::sha
     enrichments.push_back(e.functions);
     const std::string where = "enrichment.functions." + std::to_string(k) + ".where";
     try {
-      enrichments.back().nodes = select_nodes(*pu, e.where);
+      enrichments.back().nodes = select_nodes(*pu, e.where, cracks);
     } catch (const PartitionOfUnityError& error) {
       // "near" evaluates the PU at the point: outside every support it is not a point of the problem.
       throw InputError(where + ".point", std::string("the PU cannot be evaluated there (") + error.what() + ")");
     }
-    if (enrichments.back().nodes.empty())
-      built.warnings.push_back(where + " selects no node: that enrichment has no effect");
   }
+  // A node enriched at a tip of a crack does not get that crack's jump: the branch functions hold
+  // the jump already (Fries & Matthies 2004, §6.4.4).
+  for (std::size_t k = 0; k < enrichments.size(); ++k) {
+    const NodeRegionSpec& where = spec.enrichment.functions[k].where;
+    if (where.kind != NodeRegionKind::crack_cut) continue;
+    for (std::size_t t = 0; t < enrichments.size(); ++t) {
+      const NodeRegionSpec& tip = spec.enrichment.functions[t].where;
+      if (tip.kind != NodeRegionKind::crack_tip || tip.crack != where.crack) continue;
+      std::erase_if(enrichments[k].nodes, [&](Index i) {
+        return std::binary_search(enrichments[t].nodes.begin(), enrichments[t].nodes.end(), i);
+      });
+    }
+  }
+  for (std::size_t k = 0; k < enrichments.size(); ++k)
+    if (enrichments[k].nodes.empty())
+      built.warnings.push_back("enrichment.functions." + std::to_string(k) +
+                               (spec.enrichment.functions[k].where.kind == NodeRegionKind::crack_cut ||
+                                        spec.enrichment.functions[k].where.kind == NodeRegionKind::crack_tip
+                                    ? " (" + std::string(spec.enrichment.functions[k].functions.functions->kind()) +
+                                          ") selects no node"
+                                    : ".where selects no node") +
+                               ": that enrichment has no effect");
   auto space = std::make_shared<ApproximationSpace>(
       pu, build_node_bases(pu->node_count(), enrichments, spec.enrichment.form, pu->consistency_order()));
   for (Index i = 0; i < space->node_count(); ++i) built.enriched_nodes += space->node_dof_count(i) > 1 ? 1 : 0;
@@ -158,7 +195,7 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
     if (integration.boundary_degree == 0) integration.boundary_degree = d.boundary_degree;
   }
   const auto pu = make_pu(spec, d.domain, std::move(nodes), intervals);
-  d.space = make_space(spec, pu, built);
+  d.space = make_space(spec, pu, make_cracks(spec, d.domain), built);
   make_rules(integration, *pu, d);
   if (const double k = enrichment_needs(spec.enrichment).integration.wave_number; k > 0.0) {
     // Where the degree cap (or a degree given in the file) leaves the waves under-resolved, the
@@ -184,6 +221,12 @@ namespace {
 std::vector<std::vector<Index>> condition_segments(const ProblemSpec& spec, const Domain& domain) {
   std::vector<std::vector<Index>> segments;
   for (std::size_t k = 0; k < spec.boundary.size(); ++k) {
+    // Crack faces ("crack:K") are not segments of ∂Ω; the parser admits them traction-free only,
+    // which is the natural condition: nothing to integrate.
+    if (is_crack_part(spec.boundary[k].part)) {
+      segments.emplace_back();
+      continue;
+    }
     const auto own = domain.boundary_part(spec.boundary[k].part, "boundary." + std::to_string(k) + ".part");
     for (auto& earlier : segments)
       std::erase_if(earlier, [&](Index s) { return std::find(own.begin(), own.end(), s) != own.end(); });

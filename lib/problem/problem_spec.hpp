@@ -15,6 +15,7 @@
 #include "assembly/dependency_handling.hpp"
 #include "core/types.hpp"
 #include "enrichment/enrichment_plan.hpp"
+#include "geometry/crack.hpp"
 #include "geometry/domain.hpp"
 #include "geometry/supports.hpp"
 #include "post/analytic_field.hpp"
@@ -111,6 +112,10 @@ struct ScalarData {
 /// override earlier ones on shared segments. `value`: one datum per field component (the
 /// data of reaction_diffusion are real: its one entry is the real part, the imaginary part is 0
 /// unless the datum is `exact`).
+/// A boundary part naming the faces of a crack, "crack:K" (K into ProblemSpec::cracks). Today only
+/// traction-free (neumann, value 0) is accepted for them, which needs no integral.
+inline bool is_crack_part(const std::string& part) { return part.rfind("crack:", 0) == 0; }
+
 struct BoundarySpec {
   std::string part = "all";
   BoundaryKind kind = BoundaryKind::dirichlet;
@@ -124,6 +129,10 @@ enum class NodeRegionKind {
   circle,  ///< |x_i − centre| ≤ radius
   box,     ///< x_i in the closed box
   near,    ///< nodes whose support contains `point`, and every node with |x_i − point| ≤ radius
+  /// The crack enrichments' nodes (enrichment/crack_selection.hpp), set by the parser for the
+  /// heaviside and crack_tip kinds, never written as a "where":
+  crack_cut,  ///< supports cut completely by crack `crack`, minus the nodes of its crack_tip entries
+  crack_tip,  ///< supports containing tip `tip` of crack `crack`; radius > 0: and |x_i − tip| ≤ radius
 };
 
 struct NodeRegionSpec {
@@ -132,6 +141,8 @@ struct NodeRegionSpec {
   double radius = 0.0;    ///< circle (> 0); near (≥ 0, 0: the support rule alone)
   Box box;                ///< box
   Vec2 point{0.0, 0.0};   ///< near
+  int crack = 0;          ///< crack_cut, crack_tip: index into ProblemSpec::cracks
+  CrackEnd tip = CrackEnd::end;  ///< crack_tip
 };
 
 /// One entry of enrichment.functions: the functions (nodes still empty) and where they go.
@@ -151,8 +162,13 @@ struct EnrichmentSectionSpec {
 /// point to the last. An end strictly inside Ω is a crack tip; an end on ∂Ω starts an edge crack.
 /// Its faces are the boundary part "crack:K" (traction-free, ∂u/∂n = 0, unless a boundary entry
 /// says otherwise). Validated by the parser against the domain (geometry/crack.hpp).
+/// `enrichment`: automatic — the parser adds a heaviside entry and a scalar crack_tip entry per tip
+/// (topological, or geometric with the crack's "tip_radius") unless enrichment.functions holds
+/// an entry for this crack already; none — the parser adds nothing.
+enum class CrackEnrichment { automatic, none };
 struct CrackSpec {
   std::vector<Vec2> points;
+  CrackEnrichment enrichment = CrackEnrichment::automatic;
 };
 
 struct OutputSpec {

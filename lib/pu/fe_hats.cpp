@@ -43,6 +43,36 @@ Box FiniteElementHats::support_box(Index node) const {
              nodes_.points[static_cast<std::size_t>(j1 * (nx_ + 1) + i1)]};
 }
 
+SupportGeometry FiniteElementHats::support_geometry(Index node) const {
+  SupportGeometry g;
+  g.box = support_box(node);
+  if (element_ == FeElement::q1_quadrilateral) return g;
+  // The six neighbours counter-clockwise (E, NE, N, W, SW, S, with the diagonals from lower left
+  // to upper right); the triangle between two consecutive ones exists iff both do. On the
+  // boundary the missing ones form one run: start after it and close the ring at the node.
+  const Index i = node % (nx_ + 1), j = node / (nx_ + 1);
+  constexpr int di[6] = {1, 1, 0, -1, -1, 0}, dj[6] = {0, 1, 1, 0, -1, -1};
+  bool exists[6];
+  int missing = -1;
+  for (int k = 0; k < 6; ++k) {
+    const Index a = i + di[k], b = j + dj[k];
+    exists[k] = a >= 0 && a <= nx_ && b >= 0 && b <= ny_;
+    if (!exists[k]) missing = k;
+  }
+  g.shape = SupportGeometry::Shape::polygon;
+  const auto vertex = [&](int k) { return nodes_.points[static_cast<std::size_t>((j + dj[k]) * (nx_ + 1) + i + di[k])]; };
+  if (missing < 0) {
+    for (int k = 0; k < 6; ++k) g.polygon.push_back(vertex(k));
+    return g;
+  }
+  g.polygon.push_back(nodes_.points[static_cast<std::size_t>(node)]);
+  for (int step = 1; step <= 6; ++step) {
+    const int k = (missing + step) % 6;
+    if (exists[k]) g.polygon.push_back(vertex(k));
+  }
+  return g;
+}
+
 std::span<const Index> FiniteElementHats::element_vertices(Index e) const {
   return {connectivity_.data() + e * vertices_per_element_, static_cast<std::size_t>(vertices_per_element_)};
 }

@@ -28,6 +28,10 @@ class FiniteElementHats final : public PartitionOfUnity {
   const Vec2& node(Index i) const override { return nodes_.points[static_cast<std::size_t>(i)]; }
   /// The union of the cells around node i.
   Box support_box(Index i) const override;
+  /// Q1: the support box (exact). P1: the union of the node's triangles as a counter-clockwise
+  /// polygon — the hexagon of its six neighbours inside the mesh, cut where the node lies on the
+  /// boundary (then the node itself is a vertex).
+  SupportGeometry support_geometry(Index i) const override;
   bool is_interpolating() const override { return true; }
   Derivatives smoothness() const override { return Derivatives::gradients; }
   int consistency_order() const override { return 1; }

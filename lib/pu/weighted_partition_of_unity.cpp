@@ -116,4 +116,15 @@ void WeightedPartitionOfUnity::evaluate_neighbours(const Vec2& x, Derivatives wh
   combine_weights(x, what, out);
 }
 
+SupportGeometry WeightedPartitionOfUnity::support_geometry(Index i) const {
+  SupportGeometry g;
+  g.box = support_box(i);
+  if (supports_->shape == SupportShape::circle) {
+    g.shape = SupportGeometry::Shape::circle;
+    g.centre = node(i);
+    g.radius = radius(i);
+  }
+  return g;
+}
+
 }  // namespace pum

@@ -34,6 +34,9 @@ class WeightedPartitionOfUnity : public PartitionOfUnity {
   const Vec2& node(Index i) const final { return supports_->nodes.points[static_cast<std::size_t>(i)]; }
   /// The box of the unmodified support (a distance criterion only shrinks supports).
   Box support_box(Index i) const final { return supports_->bounding_box(i); }
+  /// The unmodified support: a circle or a box (SupportShape). Exact without a distance
+  /// criterion; with one (which only shrinks supports) a superset.
+  SupportGeometry support_geometry(Index i) const final;
   bool is_interpolating() const final { return weight_.params().kind == WeightKind::singular; }
   Derivatives smoothness() const final { return weight_smoothness(weight_.params()); }
 
