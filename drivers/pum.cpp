@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <new>
 #include <optional>
 #include <string>
 #include <vector>
@@ -112,6 +113,7 @@ int run(const Arguments& a) {
     std::cout << pum::to_json(spec).dump(2) << "\n";
     return 0;
   }
+  if (!a.out.empty()) pum::check_output_directory(a.out, {"result.json", "solution.vtu"});
   const nlohmann::json result = pum::run_problem(spec, a.out);
   std::cout << pum::summary_line(result) << "\n";
   for (const auto& w : result["warnings"]) std::cerr << "pum: warning: " << w.get<std::string>() << "\n";
@@ -124,13 +126,19 @@ int study(const Arguments& a) {
   const std::filesystem::path path(a.file);
   const pum::StudySpec spec = pum::parse_study(pum::load_json_file(a.file), path.parent_path().string());
   const std::string out = a.out.empty() ? "out/" + path.stem().string() : a.out;
+  pum::check_output_directory(out, {"results.csv", "rates.md", "study.json", "convergence.png"});
   const pum::StudyResult result = pum::run_study(
       spec, [](const nlohmann::json& problem) { return pum::run_problem(pum::parse_problem(problem)); }, std::cout);
   pum::PlotOptions plot;
   plot.python = PUM_PYTHON;
   plot.script = std::string(PUM_SOURCE_DIR) + "/scripts/plot_study.py";
-  pum::write_study_outputs(result, out, plot);
-  std::cout << "wrote " << out << "/results.csv, rates.md, convergence.png\n";
+  const std::string plot_warning = pum::write_study_outputs(result, out, plot);
+  if (!plot_warning.empty()) {
+    std::cerr << "pum: warning: " << plot_warning << "\n";
+    std::cout << "wrote " << out << "/results.csv, rates.md (no convergence.png)\n";
+  } else {
+    std::cout << "wrote " << out << "/results.csv, rates.md, convergence.png\n";
+  }
   return 0;
 }
 
@@ -160,6 +168,12 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const pum::NumericalError& e) {
     std::cerr << "pum: numerical failure: " << e.what() << "\n";
+    return 3;
+  } catch (const std::bad_alloc&) {
+    // Sizes that can exceed the machine are estimated and refused before allocating (exit 2);
+    // what is left is a size the estimates missed: say so as a numerical failure with context.
+    std::cerr << "pum: numerical failure: out of memory (std::bad_alloc): the problem is too large for this "
+                 "machine; reduce nodes, integration cells, output.resolution or use output.condition \"none\"\n";
     return 3;
   } catch (const std::exception& e) {
     std::cerr << "pum: internal error: " << e.what() << "\n";

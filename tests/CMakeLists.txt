@@ -73,6 +73,20 @@ if(TARGET pum)
                      -DOUT=${CMAKE_BINARY_DIR}/cli/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_input_error.cmake)
     set_tests_properties(cli.malformed.${name} PROPERTIES LABELS quick)
   endforeach()
+  # Command-line misuse (issue 15): refused before any work, nothing left behind.
+  foreach(case out_is_file out_unwritable input_is_directory result_is_directory study_out_is_file)
+    add_test(NAME cli.${case}
+             COMMAND ${CMAKE_COMMAND} -DPUM=$<TARGET_FILE:pum> -DSOURCE=${PROJECT_SOURCE_DIR}
+                     -DWORK=${CMAKE_BINARY_DIR}/cli/${case} -DCASE=${case} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_cli_error.cmake)
+    set_tests_properties(cli.${case} PROPERTIES LABELS quick)
+  endforeach()
+  # The seeded fuzzer (tests/fuzz.py, docs/reliability.md): PUM_FUZZ_CASES mutated problem files
+  # under the exit-code contract, 2 at a time, 20 s and 4 GB each. The long run: -DPUM_FUZZ_CASES=5000.
+  set(PUM_FUZZ_CASES 200 CACHE STRING "cases of the fuzz.quick test (tests/fuzz.py)")
+  add_test(NAME fuzz.quick
+           COMMAND ${PUM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz.py $<TARGET_FILE:pum> --cases ${PUM_FUZZ_CASES}
+                   --seed 1 --jobs 2 --timeout 20)
+  set_tests_properties(fuzz.quick PROPERTIES LABELS quick TIMEOUT 600)
   # Thread counts: --threads and PUM_THREADS must be integers >= 1 (exit 2, nothing written).
   foreach(case "zero;--threads;0;" "negative;--threads;-1;" "text;--threads;x;" "env_zero;PUM_THREADS;;PUM_THREADS=0"
                "env_text;PUM_THREADS;;PUM_THREADS=two")

@@ -114,4 +114,12 @@ std::string describe_json(const nlohmann::json& value) {
   return text;
 }
 
+std::string printable_key(std::string_view key) {
+  bool plain = !key.empty();
+  for (const char c : key)
+    if (static_cast<unsigned char>(c) < 0x20 || c == '"' || c == '.' || c == '\\') plain = false;
+  if (plain) return std::string(key);
+  return nlohmann::json(std::string(key)).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 }  // namespace pum

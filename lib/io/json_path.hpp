@@ -26,4 +26,8 @@ void set_json_path(nlohmann::json& root, std::string_view path, nlohmann::json v
 /// about 60 characters.
 std::string describe_json(const nlohmann::json& value);
 
+/// A key as it appears in a message path: `""` for the empty key, control characters (a NUL
+/// would end the message) and '"' escaped as in JSON, a key holding '.' quoted.
+std::string printable_key(std::string_view key);
+
 }  // namespace pum

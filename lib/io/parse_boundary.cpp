@@ -21,7 +21,7 @@ std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain
     throw InputError("boundary", "expected a non-empty list of {\"part\": ..., \"kind\": ...}" +
                                      got(value));
   std::vector<BoundarySpec> out;
-  bool any_dirichlet = false;
+  std::vector<std::pair<Index, BoundaryKind>> segment_kinds;  // in the order given: later ones override
   for (size_t i = 0; i < value.size(); ++i) {
     const Section s(value[i], "boundary." + std::to_string(i));
     if (value[i].is_null()) throw InputError(s.path(), "expected an object {\"part\": ..., \"kind\": ...}, got null");
@@ -30,18 +30,26 @@ std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain
     const json* part = s.get("part");
     if (!part) throw InputError(s.path("part"), "required: a boundary part name such as \"all\", \"left\", \"edge:0\"");
     b.part = read_string(*part, s.path("part"));
-    domain.boundary_part(b.part, s.path("part"));  // throws InputError listing the names
+    const std::vector<Index> segments = domain.boundary_part(b.part, s.path("part"));  // throws listing the names
     b.kind = s.kind("kind", boundary_kinds, BoundaryKind::dirichlet);
+    for (const Index k : segments) segment_kinds.emplace_back(k, b.kind);
     const json* data = s.get("value");
     b.value = parse_data(data ? *data : json(), s.path("value"), data_parts(pde), has_exact);
-    any_dirichlet = any_dirichlet || b.kind == BoundaryKind::dirichlet;
     out.push_back(b);
   }
+  // The kind of each segment is that of the last entry naming it.
+  std::stable_sort(segment_kinds.begin(), segment_kinds.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  bool any_dirichlet = false;
+  for (size_t k = 0; k < segment_kinds.size(); ++k)
+    if ((k + 1 == segment_kinds.size() || segment_kinds[k + 1].first != segment_kinds[k].first) &&
+        segment_kinds[k].second == BoundaryKind::dirichlet)
+      any_dirichlet = true;
   // −Δu + c·u = f with Neumann data alone is well posed for c ≠ 0 (the constants are no longer
   // in the kernel); the Poisson problem is not.
   const bool reaction = pde.kind == PdeKind::reaction_diffusion && pde.reaction != std::complex<double>(0.0, 0.0);
   if (!any_dirichlet && !reaction)
-    throw InputError("boundary", std::string("every part is neumann: the ") +
+    throw InputError("boundary", std::string("every segment is neumann (later entries override earlier ones): the ") +
                                      (pde.kind == PdeKind::poisson ? "Poisson problem" : "problem with reaction 0") +
                                      " then has no unique solution; make at least one part dirichlet");
   return out;
@@ -66,8 +74,10 @@ EssentialOptions parse_essential(const json& value, PuKind pu, int order, const 
     throw InputError(s.path("method"), "\"direct\" imposition sets nodal values, which an enriched space does not "
                                        "have (its enrichment functions do not vanish on the boundary): use nitsche, "
                                        "penalty or lagrange");
-  if (const json* v = s.get("beta")) e.nitsche_beta = read_positive(*v, s.path("beta"));
-  if (const json* v = s.get("penalty")) e.penalty = read_positive(*v, s.path("penalty"));
+  // Beyond 1e150 the boundary terms (β or the penalty times h^-1 and |u|) overflow the matrix.
+  const auto bounded = [](double v) { return v > 0.0 && v <= 1e150; };
+  if (const json* v = s.get("beta")) e.nitsche_beta = read_number(*v, s.path("beta"), "in (0, 1e150]", bounded);
+  if (const json* v = s.get("penalty")) e.penalty = read_number(*v, s.path("penalty"), "in (0, 1e150]", bounded);
   return e;
 }
 

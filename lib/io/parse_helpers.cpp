@@ -1,6 +1,10 @@
 #include "io/parse_helpers.hpp"
 
+#include "post/analytic_field.hpp"
+
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace pum::parse {
@@ -64,6 +68,10 @@ Vec2 read_point(const json& value, const std::string& path) {
     throw InputError(path, "expected a point [x, y]" + got(value));
   const Vec2 p(value[0].get<double>(), value[1].get<double>());
   if (!p.allFinite()) throw InputError(path, "expected a point [x, y] of finite numbers" + got(value));
+  // Squared distances, areas and polynomial bases of the coordinates must stay finite.
+  if (p.cwiseAbs().maxCoeff() > max_coordinate)
+    throw InputError(path, "expected coordinates within ±1e100 (squared distances and areas of larger ones "
+                           "overflow a double)" + got(value));
   return p;
 }
 
@@ -139,7 +147,7 @@ void Section::check_keys(const std::vector<KeyRule>& rules, std::string_view kin
       std::string allowed;
       for (const auto& r : rules)
         if (applies(r, kind)) allowed += (allowed.empty() ? "" : ", ") + std::string(r.key);
-      throw InputError(path(key), "unknown key; allowed keys" +
+      throw InputError(path(printable_key(key)), "unknown key; allowed keys" +
                                       (kind.empty() ? std::string()
                                                     : " for " + std::string(kind_key) + " \"" +
                                                           std::string(kind) + "\"") +
@@ -150,7 +158,7 @@ void Section::check_keys(const std::vector<KeyRule>& rules, std::string_view kin
       for (size_t i = 0; i < rule->kinds.size(); ++i)
         kinds += (i ? (i + 1 == rule->kinds.size() ? " or " : ", ") : "") +
                  std::string(rule->kinds[i]);
-      throw InputError(path(key), "only meaningful for " + std::string(kind_key) + " " + kinds +
+      throw InputError(path(printable_key(key)), "only meaningful for " + std::string(kind_key) + " " + kinds +
                                       " (" + std::string(kind_key) + " is \"" +
                                       std::string(kind) + "\")");
     }
@@ -204,8 +212,44 @@ void read_corner(const Section& s, const Domain& domain, Vec2& corner, double& t
   }
   if (const json* v = s.get("theta0")) theta0 = read_finite(*v, s.path("theta0"));
   if (const json* v = s.get("interior_angle"))
-    interior_angle = read_number(*v, s.path("interior_angle"), "in (0, 2π]",
-                                 [](double w) { return w > 0.0 && w <= 2.0 * std::numbers::pi + 1e-12; });
+    // The exponent π/ω of r^{π/ω}: beyond 100 (ω < π/100) r^λ under- or overflows on the domain.
+    interior_angle = read_number(*v, s.path("interior_angle"), "in [π/100, 2π] (smaller angles give exponents "
+                                 "π/ω > 100, and r^(π/ω) overflows)",
+                                 [](double w) { return w >= std::numbers::pi / 100.0 && w <= 2.0 * std::numbers::pi + 1e-12; });
+}
+
+void check_field_range(const AnalyticFieldParams& field, const Domain& domain, const std::string& path) {
+  // Sampled on a 9 × 9 grid of the bounding box (the corner point of a singular field excluded):
+  // u, h·∇u and h²·∇²u squared and integrated over the domain must stay finite, or the error norms
+  // and the source overflow inside the computation.
+  const Box box = domain.bounding_box();
+  const double diameter = std::hypot(box.width(), box.height());
+  const double area = box.width() * box.height();
+  double largest = 0.0;
+  for (int i = 0; i <= 8; ++i)
+    for (int j = 0; j <= 8; ++j) {
+      const Vec2 x(box.lo.x() + box.width() * i / 8.0, box.lo.y() + box.height() * j / 8.0);
+      if (field.kind == AnalyticFieldKind::corner_singular && (x - field.corner).norm() < 1e-6 * diameter) continue;
+      FieldValue f;
+      try {
+        f = evaluate(field, x);
+      } catch (const InputError&) {
+        largest = std::numeric_limits<double>::infinity();
+        break;
+      }
+      largest = std::max({largest, std::abs(f.value), diameter * f.gradient.norm(),
+                          diameter * diameter * f.hessian.cwiseAbs().maxCoeff()});
+    }
+  if (!(largest * largest * std::max(area, 1.0) < 1e280))
+    throw InputError(path, "the field reaches " + format_number(largest) +
+                               " on the domain (|u|, h|∇u| or h²|∇²u|): its square, integrated by the error "
+                               "norms, overflows a double; scale the field to |u| < 1e140");
+}
+
+std::string format_number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", v);
+  return buffer;
 }
 
 }  // namespace pum::parse

@@ -198,6 +198,17 @@ const json& member(const json& object, std::string_view key);
 // Node sets beyond this many points are refused: they would exhaust memory rather than run.
 inline constexpr Index max_nodes = 10'000'000;
 inline constexpr Index max_cells = 10'000'000;
+/// Integration cells per direction (the limit of integration.cells, explicit or derived).
+inline constexpr Index max_cells_per_direction = 100'000;
+/// |x|, |y| of every point read: squared distances and areas stay finite.
+inline constexpr double max_coordinate = 1e100;
+
+/// "1.23e+45"
+std::string format_number(double v);
+
+/// Rejects (InputError at `path`) an analytic field whose value, gradient or Hessian on the
+/// domain is so large that the error norms or the source overflow a double.
+void check_field_range(const AnalyticFieldParams& field, const Domain& domain, const std::string& path);
 
 // ---------------------------------------------------------------------------------------------
 // Points named after the domain (enrichment, exact solution, integration).

@@ -19,13 +19,21 @@ IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const 
   const EnrichmentNeeds needs = enrichment_needs(enrichment);
   IntegrationOptions o = default_integration(pu, node_intervals(nodes, box, node_count), needs.integration);
   if (nodes.kind == NodesKind::csv) o.cells_x = o.cells_y = 0;  // the runner sizes these
+  // The derived default obeys the limits of the explicit key, so the echo is a valid input.
+  if (!s.get("cells") && (o.cells_x > max_cells_per_direction || o.cells_y > max_cells_per_direction ||
+                          o.cells_x * o.cells_y > max_cells))
+    throw InputError(s.path("cells"), "the default [" + std::to_string(o.cells_x) + ", " + std::to_string(o.cells_y) +
+                                          "], one cell per node interval of a box " + format_number(box.width()) +
+                                          " × " + format_number(box.height()) + ", exceeds the limits of the key (" +
+                                          integer_range(1, max_cells_per_direction) + " each, at most " +
+                                          std::to_string(max_cells) + " in all): give integration.cells");
   o.scheme = s.kind("scheme", integration_schemes, o.scheme);
   if (o.scheme == IntegrationScheme::stabilized_nodal && pu.kind != PuKind::sibson && pu.kind != PuKind::laplace)
     throw InputError(s.path("scheme"),
                      "\"nodal\" (stabilized conforming nodal integration on Voronoi cells) needs a natural-neighbour "
                      "PU (sibson, laplace); pu.kind is \"" + std::string(name_in(pu_kinds, pu.kind)) + "\": use \"cells\"");
   if (const json* v = s.get("cells")) {
-    const auto cells = read_index_pair(*v, s.path("cells"), "[cx, cy]", 1, 100'000);
+    const auto cells = read_index_pair(*v, s.path("cells"), "[cx, cy]", 1, max_cells_per_direction);
     if (cells[0] * cells[1] > max_cells)
       throw InputError(s.path("cells"), "expected at most " + std::to_string(max_cells) +
                                             " cells in all" + got(*v));

@@ -71,6 +71,7 @@ AnalyticFieldParams parse_field(const json& value, const std::string& path, cons
   if (const json* v = s.get("c0")) e.c0 = read_finite(*v, s.path("c0"));
   if (const json* v = s.get("c1")) e.c1 = read_finite(*v, s.path("c1"));
   if (const json* v = s.get("c2")) e.c2 = read_finite(*v, s.path("c2"));
+  check_field_range(e, domain, path);
   return e;
 }
 

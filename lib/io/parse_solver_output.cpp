@@ -21,6 +21,15 @@ OutputSpec parse_output(const json& value) {
   if (const json* v = s.get("vtu")) o.vtu = read_bool(*v, s.path("vtu"));
   if (const json* v = s.get("resolution"))
     o.resolution = read_index_pair(*v, s.path("resolution"), "[nx, ny]", 2, 10'000);
+  // Every sample holds ~14 numbers per part, written as ~20 characters each: 4·10⁶ samples are
+  // ~1 GB of VTU text, built in memory before it is written.
+  constexpr Index max_samples = 4'000'000;
+  if (o.resolution[0] * o.resolution[1] > max_samples)
+    throw InputError(s.path("resolution"), "[" + std::to_string(o.resolution[0]) + ", " +
+                                               std::to_string(o.resolution[1]) + "] is " +
+                                               std::to_string(o.resolution[0] * o.resolution[1]) +
+                                               " samples, more than " + std::to_string(max_samples) +
+                                               " (about 1 GB of VTU text, held in memory): e.g. [2000, 2000]");
   o.condition = s.kind("condition", condition_estimates, o.condition);
   return o;
 }

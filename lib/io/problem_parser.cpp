@@ -1,8 +1,11 @@
 #include "io/problem_parser.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
+#include <vector>
 #include <iterator>
+#include <limits>
 
 #include "core/errors.hpp"
 #include "io/parse_helpers.hpp"
@@ -80,12 +83,81 @@ json to_json(const ProblemSpec& spec) {
   return j;
 }
 
+namespace {
+
+/// JSON nesting beyond this is refused while parsing: the parsed value is walked recursively
+/// (dump, the section readers), and no problem or study file nests deeper than ~8.
+constexpr int max_json_depth = 64;
+
+/// The path of the value being parsed, kept up to date by the parser callback, so that an error
+/// the parser raises (a number that overflows a double) can name it.
+class ParsePath {
+ public:
+  void on(int depth, json::parse_event_t event, const json& parsed) {
+    using E = json::parse_event_t;
+    switch (event) {
+      case E::object_start:
+      case E::array_start:
+        if (depth > max_json_depth)
+          throw InputError(text(8) + "...", "nested deeper than " + std::to_string(max_json_depth) + " levels");
+        frames_.push_back({event == E::array_start, 0, {}});
+        break;
+      case E::key:
+        if (!frames_.empty()) frames_.back().key = parsed.is_string() ? parsed.get<std::string>() : "";
+        break;
+      case E::object_end:
+      case E::array_end:
+        if (!frames_.empty()) frames_.pop_back();
+        [[fallthrough]];
+      case E::value:
+        if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+        break;
+    }
+  }
+  /// "a.b.3": the keys and list indices down to the value being parsed.
+  std::string text(std::size_t levels = std::numeric_limits<std::size_t>::max()) const {
+    std::string out;
+    for (const Frame& f : frames_) {
+      if (levels-- == 0) break;
+      if (!out.empty()) out += '.';
+      out += f.array ? std::to_string(f.index) : printable_key(f.key);
+    }
+    return out;
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    std::size_t index;
+    std::string key;
+  };
+  std::vector<Frame> frames_;
+};
+
+}  // namespace
+
 json load_json_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, "is a directory; expected a JSON file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "cannot open the file");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ParsePath where;
+  const json::parser_callback_t track = [&where](int depth, json::parse_event_t event, json& parsed) {
+    where.on(depth, event, parsed);
+    return true;
+  };
   try {
-    return json::parse(text, nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true);
+    return json::parse(text, track, /*allow_exceptions=*/true, /*ignore_comments=*/true);
+  } catch (const InputError& e) {
+    throw InputError(path, std::string(e.what()));
+  } catch (const json::out_of_range& e) {
+    // "[json.exception.out_of_range.406] number overflow parsing '1e400'"
+    std::string reason = e.what();
+    if (const size_t bracket = reason.find("] "); bracket != std::string::npos) reason = reason.substr(bracket + 2);
+    const std::string at = where.text();
+    throw InputError(at.empty() ? path : at, reason + " (the number is beyond the range of a double, ±1.8e308)");
   } catch (const json::parse_error& e) {
     // e.byte is 1-based and points just past the offending character.
     const size_t end = std::min<size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());

@@ -1,5 +1,6 @@
 #include "io/runner.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -81,6 +82,21 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir) 
                  {"fill_ratio", s.solve.fill_ratio}, {"rank", s.solve.rank},
                  {"factor_seconds", s.solve.factor_seconds}, {"solve_seconds", s.solve.solve_seconds},
                  {"relative_residual", s.solve.relative_residual}};
+  // The contract of a successful run: finite numbers. A NaN or an infinity here (an overflow
+  // inside the computation that no range check caught) is a numerical failure, not a result.
+  if (s.errors) {
+    const ErrorNorms& e = *s.errors;
+    for (const double v : {e.l2, e.h1, e.energy, e.l2_absolute, e.h1_absolute, e.energy_absolute})
+      if (!std::isfinite(v))
+        throw NumericalError("the error norms are not finite (relative l2 " + std::to_string(e.l2) + ", h1 " +
+                             std::to_string(e.h1) + ", energy " + std::to_string(e.energy) + "; absolute l2 " +
+                             std::to_string(e.l2_absolute) + "): the exact solution, the data or u_h overflows a "
+                             "double; ||u_h||_L2 = " + std::to_string(s.solution_l2));
+  }
+  if (!std::isfinite(s.solution_l2) || !std::isfinite(s.coefficient_ratio))
+    throw NumericalError("the solution is not finite (||u_h||_L2 = " + std::to_string(s.solution_l2) +
+                         ", ||c||/||u_h|| = " + std::to_string(s.coefficient_ratio) +
+                         "): the system or its data overflow a double");
   std::string vtu;
   if (!out_dir.empty() && spec.output.vtu) {
     Stopwatch watch;
@@ -101,9 +117,18 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir) 
   r["timings"] = t;
   r["problem"] = to_json(spec);
   if (!out_dir.empty()) {
-    std::filesystem::create_directories(out_dir);
+    std::error_code ec;
+    std::filesystem::create_directories(out_dir, ec);
+    if (ec) throw InputError("--out", "cannot create the directory \"" + out_dir + "\": " + ec.message());
+    // result.json last: a failure removes what this run wrote (a solution.vtu without its result
+    // would pass for a result).
     if (!vtu.empty()) write_file_atomically(out_dir + "/solution.vtu", vtu);
-    write_file_atomically(out_dir + "/result.json", r.dump(2) + "\n");
+    try {
+      write_file_atomically(out_dir + "/result.json", r.dump(2) + "\n");
+    } catch (const InputError&) {
+      if (!vtu.empty()) std::filesystem::remove(out_dir + "/solution.vtu", ec);
+      throw;
+    }
   }
   return r;
 }
@@ -123,14 +148,53 @@ std::string summary_line(const nlohmann::json& r) {
 
 void write_file_atomically(const std::string& path, const std::string& text) {
   const std::string partial = path + ".partial";
+  std::error_code ec;
   {
     std::ofstream out(partial, std::ios::binary);
     out << text;
-    if (!out) throw InputError(path, "cannot write the output file");
+    out.close();
+    if (!out) {
+      std::filesystem::remove(partial, ec);
+      throw InputError(path, "cannot write the output file");
+    }
   }
-  std::error_code ec;
   std::filesystem::rename(partial, path, ec);
-  if (ec) throw InputError(path, "cannot rename the output file: " + ec.message());
+  if (ec) {
+    const std::string reason = ec.message();
+    std::filesystem::remove(partial, ec);
+    throw InputError(path, "cannot rename the output file: " + reason);
+  }
+}
+
+void check_output_directory(const std::string& dir, const std::vector<std::string>& names) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path root(dir);
+  if (fs::exists(root, ec) && !fs::is_directory(root, ec))
+    throw InputError("--out", "\"" + dir + "\" exists and is not a directory");
+  for (const std::string& name : names)
+    if (fs::is_directory(root / name, ec))
+      throw InputError("--out", "\"" + (root / name).string() + "\" is a directory; the output file " + name +
+                                    " cannot be written there");
+  // The outermost directory that does not exist yet: created for the test, removed after it.
+  fs::path created;
+  for (fs::path p = root; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    created = p;
+    if (p == p.parent_path()) break;
+  }
+  fs::create_directories(root, ec);
+  if (ec) throw InputError("--out", "cannot create the directory \"" + dir + "\": " + ec.message());
+  const fs::path probe = root / ".pum-write-test.partial";
+  bool writable = false;
+  {
+    std::ofstream out(probe, std::ios::binary);
+    out << "x";
+    out.close();
+    writable = static_cast<bool>(out);
+  }
+  fs::remove(probe, ec);
+  if (!created.empty()) fs::remove_all(created, ec);
+  if (!writable) throw InputError("--out", "cannot write files in \"" + dir + "\"");
 }
 
 }  // namespace pum

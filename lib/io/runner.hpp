@@ -3,6 +3,7 @@
 // and reports its cost next to its error (result.json, docs/problem-format.md).
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -21,6 +22,12 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir =
 /// One-line summary of a result document, e.g.
 ///   mls(order=1) dofs=121 l2=1.2e-3 h1=3.4e-2 total=0.05 s
 std::string summary_line(const nlohmann::json& result);
+
+/// Checks, before any work, that `dir` can take the output files `names`: it is a directory or can
+/// be created, a file can be created in it, and none of `names` is a directory. Creates nothing
+/// that outlives the check (a directory it had to create for the test is removed again). Throws
+/// InputError("--out") with the reason.
+void check_output_directory(const std::string& dir, const std::vector<std::string>& names);
 
 /// Writes `text` to `path` atomically (path.partial, then rename). Throws InputError on failure.
 void write_file_atomically(const std::string& path, const std::string& text);

@@ -380,15 +380,15 @@ std::vector<SeriesRate> fit_rates(const StudyResult& result) {
   return rates;
 }
 
-void write_study_outputs(const StudyResult& result, const std::string& out_dir, const PlotOptions& plot) {
+std::string write_study_outputs(const StudyResult& result, const std::string& out_dir, const PlotOptions& plot) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(out_dir, ec);
-  if (ec) throw Error("study: cannot create the output directory \"" + out_dir + "\": " + ec.message());
+  if (ec) throw InputError("--out", "cannot create the output directory \"" + out_dir + "\": " + ec.message());
   const auto open = [&](const std::string& name) {
     const std::string path = (fs::path(out_dir) / name).string();
     std::ofstream file(path);
-    if (!file) throw Error("study: cannot write \"" + path + "\"");
+    if (!file) throw InputError("--out", "cannot write \"" + path + "\"");
     return file;
   };
 
@@ -417,7 +417,7 @@ void write_study_outputs(const StudyResult& result, const std::string& out_dir, 
         csv << "," << number(find_json_path(j, n));
       csv << "\n";
     }
-    if (!csv) throw Error("study: writing results.csv in \"" + out_dir + "\" failed");
+    if (!csv) throw InputError("--out", "writing results.csv in \"" + out_dir + "\" failed");
   }
 
   const std::vector<SeriesRate> rates = fit_rates(result);
@@ -441,7 +441,7 @@ void write_study_outputs(const StudyResult& result, const std::string& out_dir, 
           md << " " << cell(r.valid, r.rate_all) << " | " << cell(r.valid_last_two, r.rate_last_two) << " |";
       md << "\n";
     }
-    if (!md) throw Error("study: writing rates.md in \"" + out_dir + "\" failed");
+    if (!md) throw InputError("--out", "writing rates.md in \"" + out_dir + "\" failed");
   }
 
   {
@@ -459,7 +459,7 @@ void write_study_outputs(const StudyResult& result, const std::string& out_dir, 
                                {"last_two", r.valid_last_two ? json(r.rate_last_two) : json()}});
     std::ofstream file = open("study.json");
     file << meta.dump(2) << "\n";
-    if (!file) throw Error("study: writing study.json in \"" + out_dir + "\" failed");
+    if (!file) throw InputError("--out", "writing study.json in \"" + out_dir + "\" failed");
   }
 
   std::string script = plot.script;
@@ -468,8 +468,8 @@ void write_study_outputs(const StudyResult& result, const std::string& out_dir, 
 #endif
   if (script.empty() && fs::exists("scripts/plot_study.py")) script = "scripts/plot_study.py";  // run from the source tree
   if (script.empty())
-    throw Error("study: no plot script given (PlotOptions::script); results.csv and rates.md are in \"" +
-                out_dir + "\"");
+    return "no plot script given (PlotOptions::script), no convergence.png; results.csv and rates.md are in \"" +
+           out_dir + "\"";
   const fs::path png = fs::path(out_dir) / "convergence.png";
   fs::remove(png, ec);
   const std::string command =
@@ -483,9 +483,10 @@ void write_study_outputs(const StudyResult& result, const std::string& out_dir, 
   }
   if (status != 0 || !fs::exists(png)) {
     if (output.size() > 2000) output = "..." + output.substr(output.size() - 2000);
-    throw Error("study: the convergence plot failed (" + command + ", status " + std::to_string(status) +
-                "):\n" + output + "results.csv and rates.md are in \"" + out_dir + "\"");
+    return "the convergence plot failed (" + command + ", status " + std::to_string(status) + "):\n" + output +
+           "results.csv and rates.md are in \"" + out_dir + "\"";
   }
+  return {};
 }
 
 }  // namespace pum

@@ -122,15 +122,17 @@ struct PlotOptions {
   std::string python = "/usr/bin/python3";  ///< needs matplotlib
   /// scripts/plot_study.py. Empty: PUM_SOURCE_DIR/scripts/plot_study.py if pum_io was compiled
   /// with that definition, else scripts/plot_study.py if it exists in the working directory,
-  /// else write_study_outputs throws (after writing the CSV and the rates).
+  /// else the plot is skipped with a warning (after writing the CSV and the rates).
   std::string script;
 };
 
 /// Writes out_dir/results.csv (one row per run), out_dir/rates.md (series × norm table),
 /// out_dir/study.json (description, axis, rates: what the plot script reads) and
-/// out_dir/convergence.png (by running the plot script). Creates out_dir. Throws pum::Error if a
-/// file cannot be written or the plot script fails; the CSV and the rates are written first.
-void write_study_outputs(const StudyResult& result, const std::string& out_dir,
+/// out_dir/convergence.png (by running the plot script). Creates out_dir. Throws pum::InputError
+/// ("--out") if a file cannot be written. A plot that fails is not an error of the study: the CSV
+/// and the rates are written first, and the returned warning says why there is no
+/// convergence.png (empty when the plot was drawn).
+std::string write_study_outputs(const StudyResult& result, const std::string& out_dir,
                          const PlotOptions& plot = {});
 
 std::string_view spec_name(StudyAxis axis);

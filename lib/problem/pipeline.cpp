@@ -214,7 +214,17 @@ void condition_stage(const Matrix<Scalar>& k, MatrixClass cls, const PipelineOpt
   // A dense SVD (the systems that are not SPD) costs ~30 s at 2000 unknowns, the LU 1-norm
   // estimate 0.02 s: the SVD only for small systems.
   if (cls != MatrixClass::spd) options.dense_limit = 500;
-  if (o.condition == ConditionMode::dense) options.dense_limit = k.rows();
+  // A dense κ holds several n × n copies of S: beyond 10⁴ unknowns (0.8 GB a copy, and hours of
+  // O(n³)) "dense" falls back to the sparse estimate, with a warning, rather than exhaust memory.
+  constexpr Index dense_memory_limit = 10'000;
+  if (o.condition == ConditionMode::dense) {
+    options.dense_limit = std::min<Index>(k.rows(), dense_memory_limit);
+    if (k.rows() > dense_memory_limit)
+      out.warnings.push_back("output.condition \"dense\" at " + std::to_string(k.rows()) +
+                             " unknowns would need " + std::to_string(k.rows() * k.rows() * 8 / 1'000'000'000) +
+                             " GB per dense copy of the matrix: estimated with the sparse method instead "
+                             "(dense up to " + std::to_string(dense_memory_limit) + " unknowns)");
+  }
   if (o.condition == ConditionMode::lanczos) options.dense_limit = 0;
   try {
     const ConditionEstimate c = estimate_condition(k, cls, options);

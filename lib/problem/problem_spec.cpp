@@ -33,7 +33,8 @@ std::array<Index, 2> node_intervals(const NodesSpec& nodes, const Box& box, Inde
   const double aspect = box.width() / box.height();
   const double count = static_cast<double>(std::max<Index>(node_count, 1));
   const auto intervals = [](double per_direction) {
-    return std::max<Index>(1, static_cast<Index>(std::lround(per_direction)) - 1);
+    // (clamped: a box of aspect 1e18 must give a large count, not an overflowing conversion)
+    return std::max<Index>(1, static_cast<Index>(std::lround(std::min(per_direction, 1e15))) - 1);
   };
   return {intervals(std::sqrt(count * aspect)), intervals(std::sqrt(count / aspect))};
 }

@@ -206,14 +206,10 @@ TEST_CASE("run_study with a fake runner: progress, results.csv and rates", "[io]
   PlotOptions no_python;
   no_python.python = "/nonexistent/python3";
   no_python.script = source_dir + "/scripts/plot_study.py";
-  // The plot fails (no interpreter), with a clear message; the CSV and rates are written anyway.
-  try {
-    write_study_outputs(result, dir, no_python);
-    FAIL("no error without an interpreter");
-  } catch (const Error& e) {
-    CHECK_THAT(e.what(), Catch::Contains("convergence plot failed"));
-    CHECK_THAT(e.what(), Catch::Contains("results.csv and rates.md are in"));
-  }
+  // The plot fails (no interpreter): a warning, not an error; the CSV and rates are written anyway.
+  const std::string warning = write_study_outputs(result, dir, no_python);
+  CHECK_THAT(warning, Catch::Contains("convergence plot failed"));
+  CHECK_THAT(warning, Catch::Contains("results.csv and rates.md are in"));
   const auto rows = read_csv(dir + "/results.csv");
   REQUIRE(rows.size() == 9);
   CHECK(rows[0] == std::vector<std::string>{"series", "label", "step", "status", "nodes", "dofs", "nonzeros", "h",
@@ -323,7 +319,7 @@ TEST_CASE("write_study_outputs draws convergence.png", "[io][study][slow]") {
   std::filesystem::remove_all(dir);
   PlotOptions plot;
   plot.script = source_dir + "/scripts/plot_study.py";
-  write_study_outputs(result, dir, plot);
+  CHECK(write_study_outputs(result, dir, plot).empty());
   CHECK(std::filesystem::exists(dir + "/results.csv"));
   REQUIRE(std::filesystem::exists(dir + "/convergence.png"));
   CHECK(std::filesystem::file_size(dir + "/convergence.png") > 10000);
