@@ -1,5 +1,4 @@
-# Runs `pum run FILE --out OUT` and requires exit code 2, a message on stderr and no output. If
-# FILE.message exists (NAME.message beside NAME.json), the message must contain its text verbatim.
+# Runs `pum run FILE --out OUT` and requires exit code 2, a message on stderr and no output.
 # Called by CTest: cmake -DPUM=... -DFILE=... -DOUT=... -P expect_input_error.cmake
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${PUM} run ${FILE} --out ${OUT} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -8,14 +7,6 @@ if(NOT rc EQUAL 2)
 endif()
 if(NOT err MATCHES "^pum: error: [^\n]+")
   message(FATAL_ERROR "expected 'pum: error: <path>: <message>' on stderr, got: ${err}")
-endif()
-string(REGEX REPLACE "\\.json$" ".message" expected_file ${FILE})
-if(EXISTS ${expected_file})
-  file(READ ${expected_file} expected)
-  string(FIND "${err}" "${expected}" at)
-  if(at EQUAL -1)
-    message(FATAL_ERROR "expected the message to contain '${expected}', got: ${err}")
-  endif()
 endif()
 if(EXISTS ${OUT})
   message(FATAL_ERROR "bad input must write nothing, but ${OUT} exists")

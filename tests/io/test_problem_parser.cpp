@@ -70,6 +70,19 @@ const std::map<std::string, Malformed> malformed_files = {
     {"enrichment_near_point_outside", {"enrichment.functions.0.where.point", "expected a point of the domain"}},
     {"enrichment_perturb_with_lagrange", {"enrichment.dependencies.treatment", "needs a positive semi-definite system"}},
     {"integration_singular_levels_range", {"integration.singular_levels", "expected an integer 0..30, got 31"}},
+    // issue 15: the exit-code contract at the extremes
+    {"number_overflow", {"pu.order", "number overflow parsing '1e400'"}},
+    {"nesting_too_deep", {"", "nodes.n.0.0.0.0.0.0...: nested deeper than 64 levels"}},
+    {"coordinate_huge", {"domain.box.0", "expected coordinates within ±1e100"}},
+    {"default_cells_too_many", {"integration.cells", "the default [1, 20346989948], one cell per node interval"}},
+    {"exact_overflows", {"exact", "the field reaches 1e+300 on the domain"}},
+    {"exact_centre_overflows", {"exact.centre", "expected coordinates within ±1e100"}},
+    {"corner_angle_degenerate", {"enrichment.functions.0.interior_angle", "expected a number in [π/100, 2π]"}},
+    {"penalty_overflows", {"essential.penalty", "expected a number in (0, 1e150], got 1e+300"}},
+    {"boundary_neumann_overrides", {"boundary", "every segment is neumann (later entries override earlier ones)"}},
+    {"empty_key", {"\"\"", "unknown key; allowed keys: description"}},
+    {"nul_in_key", {"pu.\"a\\u0000b\"", "unknown key"}},
+    {"vtu_too_large", {"output.resolution", "[10000, 10000] is 100000000 samples, more than 4000000"}},
     {"syntax_error", {"", "JSON syntax error at line 4, column 9: syntax error while parsing object - unexpected string literal"}},
 };
 
@@ -103,7 +116,7 @@ TEST_CASE("every malformed problem file is rejected with its JSON path", "[io][p
     const std::string file = dir + "/" + name + ".json";
     const InputError e = error_of(file);
     INFO(name << ": " << e.what());
-    if (name == "syntax_error") {
+    if (name == "syntax_error" || name == "nesting_too_deep") {
       CHECK(e.path() == file);  // a syntax error names the file and the position
     } else {
       CHECK(e.path() == expected.path);
