@@ -6,6 +6,7 @@
 #include <vector>
 #include <iterator>
 #include <limits>
+#include <typeinfo>
 
 #include "core/errors.hpp"
 #include "io/parse_helpers.hpp"
@@ -15,6 +16,23 @@ namespace pum {
 
 using nlohmann::json;
 using namespace parse;
+
+namespace {
+
+/// make_domain, which validates the polygon (InputError "domain"), also when Boost.Geometry's
+/// validity check cannot rescale the coordinates to its integers (extents of very different
+/// size, such as a box 2 × 1e30: boost::numeric::bad_numeric_cast, a std::bad_cast).
+Domain validated_domain(const DomainSpec& spec) {
+  try {
+    return make_domain(spec);
+  } catch (const std::bad_cast&) {
+    throw InputError("domain", "the polygon cannot be validated: its coordinates overflow the integer rescaling of "
+                               "Boost.Geometry's validity check (extents of very different size, e.g. 2 × 1e30); "
+                               "scale the problem to moderate coordinates");
+  }
+}
+
+}  // namespace
 
 ProblemSpec parse_problem(const json& problem) {
   if (!problem.is_object())
@@ -36,7 +54,7 @@ ProblemSpec parse_problem(const json& problem) {
   ProblemSpec spec;
   if (const json* v = top.get("description")) spec.description = read_string(*v, "description");
   spec.domain = parse_domain(member(problem, "domain"));
-  const Domain domain = make_domain(spec.domain);  // validates the polygon (InputError "domain")
+  const Domain domain = validated_domain(spec.domain);
   spec.nodes = parse_nodes(member(problem, "nodes"));
   spec.pu = parse_pu(member(problem, "pu"));
   if (spec.pu.kind == PuKind::fe_hats &&

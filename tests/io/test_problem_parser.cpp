@@ -82,6 +82,7 @@ const std::map<std::string, Malformed> malformed_files = {
     {"boundary_neumann_overrides", {"boundary", "every segment is neumann (later entries override earlier ones)"}},
     {"empty_key", {"\"\"", "unknown key; allowed keys: description"}},
     {"nul_in_key", {"pu.\"a\\u0000b\"", "unknown key"}},
+    {"domain_extent_overflow", {"domain", "the polygon cannot be validated: its coordinates overflow"}},
     {"vtu_too_large", {"output.resolution", "[10000, 10000] is 100000000 samples, more than 4000000"}},
     {"syntax_error", {"", "JSON syntax error at line 4, column 9: syntax error while parsing object - unexpected string literal"}},
 };
