@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -83,6 +84,7 @@ const std::map<std::string, Malformed> malformed_files = {
     {"empty_key", {"\"\"", "unknown key; allowed keys: description"}},
     {"nul_in_key", {"pu.\"a\\u0000b\"", "unknown key"}},
     {"domain_extent_overflow", {"domain", "the polygon cannot be validated: its coordinates overflow"}},
+    {"dilatation_m_for_spacing", {"pu.dilatation.m", "only meaningful for kind neighbour (kind is \"spacing\")"}},
     {"vtu_too_large", {"output.resolution", "[10000, 10000] is 100000000 samples, more than 4000000"}},
     {"syntax_error", {"", "JSON syntax error at line 4, column 9: syntax error while parsing object - unexpected string literal"}},
 };
@@ -420,4 +422,26 @@ TEST_CASE("enrichment: named corners, graded integration and degree-dependent de
   CHECK(parse_problem({{"pu", {{"kind", "sibson"}}}}).integration.scheme == IntegrationScheme::stabilized_nodal);
   CHECK(parse_problem({{"pu", {{"kind", "sibson"}}}, {"enrichment", {{"functions", {{{"kind", "polynomial"}}}}}}})
             .integration.scheme == IntegrationScheme::background_cells);
+}
+
+TEST_CASE("load_json_file names the path of a number that overflows, inside lists too", "[io][parser]") {
+  const std::string file = (std::filesystem::temp_directory_path() / "pum-test-overflow.json").string();
+  const auto error_for = [&](const std::string& text) {
+    std::ofstream(file) << text;
+    try {
+      load_json_file(file);
+    } catch (const InputError& e) {
+      std::filesystem::remove(file);
+      return std::string(e.what());
+    }
+    std::filesystem::remove(file);
+    return std::string("no error");
+  };
+  CHECK_THAT(error_for(R"({"boundary": [{"part": "all"}, {"part": "left", "value": -1e400}]})"),
+             Catch::StartsWith("boundary.1.value: number overflow parsing '-1e400'"));
+  CHECK_THAT(error_for(R"({"domain": {"box": [[0, 0], [1e400, 1]]}})"), Catch::StartsWith("domain.box.1.0: number overflow"));
+  CHECK_THAT(error_for(R"([[[1e999]]])"), Catch::StartsWith("0.0.0: number overflow"));
+  // 64 levels are read, 65 are refused before the parser descends further
+  CHECK(error_for(std::string(64, '[') + std::string(64, ']')) == "no error");
+  CHECK_THAT(error_for(std::string(66, '[') + std::string(66, ']')), Catch::Contains("nested deeper than 64 levels"));
 }
