@@ -108,6 +108,11 @@ KNOWN_KEYS = ["kind", "n", "count", "order", "degree", "cells", "resolution", "b
               "outer", "holes", "k", "c", "theta0", "components", "scheme", "dilatation", "weight", "support"]
 
 
+def fresh(value):
+    """A copy of a hostile value: the lists are shared, and a later mutation must not alias them."""
+    return json.loads(json.dumps(value))
+
+
 def structural(rng, doc):
     entries = paths_of(doc)
     path, value = rng.choice(entries)
@@ -115,12 +120,12 @@ def structural(rng, doc):
     if op == 0 and path:
         return delete_at(doc, path)
     if op == 1:
-        return set_at(doc, path, rng.choice(HOSTILE_VALUES))
+        return set_at(doc, path, fresh(rng.choice(HOSTILE_VALUES)))
     if op == 2 and isinstance(value, dict):
-        value[rng.choice(KNOWN_KEYS)] = rng.choice(HOSTILE_NUMBERS + HOSTILE_VALUES)
+        value[rng.choice(KNOWN_KEYS)] = fresh(rng.choice(HOSTILE_NUMBERS + HOSTILE_VALUES))
         return doc
     if op == 3:  # wrap in a list or an object
-        return set_at(doc, path, [value] if rng.random() < 0.5 else {"kind": value})
+        return set_at(doc, path, fresh([value] if rng.random() < 0.5 else {"kind": value}))
     if op == 4:  # move a subtree somewhere else
         other, _ = rng.choice(entries)
         if other and not (len(other) >= len(path) and other[:len(path)] == path):
@@ -135,7 +140,7 @@ def structural(rng, doc):
         if isinstance(doc, dict):
             target = doc.setdefault(section, {})
             if isinstance(target, dict):
-                target[rng.choice(KNOWN_KEYS)] = rng.choice(HOSTILE_NUMBERS + HOSTILE_VALUES)
+                target[rng.choice(KNOWN_KEYS)] = fresh(rng.choice(HOSTILE_NUMBERS + HOSTILE_VALUES))
         return doc
     return doc
 
@@ -346,7 +351,12 @@ def main():
         futures = [pool.submit(check_case, a.pum, a.seed, k, files, a.timeout, a.memory, a.keep)
                    for k in range(a.cases)]
         for fut in concurrent.futures.as_completed(futures):
-            results.append(fut.result())
+            r = fut.result()
+            results.append(r)
+            if r["breach"]:  # at once, so that a long run reports before it ends
+                print(f"  BREACH case {r['case']} ({r['base']}, {r['kind']}): {r['breach']}", flush=True)
+            if len(results) % 500 == 0:
+                print(f"  {len(results)} cases done, {time.time() - start:.0f} s", flush=True)
     results.sort(key=lambda r: r["case"])
     counts = {}
     for r in results:
