@@ -104,6 +104,10 @@ Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const 
       assembler.integrate(d.smoothing_cells.empty() ? boundary_quadrature(d.domain, c.segments, d.boundary_integration)
                                                     : boundary_points(d.smoothing_cells, d.domain, c.segments),
                           pointers(form.neumann_terms(c.value)));
+    } else if (c.kind == BoundaryKind::impedance) {
+      // A mass term on the boundary: the boundary rule in either integration scheme.
+      assembler.integrate(boundary_quadrature(d.domain, c.segments, d.boundary_integration),
+                          pointers(form.impedance_terms(c.value)));
     } else if (method == EssentialMethod::nitsche) {
       out.nitsche_beta = o.essential.nitsche_beta;
       assembler.integrate(boundary_quadrature(d.domain, c.segments, d.boundary_integration),
@@ -345,6 +349,7 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
   const ErrorNorms norms = error_norms(space, out.coefficients, rule, o.exact, form.energy_weights());
   out.solution_l2 = norms.solution_l2;
   if (!o.exact.empty()) out.errors = norms;
+  out.exact = o.exact;
   out.timings.add("post", watch.seconds());
   out.coefficient_ratio = out.solution_l2 > 0 ? out.coefficients.norm() / out.solution_l2 : 0.0;
   return out;

@@ -44,7 +44,7 @@ struct Discretisation {
 };
 
 /// One boundary condition with its data, one function per component: Dirichlet g(x) (the normal
-/// argument is unused) or Neumann h(x, n).
+/// argument is unused), Neumann h(x, n) or impedance g(x, n) (∂u/∂n − i·k·u = g).
 template <class Scalar>
 struct BoundaryData {
   BoundaryKind kind = BoundaryKind::dirichlet;
@@ -80,6 +80,8 @@ struct PipelineResult {
   Eigen::MatrixXd coefficients;
   SolveReport solve;
   std::optional<ErrorNorms> errors;  ///< empty without an exact solution
+  /// The exact field per scalar part the errors were measured against (PipelineOptions::exact).
+  std::vector<AnalyticFieldParams> exact;
   double solution_l2 = 0.0;          ///< ‖u_h‖_L2 over all parts
   Index dofs = 0;       ///< of the space
   Index unknowns = 0;   ///< components·dofs + multipliers
