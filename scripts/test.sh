@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs dependencies, builds pum and runs the whole test suite:
 #   1. Release build: every test (quick and [slow]) and the problems/ smoke runs;
-#   2. AddressSanitizer + UndefinedBehaviorSanitizer build: the quick unit tests.
+#   2. AddressSanitizer + UndefinedBehaviorSanitizer build: the quick unit tests (the fuzzer with
+#      60 cases instead of 200: a sanitized pum run is ~5× slower, and CI has 35 minutes).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
@@ -9,7 +10,7 @@ jobs=$(nproc)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DPUM_SANITIZE=ON -DPUM_BENCHMARKS=OFF \
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DPUM_SANITIZE=ON -DPUM_BENCHMARKS=OFF -DPUM_FUZZ_CASES=60 \
       -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" >/dev/null
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
