@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -82,6 +83,21 @@ const std::map<std::string, Malformed> malformed_files = {
     {"enrichment_near_point_outside", {"enrichment.functions.0.where.point", "expected a point of the domain"}},
     {"enrichment_perturb_with_lagrange", {"enrichment.dependencies.treatment", "needs a positive semi-definite system"}},
     {"integration_singular_levels_range", {"integration.singular_levels", "expected an integer 0..30, got 31"}},
+    // issue 15: the exit-code contract at the extremes
+    {"number_overflow", {"pu.order", "number overflow parsing '1e400'"}},
+    {"nesting_too_deep", {"", "nodes.n.0.0.0.0.0.0...: nested deeper than 64 levels"}},
+    {"coordinate_huge", {"domain.box.0", "expected coordinates within ±1e100"}},
+    {"default_cells_too_many", {"integration.cells", "the default [1, 20346989948], one cell per node interval"}},
+    {"exact_overflows", {"exact", "the field reaches 1e+300 on the domain"}},
+    {"exact_centre_overflows", {"exact.centre", "expected coordinates within ±1e100"}},
+    {"corner_angle_degenerate", {"enrichment.functions.0.interior_angle", "expected a number in [π/100, 2π]"}},
+    {"penalty_overflows", {"essential.penalty", "expected a number in (0, 1e150], got 1e+300"}},
+    {"boundary_neumann_overrides", {"boundary", "every segment is neumann (later entries override earlier ones)"}},
+    {"empty_key", {"\"\"", "unknown key; allowed keys: description"}},
+    {"nul_in_key", {"pu.\"a\\u0000b\"", "unknown key"}},
+    {"domain_extent_overflow", {"domain", "the polygon cannot be validated: its coordinates overflow"}},
+    {"dilatation_m_for_spacing", {"pu.dilatation.m", "only meaningful for kind neighbour (kind is \"spacing\")"}},
+    {"vtu_too_large", {"output.resolution", "[10000, 10000] is 100000000 samples, more than 4000000"}},
     {"syntax_error", {"", "JSON syntax error at line 4, column 9: syntax error while parsing object - unexpected string literal"}},
 };
 
@@ -115,7 +131,7 @@ TEST_CASE("every malformed problem file is rejected with its JSON path", "[io][p
     const std::string file = dir + "/" + name + ".json";
     const InputError e = error_of(file);
     INFO(name << ": " << e.what());
-    if (name == "syntax_error") {
+    if (name == "syntax_error" || name == "nesting_too_deep") {
       CHECK(e.path() == file);  // a syntax error names the file and the position
     } else {
       CHECK(e.path() == expected.path);
@@ -418,4 +434,26 @@ TEST_CASE("enrichment: named corners, graded integration and degree-dependent de
   CHECK(parse_problem({{"pu", {{"kind", "sibson"}}}}).integration.scheme == IntegrationScheme::stabilized_nodal);
   CHECK(parse_problem({{"pu", {{"kind", "sibson"}}}, {"enrichment", {{"functions", {{{"kind", "polynomial"}}}}}}})
             .integration.scheme == IntegrationScheme::background_cells);
+}
+
+TEST_CASE("load_json_file names the path of a number that overflows, inside lists too", "[io][parser]") {
+  const std::string file = (std::filesystem::temp_directory_path() / "pum-test-overflow.json").string();
+  const auto error_for = [&](const std::string& text) {
+    std::ofstream(file) << text;
+    try {
+      load_json_file(file);
+    } catch (const InputError& e) {
+      std::filesystem::remove(file);
+      return std::string(e.what());
+    }
+    std::filesystem::remove(file);
+    return std::string("no error");
+  };
+  CHECK_THAT(error_for(R"({"boundary": [{"part": "all"}, {"part": "left", "value": -1e400}]})"),
+             Catch::StartsWith("boundary.1.value: number overflow parsing '-1e400'"));
+  CHECK_THAT(error_for(R"({"domain": {"box": [[0, 0], [1e400, 1]]}})"), Catch::StartsWith("domain.box.1.0: number overflow"));
+  CHECK_THAT(error_for(R"([[[1e999]]])"), Catch::StartsWith("0.0.0: number overflow"));
+  // 64 levels are read, 65 are refused before the parser descends further
+  CHECK(error_for(std::string(64, '[') + std::string(64, ']')) == "no error");
+  CHECK_THAT(error_for(std::string(66, '[') + std::string(66, ']')), Catch::Contains("nested deeper than 64 levels"));
 }
