@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iomanip>
 #include <fstream>
 #include <sstream>
 
@@ -73,6 +74,31 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir) 
                          {"tolerance", s.dependencies.tolerance},
                          {"functions", functions}};
   }
+  if (!solution.stress_intensity.empty()) {
+    nlohmann::json tips = nlohmann::json::array();
+    for (const CrackTipIntensity& t : solution.stress_intensity) {
+      const TipIntensity& k = t.intensity;
+      if (!std::isfinite(k.k))
+        throw NumericalError("K_III at the tip (" + std::to_string(k.tip.point.x()) + ", " +
+                             std::to_string(k.tip.point.y()) + ") of crack " + std::to_string(t.crack) + " is not finite");
+      nlohmann::json rings = nlohmann::json::array();
+      for (const RingIntensity& ring : k.rings)
+        rings.push_back({{"inner_radius", ring.inner_radius}, {"outer_radius", ring.outer_radius}, {"k_iii", ring.k}});
+      nlohmann::json tip = {{"crack", t.crack},
+                            {"end", t.end == CrackEnd::start ? "start" : "end"},
+                            {"point", {k.tip.point.x(), k.tip.point.y()}},
+                            {"k_iii", k.k},
+                            {"ring_spread", k.spread},
+                            {"rings", rings}};
+      if (t.reference) {
+        tip["reference"] = *t.reference;
+        tip["relative_error"] = *t.reference != 0.0 ? std::abs(k.k - *t.reference) / std::abs(*t.reference)
+                                                    : std::abs(k.k);
+      }
+      tips.push_back(tip);
+    }
+    r["stress_intensity"] = tips;
+  }
   if (s.perturbed)
     r["perturbation"] = {{"iterations", s.perturbed->iterations},
                          {"epsilon", s.perturbed->epsilon},
@@ -137,6 +163,12 @@ std::string summary_line(const nlohmann::json& r) {
   if (r["errors"].is_null()) s << "  ||u_h||=" << r["solution_l2"].get<double>();
   else s << "  l2=" << r["errors"]["l2"].get<double>() << "  h1=" << r["errors"]["h1"].get<double>();
   if (!r["condition"].is_null()) s << "  cond=" << r["condition"].get<double>();
+  if (const auto it = r.find("stress_intensity"); it != r.end())
+    for (const auto& tip : *it) {
+      s << "  K_III=" << std::defaultfloat << std::setprecision(6) << tip["k_iii"].get<double>();
+      if (tip.contains("relative_error")) s << " (err " << std::scientific << std::setprecision(2) << tip["relative_error"].get<double>() << ")";
+      s << std::scientific << std::setprecision(3);
+    }
   s << std::defaultfloat << "  solver=" << r["solver"]["name"].get<std::string>()
     << "  total=" << r["timings"]["total"].get<double>() << " s";
   return s.str();

@@ -161,15 +161,19 @@ TipIntensity mode_iii_intensity(const ApproximationSpace& space, const Eigen::Ve
       tip, options);
 }
 
-std::vector<double> default_ring_radii(const CrackTipFrame& tip, const Domain& domain, double straight_length,
-                                       const std::vector<std::vector<Vec2>>& others) {
+double ring_clearance(const CrackTipFrame& tip, const Domain& domain, double straight_length,
+                      const std::vector<std::vector<Vec2>>& others) {
   double d = straight_length;
   for (const BoundarySegment& seg : domain.segments()) d = std::min(d, distance_to_segment(tip.point, seg.a, seg.b));
   for (const std::vector<Vec2>& line : others)
     for (std::size_t k = 0; k + 1 < line.size(); ++k) d = std::min(d, distance_to_segment(tip.point, line[k], line[k + 1]));
   if (!(d > 0.0) || !std::isfinite(d))
     throw InputError("cracks", "a crack tip lies on the boundary or on another crack: no ring for its stress intensity");
-  return {0.3 * d, 0.45 * d, 0.6 * d, 0.75 * d};
+  return d;
+}
+
+std::vector<double> default_ring_radii(double clearance) {
+  return {0.3 * clearance, 0.45 * clearance, 0.6 * clearance, 0.75 * clearance};
 }
 
 }  // namespace pum

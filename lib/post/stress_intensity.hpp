@@ -66,11 +66,14 @@ TipIntensity mode_iii_intensity(const std::function<Vec2(const Vec2&)>& gradient
 TipIntensity mode_iii_intensity(const ApproximationSpace& space, const Eigen::VectorXd& coefficients,
                                 const CrackTipFrame& tip, const InteractionIntegralOptions& options);
 
-/// Default ring radii about `tip`: {0.3, 0.45, 0.6, 0.75}·d, d the distance from the tip to the
-/// nearest of ∂Ω, the other cracks' polylines, and the start of the tip's own straight last
-/// segment (`straight_length`). `others`: the polylines of the other cracks.
-std::vector<double> default_ring_radii(const CrackTipFrame& tip, const Domain& domain, double straight_length,
-                                       const std::vector<std::vector<Vec2>>& others);
+/// The room for rings about `tip`: the distance d from the tip to the nearest of ∂Ω, the other
+/// cracks' polylines (`others`), and the start of the tip's own straight last segment
+/// (`straight_length`). InputError("cracks") when d is not > 0 (a tip on ∂Ω or on another crack).
+double ring_clearance(const CrackTipFrame& tip, const Domain& domain, double straight_length,
+                      const std::vector<std::vector<Vec2>>& others);
+
+/// Default ring radii: {0.3, 0.45, 0.6, 0.75}·clearance.
+std::vector<double> default_ring_radii(double clearance);
 
 /// The antiplane reference field's gradient ∇w, w = √(2r/π) sin(θ/2) in the tip frame (global
 /// coordinates; 0 at r = 0). For tests and exact data.

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "core/errors.hpp"
+#include "core/timer.hpp"
 #include "enrichment/crack_selection.hpp"
 #include "enrichment/node_selection.hpp"
 #include "physics/diffusion_forms.hpp"
@@ -195,7 +196,8 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
     if (integration.boundary_degree == 0) integration.boundary_degree = d.boundary_degree;
   }
   const auto pu = make_pu(spec, d.domain, std::move(nodes), intervals);
-  d.space = make_space(spec, pu, make_cracks(spec, d.domain), built);
+  built.cracks = make_cracks(spec, d.domain);
+  d.space = make_space(spec, pu, built.cracks, built);
   make_rules(integration, *pu, d);
   if (const double k = enrichment_needs(spec.enrichment).integration.wave_number; k > 0.0) {
     // Where the degree cap (or a degree given in the file) leaves the waves under-resolved, the
@@ -353,6 +355,53 @@ SystemData<Complex> complex_data(const ProblemSpec& spec, const Domain& domain, 
 
 }  // namespace
 
+std::vector<CrackTipIntensity> crack_tip_intensities(const ProblemSpec& spec, const BuiltProblem& built,
+                                                     PipelineResult& result) {
+  const StressIntensitySpec& o = spec.output.stress_intensity;
+  if (!o.enabled || built.cracks.empty() || spec.pde.kind != PdeKind::poisson || spec.pde.components != 1) return {};
+  Stopwatch watch;
+  const Domain& domain = built.discretisation.domain;
+  const Box box = domain.bounding_box();
+  const double size = std::max(box.width(), box.height());
+  const AnalyticFieldParams* exact =
+      !spec.exact.empty() && spec.exact[0].kind == AnalyticFieldKind::crack_antiplane ? &spec.exact[0] : nullptr;
+  InteractionIntegralOptions options;
+  options.inner_fraction = o.inner_fraction;
+  options.shear_modulus = o.shear_modulus ? *o.shear_modulus : exact ? exact->mu : 1.0;
+  const Eigen::VectorXd c = result.coefficients.col(0);
+  std::vector<CrackTipIntensity> out;
+  for (std::size_t k = 0; k < built.cracks.size(); ++k) {
+    const Crack& crack = built.cracks[k];
+    std::vector<std::vector<Vec2>> others;
+    for (std::size_t j = 0; j < built.cracks.size(); ++j)
+      if (j != k) others.push_back(built.cracks[j].points());
+    for (const CrackEnd end : crack.tip_ends()) {
+      const CrackTip frame = crack.frame(end);
+      const CrackTipFrame tip{frame.point, frame.direction};
+      // The rings must see the straight end segment only: stop at its other end.
+      const Index n = crack.segment_count();
+      const double straight = end == CrackEnd::end ? crack.length() - crack.arc_length(n - 1) : crack.arc_length(1);
+      const double clearance = ring_clearance(tip, domain, straight, others);
+      options.radii = o.radii.empty() ? default_ring_radii(clearance) : o.radii;
+      for (const double r : options.radii)
+        if (r >= clearance)
+          throw InputError("output.stress_intensity.radii",
+                           "a ring of radius " + std::to_string(r) + " about the tip (" + std::to_string(tip.point.x()) +
+                               ", " + std::to_string(tip.point.y()) + ") of crack " + std::to_string(k) +
+                               " reaches the boundary, another crack or the start of the tip's straight segment (at " +
+                               std::to_string(clearance) + ")");
+      CrackTipIntensity t;
+      t.crack = static_cast<Index>(k);
+      t.end = end;
+      t.intensity = mode_iii_intensity(*built.discretisation.space, c, tip, options);
+      if (exact && (exact->tip - tip.point).norm() <= 1e-12 * size) t.reference = exact->k_iii;
+      out.push_back(std::move(t));
+    }
+  }
+  result.timings.add("stress_intensity", watch.seconds());
+  return out;
+}
+
 ProblemSolution solve_problem(const ProblemSpec& spec) {
   ProblemSolution s{build_problem(spec), {}};
   const Discretisation& d = s.built.discretisation;
@@ -361,6 +410,7 @@ ProblemSolution solve_problem(const ProblemSpec& spec) {
     case PdeKind::poisson: {
       const PoissonForm form(spec.pde.components);
       s.result = run_pipeline(d, form, real_data(spec, d.domain, spec.pde.components), options);
+      s.stress_intensity = crack_tip_intensities(spec, s.built, s.result);
       break;
     }
     case PdeKind::reaction_diffusion: {

@@ -4,9 +4,12 @@
 // dispatch of a spec to its weak form on pde.kind through the one pipeline (problem/pipeline.hpp).
 // io parses files into a ProblemSpec and reports what solve_problem returns; C++ code fills in a
 // ProblemSpec (its defaults are those of a problem file that states nothing) and calls the same.
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "geometry/crack.hpp"
+#include "post/stress_intensity.hpp"
 #include "problem/pipeline.hpp"
 #include "problem/problem_spec.hpp"
 
@@ -20,6 +23,7 @@ struct BuiltProblem {
   int enrichment_degree = 0;  ///< the largest polynomial/harmonic degree of a node (0: none)
   double setup_seconds = 0.0;
   std::vector<std::string> warnings;  ///< e.g. an enrichment whose region holds no node
+  std::vector<Crack> cracks;          ///< spec.cracks placed in the domain, with their tips
 };
 
 /// Nodes, PU, space and integration rules for a spec. Integration cells left 0 (csv nodes) are
@@ -27,10 +31,28 @@ struct BuiltProblem {
 /// input (e.g. fe_hats on a polygon domain) and PartitionOfUnityError where the PU cannot be built.
 BuiltProblem build_problem(const ProblemSpec& spec);
 
+/// K_III at one crack tip, and the exact field's value there when it is a crack_antiplane field
+/// about this tip (same point to 1e-12 of the domain size).
+struct CrackTipIntensity {
+  Index crack = 0;
+  CrackEnd end = CrackEnd::end;
+  TipIntensity intensity;
+  std::optional<double> reference;
+};
+
 struct ProblemSolution {
   BuiltProblem built;
   PipelineResult result;
+  /// One entry per crack tip (crack order, start before end) when StressIntensitySpec applies.
+  std::vector<CrackTipIntensity> stress_intensity;
 };
+
+/// K_III at every tip of built.cracks from the solution (StressIntensitySpec); empty when the
+/// spec has no cracks, the field is not one real component, or output.stress_intensity is off.
+/// Times itself into result.timings ("stress_intensity"). Throws InputError("output.stress_intensity.radii")
+/// for rings that leave Ω or reach another crack or the start of the tip's last segment.
+std::vector<CrackTipIntensity> crack_tip_intensities(const ProblemSpec& spec, const BuiltProblem& built,
+                                                     PipelineResult& result);
 
 /// Builds and solves: the weak form of spec.pde.kind with the spec's data (exact, constants or
 /// expressions), through run_pipeline. Throws what build_problem and run_pipeline throw.

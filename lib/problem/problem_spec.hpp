@@ -8,6 +8,7 @@
 #include <array>
 #include <complex>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -171,8 +172,21 @@ struct CrackSpec {
   CrackEnrichment enrichment = CrackEnrichment::automatic;
 };
 
+/// K_III of every crack tip (post/stress_intensity.hpp), reported per tip in result.json; computed
+/// when the problem has cracks and one real field (poisson with 1 component, the antiplane problem
+/// −μΔu = f written for u with μ factored out).
+struct StressIntensitySpec {
+  bool enabled = true;
+  /// Outer ring radii (length units); empty: default_ring_radii per tip.
+  std::vector<double> radii;
+  double inner_fraction = 0.5;
+  /// μ in K_III = μ·I; empty: the exact field's μ (crack_antiplane), else 1.
+  std::optional<double> shear_modulus;
+};
+
 struct OutputSpec {
   bool vtu = true;
+  StressIntensitySpec stress_intensity;
   std::array<Index, 2> resolution{101, 101};  ///< evaluation grid of solution.vtu, ≥ 2 each
   ConditionMode condition = ConditionMode::automatic;
 };

@@ -106,12 +106,13 @@ TEST_CASE("default ring radii stop short of the boundary, other cracks and the l
           "[stress_intensity]") {
   const Domain square = Domain::rectangle(Box{Vec2(-1.0, -1.0), Vec2(1.0, 1.0)});
   const CrackTipFrame tip{Vec2(0.0, 0.0), Vec2(1.0, 0.0)};
-  std::vector<double> r = default_ring_radii(tip, square, 1.0, {});
+  CHECK(ring_clearance(tip, square, 1.5, {}) == Approx(1.0));
+  CHECK(ring_clearance(tip, square, 0.4, {}) == Approx(0.4));
+  CHECK(ring_clearance(tip, square, 1.0, {{Vec2(0.2, -0.5), Vec2(0.2, 0.5)}}) == Approx(0.2));
+  CHECK(ring_clearance(CrackTipFrame{Vec2(0.5, 0.9), Vec2(1.0, 0.0)}, square, 1.0, {}) == Approx(0.1));
+  CHECK_THROWS_AS(ring_clearance(CrackTipFrame{Vec2(1.0, 0.0), Vec2(1.0, 0.0)}, square, 1.0, {}), InputError);
+  const std::vector<double> r = default_ring_radii(2.0);
   REQUIRE(r.size() == 4);
-  CHECK(r.back() == Approx(0.75));
-  r = default_ring_radii(tip, square, 0.4, {});
-  CHECK(r.back() == Approx(0.3));
-  r = default_ring_radii(tip, square, 1.0, {{Vec2(0.2, -0.5), Vec2(0.2, 0.5)}});
-  CHECK(r.back() == Approx(0.15));
-  CHECK_THROWS_AS(default_ring_radii(CrackTipFrame{Vec2(1.0, 0.0), Vec2(1.0, 0.0)}, square, 1.0, {}), InputError);
+  CHECK(r.front() == Approx(0.6));
+  CHECK(r.back() == Approx(1.5));
 }
