@@ -247,11 +247,31 @@ DependencyReport detect_linear_dependencies(const ApproximationSpace& space, con
     // are dead without a factorisation (and are kept out of SPQR, where they change nothing).
     Index max_k = 0;
     for (Index i = 0; i < space.node_count(); ++i) max_k = std::max(max_k, space.node_dof_count(i));
+    // Only the enriched region can hold a dependency: a relation Σ c_j ψ_j = 0 with an enrichment
+    // function in it restricted to the points where no enrichment function lives is a relation of
+    // PU functions alone, whose coefficients vanish there when the PU is locally linearly
+    // independent (FE hats, natural neighbours; MLS/Shepard generically — a PU that is not has a
+    // singular plain system already, the PU's business). So the columns are the enriched nodes'
+    // functions and the PU functions that share a point with one of them: every relation among
+    // these holds on all of Ω (each column vanishes outside the rows it has), and every relation
+    // of the space is among these. With a crack's few enriched nodes this is a small QR instead
+    // of one over the whole space (issue 15: 3.7 s against a 0.03 s solve at 7,000 DOFs).
+    std::vector<char> enriched_row(static_cast<std::size_t>(b.rows()), 0);
+    for (Index i = 0; i < space.node_count(); ++i)
+      if (space.node_dof_count(i) > 1)
+        for (Index dof = space.first_dof(i); dof < space.first_dof(i) + space.node_dof_count(i); ++dof)
+          for (SparseMatrix::InnerIterator it(b, dof); it; ++it) enriched_row[static_cast<std::size_t>(it.index())] = 1;
+    const auto meets_enrichment = [&](Index dof) {
+      for (SparseMatrix::InnerIterator it(b, dof); it; ++it)
+        if (enriched_row[static_cast<std::size_t>(it.index())]) return true;
+      return false;
+    };
     std::vector<Index> columns;
     columns.reserve(static_cast<std::size_t>(space.dof_count()));
     for (Index k = 0; k < max_k; ++k)
       for (Index i = 0; i < space.node_count(); ++i) {
         if (k >= space.node_dof_count(i)) continue;
+        if (space.node_dof_count(i) == 1 && !meets_enrichment(space.first_dof(i))) continue;
         const Index dof = space.first_dof(i) + k;
         if (removed[static_cast<std::size_t>(dof)]) continue;
         if (b.col(dof).nonZeros() == 0) {

@@ -28,7 +28,10 @@
 //    tolerance on the unit-norm columns); the reported residual of a dead column is the tail of
 //    Qᵀ b_j below the rows of the live columns before it. Removing the dependent columns leaves
 //    the span unchanged (up to the tolerance) and a space of full rank (which may still be
-//    ill-conditioned: σ_min/σ_max ≈ 1e-12 for P1 × Legendre degree 8).
+//    ill-conditioned: σ_min/σ_max ≈ 1e-12 for P1 × Legendre degree 8). The global check takes
+//    only the enriched nodes' functions and the PU functions that overlap them (at a quadrature
+//    point): for a locally linearly independent PU every dependency lies among these (the
+//    argument is at the code), so enriching a few nodes costs a QR of their neighbourhood.
 // Cost: the (k, node) order puts all PU functions first, and the projection of the enrichment
 // columns onto the complement of the PU's span is dense (it involves the inverse of the PU mass
 // matrix), so R has a dense block of order dof_count − node_count: P1 33×33 cells × {1, ξ, η}
