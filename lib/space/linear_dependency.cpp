@@ -157,15 +157,22 @@ void global_check(const SparseMatrix& b, const ApproximationSpace& space, const 
     g.finalize();
   }
   Eigen::SPQR<SparseMatrix> qr;
-  // The fixed order makes the greedy (k, node) choice but couples every enrichment column to all
-  // PU columns through R (a dense block of about 2N: 26 s for P1 33×33 × {1, ξ, η}); COLAMD does
-  // that case in 0.26 s and still keeps a basis of the span, only not the greedy one.
-  qr.setSPQROrdering(n <= greedy_limit ? SPQR_ORDERING_FIXED : SPQR_ORDERING_COLAMD);
   // Heath's test is "norm ≤ threshold"; the contract is "residual < tolerance".
   qr.setPivotThreshold(std::nextafter(tol, 0.0));
-  qr.compute(g);
-  if (qr.info() != Eigen::Success)
-    throw SolverError("rank-revealing QR of the evaluation matrix failed", "spqr", n, g.nonZeros(), -1);
+  const auto factorise = [&](int ordering) {
+    qr.setSPQROrdering(ordering);
+    qr.compute(g);
+    if (qr.info() != Eigen::Success)
+      throw SolverError("rank-revealing QR of the evaluation matrix failed", "spqr", n, g.nonZeros(), -1);
+  };
+  // The fixed order makes the greedy (k, node) choice but couples every enrichment column to all
+  // PU columns through R (a dense block of about 2N: 26 s for P1 33×33 × {1, ξ, η}); COLAMD does
+  // that case in 0.26 s and still keeps a basis of the span, only not the greedy one. Most enriched
+  // spaces have no dependency at all (cracks, plane waves): COLAMD first, and the greedy order
+  // only to choose which functions go once one is found.
+  factorise(SPQR_ORDERING_COLAMD);
+  if (qr.rank() >= n) return;
+  if (n <= greedy_limit) factorise(SPQR_ORDERING_FIXED);
   const Index rank = qr.rank();
   if (rank >= n) return;
   // Column i of R belongs to column E[i] of g (E = identity when SPQR returns none, which it does
