@@ -125,8 +125,9 @@ class EnrichmentFunctions {
   /// each kind.
   virtual std::string_view kind() const = 0;
   /// The place of the kind's part in a node's basis: parts are concatenated by ascending place
-  /// (equal places by kind name). Today: polynomial 10, harmonic 20, corner_singular 30, plane_wave 40. Singular
-  /// and discontinuous functions go after the polynomial parts, which may hold the constant.
+  /// (equal places by kind name). Today: polynomial 10, harmonic 20, corner_singular 30,
+  /// plane_wave 40, heaviside 50, crack_tip 60. Singular and discontinuous functions go after the
+  /// polynomial parts, which may hold the constant.
   virtual int basis_place() const = 0;
   /// The part this entry adds to a node's basis in `context`. Called once per distinct
   /// combination of entries, not once per node.
