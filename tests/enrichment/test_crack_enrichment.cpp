@@ -243,6 +243,17 @@ TEST_CASE("crack enrichment: the space reproduces the crack fields", "[enrichmen
     const ApproximationSpace plain(pu);
     CHECK(test::fit_residual(plain, x, u) > 1e-3);
   }
+  SECTION("Shepard × {1, √r sin(θ/2)} holds the tip field plus a constant") {
+    const auto shepard = shepard_grid(9, 0.4, SupportShape::circle);
+    std::vector<Enrichment> plan{{std::make_shared<CrackTipEnrichment>(0, CrackEnd::end, tip), {}}};
+    for (Index i = 0; i < shepard->node_count(); ++i) plan[0].nodes.push_back(i);
+    const ApproximationSpace space(shepard, build_node_bases(shepard->node_count(), plan, ApproximationForm::pum, 0));
+    const auto u = [&](const Vec2& p) {
+      const TipPolar q = tip.polar(p);
+      return 1.3 * std::sqrt(q.r) * std::sin(q.theta / 2) - 0.4;
+    };
+    CHECK(test::fit_residual(space, x, u) < 1e-12);
+  }
   SECTION("a discontinuous piecewise-linear field, Heaviside on the cut supports of a crack through Ω") {
     const auto through =
         std::make_shared<const Crack>(place_cracks({{{-1.0, 0.1}, {1.0, 0.1}}}, Domain::rectangle(square)).front());

@@ -108,3 +108,13 @@ TEST_CASE("cracks: the benchmark problem builds and solves", "[io][crack]") {
   CHECK(std::isfinite(s.result.errors->h1));
   CHECK(s.result.errors->h1 < 0.1);
 }
+
+TEST_CASE("cracks: geometric tip enrichment takes its nodes from the jump", "[io][crack]") {
+  json problem = load_json_file(source_dir + "/problems/crack_antiplane_edge.json");
+  problem["cracks"][0]["tip_radius"] = 0.5;
+  const BuiltProblem built = build_problem(parse_problem(problem));
+  // 81 nodes within 0.5 of the tip (h = 0.1: i² + j² ≤ 25); of the ten nodes cut on y = 0 the
+  // five with x ≥ −0.5 hold the tip functions instead of the jump.
+  CHECK(built.enriched_nodes == 81 + 5);
+  CHECK(built.discretisation.space->dof_count() == 441 + 81 + 5);
+}
