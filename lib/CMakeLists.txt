@@ -21,8 +21,8 @@ find_package(OpenMP REQUIRED)  # the pragmas of core/parallel.hpp are in a heade
 pum_module(core DEPS Eigen3::Eigen OpenMP::OpenMP_CXX)
 pum_module(geometry DEPS pum_core Boost::boost)
 find_package(CGAL 5.5 REQUIRED)
-pum_module(pu DEPS pum_geometry pum_quadrature PRIVATE_DEPS CGAL::CGAL)  # CGAL only inside the natural-neighbour files
-pum_module(quadrature DEPS pum_geometry)
+pum_module(pu DEPS pum_geometry pum_quadrature PRIVATE_DEPS CGAL::CGAL)  # CGAL only inside the natural-neighbour files (and quadrature/crack_quadrature.cpp)
+pum_module(quadrature DEPS pum_geometry PRIVATE_DEPS CGAL::CGAL)  # CGAL: the constrained triangulation of cut cells
 pum_module(enrichment DEPS pum_pu)
 pum_module(space DEPS pum_pu pum_enrichment pum_quadrature pum_solvers)
 pum_module(solvers DEPS pum_core pum_suitesparse)

@@ -282,7 +282,9 @@ std::vector<QuadratureCell> background_cell_quadrature(const Domain& domain,
       } else {
         box_rule(box, touched[static_cast<size_t>(j * nx + i)] != 0, cell);
       }
-      if (!cell.points.empty()) cells.push_back(std::move(cell));
+      if (cell.points.empty()) continue;
+      cell.outline = {box.lo, Vec2(box.hi.x(), box.lo.y()), box.hi, Vec2(box.lo.x(), box.hi.y())};
+      cells.push_back(std::move(cell));
     }
   }
   return cells;
@@ -298,6 +300,8 @@ std::vector<QuadratureCell> triangle_quadrature(const std::vector<std::array<Vec
     cells[e].bounds = Box{t[0].cwiseMin(t[1]).cwiseMin(t[2]), t[0].cwiseMax(t[1]).cwiseMax(t[2])};
     cells[e].points.reserve(static_cast<size_t>(rule.size()));
     append_triangle_rule(rule, t, cells[e].points);
+    const double orientation = (t[1] - t[0]).x() * (t[2] - t[0]).y() - (t[1] - t[0]).y() * (t[2] - t[0]).x();
+    cells[e].outline = orientation >= 0.0 ? std::vector<Vec2>{t[0], t[1], t[2]} : std::vector<Vec2>{t[0], t[2], t[1]};
   }
   return cells;
 }
@@ -326,6 +330,8 @@ std::vector<QuadratureCell> quadrilateral_quadrature(
     QuadratureCell& cell = cells[e];
     cell.bounds = Box{v[0].cwiseMin(v[1]).cwiseMin(v[2]).cwiseMin(v[3]),
                       v[0].cwiseMax(v[1]).cwiseMax(v[2]).cwiseMax(v[3])};
+    cell.outline.assign(v.begin(), v.end());
+    if (negative == 4) std::reverse(cell.outline.begin(), cell.outline.end());
     cell.points.reserve(static_cast<size_t>(g.size() * g.size()));
     for (Index j = 0; j < g.size(); ++j) {
       const double eta = g.nodes[j];

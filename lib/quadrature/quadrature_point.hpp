@@ -26,6 +26,10 @@ struct QuadratureCell {
   Box bounds;  ///< contains every point (the assembly loop asks the PU for candidates in it)
   std::vector<QuadraturePoint> points;
   int region = 0;  ///< a tag integrands see (IntegrationPoint::region), e.g. a material
+  /// The convex polygon (counter-clockwise, open ring) whose part inside Ω the points integrate:
+  /// the background box, the mesh element. Cracks re-cut cells from it
+  /// (quadrature/crack_quadrature.hpp). Empty: not a polygon (pieces already cut, SCNI fans).
+  std::vector<Vec2> outline;
 };
 
 }  // namespace pum
