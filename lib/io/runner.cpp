@@ -57,6 +57,12 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir) 
   r["enriched_nodes"] = built.enriched_nodes;
   r["enrichment_degree"] = built.enrichment_degree;
   r["coefficient_ratio"] = s.coefficient_ratio;
+  if (!spec.cracks.empty()) {
+    const CrackQuadratureReport& c = built.crack_quadrature;
+    r["crack_quadrature"] = {{"cut_cells", c.cut_cells},           {"tip_cells", c.tip_cells},
+                             {"pieces", c.pieces},                 {"dropped_pieces", c.dropped_pieces},
+                             {"dropped_triangles", c.dropped_triangles}, {"dropped_area", c.dropped_area}};
+  }
   if (s.dependencies.functions > 0) {
     nlohmann::json functions = nlohmann::json::array();
     for (const DependentFunction& d : s.dependencies.dependent)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <numeric>
 
@@ -14,6 +15,7 @@
 #include "pu/natural_neighbour.hpp"
 #include "pu/shepard.hpp"
 #include "quadrature/cell_quadrature.hpp"
+#include "quadrature/crack_quadrature.hpp"
 #include "quadrature/gauss_legendre.hpp"
 
 namespace pum {
@@ -114,6 +116,37 @@ std::shared_ptr<ApproximationSpace> make_space(const ProblemSpec& spec, std::sha
 }
 
 
+std::string scientific(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", v);
+  return buffer;
+}
+
+/// Cracks: the cells they cut are replaced by the pieces on each side, tip cells get the
+/// almost-polar rule (quadrature/crack_quadrature.hpp), in the domain rule and in the error rule.
+void cut_rules_by_cracks(const ProblemSpec& spec, const IntegrationOptions& integration, BuiltProblem& built) {
+  if (spec.cracks.empty()) return;
+  Discretisation& d = built.discretisation;
+  if (!d.smoothing_cells.empty())
+    throw InputError("integration.scheme",
+                     "cracks need integration cells they can cut: \"background_cells\" (stabilized_nodal "
+                     "integrates on the nodes' Voronoi cells, which a crack does not split)");
+  std::vector<std::vector<Vec2>> cracks;
+  for (const CrackSpec& c : spec.cracks) cracks.push_back(c.points);
+  const std::vector<Vec2> tips = crack_tips(d.domain, cracks);
+  CrackQuadratureOptions options;
+  options.degree = integration.degree;
+  d.cells = cut_cells_by_cracks(d.cells, d.domain, cracks, tips, options, &built.crack_quadrature);
+  options.degree = std::min(integration.degree + 2, 30);
+  d.error_cells = cut_cells_by_cracks(d.error_cells, d.domain, cracks, tips, options);
+  const CrackQuadratureReport& r = built.crack_quadrature;
+  if (r.dropped_pieces + r.dropped_triangles > 0)
+    built.warnings.push_back("integration: " + std::to_string(r.dropped_pieces) + " crack-cut pieces and " +
+                             std::to_string(r.dropped_triangles) + " sub-triangles below " +
+                             scientific(options.min_piece_fraction) + " of their cell's area were dropped (area " +
+                             scientific(r.dropped_area) + "): a crack passes within rounding of a cell edge or node");
+}
+
 /// The integration rules: the PU's own elements where it has a mesh, SCNI on its Voronoi cells
 /// where asked, background cells otherwise; error norms on a rule two degrees higher.
 void make_rules(const IntegrationOptions& integration, const PartitionOfUnity& pu, Discretisation& d) {
@@ -160,6 +193,7 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
   const auto pu = make_pu(spec, d.domain, std::move(nodes), intervals);
   d.space = make_space(spec, pu, built);
   make_rules(integration, *pu, d);
+  cut_rules_by_cracks(spec, integration, built);
   if (const double k = enrichment_needs(spec.enrichment).integration.wave_number; k > 0.0) {
     // Where the degree cap (or a degree given in the file) leaves the waves under-resolved, the
     // quadrature error of the wave products can dominate: say so with the number.

@@ -9,6 +9,7 @@
 
 #include "problem/pipeline.hpp"
 #include "problem/problem_spec.hpp"
+#include "quadrature/crack_quadrature.hpp"
 
 namespace pum {
 
@@ -20,6 +21,9 @@ struct BuiltProblem {
   int enrichment_degree = 0;  ///< the largest polynomial/harmonic degree of a node (0: none)
   double setup_seconds = 0.0;
   std::vector<std::string> warnings;  ///< e.g. an enrichment whose region holds no node
+  /// What cutting the domain rule by the cracks did (all 0 without cracks); pieces below the
+  /// cut-fraction threshold are also named in `warnings`.
+  CrackQuadratureReport crack_quadrature;
 };
 
 /// Nodes, PU, space and integration rules for a spec. Integration cells left 0 (csv nodes) are
