@@ -124,6 +124,9 @@ BgPolygon to_polygon(const std::vector<Vec2>& ring) {
 
 struct Piece {
   std::vector<std::array<Vec2, 3>> triangles;
+  /// Its boundary, counter-clockwise about the piece: the region's boundary and both faces of
+  /// every crack segment in it.
+  std::vector<std::array<Vec2, 2>> boundary;
   double area = 0.0;
 };
 
@@ -198,8 +201,58 @@ std::vector<Piece> split_region(const BgMultiPolygon& region, const std::vector<
     for (int k = 0; k < 3; ++k) t[k] = Vec2(f->vertex(k)->point().x(), f->vertex(k)->point().y());
     p.area += triangle_area(t);
     p.triangles.push_back(t);
+    // CGAL's faces are counter-clockwise; edge i, opposite vertex i, runs from vertex i+1 to i+2.
+    for (int i = 0; i < 3; ++i)
+      if (cdt.is_constrained(Cdt::Edge(f, i))) p.boundary.push_back({t[(i + 1) % 3], t[(i + 2) % 3]});
   }
   return pieces;
+}
+
+// The piece as a fan of triangles (p, a, b) over its boundary edges (a, b) when it is
+// star-shaped about p (every edge seen counter-clockwise: p in the kernel, e.g. a convex cell
+// with a straight crack to a tip p, or p on the boundary of a convex piece); empty otherwise.
+// Edges through p (crack faces ending at a tip, the boundary edge p lies on) give zero-area
+// triangles, left out. Every triangle then has p as a vertex and can take the almost-polar rule.
+std::vector<std::array<Vec2, 3>> fan_about(const Piece& piece, const Vec2& p) {
+  std::vector<std::array<Vec2, 3>> fan;
+  double area = 0.0;
+  for (const auto& [a, b] : piece.boundary) {
+    const double c = cross(a - p, b - p);
+    const double scale = (a - p).norm() * (b - p).norm();
+    if (c < -1e-12 * scale) return {};
+    if (c <= 1e-12 * scale) continue;  // through p: no area (Σ areas below checks the cover)
+    fan.push_back({p, a, b});
+    area += 0.5 * c;
+  }
+  if (std::abs(area - piece.area) > 1e-12 * piece.area) return {};
+  return fan;
+}
+
+// The fan about the one tip that is a vertex of the piece (empty: none, several, or not
+// star-shaped). The CDT's own triangles may leave some without the tip (the far half of a square
+// with the tip at a corner), whose 1/r integrands a polynomial rule integrates to ~1e-4 only.
+std::vector<std::array<Vec2, 3>> tip_fan(const Piece& piece, const std::vector<Vec2>& tips, Vec2& tip) {
+  int found = 0;
+  for (const Vec2& t : tips) {
+    const bool vertex = std::any_of(piece.triangles.begin(), piece.triangles.end(), [&](const auto& tri) {
+      return tri[0] == t || tri[1] == t || tri[2] == t;
+    });
+    if (vertex) tip = t, ++found;
+  }
+  return found == 1 ? fan_about(piece, tip) : std::vector<std::array<Vec2, 3>>{};
+}
+
+// For a piece near (not holding) a tip: the fan about the point of its boundary nearest the
+// nearest tip, where the almost-polar rule clusters its points.
+std::vector<std::array<Vec2, 3>> near_fan(const Piece& piece, const std::vector<Vec2>& tips, Vec2& centre) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Vec2& t : tips)
+    for (const auto& [a, b] : piece.boundary) {
+      const SegmentProjection q = project_to_segment(t, a, b);
+      if (q.distance < best) best = q.distance, centre = q.t <= 0.0 ? a : q.t >= 1.0 ? b : q.point;
+    }
+  if (!std::isfinite(best)) return {};
+  return fan_about(piece, centre);
 }
 
 struct Context {
@@ -209,10 +262,13 @@ struct Context {
   CrackQuadratureReport& report;
 };
 
-// Appends the cells of the pieces of `region` (area fractions relative to `cell_area`).
+enum class Mode { plain, tip, near };
+
+// Appends the cells of the pieces of `region` (area fractions relative to `cell_area`). Mode tip:
+// the region holds `tips`; near: it does not, but `near_tips` are close.
 void integrate_region(const BgMultiPolygon& region, const std::vector<Segment>& segments,
-                      const std::vector<Vec2>& tips, double cell_area, int tag, bool polar, const Context& c,
-                      std::vector<QuadratureCell>& out) {
+                      const std::vector<Vec2>& tips, const std::vector<Vec2>& near_tips, double cell_area, int tag,
+                      Mode mode, const Context& c, std::vector<QuadratureCell>& out) {
   const double threshold = c.options.min_piece_fraction * cell_area;
   for (const Piece& piece : split_region(region, segments, tips)) {
     if (piece.area < threshold || piece.area == 0.0) {
@@ -223,7 +279,11 @@ void integrate_region(const BgMultiPolygon& region, const std::vector<Segment>& 
     QuadratureCell cell;
     cell.region = tag;
     cell.bounds = Box{piece.triangles.front()[0], piece.triangles.front()[0]};
-    for (const auto& t : piece.triangles) {
+    Vec2 centre(0.0, 0.0);
+    const std::vector<std::array<Vec2, 3>> fan = mode == Mode::tip    ? tip_fan(piece, tips, centre)
+                                                 : mode == Mode::near ? near_fan(piece, near_tips, centre)
+                                                                      : std::vector<std::array<Vec2, 3>>{};
+    for (const auto& t : fan.empty() ? piece.triangles : fan) {
       const double area = triangle_area(t);
       if (area < threshold || area == 0.0) {
         ++c.report.dropped_triangles;
@@ -231,8 +291,8 @@ void integrate_region(const BgMultiPolygon& region, const std::vector<Segment>& 
         continue;
       }
       for (const Vec2& v : t) cell.bounds.lo = cell.bounds.lo.cwiseMin(v), cell.bounds.hi = cell.bounds.hi.cwiseMax(v);
-      int at_tip = -1;
-      if (polar)
+      int at_tip = fan.empty() ? -1 : 0;  // fans start at their centre
+      if (mode == Mode::tip)
         for (int k = 0; k < 3 && at_tip < 0; ++k)
           if (std::find(tips.begin(), tips.end(), t[k]) != tips.end()) at_tip = k;
       if (at_tip >= 0)
@@ -252,7 +312,7 @@ void integrate_graded(const BgMultiPolygon& region, const Box& box, int level, c
                       std::vector<QuadratureCell>& out) {
   const bool holds_tip = std::any_of(tips.begin(), tips.end(), [&](const Vec2& t) { return box.contains(t); });
   if (level == 0 || !holds_tip) {
-    integrate_region(region, segments, tips, cell_area, tag, false, c, out);
+    integrate_region(region, segments, tips, {}, cell_area, tag, Mode::plain, c, out);
     return;
   }
   const Vec2 mid = 0.5 * (box.lo + box.hi);
@@ -313,6 +373,8 @@ std::vector<QuadratureCell> cut_cells_by_cracks(const std::vector<QuadratureCell
     throw InputError("integration.degree", "expected an integer 1..30, got " + std::to_string(options.degree));
   if (!(options.min_piece_fraction >= 0.0 && options.min_piece_fraction <= 1e-3))
     throw InputError("integration.crack_min_fraction", "expected a number in [0, 1e-3]");
+  if (!(options.near_tip_distance >= 0.0 && std::isfinite(options.near_tip_distance)))
+    throw InputError("integration.crack_near_tip_distance", "expected a finite number >= 0");
   if (options.graded_levels < 0 || options.graded_levels > 30)
     throw InputError("integration.crack_graded_levels", "expected an integer 0..30");
   CrackQuadratureReport local;
@@ -337,11 +399,14 @@ std::vector<QuadratureCell> cut_cells_by_cracks(const std::vector<QuadratureCell
     std::vector<Segment> near;
     for (const Segment& s : segments)
       if (boxes_meet(Box{s.a.cwiseMin(s.b), s.a.cwiseMax(s.b)}, box)) near.push_back(s);
-    std::vector<Vec2> near_tips;
-    for (const Vec2& t : tips)
-      if (t.x() >= box.lo.x() - tol && t.x() <= box.hi.x() + tol && t.y() >= box.lo.y() - tol && t.y() <= box.hi.y() + tol)
-        near_tips.push_back(t);
-    if (near.empty() && near_tips.empty()) {
+    std::vector<Vec2> near_tips, close_tips;
+    const double reach = options.near_tip_distance * diameter;
+    for (const Vec2& t : tips) {
+      const Vec2 gap = (box.lo - t).cwiseMax(t - box.hi).cwiseMax(0.0);
+      if (gap.lpNorm<Eigen::Infinity>() <= tol) near_tips.push_back(t);
+      else if (gap.norm() < reach) close_tips.push_back(t);
+    }
+    if (near.empty() && near_tips.empty() && close_tips.empty()) {
       out.push_back(cell);
       continue;
     }
@@ -354,12 +419,26 @@ std::vector<QuadratureCell> cut_cells_by_cracks(const std::vector<QuadratureCell
     std::vector<Vec2> cell_tips;
     for (const Vec2& t : near_tips)
       if (in_closed_polygon(t, cell.outline, tol)) cell_tips.push_back(t);
-    if (!cut && cell_tips.empty()) {
+    if (cell_tips.empty() && options.near_tip_distance > 0.0 && options.tip_rule == CrackTipRule::almost_polar) {
+      // The outline's distance to the tips beyond the box test above.
+      std::erase_if(close_tips, [&](const Vec2& t) {
+        double d = std::numeric_limits<double>::infinity();
+        for (size_t i = 0; i < cell.outline.size(); ++i)
+          d = std::min(d, project_to_segment(t, cell.outline[i], cell.outline[(i + 1) % cell.outline.size()]).distance);
+        return !(d < reach);
+      });
+      for (const Vec2& t : near_tips)
+        if (!in_closed_polygon(t, cell.outline, tol)) close_tips.push_back(t);
+    } else {
+      close_tips.clear();
+    }
+    if (!cut && cell_tips.empty() && close_tips.empty()) {
       out.push_back(cell);
       continue;
     }
-    ++r.cut_cells;
+    if (cut || !cell_tips.empty()) ++r.cut_cells;
     if (!cell_tips.empty()) ++r.tip_cells;
+    if (cell_tips.empty() && !close_tips.empty()) ++r.near_tip_cells;
 
     // The region: the outline, or its part in Ω where the cell's weights say it is clipped.
     const BgPolygon outline = to_polygon(cell.outline);
@@ -376,8 +455,11 @@ std::vector<QuadratureCell> cut_cells_by_cracks(const std::vector<QuadratureCell
     if (!(area > 0.0)) continue;
     if (!cell_tips.empty() && options.tip_rule == CrackTipRule::graded) {
       integrate_graded(region, box, options.graded_levels, near, cell_tips, area, cell.region, c, out);
+    } else if (!cell_tips.empty()) {
+      integrate_region(region, near, cell_tips, {}, area, cell.region, Mode::tip, c, out);
     } else {
-      integrate_region(region, near, cell_tips, area, cell.region, !cell_tips.empty(), c, out);
+      const Mode mode = close_tips.empty() ? Mode::plain : Mode::near;
+      integrate_region(region, near, {}, close_tips, area, cell.region, mode, c, out);
     }
   }
   return out;

@@ -31,6 +31,11 @@ struct CrackQuadratureOptions {
   /// (docs/results-cracks.md).
   int tip_radial_points = 0;
   int tip_angular_points = 0;
+  /// almost_polar: cells that do not hold a tip but whose outline comes closer to one than
+  /// near_tip_distance × their diameter are triangulated as a fan about the point of their
+  /// boundary nearest the tip, with the almost-polar rule collapsed there (its points cluster
+  /// where the r^{−1} integrands are largest); 0: they keep their rule. Must be ≥ 0.
+  double near_tip_distance = 1.0;
   /// graded: quadtree levels towards the tip (0..30).
   int graded_levels = 6;
   /// Cut-fraction threshold: a piece on one side of a crack (a connected part of a cell between
@@ -46,6 +51,7 @@ struct CrackQuadratureOptions {
 struct CrackQuadratureReport {
   Index cut_cells = 0;          ///< input cells replaced by their pieces
   Index tip_cells = 0;          ///< of these, cells holding a tip (closed cell)
+  Index near_tip_cells = 0;     ///< cells near a tip re-integrated (CrackQuadratureOptions::near_tip_distance)
   Index pieces = 0;             ///< cells produced (sides of cut cells, graded leaves)
   Index dropped_pieces = 0;     ///< sides below the threshold
   Index dropped_triangles = 0;  ///< sub-triangles below the threshold inside kept pieces

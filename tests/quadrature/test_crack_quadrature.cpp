@@ -293,10 +293,11 @@ struct TipResult {
   Index points = 0;
 };
 
-TipResult tip_errors(const Vec2& tip, const CrackQuadratureOptions& o) {
+// [−1, 1]² on n × n background cells (default: one cell, the tip cell alone).
+TipResult tip_errors(const Vec2& tip, const CrackQuadratureOptions& o, Index n = 1) {
   const Domain d = Domain::rectangle(Box{Vec2(-1, -1), Vec2(1, 1)});
   const std::vector<Polyline> cracks{{Vec2(-1, tip.y()), tip}};
-  const auto cells = cut_cells_by_cracks(background_cell_quadrature(d, grid(1, 1, o.degree)), d, cracks, {tip}, o);
+  const auto cells = cut_cells_by_cracks(background_cell_quadrature(d, grid(n, n, o.degree)), d, cracks, {tip}, o);
   double g = 0.0, p = 0.0;
   for (const auto& c : cells)
     for (const auto& q : c.points) {
@@ -345,8 +346,25 @@ TEST_CASE("tip rule: almost-polar convergence of |grad(sqrt(r) sin(theta/2))|^2 
   }
 }
 
+TEST_CASE("tip rule: the tip cell's neighbours get fans about their point nearest the tip", "[crack_quadrature]") {
+  // [−1, 1]² on 8 × 8 cells, tip (0.3, 0.1) at 0.4 of a cell from the tip cell's lower edge: with
+  // the default defaults (degree 4, near_tip_distance 1) both integrands to < 2e-7; without the
+  // neighbours' fans the degree-4 rule there leaves ~1e-4 and ~1e-5.
+  const Vec2 tip(0.3, 0.1);
+  CrackQuadratureOptions o;
+  o.degree = 4;
+  const TipResult with = tip_errors(tip, o, 8);
+  o.near_tip_distance = 0.0;
+  const TipResult without = tip_errors(tip, o, 8);
+  CAPTURE(with.gradient_error, with.product_error, without.gradient_error, without.product_error);
+  CHECK(with.gradient_error < 2e-7);
+  CHECK(with.product_error < 2e-7);
+  CHECK(without.gradient_error > 100.0 * with.gradient_error);
+  CHECK(without.product_error > 10.0 * with.product_error);
+}
+
 TEST_CASE("tip rule: almost-polar vs graded quadtree per point (docs/results-cracks.md)", "[.][crack_tip_study]") {
-  std::printf("%-24s %-14s %8s %12s %12s\n", "tip", "rule", "points", "grad^2 err", "product err");
+  std::printf("%-24s %-22s %8s %12s %12s\n", "tip", "rule", "points", "grad^2 err", "product err");
   for (const Vec2& tip : {Vec2(0.0, 0.0), Vec2(0.3, 0.1)}) {
     char name[32];
     std::snprintf(name, sizeof name, "(%.1f, %.1f)", tip.x(), tip.y());
@@ -358,7 +376,7 @@ TEST_CASE("tip rule: almost-polar vs graded quadtree per point (docs/results-cra
       const TipResult r = tip_errors(tip, o);
       char rule[32];
       std::snprintf(rule, sizeof rule, "polar 6x%d", n);
-      std::printf("%-24s %-14s %8ld %12.3e %12.3e\n", name, rule, long(r.points), r.gradient_error, r.product_error);
+      std::printf("%-24s %-22s %8ld %12.3e %12.3e\n", name, rule, long(r.points), r.gradient_error, r.product_error);
     }
     for (int n : {2, 3, 4, 6}) {
       CrackQuadratureOptions o;
@@ -368,8 +386,22 @@ TEST_CASE("tip rule: almost-polar vs graded quadtree per point (docs/results-cra
       const TipResult r = tip_errors(tip, o);
       char rule[32];
       std::snprintf(rule, sizeof rule, "polar %dx%d", n, n + 2);
-      std::printf("%-24s %-14s %8ld %12.3e %12.3e\n", name, rule, long(r.points), r.gradient_error, r.product_error);
+      std::printf("%-24s %-22s %8ld %12.3e %12.3e\n", name, rule, long(r.points), r.gradient_error, r.product_error);
     }
+    // On n × n cells: the tip cell's neighbours matter (near_tip_distance 1 vs 0), and the
+    // graded quadtree (8 levels) refines the tip cell only.
+    for (Index n : {2, 4, 8, 16})
+      for (int variant = 0; variant < 3; ++variant) {
+        CrackQuadratureOptions o;
+        o.degree = 4;
+        if (variant == 1) o.near_tip_distance = 0.0;
+        if (variant == 2) o.tip_rule = CrackTipRule::graded, o.graded_levels = 8;
+        const TipResult r = tip_errors(tip, o, n);
+        char rule[40];
+        std::snprintf(rule, sizeof rule, "%s %ldx%ld cells", variant == 0 ? "polar+near" : variant == 1 ? "polar" : "graded L=8",
+                      long(n), long(n));
+        std::printf("%-24s %-22s %8ld %12.3e %12.3e\n", name, rule, long(r.points), r.gradient_error, r.product_error);
+      }
     for (int degree : {4, 8, 12})
     for (int levels : {2, 4, 8, 12, 16}) {
       CrackQuadratureOptions o;
@@ -379,7 +411,7 @@ TEST_CASE("tip rule: almost-polar vs graded quadtree per point (docs/results-cra
       const TipResult r = tip_errors(tip, o);
       char rule[32];
       std::snprintf(rule, sizeof rule, "graded d=%d L=%d", degree, levels);
-      std::printf("%-24s %-14s %8ld %12.3e %12.3e\n", name, rule, long(r.points), r.gradient_error, r.product_error);
+      std::printf("%-24s %-22s %8ld %12.3e %12.3e\n", name, rule, long(r.points), r.gradient_error, r.product_error);
     }
   }
 }
