@@ -60,6 +60,7 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir) 
   if (!spec.cracks.empty()) {
     const CrackQuadratureReport& c = built.crack_quadrature;
     r["crack_quadrature"] = {{"cut_cells", c.cut_cells},           {"tip_cells", c.tip_cells},
+                             {"near_tip_cells", c.near_tip_cells},
                              {"pieces", c.pieces},                 {"dropped_pieces", c.dropped_pieces},
                              {"dropped_triangles", c.dropped_triangles}, {"dropped_area", c.dropped_area}};
   }

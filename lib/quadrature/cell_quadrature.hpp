@@ -28,12 +28,14 @@ void validate_integration_options(const IntegrationOptions& options);
 ///    that cell falls back to signed fans over the clipped rings: still exact, but with negative
 ///    weights and points outside Ω (never seen on the grids in the tests).
 /// Every polynomial of degree ≤ degree is integrated exactly over Ω (to rounding).
-/// Each cell's `bounds` is the bounding box of its part of Ω. Options are validated first.
+/// Each cell's `bounds` is the bounding box of its part of Ω, its `outline` the whole box
+/// (graded cells included). Options are validated first.
 std::vector<QuadratureCell> background_cell_quadrature(const Domain& domain,
                                                        const IntegrationOptions& options);
 
 /// One cell per triangle (vertices in either order, lengths in the domain's unit) with
-/// triangle_rule(degree) (1 ≤ degree ≤ 30, else InputError("integration.degree")).
+/// triangle_rule(degree) (1 ≤ degree ≤ 30, else InputError("integration.degree")); `outline`
+/// the triangle, counter-clockwise.
 std::vector<QuadratureCell> triangle_quadrature(const std::vector<std::array<Vec2, 3>>& triangles,
                                                 int degree);
 
@@ -41,6 +43,7 @@ std::vector<QuadratureCell> triangle_quadrature(const std::vector<std::array<Vec
 /// mapped bilinearly from [−1, 1]² with |det J| and ⌈(degree+2)/2⌉² Gauss points, so that every
 /// polynomial of degree ≤ degree in x, y is integrated exactly (the map and det J add one degree
 /// per direction). A non-convex or degenerate element throws InputError("quadrilaterals[K]").
+/// `outline`: the element, counter-clockwise.
 std::vector<QuadratureCell> quadrilateral_quadrature(
     const std::vector<std::array<Vec2, 4>>& quadrilaterals, int degree);
 

@@ -372,11 +372,11 @@ std::vector<QuadratureCell> cut_cells_by_cracks(const std::vector<QuadratureCell
   if (options.degree < 1 || options.degree > 30)
     throw InputError("integration.degree", "expected an integer 1..30, got " + std::to_string(options.degree));
   if (!(options.min_piece_fraction >= 0.0 && options.min_piece_fraction <= 1e-3))
-    throw InputError("integration.crack_min_fraction", "expected a number in [0, 1e-3]");
+    throw InputError("crack_quadrature.min_piece_fraction", "expected a number in [0, 1e-3]");
   if (!(options.near_tip_distance >= 0.0 && std::isfinite(options.near_tip_distance)))
-    throw InputError("integration.crack_near_tip_distance", "expected a finite number >= 0");
+    throw InputError("crack_quadrature.near_tip_distance", "expected a finite number >= 0");
   if (options.graded_levels < 0 || options.graded_levels > 30)
-    throw InputError("integration.crack_graded_levels", "expected an integer 0..30");
+    throw InputError("crack_quadrature.graded_levels", "expected an integer 0..30");
   CrackQuadratureReport local;
   CrackQuadratureReport& r = report ? *report : local;
   r = {};

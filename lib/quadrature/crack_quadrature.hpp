@@ -43,7 +43,8 @@ struct CrackQuadratureOptions {
   /// area of its cell is dropped and counted (CrackQuadratureReport). Such slivers arise where a
   /// crack passes within ~1e-12 of a cell edge or vertex; their points would lie within rounding
   /// of the crack (|φ| ~ 1e-16·|x|), where the side of a point is not decided by its coordinates.
-  /// The area lost is ≤ min_piece_fraction × the cut cells' area. Must be in [0, 1e-3].
+  /// The area lost is ≤ min_piece_fraction × the cut cells' area. Must be in [0, 1e-3]
+  /// (InputError "crack_quadrature.<field>" for this and the other fields out of range).
   double min_piece_fraction = 1e-12;
 };
 

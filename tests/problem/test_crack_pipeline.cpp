@@ -73,6 +73,17 @@ TEST_CASE("cracks cut the domain rule: patch tests pass on the cut cells", "[pro
     CAPTURE(plain.result.errors->h1, s.result.errors->h1);
     CHECK(s.result.errors->h1 < 2.0 * plain.result.errors->h1 + 1e-12);
   }
+  SECTION("a tip exactly on a node: the four cells around it are tip cells") {
+    ProblemSpec spec = linear_problem(PuKind::mls, 11, Vec2(2.5, 1.0));
+    const ProblemSolution plain = solve_problem(spec);
+    spec.cracks = {{{Vec2(0.0, 0.3), Vec2(0.5, 0.5)}}};  // (0.5, 0.5): a node of the 10 × 10 cells
+    const ProblemSolution s = solve_problem(spec);
+    CHECK(s.built.crack_quadrature.tip_cells == 4);
+    CHECK(s.built.crack_quadrature.dropped_pieces == 0);
+    REQUIRE(s.result.errors);
+    CAPTURE(plain.result.errors->h1, s.result.errors->h1);
+    CHECK(s.result.errors->h1 < 2.0 * plain.result.errors->h1 + 1e-12);
+  }
   SECTION("stabilized nodal integration cannot be cut: InputError") {
     ProblemSpec spec = linear_problem(PuKind::sibson, 7, gradient);
     spec.pu.order = 1;

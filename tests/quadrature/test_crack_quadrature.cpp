@@ -397,7 +397,7 @@ TEST_CASE("tip rule: almost-polar vs graded quadtree per point (docs/results-cra
         if (variant == 1) o.near_tip_distance = 0.0;
         if (variant == 2) o.tip_rule = CrackTipRule::graded, o.graded_levels = 8;
         const TipResult r = tip_errors(tip, o, n);
-        char rule[40];
+        char rule[64];
         std::snprintf(rule, sizeof rule, "%s %ldx%ld cells", variant == 0 ? "polar+near" : variant == 1 ? "polar" : "graded L=8",
                       long(n), long(n));
         std::printf("%-24s %-22s %8ld %12.3e %12.3e\n", name, rule, long(r.points), r.gradient_error, r.product_error);
