@@ -39,7 +39,7 @@ double distance_to_cracks(const Vec2& x, const std::vector<Polyline>& cracks) {
   return d;
 }
 
-// Every point off every crack (the side test sign(cross) ≠ 0 for each segment it is near), inside
+// Every point off every crack (the side test sign(cross) ≠ 0 for each segment beside it), inside
 // Ω, with a positive finite weight, inside its cell's bounds.
 void check_points(const std::vector<QuadratureCell>& cells, const Domain& domain, const std::vector<Polyline>& cracks) {
   Index bad = 0;
@@ -49,9 +49,15 @@ void check_points(const std::vector<QuadratureCell>& cells, const Domain& domain
                 distance_to_cracks(q.x, cracks) > 0.0;
       for (const auto& crack : cracks)
         for (size_t k = 0; k + 1 < crack.size(); ++k) {
+          // Beside the segment (not on its extension past a tip, where φ = 0 is no jump).
           const Vec2 e = crack[k + 1] - crack[k], r = q.x - crack[k];
-          ok = ok && (e.x() * r.y() - e.y() * r.x()) != 0.0;
+          const double t = project_to_segment(q.x, crack[k], crack[k + 1]).t;
+          if (t > 0.0 && t < 1.0) ok = ok && (e.x() * r.y() - e.y() * r.x()) != 0.0;
         }
+      if (!ok) {
+        UNSCOPED_INFO("bad point (" << q.x.x() << ", " << q.x.y() << ") w " << q.weight << " in Ω " << domain.contains(q.x)
+                                    << " in bounds " << c.bounds.contains(q.x) << " distance " << distance_to_cracks(q.x, cracks));
+      }
       bad += ok ? 0 : 1;
     }
   }
@@ -183,9 +189,9 @@ TEST_CASE("cut cells: FE triangles and quadrilaterals, clipped background cells"
 TEST_CASE("cut cells: interior, edge and several cracks; tips on a node and on an edge", "[crack_quadrature]") {
   const Domain d = Domain::rectangle(unit);
   const auto check_whole = [&](const std::vector<QuadratureCell>& cells, const std::vector<Polyline>& cracks,
-                               Index tip_cells) {
+                               Index tip_cells, CrackQuadratureOptions o = {}) {
     CrackQuadratureReport report;
-    const auto pieces = cut(cells, d, cracks, 5, &report);
+    const auto pieces = cut(cells, d, cracks, 5, &report, o);
     CHECK(report.tip_cells == tip_cells);
     CHECK(report.dropped_pieces == 0);
     CHECK(std::abs(total_weight(pieces) - 1.0) <= 1e-13);
@@ -200,6 +206,12 @@ TEST_CASE("cut cells: interior, edge and several cracks; tips on a node and on a
   }
   SECTION("tip on a node: the four cells around it") { check_whole(cells, {{Vec2(0.0, 0.3), Vec2(0.5, 0.4)}}, 4); }
   SECTION("tip on a cell edge: the two cells beside it") { check_whole(cells, {{Vec2(0.0, 0.3), Vec2(0.5, 0.5)}}, 2); }
+  SECTION("the graded tip rule, tips inside cells and on a node") {
+    CrackQuadratureOptions o;
+    o.tip_rule = CrackTipRule::graded;
+    check_whole(cells, {{Vec2(0.13, 0.33), Vec2(0.71, 0.52)}}, 2, o);
+    check_whole(cells, {{Vec2(0.0, 0.3), Vec2(0.5, 0.4)}}, 4, o);
+  }
 }
 
 TEST_CASE("cut cells: tiny cut fractions", "[crack_quadrature]") {
@@ -368,7 +380,7 @@ TEST_CASE("tip rule: almost-polar vs graded quadtree per point (docs/results-cra
   for (const Vec2& tip : {Vec2(0.0, 0.0), Vec2(0.3, 0.1)}) {
     char name[32];
     std::snprintf(name, sizeof name, "(%.1f, %.1f)", tip.x(), tip.y());
-    for (int n : {2, 3, 4, 6, 8, 12, 16}) {
+    for (int n : {2, 3, 4, 6, 8, 10, 12, 16}) {
       CrackQuadratureOptions o;
       o.degree = 4;
       o.tip_angular_points = n;
