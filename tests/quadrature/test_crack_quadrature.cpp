@@ -148,6 +148,10 @@ TEST_CASE("cut cells: straight, rotated and kinked edge-to-edge cracks, per side
   SECTION("kinked, the kink inside a cell") {
     check_edge_to_edge(cells, {Vec2(0.0, 0.3), Vec2(0.45, 0.61), Vec2(1.0, 0.4)}, 6);
   }
+  SECTION("through grid nodes, along cell diagonals") {
+    const auto square = background_cell_quadrature(Domain::rectangle(unit), grid(4, 4, 6));
+    check_edge_to_edge(square, {Vec2(0.0, 0.25), Vec2(0.75, 1.0)}, 6);
+  }
   SECTION("along a grid line: nothing to cut on one side") {
     // y = 0.5 is a cell edge: the cells are not cut, and the points stay off the crack.
     CrackQuadratureReport report;
