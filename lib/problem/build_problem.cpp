@@ -136,9 +136,9 @@ void cut_rules_by_cracks(const ProblemSpec& spec, const IntegrationOptions& inte
   const std::vector<Vec2> tips = crack_tips(d.domain, cracks);
   CrackQuadratureOptions options;
   options.degree = integration.degree;
-  d.cells = cut_cells_by_cracks(d.cells, d.domain, cracks, tips, options, &built.crack_quadrature);
+  d.cells = cut_cells_by_cracks(std::move(d.cells), d.domain, cracks, tips, options, &built.crack_quadrature);
   options.degree = std::min(integration.degree + 2, 30);
-  d.error_cells = cut_cells_by_cracks(d.error_cells, d.domain, cracks, tips, options);
+  d.error_cells = cut_cells_by_cracks(std::move(d.error_cells), d.domain, cracks, tips, options);
   const CrackQuadratureReport& r = built.crack_quadrature;
   if (r.dropped_pieces + r.dropped_triangles > 0)
     built.warnings.push_back("integration: " + std::to_string(r.dropped_pieces) + " crack-cut pieces and " +

@@ -365,7 +365,7 @@ void append_almost_polar_rule(const Vec2& tip, const Vec2& a, const Vec2& b, int
   }
 }
 
-std::vector<QuadratureCell> cut_cells_by_cracks(const std::vector<QuadratureCell>& cells, const Domain& domain,
+std::vector<QuadratureCell> cut_cells_by_cracks(std::vector<QuadratureCell> cells, const Domain& domain,
                                                 const std::vector<std::vector<Vec2>>& cracks,
                                                 const std::vector<Vec2>& tips, const CrackQuadratureOptions& options,
                                                 CrackQuadratureReport* report) {
@@ -391,15 +391,18 @@ std::vector<QuadratureCell> cut_cells_by_cracks(const std::vector<QuadratureCell
 
   std::vector<QuadratureCell> out;
   out.reserve(cells.size());
-  for (const QuadratureCell& cell : cells) {
+  std::vector<Segment> near;
+  std::vector<Vec2> near_tips, close_tips;
+  for (QuadratureCell& cell : cells) {
     // Candidates by boxes; the cell's own box is its outline's (the points' bounds may be smaller).
     const Box box = cell.outline.empty() ? cell.bounds : ring_box(cell.outline);
     const double diameter = (box.hi - box.lo).norm();
     const double tol = 1e-14 * diameter;
-    std::vector<Segment> near;
+    near.clear();
     for (const Segment& s : segments)
       if (boxes_meet(Box{s.a.cwiseMin(s.b), s.a.cwiseMax(s.b)}, box)) near.push_back(s);
-    std::vector<Vec2> near_tips, close_tips;
+    near_tips.clear();
+    close_tips.clear();
     const double reach = options.near_tip_distance * diameter;
     for (const Vec2& t : tips) {
       const Vec2 gap = (box.lo - t).cwiseMax(t - box.hi).cwiseMax(0.0);
@@ -407,7 +410,7 @@ std::vector<QuadratureCell> cut_cells_by_cracks(const std::vector<QuadratureCell
       else if (gap.norm() < reach) close_tips.push_back(t);
     }
     if (near.empty() && near_tips.empty() && close_tips.empty()) {
-      out.push_back(cell);
+      out.push_back(std::move(cell));
       continue;
     }
     if (cell.outline.empty())
@@ -433,7 +436,7 @@ std::vector<QuadratureCell> cut_cells_by_cracks(const std::vector<QuadratureCell
       close_tips.clear();
     }
     if (!cut && cell_tips.empty() && close_tips.empty()) {
-      out.push_back(cell);
+      out.push_back(std::move(cell));
       continue;
     }
     if (cut || !cell_tips.empty()) ++r.cut_cells;

@@ -73,12 +73,13 @@ std::vector<Vec2> crack_tips(const Domain& domain, const std::vector<std::vector
 /// triangle, off the crack. The triangles are grouped into the connected pieces between crack
 /// segments; each piece becomes one cell with the parent's region tag, its bounding box as bounds
 /// and an empty outline (it is cut already). Tip cells follow options.tip_rule. Cells with no
-/// crack in them are returned unchanged (order kept; a cut cell's pieces take its place).
+/// crack in them are returned unchanged (moved from `cells`; order kept; a cut cell's pieces
+/// take its place).
 /// Every polynomial of degree ≤ degree is integrated exactly on each side of each crack.
 /// Cells to cut must have a convex outline (QuadratureCell::outline; all cell producers set one),
 /// else NumericalError. `cracks`: polylines of ≥ 2 points; `tips`: their ends inside Ω
 /// (crack_tips()).
-std::vector<QuadratureCell> cut_cells_by_cracks(const std::vector<QuadratureCell>& cells, const Domain& domain,
+std::vector<QuadratureCell> cut_cells_by_cracks(std::vector<QuadratureCell> cells, const Domain& domain,
                                                 const std::vector<std::vector<Vec2>>& cracks,
                                                 const std::vector<Vec2>& tips, const CrackQuadratureOptions& options,
                                                 CrackQuadratureReport* report = nullptr);
