@@ -12,6 +12,7 @@
 #include "post/stress_intensity.hpp"
 #include "problem/pipeline.hpp"
 #include "problem/problem_spec.hpp"
+#include "quadrature/crack_quadrature.hpp"
 
 namespace pum {
 
@@ -24,6 +25,9 @@ struct BuiltProblem {
   double setup_seconds = 0.0;
   std::vector<std::string> warnings;  ///< e.g. an enrichment whose region holds no node
   std::vector<Crack> cracks;          ///< spec.cracks placed in the domain, with their tips
+  /// What cutting the domain rule by the cracks did (all 0 without cracks); pieces below the
+  /// cut-fraction threshold are also named in `warnings`.
+  CrackQuadratureReport crack_quadrature;
 };
 
 /// Nodes, PU, space and integration rules for a spec. Integration cells left 0 (csv nodes) are
