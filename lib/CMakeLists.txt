@@ -19,8 +19,9 @@ endfunction()
 
 find_package(OpenMP REQUIRED)  # the pragmas of core/parallel.hpp are in a header: PUBLIC
 pum_module(core DEPS Eigen3::Eigen OpenMP::OpenMP_CXX)
-pum_module(geometry DEPS pum_core Boost::boost)
 find_package(CGAL 5.5 REQUIRED)
+# CGAL only inside geometry/mesh_generation.cpp and the natural-neighbour files (slow to compile).
+pum_module(geometry DEPS pum_core Boost::boost PRIVATE_DEPS CGAL::CGAL)
 pum_module(pu DEPS pum_geometry pum_quadrature PRIVATE_DEPS CGAL::CGAL)  # CGAL only inside the natural-neighbour files
 pum_module(quadrature DEPS pum_geometry)
 pum_module(enrichment DEPS pum_pu)

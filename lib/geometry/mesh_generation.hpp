@@ -1,0 +1,63 @@
+#pragma once
+// Triangle meshes of a polygonal domain (outer ring and holes) by CGAL's 2D Delaunay mesher
+// (https://doc.cgal.org/5.5/Mesh_2/): a constrained Delaunay triangulation of the rings, refined
+// with Ruppert/Shewchuk insertion until every triangle meets an angle bound and a size bound.
+// The size bound may shrink towards given points (crack tips, re-entrant corners): graded
+// meshes for singular solutions. CGAL stays inside mesh_generation.cpp.
+#include <vector>
+
+#include "core/types.hpp"
+#include "geometry/domain.hpp"
+#include "geometry/triangle_mesh.hpp"
+
+namespace pum {
+
+/// A smaller element size near `point`: the size bound is `size` at the point and grows linearly
+/// with the distance to the global size at distance `radius` (lengths in the domain's unit).
+struct LocalRefinement {
+  Vec2 point{0.0, 0.0};
+  double size = 0.0;
+  double radius = 0.0;
+};
+
+/// The largest angle bound for which CGAL's mesher terminates in practice (its documentation:
+/// 20.7° is guaranteed, up to 33.8° is observed to work).
+inline constexpr double max_mesh_angle_degrees = 33.8;
+/// The largest mesh generate_mesh() accepts, by estimated_triangle_count().
+inline constexpr double max_mesh_triangles = 1e6;
+
+struct MeshGenerationOptions {
+  /// Bound on the longest edge of every triangle (CGAL's size criterion), > 0.
+  double size = 0.1;
+  /// Bound on the smallest angle of every triangle, degrees, in (0, max_mesh_angle_degrees].
+  /// Constrained boundary corners sharper than it keep their angle.
+  double min_angle_degrees = 25.0;
+  /// Each point is also inserted as a mesh vertex (a crack tip becomes a node).
+  std::vector<LocalRefinement> refine_near;
+};
+
+/// The size bound at x: min(size, min_k (refine_near[k].size + (size − refine_near[k].size) ·
+/// |x − point_k| / radius_k)).
+double local_mesh_size(const MeshGenerationOptions& options, const Vec2& x);
+
+/// The number of triangles a mesh of `options` will have, roughly: area / (√3/4 · h²) with the
+/// size h of the uniform part, plus the same for the disc around each refinement point with the
+/// mean size of its linear grading (an overestimate where discs overlap or leave the domain).
+double estimated_triangle_count(const MeshGenerationOptions& options, double domain_area);
+
+/// Checks options against a domain; InputError with a path relative to the options object:
+/// "size" (> 0, finite), "min_angle" (in (0, 33.8]), "refine_near.K.point" (in the closed
+/// domain), "refine_near.K.size" (0 < size ≤ options.size), "refine_near.K.radius" (> 0, finite),
+/// "size" again when estimated_triangle_count() exceeds max_mesh_triangles (the message gives it).
+void validate_mesh_options(const MeshGenerationOptions& options, const Domain& domain);
+
+/// The mesh: validates the options (as above), inserts every ring as constraints and every
+/// refinement point as a vertex, marks the holes with one seed each and refines with the angle
+/// bound (CGAL's B = sin²(min angle)) and the local size bound evaluated at the point of each
+/// triangle nearest the refinement points (so a triangle containing point k has its longest edge
+/// ≤ refine_near[k].size). Deterministic: nodes are numbered in lexicographic (x, y) order,
+/// triangles counter-clockwise from their smallest vertex, sorted. Throws MeshError should CGAL's
+/// output not be a valid mesh (never seen).
+TriangleMesh generate_mesh(const Domain& domain, const MeshGenerationOptions& options);
+
+}  // namespace pum
