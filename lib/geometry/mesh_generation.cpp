@@ -93,15 +93,17 @@ double local_mesh_size(const MeshGenerationOptions& options, const Vec2& x) {
   return h;
 }
 
-double estimated_triangle_count(const MeshGenerationOptions& options, double domain_area) {
-  const double per_triangle = std::sqrt(3.0) / 4.0;
+double estimated_triangle_count(const MeshGenerationOptions& options, double domain_area, double domain_diameter) {
+  // CGAL's meshes average ≈ 0.18 h² per triangle for a size bound h (measured on the L-shape,
+  // h = 0.2 .. 0.025, angle bounds 20° .. 33.8°: 0.17 .. 0.20): its edges stay below the bound.
+  constexpr double per_triangle = 0.18;
   double count = domain_area / (per_triangle * options.size * options.size);
   for (const LocalRefinement& r : options.refine_near) {
-    // ∫ over the disc of 1/h(ρ)² with h = s + (S − s)ρ/R: 2πR²/(S − s)² · (ln(S/s) + s/S − 1).
-    const double s = r.size, S = options.size;
-    if (S > s)
-      count += 2.0 * std::numbers::pi * r.radius * r.radius / ((S - s) * (S - s)) * (std::log(S / s) + s / S - 1.0) /
-               per_triangle;
+    // ∫ 1/h(ρ)² over the disc ρ < ρ_max = min(R, diameter), h = s + cρ, c = (S − s)/R:
+    // 2π/c² · (ln((s + cρ_max)/s) + s/(s + cρ_max) − 1).
+    const double s = r.size, c = (options.size - s) / r.radius, rho = std::min(r.radius, domain_diameter);
+    if (c > 0.0)
+      count += 2.0 * std::numbers::pi / (c * c) * (std::log1p(c * rho / s) + s / (s + c * rho) - 1.0) / per_triangle;
   }
   return count;
 }
@@ -123,7 +125,8 @@ void validate_mesh_options(const MeshGenerationOptions& o, const Domain& domain)
     if (!(r.radius > 0.0) || !std::isfinite(r.radius))
       throw InputError(at + "radius", "expected a positive finite radius, got " + std::to_string(r.radius));
   }
-  const double n = estimated_triangle_count(o, domain.area());
+  const Box box = domain.bounding_box();
+  const double n = estimated_triangle_count(o, domain.area(), std::hypot(box.width(), box.height()));
   if (!(n <= max_mesh_triangles))
     throw InputError("size", "the mesh would have about " + std::to_string(static_cast<long long>(n)) +
                                  " triangles, more than the limit of 10^6: choose larger sizes");

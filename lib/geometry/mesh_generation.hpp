@@ -40,10 +40,11 @@ struct MeshGenerationOptions {
 /// |x − point_k| / radius_k)).
 double local_mesh_size(const MeshGenerationOptions& options, const Vec2& x);
 
-/// The number of triangles a mesh of `options` will have, roughly: area / (√3/4 · h²) with the
-/// size h of the uniform part, plus the same for the disc around each refinement point with the
-/// mean size of its linear grading (an overestimate where discs overlap or leave the domain).
-double estimated_triangle_count(const MeshGenerationOptions& options, double domain_area);
+/// The number of triangles a mesh of `options` will have, roughly: area / (0.18 h²) with the
+/// global size h (CGAL's average, measured), plus ∫ 1/(0.18 h(x)²) over the disc about each
+/// refinement point where its grading is below h (radius clipped to the domain's diameter; an
+/// overestimate where discs overlap or leave the domain).
+double estimated_triangle_count(const MeshGenerationOptions& options, double domain_area, double domain_diameter);
 
 /// Checks options against a domain; InputError with a path relative to the options object:
 /// "size" (> 0, finite), "min_angle" (in (0, 33.8]), "refine_near.K.point" (in the closed
