@@ -23,6 +23,10 @@ using Entry = std::pair<BBox, Index>;
 /// Barycentric slack of locate(): points this close outside a triangle (boundary quadrature
 /// points of a mesh read from a file, whose nodes are on ∂Ω to the file's digits) still belong.
 constexpr double outside_tolerance = 1e-10;
+/// Barycentric rounding of a point on an edge, in units of (1 + |v0|/h) (the coordinates' ulps
+/// over the triangle's size): points this close to a triangle count as on it, so that the
+/// triangle of a point on a shared edge does not depend on rounding.
+constexpr double edge_tolerance = 1e-14;
 }  // namespace
 
 struct TriangleMeshHats::Tree {
@@ -46,6 +50,7 @@ TriangleMeshHats::TriangleMeshHats(TriangleMesh mesh, std::string description)
     a.gradients.row(1) = inv.row(0);
     a.gradients.row(2) = inv.row(1);
     a.gradients.row(0) = -inv.row(0) - inv.row(1);
+    a.rounding = edge_tolerance * (1.0 + v[0].lpNorm<Eigen::Infinity>() / mesh_.longest_edge(e));
     const Box b = mesh_.bounding_box(e);
     // Boxes grown by the tolerance of locate(), so that the query finds every triangle it accepts.
     const Vec2 pad = Vec2::Constant(outside_tolerance * mesh_.longest_edge(e));
@@ -76,7 +81,7 @@ Index TriangleMeshHats::locate(const Vec2& x) const {
   for (auto it = tree_->rtree.qbegin(bgi::intersects(p)); it != tree_->rtree.qend(); ++it) {
     const Index e = it->second;
     const double smallest = barycentric(e, x).minCoeff();
-    if (smallest >= 0.0) {
+    if (smallest >= -affine_[static_cast<std::size_t>(e)].rounding) {
       if (inside < 0 || e < inside) inside = e;
     } else if (smallest >= nearest_min && (smallest > nearest_min || nearest < 0 || e < nearest)) {
       nearest_min = smallest;

@@ -44,10 +44,10 @@ class TriangleMeshHats final : public PartitionOfUnity {
   std::vector<QuadratureCell> element_quadrature(int degree) const override;
   std::string name() const override;
 
-  /// The triangle holding x: among the triangles whose barycentric coordinates at x are all
-  /// ≥ −1e-10, the lowest index of those with all coordinates ≥ 0, else the one with the largest
-  /// smallest coordinate (so a point on an edge shared by two triangles always gets the
-  /// lower-indexed one, whatever the rounding of the other). −1 outside the mesh.
+  /// The triangle holding x: the lowest index of the triangles whose barycentric coordinates at x
+  /// are all ≥ −1e-14·(1 + |v0|/h) (rounding), so a point on an edge shared by two triangles gets the
+  /// lower-indexed one whatever the rounding; failing that, the triangle with the largest
+  /// smallest coordinate if that is ≥ −1e-10 (just outside the mesh boundary); else −1.
   Index locate(const Vec2& x) const;
   const TriangleMesh& mesh() const { return mesh_; }
 
@@ -56,6 +56,7 @@ class TriangleMeshHats final : public PartitionOfUnity {
   struct Affine {
     Vec2 origin;
     Eigen::Matrix<double, 3, 2> gradients;
+    double rounding = 0.0;  ///< barycentric slack of a point on an edge
   };
   Eigen::Vector3d barycentric(Index e, const Vec2& x) const;
 
