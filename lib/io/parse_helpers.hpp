@@ -57,6 +57,8 @@ inline constexpr Named<DilatationKind> dilatation_kinds[] = {{"spacing", Dilatat
                                                              {"neighbour", DilatationKind::neighbour}};
 inline constexpr Named<FeElement> fe_elements[] = {{"p1_triangle", FeElement::p1_triangle},
                                                    {"q1_quadrilateral", FeElement::q1_quadrilateral}};
+inline constexpr Named<FeMeshKind> fe_mesh_kinds[] = {
+    {"structured", FeMeshKind::structured}, {"generated", FeMeshKind::generated}, {"gmsh", FeMeshKind::gmsh}};
 inline constexpr Named<PdeKind> pde_kinds[] = {{"poisson", PdeKind::poisson},
                                                 {"reaction_diffusion", PdeKind::reaction_diffusion},
                                                 {"helmholtz", PdeKind::helmholtz}};

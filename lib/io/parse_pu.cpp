@@ -1,5 +1,7 @@
 #include "io/parse_sections.hpp"
 
+#include <fstream>
+
 #include "io/parse_helpers.hpp"
 
 namespace pum::parse {
@@ -30,6 +32,68 @@ DilatationSpec parse_dilatation(const json& value, const std::string& path, PuKi
   return d;
 }
 
+LocalRefinement parse_refinement(const json& value, const std::string& path) {
+  if (!value.is_object()) throw InputError(path, "expected {\"point\": [x, y], \"size\": s, \"radius\": r}" + got(value));
+  const Section s(value, path);
+  s.check_keys({{"point", {}}, {"size", {}}, {"radius", {}}});
+  LocalRefinement r;
+  for (const char* key : {"point", "size", "radius"})
+    if (!s.get(key)) throw InputError(s.path(key), "required for a refinement");
+  r.point = read_point(*s.get("point"), s.path("point"));
+  r.size = read_positive(*s.get("size"), s.path("size"));
+  r.radius = read_positive(*s.get("radius"), s.path("radius"));
+  return r;
+}
+
+FeMeshSpec parse_mesh(const json& value, const std::string& path) {
+  const Section s(value, path);
+  FeMeshSpec m;
+  m.kind = s.kind("kind", fe_mesh_kinds, m.kind);
+  s.check_keys({{"kind", {}},
+                {"size", {"generated"}},
+                {"min_angle", {"generated"}},
+                {"refine_near", {"generated"}},
+                {"file", {"gmsh"}}},
+               name_in(fe_mesh_kinds, m.kind));
+  if (m.kind == FeMeshKind::generated) {
+    const json* size = s.get("size");
+    if (!size) throw InputError(s.path("size"), "required for kind \"generated\": the longest edge of the triangles");
+    m.generated.size = read_positive(*size, s.path("size"));
+    if (const json* v = s.get("min_angle"))
+      m.generated.min_angle_degrees =
+          read_number(*v, s.path("min_angle"), "in (0, 33.8] (degrees; CGAL's mesher may not terminate above)",
+                      [](double a) { return a > 0.0 && a <= max_mesh_angle_degrees; });
+    if (const json* v = s.get("refine_near")) {
+      if (!v->is_array()) throw InputError(s.path("refine_near"), "expected a list of {point, size, radius}" + got(*v));
+      for (std::size_t k = 0; k < v->size(); ++k)
+        m.generated.refine_near.push_back(parse_refinement((*v)[k], s.path("refine_near") + "." + std::to_string(k)));
+    }
+  } else if (m.kind == FeMeshKind::gmsh) {
+    const json* file = s.get("file");
+    if (!file) throw InputError(s.path("file"), "required for kind \"gmsh\": a Gmsh 4.1 ASCII .msh file");
+    m.file = read_string(*file, s.path("file"));
+    if (m.file.empty() || !std::ifstream(m.file))
+      throw InputError(s.path("file"), "cannot open \"" + m.file + "\" (paths are relative to the working directory)");
+  }
+  return m;
+}
+
+json mesh_json(const FeMeshSpec& m) {
+  json j;
+  j["kind"] = name_in(fe_mesh_kinds, m.kind);
+  if (m.kind == FeMeshKind::generated) {
+    j["size"] = m.generated.size;
+    j["min_angle"] = m.generated.min_angle_degrees;
+    json refine = json::array();
+    for (const LocalRefinement& r : m.generated.refine_near)
+      refine.push_back({{"point", point_json(r.point)}, {"size", r.size}, {"radius", r.radius}});
+    j["refine_near"] = refine;
+  } else if (m.kind == FeMeshKind::gmsh) {
+    j["file"] = m.file;
+  }
+  return j;
+}
+
 }  // namespace
 
 PuSpec parse_pu(const json& value) {
@@ -41,7 +105,8 @@ PuSpec parse_pu(const json& value) {
                 {"weight", {"shepard", "mls"}},
                 {"support", {"shepard", "mls"}},
                 {"dilatation", {"shepard", "mls"}},
-                {"element", {"fe_hats"}}},
+                {"element", {"fe_hats"}},
+                {"mesh", {"fe_hats"}}},
                name_in(pu_kinds, p.kind));
   switch (p.kind) {
     case PuKind::shepard: p.order = 0; break;
@@ -58,6 +123,13 @@ PuSpec parse_pu(const json& value) {
     p.dilatation.factor = 0.0;
   }
   if (const json* v = s.get("element")) p.element = read_enum(*v, s.path("element"), fe_elements);
+  if (const json* v = s.get("mesh")) {
+    p.mesh = parse_mesh(*v, s.path("mesh"));
+    if (p.mesh.kind != FeMeshKind::structured && p.element != FeElement::p1_triangle)
+      throw InputError(s.path("element"), "an unstructured mesh (pu.mesh.kind \"" +
+                                              std::string(name_in(fe_mesh_kinds, p.mesh.kind)) +
+                                              "\") has P1 triangles only: use \"p1_triangle\"");
+  }
   return p;
 }
 
@@ -80,6 +152,7 @@ json pu_json(const PuSpec& spec) {
     if (spec.dilatation.kind == DilatationKind::neighbour) dilatation["m"] = spec.dilatation.m;
   }
   if (spec.kind == PuKind::fe_hats) pu["element"] = name_in(fe_elements, spec.element);
+  if (has_unstructured_mesh(spec)) pu["mesh"] = mesh_json(spec.mesh);
   return pu;
 }
 

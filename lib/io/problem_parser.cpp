@@ -36,13 +36,29 @@ ProblemSpec parse_problem(const json& problem) {
   const Domain domain = make_domain(spec.domain);  // validates the polygon (InputError "domain")
   spec.nodes = parse_nodes(member(problem, "nodes"));
   spec.pu = parse_pu(member(problem, "pu"));
-  if (spec.pu.kind == PuKind::fe_hats &&
-      (spec.domain.kind != DomainKind::rectangle || spec.nodes.kind != NodesKind::grid))
-    throw InputError("pu.kind", "\"fe_hats\" needs a structured mesh: a rectangle domain and grid "
+  if (has_unstructured_mesh(spec.pu)) {
+    // The nodes are the mesh's: a nodes section would say something the run ignores.
+    if (top.get("nodes"))
+      throw InputError("nodes", "not allowed with pu.mesh (kind \"" + std::string(name_in(fe_mesh_kinds, spec.pu.mesh.kind)) +
+                                    "\"): the mesh brings its nodes; remove \"nodes\" or \"pu.mesh\"");
+    if (spec.pu.mesh.kind == FeMeshKind::generated) {
+      try {
+        validate_mesh_options(spec.pu.mesh.generated, domain);
+      } catch (const InputError& e) {
+        const std::string prefix = e.path() + ": ";
+        const std::string what = e.what();
+        throw InputError("pu.mesh." + e.path(), what.substr(what.find(prefix) == 0 ? prefix.size() : 0));
+      }
+    }
+  } else if (spec.pu.kind == PuKind::fe_hats &&
+             (spec.domain.kind != DomainKind::rectangle || spec.nodes.kind != NodesKind::grid)) {
+    throw InputError("pu.kind", "\"fe_hats\" on a structured mesh needs a rectangle domain and grid "
                                 "nodes; got domain.kind \"" +
                                     std::string(name_in(domain_kinds, spec.domain.kind)) +
                                     "\" and nodes.kind \"" +
-                                    std::string(name_in(nodes_kinds, spec.nodes.kind)) + "\"");
+                                    std::string(name_in(nodes_kinds, spec.nodes.kind)) +
+                                    "\" (an unstructured mesh: pu.mesh, docs/problem-format.md)");
+  }
   spec.enrichment = parse_enrichment(member(problem, "enrichment"), domain);
   spec.pde = parse_pde(member(problem, "pde"));
   spec.exact = parse_exact(top.get("exact"), domain, spec.pde);
@@ -56,7 +72,8 @@ ProblemSpec parse_problem(const json& problem) {
                      "\"perturb\" needs a positive semi-definite system, and Lagrange multipliers make it "
                      "indefinite: use essential.method nitsche or penalty, or treatment \"remove\"");
   spec.integration =
-      parse_integration(member(problem, "integration"), spec.pu, spec.nodes, domain, spec.enrichment, spec.exact);
+      parse_integration(member(problem, "integration"), spec.pu, sizing_nodes(spec.nodes, spec.pu, domain.bounding_box()),
+                        domain, spec.enrichment, spec.exact);
   spec.solver = parse_solver(member(problem, "solver"));
   spec.output = parse_output(member(problem, "output"));
   return spec;
@@ -66,7 +83,7 @@ json to_json(const ProblemSpec& spec) {
   json j = json::object();
   j["description"] = spec.description;
   j["domain"] = domain_json(spec.domain);
-  j["nodes"] = nodes_json(spec.nodes);
+  if (!has_unstructured_mesh(spec.pu)) j["nodes"] = nodes_json(spec.nodes);
   j["pu"] = pu_json(spec.pu);
   j["enrichment"] = enrichment_json(spec.enrichment);
   j["pde"] = pde_json(spec.pde);

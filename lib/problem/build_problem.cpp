@@ -4,12 +4,17 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <sstream>
 
 #include "core/errors.hpp"
 #include "enrichment/node_selection.hpp"
 #include "physics/diffusion_forms.hpp"
 #include "physics/helmholtz_form.hpp"
+#include "geometry/gmsh_reader.hpp"
+#include "geometry/mesh_generation.hpp"
+#include "geometry/polygon.hpp"
 #include "pu/fe_hats.hpp"
+#include "pu/triangle_mesh_hats.hpp"
 #include "pu/moving_least_squares.hpp"
 #include "pu/natural_neighbour.hpp"
 #include "pu/shepard.hpp"
@@ -39,10 +44,40 @@ NodeCloud nodes_in_domain(NodeCloud nodes, const Domain& domain) {
   return kept;
 }
 
+/// The mesh of an unstructured fe_hats PU, checked against the domain: a Gmsh file may mesh
+/// another shape than the domain the boundary conditions refer to.
+std::shared_ptr<const PartitionOfUnity> make_mesh_pu(const FeMeshSpec& spec, const Domain& domain) {
+  if (spec.kind == FeMeshKind::generated) {
+    std::ostringstream description;
+    description << "generated, size=" << spec.generated.size;
+    return std::make_shared<TriangleMeshHats>(generate_mesh(domain, spec.generated), description.str());
+  }
+  TriangleMesh mesh = read_gmsh_mesh(spec.file, "pu.mesh.file");
+  const double area = mesh.total_area();
+  if (!(std::abs(area - domain.area()) <= 1e-8 * domain.area()))
+    throw InputError("pu.mesh.file", "the mesh in \"" + spec.file + "\" covers an area of " + std::to_string(area) +
+                                         ", the domain has " + std::to_string(domain.area()) +
+                                         ": mesh the domain of the problem file");
+  const Box box = domain.bounding_box();
+  const double tol = 1e-10 * std::hypot(box.width(), box.height());
+  for (Index i = 0; i < mesh.node_count(); ++i) {
+    const Vec2& x = mesh.node(i);
+    bool near = domain.contains(x);
+    for (const BoundarySegment& s : domain.segments())
+      near = near || project_to_segment(x, s.a, s.b).distance <= tol;
+    if (!near)
+      throw InputError("pu.mesh.file", "node " + std::to_string(i) + " of \"" + spec.file + "\" at (" +
+                                           std::to_string(x.x()) + ", " + std::to_string(x.y()) +
+                                           ") lies outside the domain");
+  }
+  return std::make_shared<TriangleMeshHats>(std::move(mesh), spec.file);
+}
+
 std::shared_ptr<const PartitionOfUnity> make_pu(const ProblemSpec& spec, const Domain& domain, NodeCloud nodes,
                                                 const std::array<Index, 2>& intervals) {
   const PuSpec& pu = spec.pu;
   const Box box = domain.bounding_box();
+  if (has_unstructured_mesh(pu)) return make_mesh_pu(pu.mesh, domain);
   if (pu.kind == PuKind::fe_hats) {
     if (!domain.is_rectangle() || spec.nodes.kind != NodesKind::grid)
       throw InputError("pu.kind", "fe_hats needs a rectangle domain and grid nodes (the mesh vertices)");
@@ -145,11 +180,20 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
   BuiltProblem built;
   Discretisation& d = built.discretisation;
   d.domain = make_domain(spec.domain);
-  NodeCloud nodes = nodes_in_domain(make_nodes(spec.nodes, d.domain.bounding_box()), d.domain);
-  built.nodes = nodes.size();
-  const std::array<Index, 2> intervals = node_intervals(spec.nodes, d.domain.bounding_box(), nodes.size());
+  const Box box = d.domain.bounding_box();
+  // An unstructured mesh brings its nodes: the PU first, then the sizes from its node count.
+  std::shared_ptr<const PartitionOfUnity> pu;
+  NodeCloud nodes;
+  if (has_unstructured_mesh(spec.pu)) {
+    pu = make_mesh_pu(spec.pu.mesh, d.domain);
+    built.nodes = pu->node_count();
+  } else {
+    nodes = nodes_in_domain(make_nodes(spec.nodes, box), d.domain);
+    built.nodes = nodes.size();
+  }
+  const std::array<Index, 2> intervals = node_intervals(sizing_nodes(spec.nodes, spec.pu, box), box, built.nodes);
   IntegrationOptions integration = spec.integration;
-  // Left 0: csv nodes (the count is known only now) or a spec filled in from C++.
+  // Left 0: csv nodes or a Gmsh mesh (the count is known only now) or a spec filled in from C++.
   if (integration.cells_x == 0 || integration.degree == 0) {
     const IntegrationOptions d =
         default_integration(spec.pu, intervals, enrichment_needs(spec.enrichment).integration, built.discretisation.domain.bounding_box());
@@ -157,7 +201,7 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
     if (integration.degree == 0) integration.degree = d.degree;
     if (integration.boundary_degree == 0) integration.boundary_degree = d.boundary_degree;
   }
-  const auto pu = make_pu(spec, d.domain, std::move(nodes), intervals);
+  if (!pu) pu = make_pu(spec, d.domain, std::move(nodes), intervals);
   d.space = make_space(spec, pu, built);
   make_rules(integration, *pu, d);
   if (const double k = enrichment_needs(spec.enrichment).integration.wave_number; k > 0.0) {

@@ -14,6 +14,20 @@ bool is_interpolating(PuKind kind) {
   return kind == PuKind::fe_hats || kind == PuKind::sibson || kind == PuKind::laplace;
 }
 
+NodesSpec sizing_nodes(const NodesSpec& nodes, const PuSpec& pu, const Box& box) {
+  if (!has_unstructured_mesh(pu)) return nodes;
+  NodesSpec n;
+  if (pu.mesh.kind == FeMeshKind::gmsh) {
+    n.kind = NodesKind::csv;
+    return n;
+  }
+  const double h = pu.mesh.generated.size;
+  n.kind = NodesKind::grid;
+  n.n = {std::clamp<Index>(static_cast<Index>(std::ceil(box.width() / h)), 1, 100'000) + 1,
+         std::clamp<Index>(static_cast<Index>(std::ceil(box.height() / h)), 1, 100'000) + 1};
+  return n;
+}
+
 double default_dilatation_factor(PuKind kind, int order) {
   if (kind == PuKind::shepard) return 1.5;
   if (kind != PuKind::mls) return 0.0;

@@ -16,6 +16,7 @@
 #include "core/types.hpp"
 #include "enrichment/enrichment_plan.hpp"
 #include "geometry/domain.hpp"
+#include "geometry/mesh_generation.hpp"
 #include "geometry/supports.hpp"
 #include "post/analytic_field.hpp"
 #include "post/expression.hpp"
@@ -63,6 +64,18 @@ struct DilatationSpec {
   Index m = 4;          ///< neighbour only
 };
 
+/// Where the mesh of fe_hats comes from. structured: the grid of `nodes` on a rectangle (P1 or Q1,
+/// pu/fe_hats.hpp); generated: CGAL's Delaunay mesher on the (polygon) domain; gmsh: a Gmsh 4.1
+/// ASCII file. The unstructured kinds are P1 triangles and bring their own nodes (the problem
+/// has no `nodes` section then).
+enum class FeMeshKind { structured, generated, gmsh };
+
+struct FeMeshSpec {
+  FeMeshKind kind = FeMeshKind::structured;
+  MeshGenerationOptions generated;  ///< generated (validated against the domain by the parser)
+  std::string file;                 ///< gmsh: relative to the working directory
+};
+
 struct PuSpec {
   PuKind kind = PuKind::mls;
   int order = 1;                       ///< mls: 0..3; 0 for shepard; the PU's order otherwise
@@ -70,7 +83,18 @@ struct PuSpec {
   SupportShape support = SupportShape::circle;  ///< shepard, mls
   DilatationSpec dilatation;           ///< shepard, mls
   FeElement element = FeElement::p1_triangle;   ///< fe_hats
+  FeMeshSpec mesh;                     ///< fe_hats
 };
+
+/// fe_hats on an unstructured mesh (its nodes are the mesh's).
+inline bool has_unstructured_mesh(const PuSpec& pu) {
+  return pu.kind == PuKind::fe_hats && pu.mesh.kind != FeMeshKind::structured;
+}
+
+/// The node set that sizes the defaults (background cells for boundary rules and error norms):
+/// `nodes` itself, or for an unstructured mesh a grid of the generated mesh's spacing (size) over
+/// `box`, or for a Gmsh file a csv set (count unknown until the file is read: cells left 0).
+NodesSpec sizing_nodes(const NodesSpec& nodes, const PuSpec& pu, const Box& box);
 
 enum class PdeKind {
   poisson,             ///< −Δu = f: real, symmetric positive definite (Nitsche with β large enough)
