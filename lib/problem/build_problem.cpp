@@ -46,7 +46,7 @@ NodeCloud nodes_in_domain(NodeCloud nodes, const Domain& domain) {
 
 /// The mesh of an unstructured fe_hats PU, checked against the domain: a Gmsh file may mesh
 /// another shape than the domain the boundary conditions refer to.
-std::shared_ptr<const PartitionOfUnity> make_mesh_pu(const FeMeshSpec& spec, const Domain& domain) {
+std::shared_ptr<const TriangleMeshHats> make_mesh_pu(const FeMeshSpec& spec, const Domain& domain) {
   if (spec.kind == FeMeshKind::generated) {
     std::ostringstream description;
     description << "generated, size=" << spec.generated.size;
@@ -77,7 +77,6 @@ std::shared_ptr<const PartitionOfUnity> make_pu(const ProblemSpec& spec, const D
                                                 const std::array<Index, 2>& intervals) {
   const PuSpec& pu = spec.pu;
   const Box box = domain.bounding_box();
-  if (has_unstructured_mesh(pu)) return make_mesh_pu(pu.mesh, domain);
   if (pu.kind == PuKind::fe_hats) {
     if (!domain.is_rectangle() || spec.nodes.kind != NodesKind::grid)
       throw InputError("pu.kind", "fe_hats needs a rectangle domain and grid nodes (the mesh vertices)");
@@ -184,8 +183,11 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
   // An unstructured mesh brings its nodes: the PU first, then the sizes from its node count.
   std::shared_ptr<const PartitionOfUnity> pu;
   NodeCloud nodes;
+  std::vector<Vec2> boundary_nodes;
   if (has_unstructured_mesh(spec.pu)) {
-    pu = make_mesh_pu(spec.pu.mesh, d.domain);
+    const auto mesh_pu = make_mesh_pu(spec.pu.mesh, d.domain);
+    for (const auto& e : mesh_pu->mesh().boundary_edges()) boundary_nodes.push_back(mesh_pu->node(e[0]));
+    pu = mesh_pu;
     built.nodes = pu->node_count();
   } else {
     nodes = nodes_in_domain(make_nodes(spec.nodes, box), d.domain);
@@ -202,6 +204,8 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
     if (integration.boundary_degree == 0) integration.boundary_degree = d.boundary_degree;
   }
   if (!pu) pu = make_pu(spec, d.domain, std::move(nodes), intervals);
+  // The hats' traces kink at the boundary nodes: the boundary rules cut there.
+  integration.boundary_breakpoints = std::move(boundary_nodes);
   d.space = make_space(spec, pu, built);
   make_rules(integration, *pu, d);
   if (const double k = enrichment_needs(spec.enrichment).integration.wave_number; k > 0.0) {

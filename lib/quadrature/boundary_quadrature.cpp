@@ -116,6 +116,11 @@ std::vector<BoundaryQuadraturePoint> boundary_quadrature(const Domain& domain,
         if (t > 1e-12 && t < 1.0 - 1e-12) cuts.push_back(t);
       }
     }
+    const double length2 = (seg.b - seg.a).squaredNorm();
+    for (const Vec2& x : options.boundary_breakpoints) {
+      const SegmentProjection p = project_to_segment(x, seg.a, seg.b);
+      if ((p.point - x).squaredNorm() <= 1e-24 * length2 && p.t > 1e-12 && p.t < 1.0 - 1e-12) cuts.push_back(p.t);
+    }
     std::sort(cuts.begin(), cuts.end());
     grade_towards_singular_points(seg, options, cuts);
     for (size_t c = 0; c + 1 < cuts.size(); ++c) {

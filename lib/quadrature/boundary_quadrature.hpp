@@ -20,7 +20,8 @@ std::vector<BoundaryQuadraturePoint> boundary_quadrature(const Domain& domain,
                                                          int degree, Index pieces_per_segment);
 
 /// As above, but each segment is first cut where it crosses the lines of the cells_x × cells_y
-/// background grid (so that a boundary rule never straddles two cells), then each part into
+/// background grid (so that a boundary rule never straddles two cells) and at the
+/// options.boundary_breakpoints that lie on it (to 1e-12 of its length), then each part into
 /// options.boundary_subdivisions pieces, with options.boundary_degree (0: options.degree).
 std::vector<BoundaryQuadraturePoint> boundary_quadrature(const Domain& domain,
                                                          const std::vector<Index>& segments,

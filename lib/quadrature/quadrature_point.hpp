@@ -61,6 +61,11 @@ struct IntegrationOptions {
   /// integrands like |∇r^λ|² ~ r^{2λ−2} stays below the discretisation error.
   std::vector<Vec2> singular_points;
   int singular_levels = 0;
+  /// Points on ∂Ω where the boundary rules must cut the segments, besides the grid lines: the
+  /// boundary nodes of an unstructured FE mesh, where the hats' traces kink (without the cuts a
+  /// Gauss rule straddles a kink and the Neumann/Nitsche terms lose the patch test). Filled in by
+  /// the problem builder from the PU's mesh, not a problem-file key.
+  std::vector<Vec2> boundary_breakpoints;
 };
 
 }  // namespace pum

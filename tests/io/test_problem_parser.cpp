@@ -47,6 +47,17 @@ const std::map<std::string, Malformed> malformed_files = {
     {"dilatation_negative", {"pu.dilatation.factor", "expected a number > 0, got -1.0"}},
     {"element_for_mls", {"pu.element", "only meaningful for kind fe_hats"}},
     {"fe_hats_halton", {"pu.kind", "nodes.kind \"halton\""}},
+    {"fe_mesh_with_nodes", {"nodes", "not allowed with pu.mesh (kind \"generated\")"}},
+    {"fe_mesh_size_zero", {"pu.mesh.size", "expected a number > 0, got 0"}},
+    {"fe_mesh_angle", {"pu.mesh.min_angle", "in (0, 33.8]"}},
+    {"fe_mesh_too_many", {"pu.mesh.size", "more than the limit of 10^6"}},
+    {"fe_mesh_refine_outside", {"pu.mesh.refine_near.0.point", "expected a point of the closed domain"}},
+    {"fe_mesh_refine_without_radius", {"pu.mesh.refine_near.0.radius", "required"}},
+    {"fe_mesh_gmsh_missing", {"pu.mesh.file", "cannot open \"data/no-such-mesh.msh\""}},
+    {"fe_mesh_q1", {"pu.element", "P1 triangles only"}},
+    {"fe_mesh_for_mls", {"pu.mesh", "only meaningful for kind fe_hats"}},
+    {"fe_mesh_unknown_kind", {"pu.mesh.kind", "\"structured\", \"generated\" or \"gmsh\", got \"delaunay\""}},
+    {"fe_mesh_size_for_gmsh", {"pu.mesh.size", "only meaningful for kind generated"}},
     {"exact_degree_for_sin_sinh", {"exact.degree", "only meaningful for kind polynomial"}},
     {"integration_degree_range", {"integration.degree", "expected an integer 1..30, got 40"}},
     {"integration_nodal_with_mls", {"integration.scheme", "needs a natural-neighbour PU (sibson, laplace); pu.kind is \"mls\""}},
@@ -282,6 +293,44 @@ TEST_CASE("to_json echoes every default and round-trips exactly", "[io][parser]"
   const json fe = resolved(json::parse(R"({"pu": {"kind": "fe_hats"}})"));
   CHECK(fe["pu"] == json::parse(R"({"kind": "fe_hats", "element": "p1_triangle"})"));
   CHECK(fe["essential"] == json::parse(R"({"method": "direct"})"));
+}
+
+TEST_CASE("fe_hats on unstructured meshes: defaults, echo without nodes, round trip", "[io][parser][mesh]") {
+  const std::string msh = source_dir + "/tests/data/l_shape.msh";
+  const json l_shape = json::parse(R"({"kind": "polygon", "outer": [[-1, -1], [0, -1], [0, 0], [1, 0], [1, 1], [-1, 1]]})");
+  const json generated = {
+      {"domain", l_shape},
+      {"pu", {{"kind", "fe_hats"},
+              {"mesh", {{"kind", "generated"}, {"size", 0.125},
+                        {"refine_near", {{{"point", {0, 0}}, {"size", 0.01}, {"radius", 0.3}}}}}}}}};
+  const ProblemSpec g = parse_problem(generated);
+  CHECK(g.pu.mesh.kind == FeMeshKind::generated);
+  CHECK(g.pu.mesh.generated.size == 0.125);
+  CHECK(g.pu.mesh.generated.min_angle_degrees == 25.0);  // the default
+  REQUIRE(g.pu.mesh.generated.refine_near.size() == 1);
+  CHECK(g.pu.mesh.generated.refine_near[0].radius == 0.3);
+  CHECK(g.essential.method == EssentialMethod::direct);  // interpolating: nodal values
+  // Background cells (boundary pieces, error norms) at the mesh size: 2/0.125 = 16 per direction.
+  CHECK(g.integration.cells_x == 16);
+  CHECK(g.integration.degree == 2);
+  const json once = to_json(g);
+  CHECK_FALSE(once.contains("nodes"));  // the mesh brings them; a nodes section would be an error
+  CHECK(once["pu"]["mesh"] == json::parse(R"({"kind": "generated", "size": 0.125, "min_angle": 25.0,
+      "refine_near": [{"point": [0.0, 0.0], "size": 0.01, "radius": 0.3}]})"));
+  CHECK(to_json(parse_problem(once)) == once);
+  CHECK(to_json(parse_problem(json::parse(once.dump()))) == once);
+
+  const json gmsh = {{"domain", l_shape}, {"pu", {{"kind", "fe_hats"}, {"mesh", {{"kind", "gmsh"}, {"file", msh}}}}}};
+  const ProblemSpec m = parse_problem(gmsh);
+  CHECK(m.pu.mesh.file == msh);
+  CHECK(m.integration.cells_x == 0);  // the node count is known once the file is read
+  const json echoed = to_json(m);
+  CHECK(echoed["pu"]["mesh"] == json({{"kind", "gmsh"}, {"file", msh}}));
+  CHECK(to_json(parse_problem(echoed)) == echoed);
+  // A structured fe_hats echoes no mesh (unchanged); "structured" may be said explicitly.
+  const json structured = resolved(json::parse(R"({"pu": {"kind": "fe_hats", "mesh": {"kind": "structured"}}})"));
+  CHECK(structured["pu"] == json::parse(R"({"kind": "fe_hats", "element": "p1_triangle"})"));
+  CHECK(structured.contains("nodes"));
 }
 
 TEST_CASE("csv nodes: the file must exist, cells are left to the runner", "[io][parser]") {
