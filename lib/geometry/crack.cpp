@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 
 #include "geometry/polygon.hpp"
@@ -72,6 +73,17 @@ TipPolar CrackTip::polar(const Vec2& x) const {
   if (p.r == 0.0) return p;
   // +0.0 for an exact 0 (also −0.0): the backward ray belongs to the + side, θ = +π.
   p.theta = std::atan2(l.y() == 0.0 ? 0.0 : l.y(), l.x());
+  if (beyond.size() < 2 || p.theta == 0.0) return p;
+  // Crossings of [tip, x] with the crack beyond its first kink: half-open on the line's sides
+  // (a vertex shared by two segments counts once), strict on the segment's.
+  bool odd = false;
+  for (std::size_t k = 0; k + 1 < beyond.size(); ++k) {
+    const Vec2 &a = beyond[k], &b = beyond[k + 1];
+    if ((cross(x - point, a - point) >= 0.0) == (cross(x - point, b - point) >= 0.0)) continue;
+    const int o1 = orientation(a, b, point), o2 = orientation(a, b, x);
+    if (o1 * o2 < 0) odd = !odd;
+  }
+  if (odd) p.theta -= std::copysign(2.0 * std::numbers::pi, p.theta);
   return p;
 }
 
@@ -104,8 +116,17 @@ Crack::Crack(std::vector<Vec2> points, std::array<bool, 2> tips, int index) : po
 
 CrackTip Crack::frame(CrackEnd end) const {
   const std::size_t last = points_.size() - 1;
-  if (end == CrackEnd::start) return {points_[0], (points_[0] - points_[1]).normalized()};
-  return {points_[last], (points_[last] - points_[last - 1]).normalized()};
+  CrackTip tip;
+  if (end == CrackEnd::start) {
+    tip.point = points_[0];
+    tip.direction = (points_[0] - points_[1]).normalized();
+    if (last >= 2) tip.beyond.assign(points_.begin() + 1, points_.end());
+  } else {
+    tip.point = points_[last];
+    tip.direction = (points_[last] - points_[last - 1]).normalized();
+    if (last >= 2) tip.beyond.assign(points_.rbegin() + 1, points_.rend());
+  }
+  return tip;
 }
 
 std::vector<CrackEnd> Crack::tip_ends() const {

@@ -19,11 +19,15 @@
 //  * per tip, the frame (CrackTip): origin the tip, e1 the direction of extension (the last
 //    segment's direction, out of the crack), e2 = e1 turned by +90°; ψ = (x − tip)·e1 (tangential
 //    signed distance, < 0 behind the tip), and the polar coordinates r = |x − tip|,
-//    θ = atan2((x − tip)·e2, ψ) ∈ (−π, π]. θ is continuous except across the ray θ = ±π, the
-//    straight backward extension of the last segment: for a straight crack that is the crack; for a
-//    kinked one it leaves the crack at the kink (the tip functions are in the frame of the last
-//    segment: a documented limitation, harmless while the tip supports stay within that segment).
-//    On the ray itself (e2-coordinate exactly 0, ψ < 0) θ = +π, the + side as for φ.
+//    θ = atan2((x − tip)·e2, ψ) ∈ (−π, π]: for a straight crack the cut of θ is the crack (and its
+//    straight extension beyond the other end). On the cut itself (e2-coordinate exactly 0, ψ < 0)
+//    θ = +π, the + side as for φ. For a kinked crack the straight backward ray leaves the crack at
+//    the first kink; there θ is continued across the ray and cut along the crack instead: where the
+//    segment from the tip to x crosses the crack beyond the kink an odd number of times (the crack's
+//    "shadow" seen from the tip), θ −= 2π·sign(θ), so θ ∈ (−2π, 2π) and the branch functions
+//    (in the frame of the last segment) are continuous except across the crack — and across the
+//    ray from the tip through the crack's far end, beyond that end (outside Ω for an edge crack;
+//    for an interior crack a cut has to go somewhere past the other tip).
 //
 // Geometric predicates are evaluated in double precision: exact for coordinates whose cross
 // products round exactly (integers, short binary fractions), to rounding otherwise. Where a
@@ -65,9 +69,13 @@ struct TipPolar {
 struct CrackTip {
   Vec2 point{0.0, 0.0};
   Vec2 direction{1.0, 0.0};  ///< e1, unit: the direction in which the crack would extend
+  /// The crack beyond the tip's own segment: its vertices from the first kink to the far end
+  /// (empty for a straight crack), for the cut of θ (file comment).
+  std::vector<Vec2> beyond;
   /// (ψ, e2-coordinate) = ((x − point)·e1, (x − point)·e2).
   Vec2 local(const Vec2& x) const;
-  /// r and θ; at the tip itself (r = 0) θ = 0; on the backward ray θ = +π.
+  /// r and θ; at the tip itself (r = 0) θ = 0; on the backward ray θ = +π; θ continued into
+  /// (−2π, 2π) in the shadow of a kinked crack.
   TipPolar polar(const Vec2& x) const;
   /// The tangential level set ψ(x) = (x − point)·e1.
   double tangential_distance(const Vec2& x) const { return local(x).x(); }

@@ -102,6 +102,37 @@ TEST_CASE("crack: the side of a kinked crack follows its nearest feature", "[geo
   CHECK(tip.polar(Vec2(1.0, 1.2)).theta == Approx(pi / 4));
 }
 
+TEST_CASE("crack: θ of a kinked crack is cut along the crack, not along the backward ray", "[geometry][crack]") {
+  // Tip (1, 1), last segment from the kink (0, 0); beyond the kink the crack runs to (−1, 0),
+  // on the + side of the backward ray y = x.
+  const Crack crack({{-1.0, 0.0}, {0.0, 0.0}, {1.0, 1.0}}, {false, true});
+  const CrackTip tip = crack.frame(CrackEnd::end);
+  REQUIRE(tip.beyond.size() == 2);
+  // Across the backward ray beyond the kink (between ray and crack): continuous, θ < −π above it.
+  const double above = tip.polar(Vec2(-0.5, -0.45)).theta, below = tip.polar(Vec2(-0.5, -0.55)).theta;
+  CHECK(above < -pi);
+  CHECK(std::abs(above - below) < 0.1);
+  CHECK(tip.polar(Vec2(-0.5, -0.5)).theta == Approx(-pi));
+  // Across the crack beyond the kink: the jump 2π.
+  const double over = tip.polar(Vec2(-0.5, 0.01)).theta, under = tip.polar(Vec2(-0.5, -0.01)).theta;
+  CHECK(over - under == Approx(2 * pi).epsilon(0.01));
+  // Between tip and kink nothing changes; a straight crack never shifts θ.
+  CHECK(tip.polar(Vec2(0.5, 0.4)).theta == Approx(std::atan2(-0.1, -1.1)).epsilon(1e-14));
+  const CrackTip straight = Crack({{-1.0, 0.0}, {1.0, 1.0}}).frame(CrackEnd::end);
+  CHECK(straight.beyond.empty());
+  // Continuity on a circle around the tip: consecutive samples differ little except across the crack.
+  int jumps = 0;
+  const int n = 2000;
+  for (int k = 0; k < n; ++k) {
+    const auto point = [&](int j) -> Vec2 {
+      const double a = 2 * pi * j / n;
+      return Vec2(1.0, 1.0) + 1.8 * Vec2(std::cos(a), std::sin(a));
+    };
+    if (std::abs(tip.polar(point(k)).theta - tip.polar(point(k + 1)).theta) > 0.1) ++jumps;
+  }
+  CHECK(jumps == 1);  // the circle of radius 1.8 crosses the crack once (on its first segment)
+}
+
 TEST_CASE("crack: segment intersection at touching configurations", "[geometry][crack]") {
   CHECK(segments_intersect({0, 0}, {1, 0}, {0.5, 0}, {0.5, 1}));   // T: an end on the other
   CHECK(segments_intersect({0, 0}, {1, 0}, {1, 0}, {2, 1}));       // end to end
