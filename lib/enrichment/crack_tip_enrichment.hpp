@@ -1,7 +1,8 @@
 #pragma once
 // The crack-tip kind ("crack_tip", Fries & Matthies 2004, §6.4.4: the tip solution in the
 // extrinsic basis): branch functions in the frame of one tip (geometry/crack.hpp, CrackTip),
-// r and θ ∈ (−π, π] about the tip, θ from the direction of extension, cut along the crack.
+// r and θ about the tip, θ ∈ (−π, π] from the direction of extension, cut along the crack (for a
+// kinked crack continued into (−2π, 2π) beyond the kink, so that the cut still follows the crack).
 //  * scalar (antiplane shear, −Δu = 0 with ∂u/∂n = 0 on the faces): the first `terms` terms of
 //    the tip expansion, r^{k−1/2} sin((2k−1)θ/2), k = 1..terms: √r sin(θ/2), r^{3/2} sin(3θ/2), ...
 //    Each is harmonic with zero normal derivative on both faces.
