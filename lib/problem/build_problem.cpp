@@ -114,6 +114,11 @@ std::shared_ptr<ApproximationSpace> make_space(const ProblemSpec& spec, std::sha
     const EnrichmentSpec& e = spec.enrichment.functions[k];
     enrichments.push_back(e.functions);
     const std::string where = "enrichment.functions." + std::to_string(k) + ".where";
+    const bool crack_region = e.where.kind == NodeRegionKind::crack_cut || e.where.kind == NodeRegionKind::crack_tip;
+    if (crack_region && (e.where.crack < 0 || static_cast<std::size_t>(e.where.crack) >= cracks.size()))
+      throw InputError("enrichment.functions." + std::to_string(k) + ".crack",
+                       "expected a crack index 0.." + std::to_string(static_cast<int>(cracks.size()) - 1) + ", got " +
+                           std::to_string(e.where.crack));
     try {
       enrichments.back().nodes = select_nodes(*pu, e.where, cracks);
     } catch (const PartitionOfUnityError& error) {
