@@ -163,3 +163,39 @@ TEST_CASE("mesh hats: element quadrature and the Gmsh mesh", "[pu][fe][mesh]") {
   CHECK(signed_area(g.polygon) == Approx(0.125 * double(pu.mesh().node_triangles(corner).size())));
   CHECK(pu.name().find("l_shape.msh") != std::string::npos);
 }
+
+TEST_CASE("mesh hats: invariant under scaling the domain by 1e-6 and 1e6", "[pu][fe][mesh]") {
+  const double scale = GENERATE(1e-6, 1e6);
+  const Domain unit_l = l_shape();
+  std::vector<Vec2> outer;
+  for (const Vec2& v : unit_l.outer()) outer.push_back(scale * v + Vec2(3.0 * scale, -2.0 * scale));
+  const Domain d = Domain::polygon(outer);
+  MeshGenerationOptions o;
+  o.size = 0.1 * scale;
+  o.refine_near = {{outer[2], 0.01 * scale, 0.3 * scale}};
+  const TriangleMeshHats pu(generate_mesh(d, o));
+  // About the same mesh as at scale 1: rounding of the scaled coordinates changes a few of the
+  // mesher's insertions (1006 and 1007 nodes against 1002 measured).
+  MeshGenerationOptions unit = o;
+  unit.size = 0.1;
+  unit.refine_near = {{Vec2(3.0, -2.0), 0.01, 0.3}};
+  std::vector<Vec2> unit_outer;
+  for (const Vec2& v : unit_l.outer()) unit_outer.push_back(v + Vec2(3.0, -2.0));
+  const TriangleMesh reference = generate_mesh(Domain::polygon(unit_outer), unit);
+  CHECK(std::abs(double(pu.node_count()) / double(reference.node_count()) - 1.0) < 0.02);
+  CHECK(std::abs(pu.mesh().total_area() - d.area()) <= 1e-12 * d.area());
+  PuEvaluation ev;
+  for (const Vec2& x : random_points_in(d, 500, 5)) {
+    pu.evaluate(x, Derivatives::gradients, ev);
+    Vec2 linear = Vec2::Zero();
+    Eigen::Matrix2d grad_x = Eigen::Matrix2d::Zero();
+    for (Index a = 0; a < 3; ++a) {
+      const Vec2& xi = pu.node(ev.nodes[static_cast<std::size_t>(a)]);
+      linear += ev.values(a) * (xi - x);
+      grad_x += xi * ev.gradients.row(a);
+    }
+    CHECK(std::abs(ev.values.sum() - 1.0) <= 1e-12);
+    CHECK(linear.norm() <= 1e-12 * scale);
+    CHECK((grad_x - Eigen::Matrix2d::Identity()).norm() <= 1e-10);
+  }
+}
