@@ -1,8 +1,11 @@
 // The element search of FE hats on an unstructured mesh (pu/triangle_mesh_hats.hpp: rtree of
 // the triangles' boxes + barycentric test) against the index arithmetic of the structured mesh
 // (pu/fe_hats.hpp), both P1 on the unit square with about the same number of triangles
-// (structured 100 × 100 cells: 20,000; generated size 0.0145: ≈ 21,000), values + gradients at
+// (structured 100 × 100 cells: 20,000; generated size 0.0145: 23,932), values + gradients at
 // 10,000 fixed uniform random points per iteration, one thread; and the cost of the mesh itself.
+// Measured (2 shared cores, Release): structured 34 M points/s, unstructured 1.9 M points/s
+// (≈ 0.5 µs a point: the rtree query and ~3 barycentric tests); CGAL's mesher 2,000 triangles in
+// 5 ms, 24,600 in 0.1 s, 201,000 in 1.8 s (CPU).
 // Run: build/bench/bench_triangle_mesh_search [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 

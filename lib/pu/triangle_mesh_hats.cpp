@@ -6,6 +6,7 @@
 
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
+#include <boost/iterator/function_output_iterator.hpp>
 #include <Eigen/LU>
 
 #include "core/errors.hpp"
@@ -77,9 +78,10 @@ Eigen::Vector3d TriangleMeshHats::barycentric(Index e, const Vec2& x) const {
 Index TriangleMeshHats::locate(const Vec2& x) const {
   Index inside = -1, nearest = -1;
   double nearest_min = -outside_tolerance;
-  const BPoint p(x.x(), x.y());
-  for (auto it = tree_->rtree.qbegin(bgi::intersects(p)); it != tree_->rtree.qend(); ++it) {
-    const Index e = it->second;
+  // query() with an output iterator: the type-erased qbegin() iterator made locate() 1.6× slower
+  // (bench/triangle_mesh_search.cpp).
+  tree_->rtree.query(bgi::intersects(BPoint(x.x(), x.y())), boost::make_function_output_iterator([&](const Entry& entry) {
+    const Index e = entry.second;
     const double smallest = barycentric(e, x).minCoeff();
     if (smallest >= -affine_[static_cast<std::size_t>(e)].rounding) {
       if (inside < 0 || e < inside) inside = e;
@@ -87,7 +89,7 @@ Index TriangleMeshHats::locate(const Vec2& x) const {
       nearest_min = smallest;
       nearest = e;
     }
-  }
+  }));
   return inside >= 0 ? inside : nearest;
 }
 
