@@ -86,3 +86,25 @@ TEST_CASE("mesh errors that appear when the mesh is made exit 2 with the path", 
   CHECK(path == "pu.mesh.file");
   CHECK_THAT(what, Catch::Contains("covers an area of 3"));
 }
+
+TEST_CASE("graded meshes restore the optimal rate of the corner singularity", "[convergence][mesh]") {
+  // u = r^{2/3} sin(2θ/3) about the re-entrant corner: uniform meshes converge in H1 like
+  // N^{−1/3} (h^{2/3}); refine_near the corner (size/20 at the corner within 0.5) gives ≈ N^{−1/2},
+  // the rate of a smooth solution. Measured over size 0.2 .. 0.025: 0.32 and 0.47 (docs/results-fe-mesh.md).
+  const auto h1_dof_rate = [](bool graded) {
+    std::vector<double> dofs, h1;
+    for (double size : {0.2, 0.1, 0.05}) {
+      json mesh = {{"kind", "generated"}, {"size", size}};
+      if (graded) mesh["refine_near"] = {{{"point", {0, 0}}, {"size", size / 20}, {"radius", 0.5}}};
+      const json r = solve({{"domain", l_shape}, {"pu", {{"kind", "fe_hats"}, {"mesh", mesh}}},
+                            {"exact", {{"kind", "corner_singular"}}}});
+      dofs.push_back(r["dofs"].get<double>());
+      h1.push_back(r["errors"]["h1"].get<double>());
+    }
+    return -fit_dof_rate(dofs, h1).slope;
+  };
+  const double uniform = h1_dof_rate(false), graded = h1_dof_rate(true);
+  INFO("H1 rate per DOF: uniform " << uniform << ", graded " << graded);
+  CHECK(uniform == Approx(1.0 / 3.0).margin(0.05));
+  CHECK(graded >= 0.43);
+}
