@@ -121,7 +121,10 @@ void check_edge_to_edge(const std::vector<QuadratureCell>& cells, const Polyline
     if (above(v, crack)) top.push_back(v);
   std::sort(top.begin(), top.end(), [](const Vec2& a, const Vec2& b) { return a.x() > b.x(); });
   upper.insert(upper.end(), top.begin(), top.end());
-  const Domain side = Domain::polygon(upper);
+  std::vector<std::vector<Vec2>> holes;  // the tests' holes lie wholly on one side
+  for (Index h = 0; h < domain.hole_count(); ++h)
+    if (above(domain.hole(h).front(), crack)) holes.push_back(domain.hole(h));
+  const Domain side = Domain::polygon(upper, holes);
   const Vec2 c(0.5, 0.5);
   CHECK(worst_monomial_error(pieces, [&](const Vec2& x) { return above(x, crack); }, side, c, degree) < 1e-12);
   CHECK(worst_monomial_error(pieces, [](const Vec2&) { return true; }, domain, c, degree) < 1e-12);
@@ -181,6 +184,12 @@ TEST_CASE("cut cells: FE triangles and quadrilaterals, clipped background cells"
         quads.push_back({Vec2(i / 3.0, j / 3.0), Vec2((i + 1) / 3.0, j / 3.0), Vec2((i + 1) / 3.0, (j + 1) / 3.0),
                          Vec2(i / 3.0, (j + 1) / 3.0)});
     check_edge_to_edge(quadrilateral_quadrature(quads, 4), crack, 4);
+  }
+  SECTION("background cells clipped by a hole and cut by the crack") {
+    const Domain d = Domain::polygon({Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)},
+                                     {{Vec2(0.3, 0.62), Vec2(0.5, 0.62), Vec2(0.5, 0.85), Vec2(0.3, 0.85)}});
+    const auto cells = background_cell_quadrature(d, grid(5, 4, 4));
+    check_edge_to_edge(cells, {Vec2(0.0, 0.55), Vec2(1.0, 0.6)}, 4, d);
   }
   SECTION("background cells clipped by a slanted edge of a polygon") {
     // Pentagon with the edge (1, 0.7)–(0.6, 1); the crack y = 0.83 ends on it at x = 62/75.
