@@ -72,9 +72,12 @@ std::vector<Vec2> crack_tips(const Domain& domain, const std::vector<std::vector
 /// as constrained edges, so no triangle crosses a crack and every point lies strictly inside a
 /// triangle, off the crack. The triangles are grouped into the connected pieces between crack
 /// segments; each piece becomes one cell with the parent's region tag, its bounding box as bounds
-/// and an empty outline (it is cut already). Tip cells follow options.tip_rule. Cells with no
-/// crack in them are returned unchanged (moved from `cells`; order kept; a cut cell's pieces
-/// take its place).
+/// and an empty outline (it is cut already). Tip cells follow options.tip_rule: almost_polar
+/// fans a piece that is star-shaped about its one tip (every triangle has the tip as a vertex),
+/// else keeps the CDT's triangles and gives the almost-polar rule to those at the tip. Cells
+/// within near_tip_distance × their diameter of a tip are re-integrated too (almost_polar only).
+/// Cells with no crack or tip near them are returned unchanged (moved from `cells`; order kept;
+/// a cut cell's pieces take its place).
 /// Every polynomial of degree ≤ degree is integrated exactly on each side of each crack.
 /// Cells to cut must have a convex outline (QuadratureCell::outline; all cell producers set one),
 /// else NumericalError. `cracks`: polylines of ≥ 2 points; `tips`: their ends inside Ω
