@@ -7,13 +7,20 @@
 
 namespace pum::parse {
 
+namespace {
+
+constexpr Named<CrackTipRule> crack_tip_rules[] = {{"polar", CrackTipRule::almost_polar},
+                                                   {"graded", CrackTipRule::graded}};
+
+}  // namespace
+
 IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const NodesSpec& nodes, const Domain& domain,
                                      const EnrichmentSectionSpec& enrichment,
                                      const std::vector<AnalyticFieldParams>& exact) {
   const Box box = domain.bounding_box();
   const Section s(value, "integration");
   s.check_keys({{"scheme", {}}, {"cells", {}}, {"degree", {}}, {"boundary_degree", {}}, {"singular_points", {}},
-                {"singular_levels", {}}});
+                {"singular_levels", {}}, {"crack_tip_rule", {}}, {"crack_min_fraction", {}}});
   Index node_count = 0;
   if (nodes.kind == NodesKind::halton) node_count = nodes.count + 4 * nodes.boundary_per_edge;
   const EnrichmentNeeds needs = enrichment_needs(enrichment);
@@ -61,6 +68,10 @@ IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const 
     o.singular_levels = std::clamp(static_cast<int>(std::ceil(std::log2(cells))), 2, 12);
   }
   if (const json* v = s.get("singular_levels")) o.singular_levels = read_int(*v, s.path("singular_levels"), 0, 30);
+  o.crack_tip_rule = s.kind("crack_tip_rule", crack_tip_rules, o.crack_tip_rule);
+  if (const json* v = s.get("crack_min_fraction"))
+    o.crack_min_fraction = read_number(*v, s.path("crack_min_fraction"), "in [0, 1e-3]",
+                                       [](double f) { return f >= 0.0 && f <= 1e-3; });
   return o;
 }
 
@@ -74,6 +85,10 @@ json integration_json(const IntegrationOptions& spec) {
     integration["singular_points"] = ring_json(spec.singular_points);
     integration["singular_levels"] = spec.singular_levels;
   }
+  // Only when changed: they matter only with cracks, and the echo of other problems stays as it was.
+  const IntegrationOptions defaults;
+  if (spec.crack_tip_rule != defaults.crack_tip_rule) integration["crack_tip_rule"] = name_in(crack_tip_rules, spec.crack_tip_rule);
+  if (spec.crack_min_fraction != defaults.crack_min_fraction) integration["crack_min_fraction"] = spec.crack_min_fraction;
   return integration;
 }
 

@@ -136,6 +136,8 @@ void cut_rules_by_cracks(const ProblemSpec& spec, const IntegrationOptions& inte
   const std::vector<Vec2> tips = crack_tips(d.domain, cracks);
   CrackQuadratureOptions options;
   options.degree = integration.degree;
+  options.tip_rule = integration.crack_tip_rule;
+  options.min_piece_fraction = integration.crack_min_fraction;
   d.cells = cut_cells_by_cracks(std::move(d.cells), d.domain, cracks, tips, options, &built.crack_quadrature);
   options.degree = std::min(integration.degree + 2, 30);
   d.error_cells = cut_cells_by_cracks(std::move(d.error_cells), d.domain, cracks, tips, options);

@@ -12,14 +12,7 @@
 
 namespace pum {
 
-/// How cells holding a crack tip are integrated (measured in docs/results-cracks.md).
-///  - almost_polar: the triangles of the cut cell that have the tip as a vertex get the collapsed
-///    ("almost polar") rule of append_almost_polar_rule, the others triangle_rule(degree);
-///  - graded: the cell is split into quadrants towards the tip `graded_levels` times (the
-///    quadtree of IntegrationOptions::singular_levels), each leaf cut and integrated with
-///    triangle_rule(degree).
-enum class CrackTipRule { almost_polar, graded };
-
+/// The rules of cut cells; the tip rule is CrackTipRule (quadrature/quadrature_point.hpp).
 struct CrackQuadratureOptions {
   /// Degree of triangle_rule on the sub-triangles (1..30, InputError "integration.degree").
   int degree = 0;

@@ -46,6 +46,15 @@ namespace pum {
 ///    boundary rules and (two degrees higher) the error norms.
 enum class IntegrationScheme { background_cells, stabilized_nodal };
 
+/// How cells holding a crack tip are integrated (quadrature/crack_quadrature.hpp, measured in
+/// docs/results-cracks.md).
+///  - almost_polar: the triangles of the cut cell that have the tip as a vertex get the collapsed
+///    ("almost polar") rule of append_almost_polar_rule, the others triangle_rule(degree);
+///  - graded: the cell is split into quadrants towards the tip `graded_levels` times (the
+///    quadtree of IntegrationOptions::singular_levels), each leaf cut and integrated with
+///    triangle_rule(degree).
+enum class CrackTipRule { almost_polar, graded };
+
 /// Background-cell integration (§6.2): cells_x × cells_y cells over the domain's bounding box,
 /// a Gauss rule exact for polynomials of degree `degree` on each cell (tensor Gauss–Legendre on
 /// whole cells, symmetric triangle rules on the sub-triangles of cut cells), and
@@ -65,6 +74,10 @@ struct IntegrationOptions {
   /// integrands like |∇r^λ|² ~ r^{2λ−2} stays below the discretisation error.
   std::vector<Vec2> singular_points;
   int singular_levels = 0;
+  /// Cells cut by cracks (quadrature/crack_quadrature.hpp, used only with cracks): the rule of
+  /// the tip cells and the cut-fraction threshold (CrackQuadratureOptions::min_piece_fraction).
+  CrackTipRule crack_tip_rule = CrackTipRule::almost_polar;
+  double crack_min_fraction = 1e-12;
 };
 
 }  // namespace pum

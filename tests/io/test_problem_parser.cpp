@@ -82,6 +82,8 @@ const std::map<std::string, Malformed> malformed_files = {
     {"enrichment_near_point_outside", {"enrichment.functions.0.where.point", "expected a point of the domain"}},
     {"enrichment_perturb_with_lagrange", {"enrichment.dependencies.treatment", "needs a positive semi-definite system"}},
     {"integration_singular_levels_range", {"integration.singular_levels", "expected an integer 0..30, got 31"}},
+    {"integration_crack_tip_rule_unknown", {"integration.crack_tip_rule", "expected \"polar\" or \"graded\", got \"duffy\""}},
+    {"integration_crack_min_fraction_range", {"integration.crack_min_fraction", "expected a number in [0, 1e-3]"}},
     {"syntax_error", {"", "JSON syntax error at line 4, column 9: syntax error while parsing object - unexpected string literal"}},
 };
 
@@ -418,4 +420,18 @@ TEST_CASE("enrichment: named corners, graded integration and degree-dependent de
   CHECK(parse_problem({{"pu", {{"kind", "sibson"}}}}).integration.scheme == IntegrationScheme::stabilized_nodal);
   CHECK(parse_problem({{"pu", {{"kind", "sibson"}}}, {"enrichment", {{"functions", {{{"kind", "polynomial"}}}}}}})
             .integration.scheme == IntegrationScheme::background_cells);
+}
+
+TEST_CASE("integration.crack_tip_rule and crack_min_fraction: defaults, values, echo", "[io][cracks]") {
+  const ProblemSpec plain = parse_problem(nlohmann::json::object());
+  CHECK(plain.integration.crack_tip_rule == CrackTipRule::almost_polar);
+  CHECK(plain.integration.crack_min_fraction == 1e-12);
+  CHECK_FALSE(to_json(plain)["integration"].contains("crack_tip_rule"));  // other echoes unchanged
+  const ProblemSpec graded =
+      parse_problem({{"integration", {{"crack_tip_rule", "graded"}, {"crack_min_fraction", 1e-10}}}});
+  CHECK(graded.integration.crack_tip_rule == CrackTipRule::graded);
+  CHECK(graded.integration.crack_min_fraction == 1e-10);
+  const ProblemSpec again = parse_problem(to_json(graded));
+  CHECK(again.integration.crack_tip_rule == CrackTipRule::graded);
+  CHECK(again.integration.crack_min_fraction == 1e-10);
 }

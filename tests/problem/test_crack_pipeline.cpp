@@ -84,6 +84,17 @@ TEST_CASE("cracks cut the domain rule: patch tests pass on the cut cells", "[pro
     CAPTURE(plain.result.errors->h1, s.result.errors->h1);
     CHECK(s.result.errors->h1 < 2.0 * plain.result.errors->h1 + 1e-12);
   }
+  SECTION("integration.crack_tip_rule graded: the tip cells by quadtree, the same patch test") {
+    ProblemSpec spec = linear_problem(PuKind::mls, 11, gradient);
+    const ProblemSolution plain = solve_problem(spec);
+    spec.cracks = {{{Vec2(0.31, 0.67), Vec2(0.31, 0.67) + 0.4 * along}}};
+    spec.integration.crack_tip_rule = CrackTipRule::graded;
+    const ProblemSolution s = solve_problem(spec);
+    CHECK(s.built.crack_quadrature.tip_cells == 2);
+    CHECK(s.built.crack_quadrature.near_tip_cells == 0);
+    REQUIRE(s.result.errors);
+    CHECK(s.result.errors->h1 < 2.0 * plain.result.errors->h1 + 1e-12);
+  }
   SECTION("stabilized nodal integration cannot be cut: InputError") {
     ProblemSpec spec = linear_problem(PuKind::sibson, 7, gradient);
     spec.pu.order = 1;
