@@ -12,14 +12,7 @@
 
 namespace pum {
 
-/// How cells holding a crack tip are integrated (measured in docs/results-cracks.md).
-///  - almost_polar: the triangles of the cut cell that have the tip as a vertex get the collapsed
-///    ("almost polar") rule of append_almost_polar_rule, the others triangle_rule(degree);
-///  - graded: the cell is split into quadrants towards the tip `graded_levels` times (the
-///    quadtree of IntegrationOptions::singular_levels), each leaf cut and integrated with
-///    triangle_rule(degree).
-enum class CrackTipRule { almost_polar, graded };
-
+/// The rules of cut cells; the tip rule is CrackTipRule (quadrature/quadrature_point.hpp).
 struct CrackQuadratureOptions {
   /// Degree of triangle_rule on the sub-triangles (1..30, InputError "integration.degree").
   int degree = 0;
@@ -72,9 +65,12 @@ std::vector<Vec2> crack_tips(const Domain& domain, const std::vector<std::vector
 /// as constrained edges, so no triangle crosses a crack and every point lies strictly inside a
 /// triangle, off the crack. The triangles are grouped into the connected pieces between crack
 /// segments; each piece becomes one cell with the parent's region tag, its bounding box as bounds
-/// and an empty outline (it is cut already). Tip cells follow options.tip_rule. Cells with no
-/// crack in them are returned unchanged (moved from `cells`; order kept; a cut cell's pieces
-/// take its place).
+/// and an empty outline (it is cut already). Tip cells follow options.tip_rule: almost_polar
+/// fans a piece that is star-shaped about its one tip (every triangle has the tip as a vertex),
+/// else keeps the CDT's triangles and gives the almost-polar rule to those at the tip. Cells
+/// within near_tip_distance × their diameter of a tip are re-integrated too (almost_polar only).
+/// Cells with no crack or tip near them are returned unchanged (moved from `cells`; order kept;
+/// a cut cell's pieces take its place).
 /// Every polynomial of degree ≤ degree is integrated exactly on each side of each crack.
 /// Cells to cut must have a convex outline (QuadratureCell::outline; all cell producers set one),
 /// else NumericalError. `cracks`: polylines of ≥ 2 points; `tips`: their ends inside Ω

@@ -125,6 +125,8 @@ const std::map<std::string, Malformed> malformed_files = {
     {"domain_extent_overflow", {"domain", "the polygon cannot be validated: its coordinates overflow"}},
     {"dilatation_m_for_spacing", {"pu.dilatation.m", "only meaningful for kind neighbour (kind is \"spacing\")"}},
     {"vtu_too_large", {"output.resolution", "[10000, 10000] is 100000000 samples, more than 4000000"}},
+    {"integration_crack_tip_rule_unknown", {"integration.crack_tip_rule", "expected \"polar\" or \"graded\", got \"duffy\""}},
+    {"integration_crack_min_fraction_range", {"integration.crack_min_fraction", "expected a number in [0, 1e-3]"}},
     {"syntax_error", {"", "JSON syntax error at line 4, column 9: syntax error while parsing object - unexpected string literal"}},
 };
 
@@ -521,4 +523,16 @@ TEST_CASE("load_json_file names the path of a number that overflows, inside list
   // 64 levels are read, 65 are refused before the parser descends further
   CHECK(error_for(std::string(64, '[') + std::string(64, ']')) == "no error");
   CHECK_THAT(error_for(std::string(66, '[') + std::string(66, ']')), Catch::Contains("nested deeper than 64 levels"));
+TEST_CASE("integration.crack_tip_rule and crack_min_fraction: defaults, values, echo", "[io][cracks]") {
+  const ProblemSpec plain = parse_problem(nlohmann::json::object());
+  CHECK(plain.integration.crack_tip_rule == CrackTipRule::almost_polar);
+  CHECK(plain.integration.crack_min_fraction == 1e-12);
+  CHECK_FALSE(to_json(plain)["integration"].contains("crack_tip_rule"));  // other echoes unchanged
+  const ProblemSpec graded =
+      parse_problem({{"integration", {{"crack_tip_rule", "graded"}, {"crack_min_fraction", 1e-10}}}});
+  CHECK(graded.integration.crack_tip_rule == CrackTipRule::graded);
+  CHECK(graded.integration.crack_min_fraction == 1e-10);
+  const ProblemSpec again = parse_problem(to_json(graded));
+  CHECK(again.integration.crack_tip_rule == CrackTipRule::graded);
+  CHECK(again.integration.crack_min_fraction == 1e-10);
 }
