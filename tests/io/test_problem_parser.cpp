@@ -523,6 +523,8 @@ TEST_CASE("load_json_file names the path of a number that overflows, inside list
   // 64 levels are read, 65 are refused before the parser descends further
   CHECK(error_for(std::string(64, '[') + std::string(64, ']')) == "no error");
   CHECK_THAT(error_for(std::string(66, '[') + std::string(66, ']')), Catch::Contains("nested deeper than 64 levels"));
+}
+
 TEST_CASE("integration.crack_tip_rule and crack_min_fraction: defaults, values, echo", "[io][cracks]") {
   const ProblemSpec plain = parse_problem(nlohmann::json::object());
   CHECK(plain.integration.crack_tip_rule == CrackTipRule::almost_polar);
