@@ -132,8 +132,27 @@ void validate_mesh_options(const MeshGenerationOptions& o, const Domain& domain)
                                  " triangles, more than the limit of 10^6: choose larger sizes");
 }
 
+void check_rings_apart(const Domain& domain) {
+  const Box box = domain.bounding_box();
+  const double tolerance = 1e-12 * std::hypot(box.width(), box.height());
+  const auto& rings = domain.rings();
+  const auto name = [](std::size_t r) { return r == 0 ? std::string("the outer ring") : "hole " + std::to_string(r - 1); };
+  // A valid polygon's rings do not cross, so they touch only where a vertex of one meets the other.
+  for (std::size_t r = 0; r < rings.size(); ++r)
+    for (std::size_t o = 0; o < rings.size(); ++o) {
+      if (o == r) continue;
+      for (const Vec2& v : rings[r])
+        for (std::size_t k = 0; k < rings[o].size(); ++k)
+          if (project_to_segment(v, rings[o][k], rings[o][(k + 1) % rings[o].size()]).distance <= tolerance)
+            throw InputError("domain", name(r) + " touches " + name(o) + " at (" + std::to_string(v.x()) + ", " +
+                                           std::to_string(v.y()) +
+                                           "): the mesh generator (pu.mesh \"generated\") needs rings that do not touch");
+    }
+}
+
 TriangleMesh generate_mesh(const Domain& domain, const MeshGenerationOptions& options) {
   validate_mesh_options(options, domain);
+  check_rings_apart(domain);
   Cdt cdt;
   std::vector<std::vector<Cdt::Vertex_handle>> rings;
   for (const auto& ring : domain.rings()) {

@@ -52,6 +52,11 @@ double estimated_triangle_count(const MeshGenerationOptions& options, double dom
 /// "size" again when estimated_triangle_count() exceeds max_mesh_triangles (the message gives it).
 void validate_mesh_options(const MeshGenerationOptions& options, const Domain& domain);
 
+/// InputError("domain") when two rings of the domain touch (a vertex of one within 1e-12 of the
+/// domain's diameter from the other): valid for the domain, but CGAL's mesher crashes on such
+/// input (a hole corner on the outer ring, found by the fuzzer). generate_mesh() calls it.
+void check_rings_apart(const Domain& domain);
+
 /// The mesh: validates the options (as above), inserts every ring as constraints and every
 /// refinement point as a vertex, marks the holes with one seed each and refines with the angle
 /// bound (CGAL's B = sin²(min angle)) and the local size bound evaluated at the point of each

@@ -64,6 +64,7 @@ ProblemSpec parse_problem(const json& problem) {
       throw InputError("nodes", "not allowed with pu.mesh (kind \"" + std::string(name_in(fe_mesh_kinds, spec.pu.mesh.kind)) +
                                     "\"): the mesh brings its nodes; remove \"nodes\" or \"pu.mesh\"");
     if (spec.pu.mesh.kind == FeMeshKind::generated) {
+      check_rings_apart(domain);
       try {
         validate_mesh_options(spec.pu.mesh.generated, domain);
       } catch (const InputError& e) {

@@ -127,6 +127,7 @@ const std::map<std::string, Malformed> malformed_files = {
     {"vtu_too_large", {"output.resolution", "[10000, 10000] is 100000000 samples, more than 4000000"}},
     {"integration_crack_tip_rule_unknown", {"integration.crack_tip_rule", "expected \"polar\" or \"graded\", got \"duffy\""}},
     {"integration_crack_min_fraction_range", {"integration.crack_min_fraction", "expected a number in [0, 1e-3]"}},
+    {"mesh_hole_touches_outer", {"domain", "hole 0 touches the outer ring at (-0.600000, 0.200000)"}},
     {"syntax_error", {"", "JSON syntax error at line 4, column 9: syntax error while parsing object - unexpected string literal"}},
 };
 
