@@ -6,10 +6,15 @@ the study's description as title.
   x = "sqrt_dofs":   error against √DOFs, semilog (exponential convergence is a straight
                      line), and beside it the condition estimate against the enrichment degree p
                      for every series in which p varies (p-enrichment studies).
+  x = "seconds":     error against the total wall time of each run, log-log.
+
+A second figure, front.png, whatever x: every series' runs as error (first norm) against total
+seconds, log-log, with the speed–accuracy front of study.json (the runs no other run beats in
+both time and error) ringed in black and joined by a step line.
 
 Usage: /usr/bin/python3 scripts/plot_study.py OUT_DIR
 Reads OUT_DIR/results.csv and OUT_DIR/study.json (both written by `pum study`, see
-lib/io/study.hpp) and writes OUT_DIR/convergence.png. The rates are not refitted here: they
+lib/io/study.hpp) and writes OUT_DIR/convergence.png and OUT_DIR/front.png. The rates are not refitted here: they
 come from study.json, so plot and rates.md always agree. Takes about a second (matplotlib).
 """
 import csv
@@ -39,7 +44,7 @@ def main(out_dir):
         rows = [r for r in csv.DictReader(f) if r["status"] == "ok"]
 
     axis = meta["x"]  # "dofs", "h" or "sqrt_dofs"
-    column = "dofs" if axis == "sqrt_dofs" else axis
+    column = {"sqrt_dofs": "dofs", "seconds": "total"}.get(axis, axis)
     rates = {(r["series"], r["norm"]): r for r in meta["rates"]}
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
 
@@ -66,7 +71,8 @@ def main(out_dir):
                  marker=marker, color=colours[s % len(colours)], label=legend)
             lines += 1
 
-    ax.set_xlabel({"dofs": "degrees of freedom", "h": "h", "sqrt_dofs": "√(degrees of freedom)"}[axis])
+    ax.set_xlabel({"dofs": "degrees of freedom", "h": "h", "sqrt_dofs": "√(degrees of freedom)",
+                   "seconds": "wall time of the run (s)"}[axis])
     ax.set_ylabel("relative error")
     if axis == "h":
         ax.invert_xaxis()  # refinement goes to the right either way
@@ -101,7 +107,35 @@ def main(out_dir):
 
     fig.tight_layout()
     fig.savefig(os.path.join(out_dir, "convergence.png"), dpi=150)
+    plt.close(fig)
+    plot_front(out_dir, meta, rows, colours)
     return 0
+
+
+def plot_front(out_dir, meta, rows, colours):
+    norm = meta["norms"][0]
+    fig, ax = plt.subplots(figsize=(7.5, 5.5))
+    for s, label in enumerate(meta["series"]):
+        points = sorted((number(r, "total"), number(r, norm)) for r in rows if int(r["series"]) == s
+                        and number(r, "total") and number(r, norm))
+        points = [p for p in points if p[0] > 0 and p[1] > 0]
+        if points:
+            ax.loglog([p[0] for p in points], [p[1] for p in points], linestyle="none", marker="o",
+                      color=colours[s % len(colours)], label=label)
+    front = [f for f in meta.get("front", []) if f["seconds"] > 0 and f["error"] > 0]
+    if front:
+        ax.step([f["seconds"] for f in front], [f["error"] for f in front], where="post", color="black",
+                linewidth=1, label="front")
+        ax.loglog([f["seconds"] for f in front], [f["error"] for f in front], linestyle="none", marker="o",
+                  markersize=11, markerfacecolor="none", markeredgecolor="black", markeredgewidth=1.5)
+    ax.set_xlabel("wall time of the run (s)")
+    ax.set_ylabel(f"relative {NORM_TITLES[norm]} error")
+    ax.set_title((meta.get("description") or "study") + ": speed–accuracy front", fontsize="medium")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize="small")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "front.png"), dpi=150)
+    plt.close(fig)
 
 
 if __name__ == "__main__":

@@ -1,9 +1,11 @@
 #include "io/study.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -115,6 +117,7 @@ bool fitted_rate(StudyAxis axis, const std::vector<double>& x, const std::vector
       case StudyAxis::dofs: rate = fit_dof_rate(x, y, 2).rate_h; break;
       case StudyAxis::h: rate = fit_rate(x, y); break;
       case StudyAxis::sqrt_dofs: rate = fit_exponential_rate(x, y); break;
+      case StudyAxis::seconds: rate = -fit_rate(x, y); break;  // error ∝ seconds^−rate
     }
   } catch (const InputError&) {
     return false;
@@ -129,6 +132,7 @@ std::string_view spec_name(StudyAxis axis) {
     case StudyAxis::dofs: return "dofs";
     case StudyAxis::h: return "h";
     case StudyAxis::sqrt_dofs: return "sqrt_dofs";
+    case StudyAxis::seconds: return "seconds";
   }
   return "?";
 }
@@ -217,8 +221,10 @@ StudySpec parse_study(const json& study, const std::string& base_dir) {
       spec.x = StudyAxis::h;
     else if (*it == "sqrt_dofs")
       spec.x = StudyAxis::sqrt_dofs;
+    else if (*it == "seconds")
+      spec.x = StudyAxis::seconds;
     else
-      throw InputError("x", "expected \"dofs\", \"h\" or \"sqrt_dofs\"" + got(*it));
+      throw InputError("x", "expected \"dofs\", \"h\", \"sqrt_dofs\" or \"seconds\"" + got(*it));
   }
 
   if (const auto it = study.find("norms"); it != study.end()) {
@@ -361,7 +367,9 @@ std::vector<SeriesRate> fit_rates(const StudyResult& result) {
       std::vector<double> x, y;
       for (const StudyRunResult& r : result.runs) {
         if (r.run.series != static_cast<Index>(s) || r.failed) continue;
-        const double abscissa = result.x == StudyAxis::h ? r.h : r.result.at("dofs").get<double>();
+        const double abscissa = result.x == StudyAxis::h         ? r.h
+                                : result.x == StudyAxis::seconds ? r.result.at("timings").at("total").get<double>()
+                                                                 : r.result.at("dofs").get<double>();
         const double error = r.result.at("errors").at(std::string(spec_name(norm))).get<double>();
         if (abscissa > 0.0 && error > 0.0 && std::isfinite(error)) {
           x.push_back(abscissa);
@@ -380,6 +388,56 @@ std::vector<SeriesRate> fit_rates(const StudyResult& result) {
   return rates;
 }
 
+std::vector<size_t> pareto_front(const std::vector<double>& seconds, const std::vector<double>& errors) {
+  if (seconds.size() != errors.size())
+    throw Error("pareto_front: " + std::to_string(seconds.size()) + " times but " + std::to_string(errors.size()) +
+                " errors");
+  std::vector<size_t> order(seconds.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    if (seconds[a] != seconds[b]) return seconds[a] < seconds[b];
+    if (errors[a] != errors[b]) return errors[a] < errors[b];
+    return a < b;
+  });
+  // In this order a point is dominated exactly when an earlier point has a smaller error, or an
+  // equal error at a smaller time (equal time and equal error: a tie, not a domination).
+  std::vector<size_t> front;
+  double best = 0.0;
+  for (size_t k = 0; k < order.size(); ++k) {
+    const size_t i = order[k];
+    if (!front.empty()) {
+      const size_t last = front.back();
+      const bool tie = seconds[last] == seconds[i] && errors[last] == errors[i];
+      if (!tie && errors[i] >= best) continue;
+    }
+    front.push_back(i);
+    best = errors[i];
+  }
+  return front;
+}
+
+std::vector<FrontRun> speed_accuracy_front(const StudyResult& result) {
+  if (result.norms.empty()) return {};
+  const std::string norm(spec_name(result.norms.front()));
+  std::vector<const StudyRunResult*> runs;
+  std::vector<double> seconds, errors;
+  for (const StudyRunResult& r : result.runs) {
+    if (r.failed) continue;
+    const json* t = find_json_path(r.result, "timings.total");
+    const json* e = find_json_path(r.result, "errors." + norm);
+    if (!t || !e || !t->is_number() || !e->is_number()) continue;
+    const double time = t->get<double>(), error = e->get<double>();
+    if (!std::isfinite(time) || !std::isfinite(error)) continue;
+    runs.push_back(&r);
+    seconds.push_back(time);
+    errors.push_back(error);
+  }
+  std::vector<FrontRun> front;
+  for (size_t i : pareto_front(seconds, errors))
+    front.push_back({runs[i]->run.series, runs[i]->run.label, runs[i]->run.step, seconds[i], errors[i]});
+  return front;
+}
+
 std::string write_study_outputs(const StudyResult& result, const std::string& out_dir, const PlotOptions& plot) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -395,38 +453,46 @@ std::string write_study_outputs(const StudyResult& result, const std::string& ou
   {
     std::ofstream csv = open("results.csv");
     csv << "series,label,step,status,nodes,dofs,nonzeros,h,l2,h1,energy,condition,"
-           "setup,pu_eval,assembly,solve,post,total,degree,dependent,coefficient_ratio\n";
+           "setup,pu_eval,assembly,solve,post,total,degree,dependent,coefficient_ratio,dependencies_time,"
+           "condition_time\n";
     const auto number = [](const json* v) {
       if (!v || !v->is_number()) return std::string();
       if (v->is_number_integer()) return v->dump();
       return format("%.12g", v->get<double>());
     };
+    // "condition" is the estimate, so the times of the two diagnostic stages carry a suffix.
+    static constexpr const char* columns[] = {
+        "errors.l2",        "errors.h1",          "errors.energy",      "condition",     "timings.setup",
+        "timings.pu_eval",  "timings.assembly",   "timings.solve",      "timings.post",  "timings.total",
+        "enrichment_degree", "dependencies.dependent", "coefficient_ratio", "timings.dependencies",
+        "timings.condition"};
     for (const StudyRunResult& r : result.runs) {
       csv << r.run.series << "," << csv_field(r.run.label) << "," << r.run.step << ","
           << (r.failed ? "failed" : "ok");
       if (r.failed) {
-        csv << std::string(17, ',') << "\n";
+        csv << std::string(4 + std::size(columns), ',') << "\n";  // nodes, dofs, nonzeros, h, columns
         continue;
       }
       const json& j = r.result;
       csv << "," << number(find_json_path(j, "nodes")) << "," << number(find_json_path(j, "dofs")) << ","
           << number(find_json_path(j, "nonzeros")) << "," << format("%.12g", r.h);
-      for (const char* n : {"errors.l2", "errors.h1", "errors.energy", "condition", "timings.setup",
-                            "timings.pu_eval", "timings.assembly", "timings.solve", "timings.post",
-                            "timings.total", "enrichment_degree", "dependencies.dependent", "coefficient_ratio"})
-        csv << "," << number(find_json_path(j, n));
+      for (const char* n : columns) csv << "," << number(find_json_path(j, n));
       csv << "\n";
     }
     if (!csv) throw InputError("--out", "writing results.csv in \"" + out_dir + "\" failed");
   }
 
   const std::vector<SeriesRate> rates = fit_rates(result);
+  const std::vector<FrontRun> front = speed_accuracy_front(result);
   {
     std::ofstream md = open("rates.md");
     md << "# " << (result.description.empty() ? "Convergence study" : result.description) << "\n\n";
     md << (result.x == StudyAxis::dofs ? "Rates in h: −2 × the least-squares slope of log(error) against log(DOFs)"
            : result.x == StudyAxis::h
                ? "Rates in h: the least-squares slope of log(error) against log(h)"
+           : result.x == StudyAxis::seconds
+               ? "Rates in time, error ∝ seconds^−rate: −the least-squares slope of log(error) against "
+                 "log(total seconds)"
                : "Exponential rates b of error ≈ C·exp(−b·√DOFs): −the least-squares slope of ln(error) against √DOFs")
        << ", over all steps and over the last two.\n\n| series |";
     for (ErrorNorm norm : result.norms) md << " " << norm_title(norm) << " (all) | " << norm_title(norm) << " (last two) |";
@@ -441,6 +507,14 @@ std::string write_study_outputs(const StudyResult& result, const std::string& ou
           md << " " << cell(r.valid, r.rate_all) << " | " << cell(r.valid_last_two, r.rate_last_two) << " |";
       md << "\n";
     }
+    if (!result.norms.empty()) {
+      md << "\nSpeed–accuracy front (" << norm_title(result.norms.front())
+         << "): the runs that no other run beats in both time and error.\n\n"
+            "| series | step | seconds | error |\n|---|---:|---:|---:|\n";
+      for (const FrontRun& f : front)
+        md << "| " << f.label << " | " << f.step << " | " << format("%.3g", f.seconds) << " | "
+           << format("%.3e", f.error) << " |\n";
+    }
     if (!md) throw InputError("--out", "writing rates.md in \"" + out_dir + "\" failed");
   }
 
@@ -449,7 +523,8 @@ std::string write_study_outputs(const StudyResult& result, const std::string& ou
                  {"x", spec_name(result.x)},
                  {"norms", json::array()},
                  {"series", result.series_labels},
-                 {"rates", json::array()}};
+                 {"rates", json::array()},
+                 {"front", json::array()}};
     for (ErrorNorm norm : result.norms) meta["norms"].push_back(spec_name(norm));
     for (const SeriesRate& r : rates)
       meta["rates"].push_back({{"series", r.series},
@@ -457,6 +532,12 @@ std::string write_study_outputs(const StudyResult& result, const std::string& ou
                                {"norm", spec_name(r.norm)},
                                {"all", r.valid ? json(r.rate_all) : json()},
                                {"last_two", r.valid_last_two ? json(r.rate_last_two) : json()}});
+    for (const FrontRun& f : front)
+      meta["front"].push_back({{"series", f.series},
+                               {"label", f.label},
+                               {"step", f.step},
+                               {"seconds", f.seconds},
+                               {"error", f.error}});
     std::ofstream file = open("study.json");
     file << meta.dump(2) << "\n";
     if (!file) throw InputError("--out", "writing study.json in \"" + out_dir + "\" failed");
@@ -470,8 +551,9 @@ std::string write_study_outputs(const StudyResult& result, const std::string& ou
   if (script.empty())
     return "no plot script given (PlotOptions::script), no convergence.png; results.csv and rates.md are in \"" +
            out_dir + "\"";
-  const fs::path png = fs::path(out_dir) / "convergence.png";
+  const fs::path png = fs::path(out_dir) / "convergence.png", front_png = fs::path(out_dir) / "front.png";
   fs::remove(png, ec);
+  fs::remove(front_png, ec);
   const std::string command =
       shell_quote(plot.python) + " " + shell_quote(script) + " " + shell_quote(out_dir) + " 2>&1";
   std::string output;
@@ -481,9 +563,9 @@ std::string write_study_outputs(const StudyResult& result, const std::string& ou
     while (size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
     status = pclose(pipe);
   }
-  if (status != 0 || !fs::exists(png)) {
+  if (status != 0 || !fs::exists(png) || !fs::exists(front_png)) {
     if (output.size() > 2000) output = "..." + output.substr(output.size() - 2000);
-    return "the convergence plot failed (" + command + ", status " + std::to_string(status) + "):\n" + output +
+    return "the plots failed (convergence.png, front.png; " + command + ", status " + std::to_string(status) + "):\n" + output +
            "results.csv and rates.md are in \"" + out_dir + "\"";
   }
   return {};

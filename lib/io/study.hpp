@@ -20,6 +20,7 @@ enum class StudyAxis {
   dofs,  ///< error against DOFs; rates are reported in h: rate = −2 · slope (2D)
   h,     ///< error against h; rate = slope. h is result["h"] if present, else √(area / nodes)
   sqrt_dofs,  ///< error against √DOFs, semilog; rate = b of error ~ C exp(−b √DOFs) (p-refinement)
+  seconds,    ///< error against the run's timings.total; rate = −slope of log error against log seconds
 };
 
 enum class ErrorNorm { l2, h1, energy };
@@ -118,6 +119,26 @@ StudyResult run_study(const StudySpec& spec,
 /// Least-squares rates of every series × norm of the study (see StudyAxis for the convention).
 std::vector<SeriesRate> fit_rates(const StudyResult& result);
 
+/// One run of the speed–accuracy front: no other successful run of the study is at least as
+/// fast and at least as accurate (in the study's first norm) with one of the two strictly better.
+struct FrontRun {
+  Index series = 0;
+  std::string label;
+  Index step = 0;
+  double seconds = 0.0;  ///< timings.total
+  double error = 0.0;
+};
+
+/// Indices of the Pareto-optimal points of (seconds[i], errors[i]), sorted by seconds (ties by
+/// error, then index): point i is kept unless some j has seconds[j] ≤ seconds[i] and
+/// errors[j] ≤ errors[i] with one of them strictly smaller. Equal points are all kept. Throws
+/// pum::Error if the sizes differ.
+std::vector<size_t> pareto_front(const std::vector<double>& seconds, const std::vector<double>& errors);
+
+/// The front over all successful runs of all series with a finite error in the study's first
+/// norm, sorted by seconds.
+std::vector<FrontRun> speed_accuracy_front(const StudyResult& result);
+
 struct PlotOptions {
   std::string python = "/usr/bin/python3";  ///< needs matplotlib
   /// scripts/plot_study.py. Empty: PUM_SOURCE_DIR/scripts/plot_study.py if pum_io was compiled
@@ -126,9 +147,9 @@ struct PlotOptions {
   std::string script;
 };
 
-/// Writes out_dir/results.csv (one row per run), out_dir/rates.md (series × norm table),
-/// out_dir/study.json (description, axis, rates: what the plot script reads) and
-/// out_dir/convergence.png (by running the plot script). Creates out_dir. Throws pum::InputError
+/// Writes out_dir/results.csv (one row per run), out_dir/rates.md (series × norm table, then the
+/// speed–accuracy front), out_dir/study.json (description, axis, rates, front: what the plot
+/// script reads), out_dir/convergence.png and out_dir/front.png (by running the plot script). Creates out_dir. Throws pum::InputError
 /// ("--out") if a file cannot be written. A plot that fails is not an error of the study: the CSV
 /// and the rates are written first, and the returned warning says why there is no
 /// convergence.png (empty when the plot was drawn).

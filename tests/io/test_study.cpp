@@ -71,8 +71,12 @@ json fake_run(const json& problem) {
            {{"l2", 3.0 * std::pow(dofs, -(2.0 + extra) / 2.0)},
             {"h1", 2.0 * std::pow(dofs, -(1.0 + extra) / 2.0)},
             {"energy", 0.5 * std::pow(dofs, -(1.0 + extra) / 2.0)}}},
-          {"timings",
-           {{"setup", 0.001}, {"pu_eval", 0.002}, {"assembly", 0.003}, {"solve", 0.004}, {"post", 0.005}, {"total", 0.015}}},
+          {"timings", spec.pu.order == 1 ? json{{"setup", 0.001}, {"pu_eval", 0.002}, {"assembly", 0.003},
+                                                {"dependencies", 0.0005}, {"solve", 0.004}, {"condition", 0.0006},
+                                                {"post", 0.005}, {"total", 0.015}}
+                                          : json{{"setup", 0.001}, {"pu_eval", 0.002}, {"assembly", 0.003},
+                                                {"dependencies", 0.0005}, {"solve", 0.004}, {"post", 0.005},
+                                                {"total", 0.015}}},
           {"condition", spec.pu.order == 1 ? json(1234.5) : json()}};
 }
 
@@ -157,6 +161,8 @@ TEST_CASE("study errors name the study path of the offending value", "[io][study
   CHECK(study_error(R"({"series": []})").path() == "base");
   CHECK(study_error(R"({"base": {}, "series": []})").path() == "series");
   CHECK(study_error(R"({"base": {}, "x": "time"})").path() == "x");
+  CHECK_THAT(study_error(R"({"base": {}, "x": "time"})").what(),
+             Catch::Contains(R"(expected "dofs", "h", "sqrt_dofs" or "seconds", got "time")"));
   CHECK(study_error(R"({"base": {}, "norms": ["l2", "l2"]})").path() == "norms.1");
   CHECK(study_error(R"({"base": {}, "plot": true})").path() == "plot");
   CHECK(study_error(R"({"base": {}, "refine": {"nodes.n": []}})").path() == "refine.nodes.n");
@@ -208,16 +214,17 @@ TEST_CASE("run_study with a fake runner: progress, results.csv and rates", "[io]
   no_python.script = source_dir + "/scripts/plot_study.py";
   // The plot fails (no interpreter): a warning, not an error; the CSV and rates are written anyway.
   const std::string warning = write_study_outputs(result, dir, no_python);
-  CHECK_THAT(warning, Catch::Contains("convergence plot failed"));
+  CHECK_THAT(warning, Catch::Contains("the plots failed (convergence.png, front.png"));
   CHECK_THAT(warning, Catch::Contains("results.csv and rates.md are in"));
   const auto rows = read_csv(dir + "/results.csv");
   REQUIRE(rows.size() == 9);
   CHECK(rows[0] == std::vector<std::string>{"series", "label", "step", "status", "nodes", "dofs", "nonzeros", "h",
                                             "l2", "h1", "energy", "condition", "setup", "pu_eval", "assembly",
-                                            "solve", "post", "total", "degree", "dependent", "coefficient_ratio"});
+                                            "solve", "post", "total", "degree", "dependent", "coefficient_ratio",
+                                            "dependencies_time", "condition_time"});
   for (size_t k = 1; k < rows.size(); ++k) {
     const auto& row = rows[k];
-    REQUIRE(row.size() == 21);
+    REQUIRE(row.size() == 23);
     const int n[] = {5, 9, 17, 33};
     const double dofs = n[(k - 1) % 4] * n[(k - 1) % 4];
     CHECK(row[0] == std::to_string((k - 1) / 4));
@@ -231,6 +238,8 @@ TEST_CASE("run_study with a fake runner: progress, results.csv and rates", "[io]
     CHECK(std::stod(row[9]) == Approx(2.0 * std::pow(dofs, -(1.0 + extra) / 2.0)).epsilon(1e-11));
     CHECK(row[11] == (k <= 4 ? "1234.5" : ""));  // null condition -> empty field
     CHECK(std::stod(row[17]) == Approx(0.015).epsilon(1e-12));
+    CHECK(std::stod(row[21]) == Approx(0.0005).epsilon(1e-12));  // timings.dependencies
+    CHECK(row[22] == (k <= 4 ? "0.0006" : ""));                    // timings.condition, when estimated
   }
   const std::string md = read_text(dir + "/rates.md");
   CHECK_THAT(md, Catch::Contains("# MLS h-convergence"));
@@ -239,6 +248,12 @@ TEST_CASE("run_study with a fake runner: progress, results.csv and rates", "[io]
   const json meta = json::parse(read_text(dir + "/study.json"));
   CHECK(meta["rates"].size() == 6);
   CHECK(meta["rates"][0]["all"].get<double>() == Approx(2.0).epsilon(1e-12));
+  // Every run takes 0.015 s: the front is the one most accurate run (in L2, the first norm).
+  REQUIRE(meta["front"].size() == 1);
+  CHECK(meta["front"][0] == json{{"series", 1}, {"label", "MLS n=2"}, {"step", 3}, {"seconds", 0.015},
+                                 {"error", 3.0 * std::pow(33.0 * 33.0, -1.5)}});
+  CHECK_THAT(md, Catch::Contains("Speed–accuracy front (L2): the runs that no other run beats in both time and error"));
+  CHECK_THAT(md, Catch::Contains("| MLS n=2 | 3 | 0.015 | 8.348e-05 |"));
   std::filesystem::remove_all(dir);
 }
 
@@ -277,6 +292,77 @@ TEST_CASE("rates over all steps and over the last two differ where the data bend
   CHECK(rates[0].rate_last_two == Approx(4.0).epsilon(1e-12));
 }
 
+TEST_CASE("pareto_front keeps the runs no other beats in both time and error, ties included", "[io][study]") {
+  //                          0     1    2    3    4    5    6     7    8
+  const std::vector<double> t{1.0, 2.0, 2.0, 2.0, 3.0, 4.0, 0.5, 5.0, 4.0};
+  const std::vector<double> e{10., 5.0, 5.0, 6.0, 5.0, 1.0, 20., 2.0, 1.0};
+  // 3: beaten by 1 at the same time; 4: by 1 at the same error; 7: by 5 in both.
+  // 1, 2 and 5, 8 are equal pairs: neither beats the other.
+  CHECK(pareto_front(t, e) == std::vector<size_t>{6, 0, 1, 2, 5, 8});
+  CHECK(pareto_front({}, {}).empty());
+  CHECK(pareto_front({3.0}, {1.0}) == std::vector<size_t>{0});
+  CHECK_THROWS_AS(pareto_front({1.0, 2.0}, {1.0}), Error);
+}
+
+TEST_CASE("x = seconds: rates against wall time, the front over all series", "[io][study]") {
+  const StudySpec spec = parse_study(json::parse(R"({"base": {"pu": {"kind": "mls"}}, "x": "seconds", "norms": ["h1", "l2"],
+      "series": [{"label": "n=1", "set": {"pu.order": 1}},
+                 {"label": "n=2", "set": {"pu.order": 2, "pu.weight.kind": "quartic_spline"}}],
+      "refine": {"nodes.n": [[5, 5], [9, 9], [17, 17]]}})"), ".");
+  CHECK(spec.x == StudyAxis::seconds);
+  CHECK(spec_name(spec.x) == "seconds");
+  std::ostringstream progress;
+  // Time ∝ dofs for order 1, 4·dofs for order 2; H1 error ∝ dofs^−(order/2), so against
+  // seconds the H1 rates are 0.5 and 1. One n=2 run fails: it is left out of the fit and the front.
+  const StudyResult result = run_study(spec, [](const json& p) {
+    json r = fake_run(p);
+    const double dofs = r["dofs"].get<double>();
+    const bool order2 = parse_problem(p).pu.order == 2;
+    if (order2 && dofs == 289) throw NumericalError("singular");
+    r["timings"]["total"] = (order2 ? 4e-3 : 1e-3) * dofs;
+    return r;
+  }, progress);
+  const std::vector<SeriesRate> rates = fit_rates(result);
+  REQUIRE(rates.size() == 4);
+  CHECK(rates[0].norm == ErrorNorm::h1);
+  CHECK(rates[0].rate_all == Approx(0.5).epsilon(1e-12));
+  CHECK(rates[1].rate_all == Approx(1.0).epsilon(1e-12));  // L2 ∝ dofs^−1
+  CHECK(rates[2].rate_all == Approx(1.0).epsilon(1e-12));
+  CHECK(rates[2].points == 2);
+  CHECK(rates[3].rate_all == Approx(1.5).epsilon(1e-12));
+
+  // (seconds, H1): n=1: (0.025, 0.4), (0.081, 0.222), (0.289, 0.118); n=2: (0.1, 0.08), (0.324, 0.0247).
+  // n=1 step 2 is beaten by n=2 step 0 (faster and more accurate).
+  const std::vector<FrontRun> front = speed_accuracy_front(result);
+  REQUIRE(front.size() == 4);
+  CHECK((front[0].series == 0 && front[0].step == 0));
+  CHECK((front[1].series == 0 && front[1].step == 1));
+  CHECK((front[2].series == 1 && front[2].step == 0 && front[2].label == "n=2"));
+  CHECK((front[3].series == 1 && front[3].step == 1));
+  CHECK(front[2].seconds == Approx(0.1).epsilon(1e-12));
+  CHECK(front[2].error == Approx(2.0 / 25.0).epsilon(1e-12));  // 2 · 25^−1
+
+  const std::string dir = (std::filesystem::temp_directory_path() / "pum-test-study-seconds").string();
+  std::filesystem::remove_all(dir);
+  PlotOptions no_python;
+  no_python.python = "/nonexistent/python3";
+  no_python.script = source_dir + "/scripts/plot_study.py";
+  write_study_outputs(result, dir, no_python);
+  const std::string md = read_text(dir + "/rates.md");
+  CHECK_THAT(md, Catch::Contains("Rates in time, error ∝ seconds^−rate"));
+  CHECK_THAT(md, Catch::Contains("Speed–accuracy front (H1)"));
+  const json meta = json::parse(read_text(dir + "/study.json"));
+  CHECK(meta["x"] == "seconds");
+  REQUIRE(meta["front"].size() == 4);
+  CHECK(meta["front"][3]["step"] == 1);
+  CHECK(meta["front"][3]["seconds"].get<double>() == Approx(0.324).epsilon(1e-12));
+  const auto rows = read_csv(dir + "/results.csv");
+  REQUIRE(rows.size() == 7);
+  CHECK(rows[6][3] == "failed");
+  CHECK(rows[6].size() == rows[0].size());  // the failed row is padded to the header
+  std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("a run that fails numerically is recorded and the study goes on", "[io][study]") {
   const StudySpec spec = parse_study(json::parse(R"({"base": {}, "x": "h",
       "refine": {"nodes.n": [[5, 5], [9, 9], [17, 17]]}})"), ".");
@@ -311,7 +397,7 @@ TEST_CASE("a run that fails numerically is recorded and the study goes on", "[io
   CHECK_THROWS_AS(run_study(spec, [](const json&) { return json{{"dofs", 1}}; }, progress), Error);
 }
 
-TEST_CASE("write_study_outputs draws convergence.png", "[io][study][slow]") {
+TEST_CASE("write_study_outputs draws convergence.png and front.png", "[io][study][slow]") {
   const StudySpec spec = parse_study(json::parse(two_series_study), ".");
   std::ostringstream progress;
   const StudyResult result = run_study(spec, fake_run, progress);
@@ -327,6 +413,8 @@ TEST_CASE("write_study_outputs draws convergence.png", "[io][study][slow]") {
   char magic[4] = {};
   png.read(magic, 4);
   CHECK(std::string(magic + 1, 3) == "PNG");
+  REQUIRE(std::filesystem::exists(dir + "/front.png"));
+  CHECK(std::filesystem::file_size(dir + "/front.png") > 10000);
   std::filesystem::remove_all(dir);
 }
 
