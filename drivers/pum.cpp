@@ -8,7 +8,7 @@
 //
 // Description: `run` parses a problem file (docs/problem-format.md), solves it and writes
 // DIR/result.json and DIR/solution.vtu; `study` runs a base problem under sweeps and writes
-// results.csv, rates.md and convergence.png. Bad input: a message naming the JSON path, exit
+// results.csv, rates.md, convergence.png and front.png. Bad input: a message naming the JSON path, exit
 // code 2, nothing written. Numerical failure: a message with its context, exit code 3.
 #include <charconv>
 #include <cstdlib>
@@ -57,7 +57,8 @@ constexpr const char* study_help = R"(usage: pum study FILE.json [--out DIR] [--
 
 A study file holds a base problem, series of overrides addressed by JSON path and a list of
 refinements (docs/problem-format.md, "Studies"). Prints one progress line per run and writes
-DIR/results.csv, DIR/rates.md (fitted convergence rates) and DIR/convergence.png.
+DIR/results.csv, DIR/rates.md (fitted convergence rates, the speed–accuracy front),
+DIR/convergence.png and DIR/front.png (error against wall time, the front ringed).
 Default DIR: out/<study file name without .json>. --threads N as for run.
 )";
 
@@ -126,7 +127,7 @@ int study(const Arguments& a) {
   const std::filesystem::path path(a.file);
   const pum::StudySpec spec = pum::parse_study(pum::load_json_file(a.file), path.parent_path().string());
   const std::string out = a.out.empty() ? "out/" + path.stem().string() : a.out;
-  pum::check_output_directory(out, {"results.csv", "rates.md", "study.json", "convergence.png"});
+  pum::check_output_directory(out, {"results.csv", "rates.md", "study.json", "convergence.png", "front.png"});
   const pum::StudyResult result = pum::run_study(
       spec, [](const nlohmann::json& problem) { return pum::run_problem(pum::parse_problem(problem)); }, std::cout);
   pum::PlotOptions plot;
@@ -135,9 +136,9 @@ int study(const Arguments& a) {
   const std::string plot_warning = pum::write_study_outputs(result, out, plot);
   if (!plot_warning.empty()) {
     std::cerr << "pum: warning: " << plot_warning << "\n";
-    std::cout << "wrote " << out << "/results.csv, rates.md (no convergence.png)\n";
+    std::cout << "wrote " << out << "/results.csv, rates.md (no convergence.png, front.png)\n";
   } else {
-    std::cout << "wrote " << out << "/results.csv, rates.md, convergence.png\n";
+    std::cout << "wrote " << out << "/results.csv, rates.md, convergence.png, front.png\n";
   }
   return 0;
 }

@@ -149,10 +149,10 @@ struct PlotOptions {
 
 /// Writes out_dir/results.csv (one row per run), out_dir/rates.md (series × norm table, then the
 /// speed–accuracy front), out_dir/study.json (description, axis, rates, front: what the plot
-/// script reads), out_dir/convergence.png and out_dir/front.png (by running the plot script). Creates out_dir. Throws pum::InputError
-/// ("--out") if a file cannot be written. A plot that fails is not an error of the study: the CSV
-/// and the rates are written first, and the returned warning says why there is no
-/// convergence.png (empty when the plot was drawn).
+/// script reads), out_dir/convergence.png and out_dir/front.png (by running the plot script).
+/// Creates out_dir. Throws pum::InputError ("--out") if a file cannot be written. A plot that
+/// fails is not an error of the study: the CSV and the rates are written first, and the returned
+/// warning says why there is no convergence.png or front.png (empty when both were drawn).
 std::string write_study_outputs(const StudyResult& result, const std::string& out_dir,
                          const PlotOptions& plot = {});
 
