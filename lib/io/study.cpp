@@ -565,8 +565,8 @@ std::string write_study_outputs(const StudyResult& result, const std::string& ou
   }
   if (status != 0 || !fs::exists(png) || !fs::exists(front_png)) {
     if (output.size() > 2000) output = "..." + output.substr(output.size() - 2000);
-    return "the plots failed (convergence.png, front.png; " + command + ", status " + std::to_string(status) + "):\n" + output +
-           "results.csv and rates.md are in \"" + out_dir + "\"";
+    return "the plots failed (convergence.png, front.png; " + command + ", status " + std::to_string(status) +
+           "):\n" + output + "results.csv and rates.md are in \"" + out_dir + "\"";
   }
   return {};
 }

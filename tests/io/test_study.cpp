@@ -252,7 +252,8 @@ TEST_CASE("run_study with a fake runner: progress, results.csv and rates", "[io]
   REQUIRE(meta["front"].size() == 1);
   CHECK(meta["front"][0] == json{{"series", 1}, {"label", "MLS n=2"}, {"step", 3}, {"seconds", 0.015},
                                  {"error", 3.0 * std::pow(33.0 * 33.0, -1.5)}});
-  CHECK_THAT(md, Catch::Contains("Speed–accuracy front (L2): the runs that no other run beats in both time and error"));
+  CHECK_THAT(md,
+             Catch::Contains("Speed–accuracy front (L2): the runs that no other run beats in both time and error"));
   CHECK_THAT(md, Catch::Contains("| MLS n=2 | 3 | 0.015 | 8.348e-05 |"));
   std::filesystem::remove_all(dir);
 }
@@ -305,7 +306,8 @@ TEST_CASE("pareto_front keeps the runs no other beats in both time and error, ti
 }
 
 TEST_CASE("x = seconds: rates against wall time, the front over all series", "[io][study]") {
-  const StudySpec spec = parse_study(json::parse(R"({"base": {"pu": {"kind": "mls"}}, "x": "seconds", "norms": ["h1", "l2"],
+  const StudySpec spec = parse_study(json::parse(R"({"base": {"pu": {"kind": "mls"}}, "x": "seconds",
+      "norms": ["h1", "l2"],
       "series": [{"label": "n=1", "set": {"pu.order": 1}},
                  {"label": "n=2", "set": {"pu.order": 2, "pu.weight.kind": "quartic_spline"}}],
       "refine": {"nodes.n": [[5, 5], [9, 9], [17, 17]]}})"), ".");
