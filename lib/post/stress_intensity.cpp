@@ -78,8 +78,28 @@ double ring_integral(const std::vector<RingPoint>& points, const std::vector<Vec
   return sum;
 }
 
+/// The points of `cells` inside the ring, with the same q: the domain rule of the discretisation
+/// (cut along the crack, element-wise for FE hats), so the kinks of u_h lie on cell edges.
+std::vector<RingPoint> ring_points_of(const std::vector<QuadratureCell>& cells, const CrackTipFrame& tip, double r_in,
+                                      double r_out) {
+  std::vector<RingPoint> points;
+  for (const QuadratureCell& cell : cells) {
+    const Vec2 nearest = cell.bounds.lo.cwiseMax(tip.point.cwiseMin(cell.bounds.hi));
+    if ((nearest - tip.point).norm() >= r_out) continue;
+    for (const QuadraturePoint& q : cell.points) {
+      const Vec2 d = q.x - tip.point;
+      const double r = d.norm();
+      if (!(r > r_in && r < r_out)) continue;
+      const double s = (r - r_in) / (r_out - r_in);
+      points.push_back({q.x, q.weight, (-6.0 * s * (1.0 - s) / (r_out - r_in)) * (d / r)});
+    }
+  }
+  return points;
+}
+
 TipIntensity intensity_from(const std::function<void(const std::vector<RingPoint>&, std::vector<Vec2>&)>& gradients,
-                            const CrackTipFrame& tip_in, const InteractionIntegralOptions& options) {
+                            const CrackTipFrame& tip_in, const InteractionIntegralOptions& options,
+                            const std::vector<QuadratureCell>* cells = nullptr) {
   validate(options);
   CrackTipFrame tip = tip_in;
   if (!tip.point.allFinite() || !(tip.direction.norm() > 0.0) || !tip.direction.allFinite())
@@ -90,7 +110,8 @@ TipIntensity intensity_from(const std::function<void(const std::vector<RingPoint
   std::vector<Vec2> grad_u;
   for (const double r_out : options.radii) {
     const double r_in = options.inner_fraction * r_out;
-    const std::vector<RingPoint> points = ring_rule(tip, r_in, r_out, options.radial_points, options.angular_points);
+    const std::vector<RingPoint> points = cells ? ring_points_of(*cells, tip, r_in, r_out)
+                                                : ring_rule(tip, r_in, r_out, options.radial_points, options.angular_points);
     grad_u.assign(points.size(), Vec2::Zero());
     gradients(points, grad_u);
     for (std::size_t p = 0; p < points.size(); ++p)
@@ -147,7 +168,8 @@ TipIntensity mode_iii_intensity(const std::function<Vec2(const Vec2&)>& gradient
 }
 
 TipIntensity mode_iii_intensity(const ApproximationSpace& space, const Eigen::VectorXd& coefficients,
-                                const CrackTipFrame& tip, const InteractionIntegralOptions& options) {
+                                const CrackTipFrame& tip, const InteractionIntegralOptions& options,
+                                const std::vector<QuadratureCell>* cells) {
   return intensity_from(
       [&](const std::vector<RingPoint>& points, std::vector<Vec2>& grad_u) {
         for_each_chunk(static_cast<Index>(points.size()), 256, [&](Index, ChunkRange range) {
@@ -158,7 +180,7 @@ TipIntensity mode_iii_intensity(const ApproximationSpace& space, const Eigen::Ve
           }
         });
       },
-      tip, options);
+      tip, options, cells);
 }
 
 double ring_clearance(const CrackTipFrame& tip, const Domain& domain, double straight_length,

@@ -21,6 +21,7 @@
 
 #include "core/types.hpp"
 #include "geometry/domain.hpp"
+#include "quadrature/quadrature_point.hpp"
 #include "space/approximation_space.hpp"
 
 namespace pum {
@@ -62,9 +63,14 @@ struct TipIntensity {
 TipIntensity mode_iii_intensity(const std::function<Vec2(const Vec2&)>& gradient, const CrackTipFrame& tip,
                                 const InteractionIntegralOptions& options);
 
-/// The same for u_h = Σ ψ_k c_k of a space (the gradients threaded over the ring points).
+/// The same for u_h = Σ ψ_k c_k of a space (the gradients threaded over the ring points). With
+/// `cells` (the discretisation's domain rule, cut along the cracks), the rings are integrated on
+/// those cells' points instead of the polar rule: u_h of FE hats kinks at element edges, which a
+/// polar rule crosses (its error then falls only with the angular spacing; the cells' rules are
+/// exact per element but for q). radial_points and angular_points are then unused.
 TipIntensity mode_iii_intensity(const ApproximationSpace& space, const Eigen::VectorXd& coefficients,
-                                const CrackTipFrame& tip, const InteractionIntegralOptions& options);
+                                const CrackTipFrame& tip, const InteractionIntegralOptions& options,
+                                const std::vector<QuadratureCell>* cells = nullptr);
 
 /// The room for rings about `tip`: the distance d from the tip to the nearest of ∂Ω, the other
 /// cracks' polylines (`others`), and the start of the tip's own straight last segment

@@ -482,7 +482,8 @@ std::vector<CrackTipIntensity> crack_tip_intensities(const ProblemSpec& spec, co
       CrackTipIntensity t;
       t.crack = static_cast<Index>(k);
       t.end = end;
-      t.intensity = mode_iii_intensity(*built.discretisation.space, c, tip, options);
+      const std::vector<QuadratureCell> rule = built.discretisation.domain_rule();
+      t.intensity = mode_iii_intensity(*built.discretisation.space, c, tip, options, &rule);
       if (exact && (exact->tip - tip.point).norm() <= 1e-12 * size) t.reference = exact->k_iii;
       out.push_back(std::move(t));
     }
