@@ -70,7 +70,8 @@ inline constexpr Named<AnalyticFieldKind> field_kinds[] = {
     {"corner_singular", AnalyticFieldKind::corner_singular},
     {"plane_wave", AnalyticFieldKind::plane_wave},
     {"point_source", AnalyticFieldKind::point_source},
-    {"crack_antiplane", AnalyticFieldKind::crack_antiplane}};
+    {"crack_antiplane", AnalyticFieldKind::crack_antiplane},
+    {"crack_antiplane_interior", AnalyticFieldKind::crack_antiplane_interior}};
 inline constexpr Named<FieldPart> field_parts[] = {{"real", FieldPart::real}, {"imaginary", FieldPart::imaginary}};
 inline constexpr Named<BoundaryKind> boundary_kinds[] = {{"dirichlet", BoundaryKind::dirichlet},
                                                          {"neumann", BoundaryKind::neumann},

@@ -63,7 +63,7 @@ AnalyticFieldParams parse_field(const json& value, const std::string& path, cons
   s.check_keys({{"kind", {}},
                 {"degree", {"polynomial"}},
                 {"a", {"exponential"}},
-                {"centre", {"exponential"}},
+                {"centre", {"exponential", "crack_antiplane_interior"}},
                 {"c0", {"linear"}},
                 {"c1", {"linear"}},
                 {"c2", {"linear"}},
@@ -75,10 +75,12 @@ AnalyticFieldParams parse_field(const json& value, const std::string& path, cons
                 {"source", {"point_source"}},
                 {"part", {"plane_wave", "point_source"}},
                 {"tip", {"crack_antiplane"}},
-                {"direction", {"crack_antiplane"}},
+                {"direction", {"crack_antiplane", "crack_antiplane_interior"}},
                 {"k_iii", {"crack_antiplane"}},
-                {"mu", {"crack_antiplane"}},
-                {"next_term", {"crack_antiplane"}}},
+                {"mu", {"crack_antiplane", "crack_antiplane_interior"}},
+                {"next_term", {"crack_antiplane"}},
+                {"half_length", {"crack_antiplane_interior"}},
+                {"tau", {"crack_antiplane_interior"}}},
                name_in(field_kinds, e.kind));
   if (e.kind == AnalyticFieldKind::plane_wave || e.kind == AnalyticFieldKind::point_source) {
     const json* k = s.get("k");
@@ -110,6 +112,14 @@ AnalyticFieldParams parse_field(const json& value, const std::string& path, cons
     if (const json* v = s.get("k_iii")) e.k_iii = read_finite(*v, s.path("k_iii"));
     if (const json* v = s.get("mu")) e.mu = read_positive(*v, s.path("mu"));
     if (const json* v = s.get("next_term")) e.next_term = read_finite(*v, s.path("next_term"));
+  }
+  if (e.kind == AnalyticFieldKind::crack_antiplane_interior) {
+    const json* c = s.get("centre");
+    if (!c) throw InputError(s.path("centre"), "required for kind \"crack_antiplane_interior\": the crack's midpoint [x, y]");
+    if (const json* v = s.get("direction")) e.direction = read_finite(*v, s.path("direction"));
+    if (const json* v = s.get("half_length")) e.half_length = read_positive(*v, s.path("half_length"));
+    if (const json* v = s.get("tau")) e.tau = read_finite(*v, s.path("tau"));
+    if (const json* v = s.get("mu")) e.mu = read_positive(*v, s.path("mu"));
   }
   if (const json* v = s.get("degree")) e.degree = read_int(*v, s.path("degree"), 0, 10);
   if (const json* v = s.get("a")) e.a = read_positive(*v, s.path("a"));
@@ -160,6 +170,13 @@ json field_json(const AnalyticFieldParams& field) {
       exact["k_iii"] = field.k_iii;
       exact["mu"] = field.mu;
       exact["next_term"] = field.next_term;
+      break;
+    case AnalyticFieldKind::crack_antiplane_interior:
+      exact["centre"] = point_json(field.centre);
+      exact["direction"] = field.direction;
+      exact["half_length"] = field.half_length;
+      exact["tau"] = field.tau;
+      exact["mu"] = field.mu;
       break;
     case AnalyticFieldKind::sin_sinh: break;
   }

@@ -1,6 +1,7 @@
 #include "post/analytic_field.hpp"
 
 #include <cmath>
+#include <complex>
 #include <numbers>
 #include <string>
 
@@ -99,6 +100,38 @@ FieldValue crack_antiplane(const AnalyticFieldParams& p, const Vec2& x) {
   return f;
 }
 
+// u = (τ/μ) Im f(ζ), f(ζ) = √(ζ − a)·√(ζ + a) with principal roots: their cuts ζ < a and ζ < −a
+// cancel left of −a, so f is analytic off the crack [−a, a] and ~ ζ at infinity. With f' = ζ/f and
+// f'' = −a²/f³: ∂u/∂ξ = Im f', ∂u/∂η = Re f', u_ξξ = −u_ηη = Im f'', u_ξη = Re f''. On the faces
+// f is imaginary, so Re f' = ∂u/∂η = 0 there (traction-free). At the tips (f = 0) the derivatives
+// are returned as 0, as for the tip field. In the right-handed tip frames of geometry/crack.hpp
+// (e₂ = e₁ turned by +90°) K_III = +τ√(πa) at the tip ahead along `direction` and −τ√(πa) at the
+// other: turning the frame by π changes the sign of the antiplane field.
+FieldValue crack_antiplane_interior(const AnalyticFieldParams& p, const Vec2& x) {
+  using C = std::complex<double>;
+  const C rotation = std::polar(1.0, -p.direction);
+  const C zeta = rotation * C(x.x() - p.centre.x(), x.y() - p.centre.y());
+  const double a = p.half_length, scale = p.tau / p.mu;
+  const C f = std::sqrt(zeta - a) * std::sqrt(zeta + a);
+  FieldValue out;
+  out.value = scale * f.imag();
+  // Within rounding of a tip (ζ = ±a is not representable after the rotation, so f is ~1e-8·a
+  // there rather than 0) the derivatives are set to 0, as at the tip itself.
+  if (std::min(std::abs(zeta - a), std::abs(zeta + a)) <= 1e-12 * a) return out;
+  const C d1 = zeta / f, d2 = -a * a / (f * f * f);
+  // Local gradient (Im f', Re f') and Hessian, turned back to global axes by R(direction).
+  const double c = std::cos(p.direction), s = std::sin(p.direction);
+  const Vec2 g_local(scale * d1.imag(), scale * d1.real());
+  out.gradient = Vec2(c * g_local.x() - s * g_local.y(), s * g_local.x() + c * g_local.y());
+  Eigen::Matrix2d h_local;
+  h_local << scale * d2.imag(), scale * d2.real(), scale * d2.real(), -scale * d2.imag();
+  Eigen::Matrix2d r;
+  r << c, -s, s, c;
+  const Eigen::Matrix2d h = r * h_local * r.transpose();
+  out.hessian = Eigen::Vector3d(h(0, 0), h(0, 1), h(1, 1));
+  return out;
+}
+
 // Fries & Matthies 2004, §5.7: the plane waves Melenk & Babuška's PUM puts in the basis.
 FieldValue plane_wave(const AnalyticFieldParams& p, const Vec2& x) {
   const Vec2 d(std::cos(p.angle), std::sin(p.angle));
@@ -184,6 +217,17 @@ void validate(const AnalyticFieldParams& params) {
       if (!(params.mu > 0.0) || !std::isfinite(params.mu))
         throw InputError("exact.mu", "expected a positive finite shear modulus, got " + std::to_string(params.mu));
       break;
+    case AnalyticFieldKind::crack_antiplane_interior:
+      require_finite(params.centre.x(), "exact.centre");
+      require_finite(params.centre.y(), "exact.centre");
+      require_finite(params.direction, "exact.direction");
+      require_finite(params.tau, "exact.tau");
+      if (!(params.half_length > 0.0) || !std::isfinite(params.half_length))
+        throw InputError("exact.half_length", "expected a positive finite half-length, got " +
+                                                  std::to_string(params.half_length));
+      if (!(params.mu > 0.0) || !std::isfinite(params.mu))
+        throw InputError("exact.mu", "expected a positive finite shear modulus, got " + std::to_string(params.mu));
+      break;
     case AnalyticFieldKind::point_source:
       if (!(params.k > 0.0) || !std::isfinite(params.k))
         throw InputError("exact.k", "expected a positive finite wave number, got " + std::to_string(params.k));
@@ -233,6 +277,7 @@ FieldValue evaluate(const AnalyticFieldParams& params, const Vec2& x) {
     case AnalyticFieldKind::plane_wave: f = plane_wave(params, x); break;
     case AnalyticFieldKind::point_source: f = point_source(params, x); break;
     case AnalyticFieldKind::crack_antiplane: f = crack_antiplane(params, x); break;
+    case AnalyticFieldKind::crack_antiplane_interior: f = crack_antiplane_interior(params, x); break;
     case AnalyticFieldKind::linear:
       f.value = params.c0 + params.c1 * x.x() + params.c2 * x.y();
       f.gradient = Vec2(params.c1, params.c2);

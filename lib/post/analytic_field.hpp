@@ -25,6 +25,12 @@ enum class AnalyticFieldKind {
                     ///< + next_term·r^{3/2}·sin(3θ/2); harmonic, ∂u/∂n = 0 on the crack faces;
                     ///< θ ∈ (−π, π] from the extension direction, cut along the crack (exactly
                     ///< CrackTipBasis's functions, same θ branch: +π on the faces' line)
+  crack_antiplane_interior,  ///< an interior crack of half-length a about `centre` along
+                             ///< `direction` under the remote antiplane shear τ: u = (τ/μ)·Im √(ζ² − a²),
+                             ///< ζ = e^{−i·direction}(z − centre), the branch cut on the crack; harmonic,
+                             ///< traction-free faces, u → (τ/μ)·η far away; K_III = τ√(πa) at the tip
+                             ///< centre + a·(cos, sin)(direction), −τ√(πa) at the other in its own
+                             ///< right-handed tip frame (the π-turned frame flips the sign)
 };
 
 /// Which scalar part of a complex field a plane_wave is.
@@ -57,6 +63,10 @@ struct AnalyticFieldParams {
   double k_iii = 1.0;
   double mu = 1.0;
   double next_term = 0.0;
+  /// crack_antiplane_interior: the half-length a (> 0) and the remote shear stress τ (also
+  /// `centre`, `direction` and `mu` above).
+  double half_length = 0.5;
+  double tau = 1.0;
 };
 
 /// The two parts {re, im} of the plane wave e^{i k d·x} (a complex problem's exact solution).

@@ -453,7 +453,22 @@ std::vector<CrackTipIntensity> crack_tip_intensities(const ProblemSpec& spec, co
   const Box box = domain.bounding_box();
   const double size = std::max(box.width(), box.height());
   const AnalyticFieldParams* exact =
-      !spec.exact.empty() && spec.exact[0].kind == AnalyticFieldKind::crack_antiplane ? &spec.exact[0] : nullptr;
+      !spec.exact.empty() && (spec.exact[0].kind == AnalyticFieldKind::crack_antiplane ||
+                              spec.exact[0].kind == AnalyticFieldKind::crack_antiplane_interior)
+          ? &spec.exact[0]
+          : nullptr;
+  // The exact field's K_III at a tip, if it has one there.
+  const auto reference_at = [&](const Vec2& tip) -> std::optional<double> {
+    if (!exact) return std::nullopt;
+    if (exact->kind == AnalyticFieldKind::crack_antiplane)
+      return (exact->tip - tip).norm() <= 1e-12 * size ? std::optional<double>(exact->k_iii) : std::nullopt;
+    const Vec2 e(std::cos(exact->direction), std::sin(exact->direction));
+    // In each tip's right-handed frame: +τ√(πa) ahead along the direction, −τ√(πa) behind.
+    for (const double side : {-1.0, 1.0})
+      if ((exact->centre + side * exact->half_length * e - tip).norm() <= 1e-12 * size)
+        return side * exact->tau * std::sqrt(std::numbers::pi * exact->half_length);
+    return std::nullopt;
+  };
   InteractionIntegralOptions options;
   options.inner_fraction = o.inner_fraction;
   options.shear_modulus = o.shear_modulus ? *o.shear_modulus : exact ? exact->mu : 1.0;
@@ -484,7 +499,7 @@ std::vector<CrackTipIntensity> crack_tip_intensities(const ProblemSpec& spec, co
       t.end = end;
       const std::vector<QuadratureCell> rule = built.discretisation.domain_rule();
       t.intensity = mode_iii_intensity(*built.discretisation.space, c, tip, options, &rule);
-      if (exact && (exact->tip - tip.point).norm() <= 1e-12 * size) t.reference = exact->k_iii;
+      t.reference = reference_at(tip.point);
       out.push_back(std::move(t));
     }
   }

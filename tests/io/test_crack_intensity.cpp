@@ -81,3 +81,19 @@ TEST_CASE("output.stress_intensity: off, given radii, μ, echo", "[io][crack][st
   // No cracks: nothing computed.
   CHECK(solve_problem(parse_problem(json{{"output", {{"vtu", false}}}})).stress_intensity.empty());
 }
+
+TEST_CASE("K_III at both tips of the interior crack (benchmark 3) within 0.5 %", "[io][crack][stress_intensity]") {
+  const ProblemSolution s = solve_problem(parse_problem(load_json_file(std::string(PUM_SOURCE_DIR) + "/problems/crack_antiplane_interior.json")));
+  REQUIRE(s.stress_intensity.size() == 2);
+  const double k = std::sqrt(std::numbers::pi * 0.5);
+  // The start tip's frame is the end tip's turned by π: K_III changes sign with it.
+  for (const CrackTipIntensity& t : s.stress_intensity) {
+    const double expected = t.end == CrackEnd::start ? -k : k;
+    REQUIRE(t.reference);
+    CHECK(*t.reference == Approx(expected));
+    CHECK(std::abs(t.intensity.k - expected) < 5e-3 * k);
+  }
+  CHECK(s.stress_intensity[0].end == CrackEnd::start);
+  CHECK(s.stress_intensity[0].intensity.tip.point.x() == Approx(-0.5));
+  CHECK(s.stress_intensity[0].intensity.tip.direction.x() == Approx(-1.0));
+}

@@ -128,6 +128,7 @@ const std::map<std::string, Malformed> malformed_files = {
     {"integration_crack_tip_rule_unknown", {"integration.crack_tip_rule", "expected \"polar\" or \"graded\", got \"duffy\""}},
     {"integration_crack_min_fraction_range", {"integration.crack_min_fraction", "expected a number in [0, 1e-3]"}},
     {"mesh_hole_touches_outer", {"domain", "hole 0 touches the outer ring at (-0.600000, 0.200000)"}},
+    {"exact_interior_crack_no_centre", {"exact.centre", "required for kind \"crack_antiplane_interior\""}},
     {"syntax_error", {"", "JSON syntax error at line 4, column 9: syntax error while parsing object - unexpected string literal"}},
 };
 

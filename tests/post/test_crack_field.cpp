@@ -91,3 +91,51 @@ TEST_CASE("crack_antiplane: parameters are validated with their JSON path", "[po
   p.tip = Vec2(std::nan(""), 0.0);
   CHECK(path_of(p) == "exact.tip");
 }
+
+TEST_CASE("crack_antiplane_interior: harmonic, traction-free faces, far field, jump, tip field", "[post][crack]") {
+  const double direction = GENERATE(0.0, pi / 6);
+  AnalyticFieldParams p;
+  p.kind = AnalyticFieldKind::crack_antiplane_interior;
+  p.centre = Vec2(0.1, -0.2);
+  p.direction = direction;
+  p.half_length = 0.5;
+  p.tau = 1.5;
+  p.mu = 0.6;
+  const Vec2 e(std::cos(direction), std::sin(direction)), n(-e.y(), e.x());
+  const auto local = [&](double xi, double eta) { return Vec2(p.centre + xi * e + eta * n); };
+  const double h = 1e-4;
+  for (const Vec2& x : {local(0.7, 0.3), local(-0.2, -0.4), local(0.45, 0.05), local(-1.3, 0.8)}) {
+    const FieldValue f = evaluate(p, x);
+    const Vec2 dx(h, 0.0), dy(0.0, h);
+    const Vec2 fd((evaluate(p, x + dx).value - evaluate(p, x - dx).value) / (2 * h),
+                  (evaluate(p, x + dy).value - evaluate(p, x - dy).value) / (2 * h));
+    CHECK((f.gradient - fd).norm() < 1e-6 * (1.0 + f.gradient.norm()));
+    const Vec2 gx = (evaluate(p, x + dx).gradient - evaluate(p, x - dx).gradient) / (2 * h);
+    const Vec2 gy = (evaluate(p, x + dy).gradient - evaluate(p, x - dy).gradient) / (2 * h);
+    CHECK(std::abs(f.hessian(0) - gx.x()) < 1e-5 * (1.0 + f.hessian.norm()));
+    CHECK(std::abs(f.hessian(1) - gx.y()) < 1e-5 * (1.0 + f.hessian.norm()));
+    CHECK(std::abs(f.hessian(2) - gy.y()) < 1e-5 * (1.0 + f.hessian.norm()));
+    CHECK(std::abs(f.hessian(0) + f.hessian(2)) < 1e-10 * (1.0 + f.hessian.norm()));  // Δu = 0
+  }
+  // Faces: ∂u/∂η = 0 on both sides, and the jump 2(τ/μ)√(a² − ξ²).
+  for (const double xi : {-0.4, 0.0, 0.3}) {
+    const FieldValue above = evaluate(p, local(xi, 1e-13)), below = evaluate(p, local(xi, -1e-13));
+    CHECK(std::abs(above.gradient.dot(n)) < 1e-6);
+    CHECK(std::abs(below.gradient.dot(n)) < 1e-6);
+    CHECK(above.value - below.value == Approx(2.0 * p.tau / p.mu * std::sqrt(0.25 - xi * xi)).epsilon(1e-9));
+  }
+  // Far away u → (τ/μ)·η; ahead of the crack (η = 0, |ξ| > a) u = 0.
+  const FieldValue far = evaluate(p, local(30.0, 40.0));
+  CHECK(far.value == Approx(p.tau / p.mu * 40.0).epsilon(1e-3));
+  CHECK(std::abs(evaluate(p, local(0.8, 0.0)).value) < 1e-15);
+  // Near a tip the field is the tip field with K_III = τ√(πa): u ≈ (K/μ)√(2r/π) sin(θ/2).
+  const double k = p.tau * std::sqrt(pi * p.half_length), r = 1e-6, theta = 2.0;
+  const Vec2 tip = local(0.5, 0.0);
+  const double u = evaluate(p, tip + r * (std::cos(theta) * e + std::sin(theta) * n)).value;
+  CHECK(u == Approx(k / p.mu * std::sqrt(2.0 * r / pi) * std::sin(theta / 2)).epsilon(1e-5));
+  // Finite at the tips themselves.
+  CHECK(evaluate(p, tip).gradient.norm() == 0.0);
+  AnalyticFieldParams bad = p;
+  bad.half_length = 0.0;
+  CHECK_THROWS_AS(evaluate(bad, tip), InputError);
+}
