@@ -215,11 +215,11 @@ void condition_stage(const Matrix<Scalar>& k, MatrixClass cls, const PipelineOpt
   if (o.condition == ConditionMode::none || out.multipliers > 0) return;
   Stopwatch watch;
   ConditionOptions options;
-  // A dense SVD (the systems that are not SPD) costs ~30 s at 2000 unknowns, the LU 1-norm
-  // estimate 0.02 s; the dense symmetric eigensolver 2.6 s at 1,800 (issue 15: diagnostics must
-  // not cost more than the solve), Lanczos with CHOLMOD about 0.07 s at 7,000: dense only for small
-  // systems, where it costs ~0.05 s.
-  options.dense_limit = 500;
+  // A dense SVD (the systems that are not SPD) costs ~30 s at 2000 unknowns and 0.6 s at 500
+  // (complex), the LU 1-norm estimate 0.02 s; the dense symmetric eigensolver 2.6 s at 1,800
+  // (issue 15: diagnostics must not cost more than the solve), Lanczos with CHOLMOD about 0.07 s
+  // at 7,000: dense only for small systems, where it costs ~0.05 s.
+  options.dense_limit = cls == MatrixClass::spd ? 500 : 200;
   // A dense κ holds several n × n copies of S: beyond 10⁴ unknowns (0.8 GB a copy, and hours of
   // O(n³)) "dense" falls back to the sparse estimate, with a warning, rather than exhaust memory.
   constexpr Index dense_memory_limit = 10'000;
