@@ -239,19 +239,37 @@ def finite_everywhere(value, path=""):
     return None
 
 
-def limits(memory_mb):
+def is_sanitized(pum):
+    """An AddressSanitizer build reserves terabytes of shadow address space at start-up, which an
+    RLIMIT_AS limit forbids: such a binary gets ASan's own limit on resident memory instead."""
+    with open(pum, "rb") as f:
+        return b"__asan_init" in f.read()
+
+
+SANITIZED = {}
+
+
+def limits(memory_mb, sanitized):
     def apply():
         os.setsid()
-        if memory_mb:
+        if memory_mb and not sanitized:
             resource.setrlimit(resource.RLIMIT_AS, (memory_mb << 20, memory_mb << 20))
         resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
     return apply
 
 
 def run_pum(pum, args, timeout, memory_mb):
+    if pum not in SANITIZED:
+        SANITIZED[pum] = is_sanitized(pum)
+    sanitized = SANITIZED[pum]
     env = dict(os.environ, PUM_THREADS="1")
+    if sanitized and memory_mb:
+        # An allocation past the limit fails (std::bad_alloc), as under RLIMIT_AS; the resident
+        # limit catches growth by many small allocations. ASan's overhead counts against both.
+        options = f"allocator_may_return_null=1:max_allocation_size_mb={memory_mb}:hard_rss_limit_mb={2 * memory_mb}"
+        env["ASAN_OPTIONS"] = options + (":" + env["ASAN_OPTIONS"] if env.get("ASAN_OPTIONS") else "")
     p = subprocess.Popen([pum] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env,
-                         preexec_fn=limits(memory_mb))
+                         preexec_fn=limits(memory_mb, sanitized))
     try:
         out, err = p.communicate(timeout=timeout)
         return p.returncode, out.decode(errors="replace"), err.decode(errors="replace"), False

@@ -93,8 +93,11 @@ IntegrationOptions default_integration(const PuSpec& pu, const std::array<Index,
     constexpr int max_degree = 30;
     const auto wave_points = [&](Index cx, Index cy) {
       const double h = std::max(box.width() / double(cx), box.height() / double(cy));
-      return static_cast<int>(std::ceil(integration_points_per_wavelength * enrichment.wave_number * h /
-                                        (2.0 * std::numbers::pi)));
+      const double points =
+          std::ceil(integration_points_per_wavelength * enrichment.wave_number * h / (2.0 * std::numbers::pi));
+      // Capped before the conversion (k = 1e308 would overflow an int): the cell count it implies
+      // is refused by the limits on integration.cells anyway.
+      return static_cast<int>(std::min(points, 1e6));
     };
     const int room = std::max(1, (max_degree - options.degree) / 2);  // wave points that fit
     const int n = wave_points(options.cells_x, options.cells_y);

@@ -57,7 +57,8 @@ TEST_CASE("K_III converges with topological enrichment and for a crack rotated b
   CHECK(fine < 5e-3);
   CHECK(fine < coarse * 1.6);
   // The same crack rotated by 30° about its tip: the tip frame turns with it.
-  const CrackTipIntensity& rotated = only_tip(solve_problem(parse_problem(edge_crack(40, std::numbers::pi / 6, 0.3))));
+  const ProblemSolution turned = solve_problem(parse_problem(edge_crack(40, std::numbers::pi / 6, 0.3)));
+  const CrackTipIntensity& rotated = only_tip(turned);
   CHECK(std::abs(rotated.intensity.k - 1.0) < 5e-3);
   CHECK(rotated.intensity.tip.direction.x() == Approx(std::cos(std::numbers::pi / 6)));
 }
