@@ -8,6 +8,7 @@
 #include "core/types.hpp"
 #include "geometry/domain.hpp"
 #include "quadrature/gauss_legendre.hpp"
+#include "quadrature/quadrature_point.hpp"
 
 namespace pum::test {
 
@@ -44,6 +45,15 @@ inline double triangle_moment(const Vec2& v0, const Vec2& v1, const Vec2& v2, in
   const double orient = (v1 - v0).x() * (v2 - v0).y() - (v1 - v0).y() * (v2 - v0).x();
   const double m = polygon_moment({{v0, v1}, {v1, v2}, {v2, v0}}, a, b);
   return orient >= 0 ? m : -m;
+}
+
+// Background cells nx × ny with a rule exact to `degree` (the other options at their defaults).
+inline IntegrationOptions grid_options(Index nx, Index ny, int degree) {
+  IntegrationOptions o;
+  o.cells_x = nx;
+  o.cells_y = ny;
+  o.degree = degree;
+  return o;
 }
 
 }  // namespace pum::test

@@ -12,13 +12,6 @@ using namespace pum;
 
 namespace {
 
-IntegrationOptions options(Index nx, Index ny, int degree) {
-  IntegrationOptions o;
-  o.cells_x = nx;
-  o.cells_y = ny;
-  o.degree = degree;
-  return o;
-}
 
 double integrate(const std::vector<QuadratureCell>& cells, int a, int b, const Vec2& shift) {
   double s = 0.0;
@@ -82,7 +75,7 @@ Domain square_with_diamond_hole() {
 TEST_CASE("background cells on a rectangle: whole cells, tensor Gauss", "[quadrature][cells]") {
   const Domain d = Domain::rectangle(Box{{0.0, -1.0}, {2.0, 1.5}});
   for (int degree : {1, 2, 5, 9}) {
-    const auto cells = background_cell_quadrature(d, options(7, 5, degree));
+    const auto cells = background_cell_quadrature(d, test::grid_options(7, 5, degree));
     REQUIRE(cells.size() == 35);
     const Index n = gauss_points_for_degree(degree);
     CHECK(total_points(cells) == 35 * n * n);
@@ -100,7 +93,7 @@ TEST_CASE("background cells: square with a rotated square hole", "[quadrature][c
   for (Index n : {1, 3, 8, 40}) {
     for (int degree : {1, 2, 4, 7, 10}) {
       INFO(n << " x " << n << " cells, degree " << degree);
-      const auto cells = background_cell_quadrature(d, options(n, n, degree));
+      const auto cells = background_cell_quadrature(d, test::grid_options(n, n, degree));
       CHECK(std::abs(total_weight(cells) - area) < 1e-12 * area);
       CHECK(worst_monomial_error(d, cells, degree) < 1e-12);
       check_points_inside(d, cells);
@@ -118,7 +111,7 @@ TEST_CASE("background cells: a hole wholly inside one cell", "[quadrature][cells
   REQUIRE(d.area() == Approx(area).epsilon(1e-14));
   for (int degree : {1, 3, 6, 10, 13}) {
     INFO("degree " << degree);
-    const auto cells = background_cell_quadrature(d, options(2, 2, degree));
+    const auto cells = background_cell_quadrature(d, test::grid_options(2, 2, degree));
     REQUIRE(cells.size() == 4);
     CHECK(std::abs(total_weight(cells) - area) < 1e-12 * area);
     CHECK(worst_monomial_error(d, cells, degree) < 1e-12);
@@ -136,7 +129,7 @@ TEST_CASE("background cells: L-shape, re-entrant corner inside a cell and on gri
   for (Index nx : {2, 3, 7}) {
     for (int degree : {2, 5, 8}) {
       INFO(nx << " cells, degree " << degree);
-      const auto cells = background_cell_quadrature(d, options(nx, nx + 2, degree));
+      const auto cells = background_cell_quadrature(d, test::grid_options(nx, nx + 2, degree));
       CHECK(std::abs(total_weight(cells) - 3.0) < 1e-12 * 3.0);
       CHECK(worst_monomial_error(d, cells, degree) < 1e-12);
       check_points_inside(d, cells);
@@ -153,7 +146,7 @@ TEST_CASE("background cells: invariance under scaling by 1e-6 and 1e6", "[quadra
     for (auto& p : outer) p *= scale;
     for (auto& p : hole) p *= scale;
     const Domain d = Domain::polygon(outer, {hole});
-    const auto cells = background_cell_quadrature(d, options(5, 5, 6));
+    const auto cells = background_cell_quadrature(d, test::grid_options(5, 5, 6));
     INFO("scale " << scale);
     CHECK(std::abs(total_weight(cells) - d.area()) < 1e-12 * d.area());
     CHECK(worst_monomial_error(d, cells, 6) < 1e-12);
@@ -185,14 +178,14 @@ TEST_CASE("integration options are validated", "[quadrature][cells]") {
     }
     return "<no InputError>";
   };
-  CHECK(message(options(4, 4, 0)) == "integration.degree: expected an integer 1..30, got 0");
-  CHECK(message(options(4, 4, 31)) == "integration.degree: expected an integer 1..30, got 31");
-  CHECK(message(options(0, 4, 2)) == "integration.cells_x: expected an integer >= 1, got 0");
-  CHECK(message(options(4, -1, 2)) == "integration.cells_y: expected an integer >= 1, got -1");
-  IntegrationOptions o = options(4, 4, 2);
+  CHECK(message(test::grid_options(4, 4, 0)) == "integration.degree: expected an integer 1..30, got 0");
+  CHECK(message(test::grid_options(4, 4, 31)) == "integration.degree: expected an integer 1..30, got 31");
+  CHECK(message(test::grid_options(0, 4, 2)) == "integration.cells_x: expected an integer >= 1, got 0");
+  CHECK(message(test::grid_options(4, -1, 2)) == "integration.cells_y: expected an integer >= 1, got -1");
+  IntegrationOptions o = test::grid_options(4, 4, 2);
   o.boundary_subdivisions = 0;
   CHECK(message(o) == "integration.boundary_subdivisions: expected an integer >= 1, got 0");
-  o = options(4, 4, 2);
+  o = test::grid_options(4, 4, 2);
   o.boundary_degree = 40;
   CHECK(message(o) == "integration.boundary_degree: expected an integer 0..30, got 40");
 }
@@ -212,7 +205,7 @@ TEST_CASE("background cells: area exact on every grid up to 40 x 41", "[quadratu
     Index negative = 0;
     for (Index n = 1; n <= 40; ++n) {
       for (Index m : {n, n + 1}) {
-        const auto cells = background_cell_quadrature(d, options(n, m, 1));
+        const auto cells = background_cell_quadrature(d, test::grid_options(n, m, 1));
         worst = std::max(worst, std::abs(total_weight(cells) - d.area()) / d.area());
         for (const auto& c : cells)
           for (const auto& q : c.points) negative += q.weight < 0.0;

@@ -17,13 +17,6 @@ namespace {
 
 using Polyline = std::vector<Vec2>;
 
-IntegrationOptions grid(Index nx, Index ny, int degree) {
-  IntegrationOptions o;
-  o.cells_x = nx;
-  o.cells_y = ny;
-  o.degree = degree;
-  return o;
-}
 
 std::vector<QuadratureCell> cut(const std::vector<QuadratureCell>& cells, const Domain& domain,
                                 const std::vector<Polyline>& cracks, int degree, CrackQuadratureReport* report = nullptr,
@@ -142,7 +135,7 @@ TEST_CASE("crack_tips: ends strictly inside the domain", "[crack_quadrature]") {
 }
 
 TEST_CASE("cut cells: straight, rotated and kinked edge-to-edge cracks, per side exact", "[crack_quadrature]") {
-  const auto cells = background_cell_quadrature(Domain::rectangle(unit), grid(5, 4, 6));
+  const auto cells = background_cell_quadrature(Domain::rectangle(unit), test::grid_options(5, 4, 6));
   SECTION("straight") { check_edge_to_edge(cells, {Vec2(0.0, 0.37), Vec2(1.0, 0.52)}, 6); }
   SECTION("rotated 30 degrees through the centre") {
     const double t = std::tan(std::numbers::pi / 6);
@@ -152,7 +145,7 @@ TEST_CASE("cut cells: straight, rotated and kinked edge-to-edge cracks, per side
     check_edge_to_edge(cells, {Vec2(0.0, 0.3), Vec2(0.45, 0.61), Vec2(1.0, 0.4)}, 6);
   }
   SECTION("through grid nodes, along cell diagonals") {
-    const auto square = background_cell_quadrature(Domain::rectangle(unit), grid(4, 4, 6));
+    const auto square = background_cell_quadrature(Domain::rectangle(unit), test::grid_options(4, 4, 6));
     check_edge_to_edge(square, {Vec2(0.0, 0.25), Vec2(0.75, 1.0)}, 6);
   }
   SECTION("along a grid line: nothing to cut on one side") {
@@ -188,13 +181,13 @@ TEST_CASE("cut cells: FE triangles and quadrilaterals, clipped background cells"
   SECTION("background cells clipped by a hole and cut by the crack") {
     const Domain d = Domain::polygon({Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)},
                                      {{Vec2(0.3, 0.62), Vec2(0.5, 0.62), Vec2(0.5, 0.85), Vec2(0.3, 0.85)}});
-    const auto cells = background_cell_quadrature(d, grid(5, 4, 4));
+    const auto cells = background_cell_quadrature(d, test::grid_options(5, 4, 4));
     check_edge_to_edge(cells, {Vec2(0.0, 0.55), Vec2(1.0, 0.6)}, 4, d);
   }
   SECTION("background cells clipped by a slanted edge of a polygon") {
     // Pentagon with the edge (1, 0.7)–(0.6, 1); the crack y = 0.83 ends on it at x = 62/75.
     const Domain d = Domain::polygon({Vec2(0, 0), Vec2(1, 0), Vec2(1, 0.7), Vec2(0.6, 1), Vec2(0, 1)});
-    const auto cells = background_cell_quadrature(d, grid(5, 5, 4));
+    const auto cells = background_cell_quadrature(d, test::grid_options(5, 5, 4));
     check_edge_to_edge(cells, {Vec2(0.0, 0.83), Vec2(62.0 / 75.0, 0.83)}, 4, d);
   }
 }
@@ -211,7 +204,7 @@ TEST_CASE("cut cells: interior, edge and several cracks; tips on a node and on a
     check_points(pieces, d, cracks);
     CHECK(worst_monomial_error(pieces, [](const Vec2&) { return true; }, d, Vec2(0.5, 0.5), 5) < 1e-12);
   };
-  const auto cells = background_cell_quadrature(d, grid(4, 5, 5));  // lines x = k/4, y = k/5
+  const auto cells = background_cell_quadrature(d, test::grid_options(4, 5, 5));  // lines x = k/4, y = k/5
   SECTION("interior crack with two tips inside cells") { check_whole(cells, {{Vec2(0.13, 0.33), Vec2(0.71, 0.52)}}, 2); }
   SECTION("edge crack") { check_whole(cells, {{Vec2(0.0, 0.47), Vec2(0.61, 0.47)}}, 1); }
   SECTION("kinked interior crack and a second crack") {
@@ -229,7 +222,7 @@ TEST_CASE("cut cells: interior, edge and several cracks; tips on a node and on a
 
 TEST_CASE("cut cells: tiny cut fractions", "[crack_quadrature]") {
   const Domain d = Domain::rectangle(unit);
-  const auto cells = background_cell_quadrature(d, grid(4, 4, 4));
+  const auto cells = background_cell_quadrature(d, test::grid_options(4, 4, 4));
   SECTION("a crack 1e-8 of a cell width from a cell edge is kept, exactly") {
     const double y = 0.5 + 1e-8 * 0.25;
     check_edge_to_edge(cells, {Vec2(0.0, y), Vec2(1.0, y)}, 4);
@@ -322,7 +315,7 @@ struct TipResult {
 TipResult tip_errors(const Vec2& tip, const CrackQuadratureOptions& o, Index n = 1) {
   const Domain d = Domain::rectangle(Box{Vec2(-1, -1), Vec2(1, 1)});
   const std::vector<Polyline> cracks{{Vec2(-1, tip.y()), tip}};
-  const auto cells = cut_cells_by_cracks(background_cell_quadrature(d, grid(n, n, o.degree)), d, cracks, {tip}, o);
+  const auto cells = cut_cells_by_cracks(background_cell_quadrature(d, test::grid_options(n, n, o.degree)), d, cracks, {tip}, o);
   double g = 0.0, p = 0.0;
   for (const auto& c : cells)
     for (const auto& q : c.points) {
