@@ -219,11 +219,16 @@ void cut_rules_by_cracks(const ProblemSpec& spec, const IntegrationOptions& inte
   options.degree = std::min(integration.degree + 2, 30);
   d.error_cells = cut_cells_by_cracks(std::move(d.error_cells), d.domain, cracks, tips, options);
   const CrackQuadratureReport& r = built.crack_quadrature;
-  if (r.dropped_pieces + r.dropped_triangles > 0)
-    built.warnings.push_back("integration: " + std::to_string(r.dropped_pieces) + " crack-cut pieces and " +
-                             std::to_string(r.dropped_triangles) + " sub-triangles below " +
-                             scientific(options.min_piece_fraction) + " of their cell's area were dropped (area " +
-                             scientific(r.dropped_area) + "): a crack passes within rounding of a cell edge or node");
+  if (r.dropped_pieces + r.dropped_triangles > 0) {
+    // Name only what was dropped: typically one sliver where a crack meets a cell edge or node.
+    const auto count = [](Index n, const char* what) { return std::to_string(n) + " " + what + (n == 1 ? "" : "s"); };
+    std::string what;
+    if (r.dropped_pieces > 0) what = count(r.dropped_pieces, "crack-cut piece");
+    if (r.dropped_triangles > 0) what += (what.empty() ? "" : " and ") + count(r.dropped_triangles, "sub-triangle");
+    built.warnings.push_back("integration: the crack cut dropped " + what + " smaller than " +
+                             scientific(options.min_piece_fraction) + " of its cell (area " + scientific(r.dropped_area) +
+                             " in all): a crack passes within rounding of a cell edge or node; integration.crack_min_fraction sets the threshold");
+  }
 }
 
 /// The integration rules: the PU's own elements where it has a mesh, SCNI on its Voronoi cells
