@@ -9,6 +9,7 @@
 
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
+#include "geometry/polygon.hpp"
 #include "quadrature/gauss_legendre.hpp"
 
 namespace pum {
@@ -135,13 +136,6 @@ TipIntensity intensity_from(const std::function<void(const std::vector<RingPoint
   return out;
 }
 
-double distance_to_segment(const Vec2& x, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((x - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (x - (a + t * d)).norm();
-}
-
 }  // namespace
 
 Vec2 mode_iii_auxiliary_gradient(const Vec2& x, const CrackTipFrame& tip) {
@@ -186,9 +180,10 @@ TipIntensity mode_iii_intensity(const ApproximationSpace& space, const Eigen::Ve
 double ring_clearance(const CrackTipFrame& tip, const Domain& domain, double straight_length,
                       const std::vector<std::vector<Vec2>>& others) {
   double d = straight_length;
-  for (const BoundarySegment& seg : domain.segments()) d = std::min(d, distance_to_segment(tip.point, seg.a, seg.b));
+  for (const BoundarySegment& seg : domain.segments()) d = std::min(d, project_to_segment(tip.point, seg.a, seg.b).distance);
   for (const std::vector<Vec2>& line : others)
-    for (std::size_t k = 0; k + 1 < line.size(); ++k) d = std::min(d, distance_to_segment(tip.point, line[k], line[k + 1]));
+    for (std::size_t k = 0; k + 1 < line.size(); ++k)
+      d = std::min(d, project_to_segment(tip.point, line[k], line[k + 1]).distance);
   if (!(d > 0.0) || !std::isfinite(d))
     throw InputError("cracks", "a crack tip lies on the boundary or on another crack: no ring for its stress intensity");
   return d;

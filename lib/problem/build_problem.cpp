@@ -201,16 +201,20 @@ std::string scientific(double v) {
 
 /// Cracks: the cells they cut are replaced by the pieces on each side, tip cells get the
 /// almost-polar rule (quadrature/crack_quadrature.hpp), in the domain rule and in the error rule.
-void cut_rules_by_cracks(const ProblemSpec& spec, const IntegrationOptions& integration, BuiltProblem& built) {
-  if (spec.cracks.empty()) return;
+void cut_rules_by_cracks(const IntegrationOptions& integration, BuiltProblem& built) {
+  if (built.cracks.empty()) return;
   Discretisation& d = built.discretisation;
   if (!d.smoothing_cells.empty())
     throw InputError("integration.scheme",
                      "cracks need integration cells they can cut: \"background_cells\" (stabilized_nodal "
                      "integrates on the nodes' Voronoi cells, which a crack does not split)");
+  // The tips are those the enrichment was built for (place_cracks), not found a second time.
   std::vector<std::vector<Vec2>> cracks;
-  for (const CrackSpec& c : spec.cracks) cracks.push_back(c.points);
-  const std::vector<Vec2> tips = crack_tips(d.domain, cracks);
+  std::vector<Vec2> tips;
+  for (const Crack& c : built.cracks) {
+    cracks.push_back(c.points());
+    for (const CrackEnd end : c.tip_ends()) tips.push_back(c.frame(end).point);
+  }
   CrackQuadratureOptions options;
   options.degree = integration.degree;
   options.tip_rule = integration.crack_tip_rule;
@@ -292,7 +296,7 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
   built.cracks = make_cracks(spec, d.domain);
   d.space = make_space(spec, pu, built.cracks, built);
   make_rules(integration, *pu, d);
-  cut_rules_by_cracks(spec, integration, built);
+  cut_rules_by_cracks(integration, built);
   if (const double k = enrichment_needs(spec.enrichment).integration.wave_number; k > 0.0) {
     // Where the degree cap (or a degree given in the file) leaves the waves under-resolved, the
     // quadrature error of the wave products can dominate: say so with the number.
@@ -478,6 +482,7 @@ std::vector<CrackTipIntensity> crack_tip_intensities(const ProblemSpec& spec, co
   options.inner_fraction = o.inner_fraction;
   options.shear_modulus = o.shear_modulus ? *o.shear_modulus : exact ? exact->mu : 1.0;
   const Eigen::VectorXd c = result.coefficients.col(0);
+  const std::vector<QuadratureCell> rule = built.discretisation.domain_rule();
   std::vector<CrackTipIntensity> out;
   for (std::size_t k = 0; k < built.cracks.size(); ++k) {
     const Crack& crack = built.cracks[k];
@@ -502,7 +507,6 @@ std::vector<CrackTipIntensity> crack_tip_intensities(const ProblemSpec& spec, co
       CrackTipIntensity t;
       t.crack = static_cast<Index>(k);
       t.end = end;
-      const std::vector<QuadratureCell> rule = built.discretisation.domain_rule();
       t.intensity = mode_iii_intensity(*built.discretisation.space, c, tip, options, &rule);
       t.reference = reference_at(tip.point);
       out.push_back(std::move(t));
