@@ -80,6 +80,10 @@ if(TARGET pum)
            COMMAND ${PUM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz.py $<TARGET_FILE:pum> --cases ${PUM_FUZZ_CASES}
                    --seed 1 --jobs 2 --timeout 20)
   set_tests_properties(fuzz.quick PROPERTIES LABELS quick TIMEOUT 600)
+  # The extremes matrix (tests/extremes.py, docs/extremes.md): every cell a correct result or a
+  # typed error. About a minute on two cores, so in the Release run only.
+  add_test(NAME extremes.matrix COMMAND ${PUM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/extremes.py $<TARGET_FILE:pum>)
+  set_tests_properties(extremes.matrix PROPERTIES LABELS slow TIMEOUT 900)
   # Thread counts: --threads and PUM_THREADS must be integers >= 1 (exit 2, nothing written).
   foreach(case "zero;--threads;0;" "negative;--threads;-1;" "text;--threads;x;" "env_zero;PUM_THREADS;;PUM_THREADS=0"
                "env_text;PUM_THREADS;;PUM_THREADS=two")

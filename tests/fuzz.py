@@ -283,6 +283,52 @@ def partial_files(root):
     return [os.path.join(d, f) for d, _, fs in os.walk(root) for f in fs if f.endswith(".partial")]
 
 
+def contract_breach(pum, rc, stderr, out, work, timed_out, timeout, memory_mb):
+    """How a finished run of `pum run ... --out out` broke the contract (exit 0 with finite numbers
+    and a re-readable echo, exit 2 naming a path without writing out, exit 3 with context), or
+    None; and its result.json when it exited 0. A timeout is not a breach."""
+    breach, result = None, None
+    if timed_out:
+        pass
+    elif rc is None or rc < 0:
+        breach = f"signal {-rc if rc else '?'}"
+    elif rc not in (0, 2, 3):
+        breach = f"exit {rc}"
+    elif rc == 0:
+        result_path = os.path.join(out, "result.json")
+        try:
+            result = json.load(open(result_path))
+        except (OSError, ValueError) as e:
+            result = None
+            breach = f"exit 0 without a readable result.json ({e})"
+        if result is not None:
+            bad = finite_everywhere(result)
+            has_exact = result.get("problem", {}).get("exact") is not None
+            if bad:
+                breach = f"exit 0 with {bad[0]} = {bad[1]}"
+            elif has_exact and (result.get("errors") is None or result.get("absolute_errors") is None):
+                breach = "exit 0 with null errors although the problem has an exact solution"
+            elif result.get("solution_l2") is None:
+                breach = "exit 0 with solution_l2 null"
+            else:
+                echo = os.path.join(work, "echo.json")
+                json.dump(result["problem"], open(echo, "w"))
+                erc, _, eerr, _ = run_pum(pum, ["run", echo, "--print-problem"], timeout, memory_mb)
+                if erc != 0:
+                    breach = f"the echo result.json:problem is rejected (exit {erc}): {eerr.strip()[:300]}"
+    elif rc == 2:
+        if not re.match(r"pum: error: [^\n:]*[^\s:][^\n]*: ", stderr) and not stderr.startswith("pum: error: "):
+            breach = "exit 2 without 'pum: error: <path>: <message>'"
+        elif re.match(r"pum: error: : ", stderr):
+            breach = "exit 2 with an empty path"
+        elif os.path.exists(out):
+            breach = "exit 2 but the output directory was written"
+    elif rc == 3:
+        if not stderr.startswith("pum: numerical failure: "):
+            breach = "exit 3 without 'pum: numerical failure: <context>'"
+    return breach, result
+
+
 def check_case(pum, seed, k, files, timeout, memory_mb, keep):
     f, kind, data = make_case(seed, k, files)
     work = tempfile.mkdtemp(prefix=f"pum-fuzz-{k}-")
@@ -294,45 +340,7 @@ def check_case(pum, seed, k, files, timeout, memory_mb, keep):
         start = time.time()
         rc, stdout, stderr, timed_out = run_pum(pum, ["run", case, "--out", out], timeout, memory_mb)
         seconds = time.time() - start
-        breach = None
-        if timed_out:
-            pass
-        elif rc is None or rc < 0:
-            breach = f"signal {-rc if rc else '?'}"
-        elif rc not in (0, 2, 3):
-            breach = f"exit {rc}"
-        elif rc == 0:
-            result_path = os.path.join(out, "result.json")
-            try:
-                result = json.load(open(result_path))
-            except (OSError, ValueError) as e:
-                result = None
-                breach = f"exit 0 without a readable result.json ({e})"
-            if result is not None:
-                bad = finite_everywhere(result)
-                has_exact = result.get("problem", {}).get("exact") is not None
-                if bad:
-                    breach = f"exit 0 with {bad[0]} = {bad[1]}"
-                elif has_exact and (result.get("errors") is None or result.get("absolute_errors") is None):
-                    breach = "exit 0 with null errors although the problem has an exact solution"
-                elif result.get("solution_l2") is None:
-                    breach = "exit 0 with solution_l2 null"
-                else:
-                    echo = os.path.join(work, "echo.json")
-                    json.dump(result["problem"], open(echo, "w"))
-                    erc, _, eerr, _ = run_pum(pum, ["run", echo, "--print-problem"], timeout, memory_mb)
-                    if erc != 0:
-                        breach = f"the echo result.json:problem is rejected (exit {erc}): {eerr.strip()[:300]}"
-        elif rc == 2:
-            if not re.match(r"pum: error: [^\n:]*[^\s:][^\n]*: ", stderr) and not stderr.startswith("pum: error: "):
-                breach = "exit 2 without 'pum: error: <path>: <message>'"
-            elif re.match(r"pum: error: : ", stderr):
-                breach = "exit 2 with an empty path"
-            elif os.path.exists(out):
-                breach = "exit 2 but the output directory was written"
-        elif rc == 3:
-            if not stderr.startswith("pum: numerical failure: "):
-                breach = "exit 3 without 'pum: numerical failure: <context>'"
+        breach, _ = contract_breach(pum, rc, stderr, out, work, timed_out, timeout, memory_mb)
         if breach is None and partial_files(work):
             breach = f"left behind {partial_files(work)}"
         if breach and keep:

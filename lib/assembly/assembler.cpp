@@ -151,34 +151,51 @@ Assembler<Scalar>::Assembler(const ApproximationSpace& space, int components, In
 
 namespace {
 
+/// Scatters the accumulated point block (over the DOFs in w.local) into the chunk's dense block.
+template <class Scalar>
+void scatter_points(int C, Index m, const TermFlags& flags, Workspace<Scalar>& w) {
+  // Chunk layout: (chunk DOF k, component c) at k·C + c. Column by column: both blocks are
+  // column-major, so the inner loop runs down a column of each.
+  if (flags.matrix)
+    for (int d = 0; d < C; ++d)
+      for (Index b = 0; b < m; ++b) {
+        const Index col = w.local[static_cast<std::size_t>(b)] * C + d;
+        for (int c = 0; c < C; ++c)
+          for (Index a = 0; a < m; ++a)
+            w.chunk_matrix(w.local[static_cast<std::size_t>(a)] * C + c, col) += w.point_matrix(c * m + a, d * m + b);
+      }
+  if (flags.vector)
+    for (int c = 0; c < C; ++c)
+      for (Index a = 0; a < m; ++a) w.chunk_vector[w.local[static_cast<std::size_t>(a)] * C + c] += w.point_vector[c * m + a];
+}
+
 /// Adds one group's terms (the cell's points, or a smoothed cell's one point) into the chunk's
-/// dense block: every point's local matrix goes straight into the rows and columns of its DOFs
-/// among the chunk's. `shapes` are already evaluated, one per point of `group`.
+/// dense block. `shapes` are already evaluated, one per point of `group`. Consecutive points with
+/// the same DOFs (every point of an FE element; most points of a meshfree cell) are summed in the
+/// point block and scattered once: the scatter's indirect adds, (C·m)² per scatter, cost more than
+/// the terms themselves when m is large (high-degree enrichment: m ~ 10³).
 template <class Scalar>
 void add_group(int C, std::span<const IntegrationPoint> group, std::span<const ShapeEvaluation> shapes,
                std::span<const Integrand<Scalar>* const> terms, const TermFlags& flags, Workspace<Scalar>& w) {
+  Index m = 0;
+  const std::vector<Index>* run_dofs = nullptr;
   for (std::size_t p = 0; p < group.size(); ++p) {
     const ShapeEvaluation& s = shapes[p];
-    const Index m = s.size();
-    if (flags.matrix) w.point_matrix.setZero(C * m, C * m);
-    if (flags.vector) w.point_vector.setZero(C * m);
+    if (run_dofs == nullptr || s.dofs != *run_dofs) {
+      if (run_dofs != nullptr) scatter_points(C, m, flags, w);
+      m = s.size();
+      run_dofs = &s.dofs;
+      if (flags.matrix) w.point_matrix.setZero(C * m, C * m);
+      if (flags.vector) w.point_vector.setZero(C * m);
+      w.local.resize(static_cast<std::size_t>(m));
+      for (Index a = 0; a < m; ++a) w.local[static_cast<std::size_t>(a)] = w.chunk_index(s.dofs[static_cast<std::size_t>(a)], C);
+    }
     for (const Integrand<Scalar>* t : terms) {
       if (t->has_matrix()) t->add_matrix(s, group[p], w.point_matrix);
       if (t->has_vector()) t->add_vector(s, group[p], w.point_vector);
     }
-    w.local.resize(static_cast<std::size_t>(m));
-    for (Index a = 0; a < m; ++a) w.local[static_cast<std::size_t>(a)] = w.chunk_index(s.dofs[static_cast<std::size_t>(a)], C);
-    // Chunk layout: (chunk DOF k, component c) at k·C + c.
-    for (int c = 0; c < C; ++c)
-      for (Index a = 0; a < m; ++a) {
-        const Index row = w.local[static_cast<std::size_t>(a)] * C + c;
-        if (flags.vector) w.chunk_vector[row] += w.point_vector[c * m + a];
-        if (flags.matrix)
-          for (int d = 0; d < C; ++d)
-            for (Index b = 0; b < m; ++b)
-              w.chunk_matrix(row, w.local[static_cast<std::size_t>(b)] * C + d) += w.point_matrix(c * m + a, d * m + b);
-      }
   }
+  if (run_dofs != nullptr) scatter_points(C, m, flags, w);
 }
 
 /// Emits the chunk's block as triplets sorted by column, then row (global unknown c·n + d), and

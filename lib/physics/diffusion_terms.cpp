@@ -1,6 +1,7 @@
 #include "physics/diffusion_terms.hpp"
 
 #include <complex>
+#include <type_traits>
 
 namespace pum {
 
@@ -14,8 +15,15 @@ template <class Scalar>
 void DiffusionIntegrand<Scalar>::add_matrix(const ShapeEvaluation& s, const IntegrationPoint& p,
                                             LocalMatrix<Scalar>& k) const {
   const Index m = s.size();
-  const Eigen::MatrixXd block = p.weight * s.gradients * s.gradients.transpose();
-  for (int c = 0; c < components_; ++c) k.block(c * m, c * m, m, m) += block.template cast<Scalar>();
+  if constexpr (std::is_same_v<Scalar, double>) {
+    // Straight into the block: no m × m temporary per point (m reaches 10³ with high-degree
+    // enrichment, where allocating it cost as much as the product).
+    for (int c = 0; c < components_; ++c)
+      k.block(c * m, c * m, m, m).noalias() += p.weight * s.gradients * s.gradients.transpose();
+  } else {
+    const Eigen::MatrixXd block = p.weight * s.gradients * s.gradients.transpose();
+    for (int c = 0; c < components_; ++c) k.block(c * m, c * m, m, m) += block.template cast<Scalar>();
+  }
 }
 
 template <class Scalar>

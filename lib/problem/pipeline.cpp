@@ -353,7 +353,16 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
   if (!o.exact.empty()) out.errors = norms;
   out.exact = o.exact;
   out.timings.add("post", watch.seconds());
-  out.coefficient_ratio = out.solution_l2 > 0 ? out.coefficients.norm() / out.solution_l2 : 0.0;
+  // RMS coefficient over RMS solution, (‖c‖/√N) / (‖u_h‖_L2/√|Ω|): 1 for the constant on a
+  // plain PU whatever the domain's size and the number of nodes, so that its growth measures
+  // cancellation among the basis functions, not h or the units.
+  double measure = 0.0;
+  for (const QuadratureCell& cell : rule)
+    for (const QuadraturePoint& q : cell.points) measure += q.weight;
+  const double entries = static_cast<double>(std::max<Index>(1, out.coefficients.size()));
+  out.coefficient_ratio = out.solution_l2 > 0 && measure > 0
+                              ? (out.coefficients.norm() / std::sqrt(entries)) / (out.solution_l2 / std::sqrt(measure))
+                              : 0.0;
   return out;
 }
 

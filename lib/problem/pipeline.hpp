@@ -100,8 +100,9 @@ struct PipelineResult {
   Index removed_dofs = 0;
   /// Refinement iterations of the perturbed solve ("perturb" only, else empty).
   std::optional<PerturbedSolveReport> perturbed;
-  /// ‖c‖_2 / ‖u_h‖_L2: large values mean u_h is a small difference of large coefficients, i.e.
-  /// (nearly) dependent functions carry the solution.
+  /// (‖c‖_2/√N) / (‖u_h‖_L2/√|Ω|), N the number of coefficients: 1 for a constant on a plain PU,
+  /// independent of h and of the units. Large values mean u_h is a small difference of large
+  /// coefficients, i.e. (nearly) dependent functions carry the solution.
   double coefficient_ratio = 0.0;
   /// Things a researcher should know about the run that did not stop it, e.g. a Nitsche
   /// system that is not positive definite (β too small) or a failed condition estimate.
