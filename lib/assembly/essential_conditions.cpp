@@ -16,6 +16,15 @@ Index multiplier_count(const std::vector<Index>& pieces_per_segment) {
   return n;
 }
 
+Index multiplier_count(const std::vector<Index>& segments, const std::vector<Index>& pieces_per_segment, int components,
+                       const ConstrainedComponent& constrained) {
+  Index n = 0;
+  for (int c = 0; c < components; ++c)
+    for (std::size_t k = 0; k < segments.size(); ++k)
+      if (!constrained || constrained(c, segments[k])) n += pieces_per_segment[k] + 1;
+  return n;
+}
+
 std::vector<Index> multiplier_pieces(const Domain& domain, const std::vector<Index>& segments, double spacing) {
   std::vector<Index> pieces;
   for (Index s : segments) {
@@ -29,22 +38,27 @@ template <class Scalar>
 void add_lagrange_multipliers(Assembler<Scalar>& assembler, const Domain& domain, const std::vector<Index>& segments,
                               const std::vector<Index>& pieces_per_segment,
                               const std::function<Scalar(int, const BoundaryQuadraturePoint&)>& g,
-                              const std::vector<BoundaryQuadraturePoint>& points) {
+                              const std::vector<BoundaryQuadraturePoint>& points,
+                              const ConstrainedComponent& constrained) {
   const ApproximationSpace& space = assembler.space();
   const int components = assembler.components();
-  const Index per_component = multiplier_count(pieces_per_segment);
-  // First multiplier of each constrained segment: each segment has pieces + 1 hat functions.
-  std::vector<Index> first(domain.segments().size(), -1), pieces(domain.segments().size(), 0);
+  // First multiplier of each (component, constrained segment), component by component: each
+  // segment has pieces + 1 hat functions.
+  const std::size_t segment_count = domain.segments().size();
+  std::vector<Index> first(static_cast<std::size_t>(components) * segment_count, -1), pieces(segment_count, 0);
   Index next = components * space.dof_count();
-  for (std::size_t k = 0; k < segments.size(); ++k) {
-    first[static_cast<std::size_t>(segments[k])] = next;
-    pieces[static_cast<std::size_t>(segments[k])] = pieces_per_segment[k];
-    next += pieces_per_segment[k] + 1;
-  }
+  for (int c = 0; c < components; ++c)
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+      const auto segment = static_cast<std::size_t>(segments[k]);
+      pieces[segment] = pieces_per_segment[k];
+      if (constrained && !constrained(c, segments[k])) continue;
+      first[static_cast<std::size_t>(c) * segment_count + segment] = next;
+      next += pieces_per_segment[k] + 1;
+    }
   ShapeEvaluation s;
   for (const BoundaryQuadraturePoint& q : points) {
     const auto segment = static_cast<std::size_t>(q.segment);
-    if (first[segment] < 0) throw InputError("boundary", "a boundary point lies on a segment without multipliers");
+    if (pieces[segment] == 0) throw InputError("boundary", "a boundary point lies on a segment without multipliers");
     const auto& seg = domain.segments()[segment];
     // Parameter t ∈ [0, 1] along the segment, the piece holding it and its two hat values.
     const double t = project_to_segment(q.x, seg.a, seg.b).t;
@@ -54,10 +68,12 @@ void add_lagrange_multipliers(Assembler<Scalar>& assembler, const Domain& domain
     const double mu[2] = {1.0 - local, local};
     space.evaluate(q.x, Derivatives::values, s);
     for (int c = 0; c < components; ++c) {
+      const Index first_row = first[static_cast<std::size_t>(c) * segment_count + segment];
+      if (first_row < 0) continue;
       const Scalar gq = g(c, q);
       const Index offset = c * space.dof_count();
       for (int m = 0; m < 2; ++m) {
-        const Index row = first[segment] + c * per_component + piece + m;
+        const Index row = first_row + piece + m;
         assembler.add_rhs(row, q.weight * gq * mu[m]);
         for (Index a = 0; a < s.size(); ++a) {
           const double v = q.weight * mu[m] * s.values[a];
@@ -110,7 +126,8 @@ void impose_nodal_values(SystemMatrix<Scalar>& k, SystemVector<Scalar>& f, const
   template void add_lagrange_multipliers<Scalar>(Assembler<Scalar>&, const Domain&, const std::vector<Index>&,     \
                                                  const std::vector<Index>&,                                        \
                                                  const std::function<Scalar(int, const BoundaryQuadraturePoint&)>&, \
-                                                 const std::vector<BoundaryQuadraturePoint>&);                     \
+                                                 const std::vector<BoundaryQuadraturePoint>&,                      \
+                                                 const ConstrainedComponent&);                                     \
   template void impose_nodal_values<Scalar>(SystemMatrix<Scalar>&, SystemVector<Scalar>&, const std::vector<Index>&, \
                                             const SystemVector<Scalar>&);
 PUM_INSTANTIATE(double)

@@ -19,12 +19,19 @@ namespace pum {
 /// Adds, per component c, the blocks B (rows: multipliers after the C·dofs unknowns) and Bᵀ, and
 /// the constraint right-hand side ∫ g_c μ ds, g(c, q) the datum of component c at boundary point q. The assembler must have been created with
 /// extra_rows = C·multiplier_count(...); component c's multipliers follow component c−1's.
+/// `constrained(c, segment)`: whether component c is prescribed on that segment (empty: every
+/// component everywhere); a free component gets no multipliers there (elastic rollers), and the
+/// assembler's extra_rows is then multiplier_count(segments, pieces, C, constrained).
 Index multiplier_count(const std::vector<Index>& pieces_per_segment);
+using ConstrainedComponent = std::function<bool(int component, Index segment)>;
+Index multiplier_count(const std::vector<Index>& segments, const std::vector<Index>& pieces_per_segment, int components,
+                       const ConstrainedComponent& constrained);
 template <class Scalar>
 void add_lagrange_multipliers(Assembler<Scalar>& assembler, const Domain& domain, const std::vector<Index>& segments,
                               const std::vector<Index>& pieces_per_segment,
                               const std::function<Scalar(int, const BoundaryQuadraturePoint&)>& g,
-                              const std::vector<BoundaryQuadraturePoint>& points);
+                              const std::vector<BoundaryQuadraturePoint>& points,
+                              const ConstrainedComponent& constrained = {});
 /// Pieces per segment so that each piece is about `spacing` long (at least one).
 std::vector<Index> multiplier_pieces(const Domain& domain, const std::vector<Index>& segments, double spacing);
 

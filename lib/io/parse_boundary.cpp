@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <complex>
+#include <optional>
 #include <string>
 
 #include "io/parse_helpers.hpp"
@@ -31,6 +32,43 @@ void check_crack_part(const Section& s, const BoundarySpec& b, std::size_t crack
                      "conditions on crack faces are not implemented yet");
 }
 
+constexpr Named<int> fixed_components[] = {{"x", 0}, {"y", 1}, {"both", -1}};
+
+/// "fix": which displacement component a Dirichlet entry of elasticity prescribes (empty: both).
+std::optional<int> read_fixed_component(const Section& s, const BoundarySpec& b, const PdeSpec& pde) {
+  if (pde.kind != PdeKind::elasticity)
+    throw InputError(s.path("fix"), "\"fix\" (one displacement component) needs pde.kind \"elasticity\"; pde.kind is \"" +
+                                        std::string(name_in(pde_kinds, pde.kind)) + "\"");
+  if (b.kind != BoundaryKind::dirichlet)
+    throw InputError(s.path("fix"), "\"fix\" applies to a \"dirichlet\" entry (the prescribed components); this one is \"" +
+                                        std::string(name_in(boundary_kinds, b.kind)) + "\"");
+  const int c = s.kind("fix", fixed_components, -1);
+  return c < 0 ? std::nullopt : std::optional<int>(c);
+}
+
+/// Elasticity: a segment is either displacement (dirichlet, both components or one) or traction
+/// (neumann), never both: a traction on a Dirichlet part would be silently dropped (or the
+/// displacement, by the override order), and on a roller it is the free component's datum.
+void check_no_traction_on_dirichlet(const std::vector<BoundarySpec>& boundary, const Domain& domain) {
+  std::vector<int> dirichlet_entry(domain.segments().size(), -1);
+  for (std::size_t k = 0; k < boundary.size(); ++k)
+    if (boundary[k].kind == BoundaryKind::dirichlet && !is_crack_part(boundary[k].part))
+      for (const Index seg : domain.boundary_part(boundary[k].part, "boundary." + std::to_string(k) + ".part"))
+        dirichlet_entry[static_cast<std::size_t>(seg)] = static_cast<int>(k);
+  for (std::size_t k = 0; k < boundary.size(); ++k) {
+    if (boundary[k].kind != BoundaryKind::neumann || is_crack_part(boundary[k].part)) continue;
+    for (const Index seg : domain.boundary_part(boundary[k].part, "boundary." + std::to_string(k) + ".part")) {
+      const int d = dirichlet_entry[static_cast<std::size_t>(seg)];
+      if (d < 0) continue;
+      throw InputError("boundary." + std::to_string(k) + ".part",
+                       "a traction on a Dirichlet part: \"" + boundary[k].part + "\" shares segment " + std::to_string(seg) +
+                           " with boundary." + std::to_string(d) + " (\"" + boundary[static_cast<std::size_t>(d)].part +
+                           "\", dirichlet); for pde.kind \"elasticity\" name disjoint parts (e.g. \"left\", \"edge:2\") "
+                           "for displacements and tractions");
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain, const PdeSpec& pde, bool has_exact,
@@ -48,7 +86,7 @@ std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain
   for (size_t i = 0; i < value.size(); ++i) {
     const Section s(value[i], "boundary." + std::to_string(i));
     if (value[i].is_null()) throw InputError(s.path(), "expected an object {\"part\": ..., \"kind\": ...}, got null");
-    s.check_keys({{"part", {}}, {"kind", {}}, {"value", {}}});
+    s.check_keys({{"part", {}}, {"kind", {}}, {"value", {}}, {"fix", {}}});
     BoundarySpec b;
     const json* part = s.get("part");
     if (!part) throw InputError(s.path("part"), "required: a boundary part name such as \"all\", \"left\", \"edge:0\"");
@@ -62,10 +100,25 @@ std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain
                                            std::string(name_in(pde_kinds, pde.kind)) + "\"");
     for (const Index k : segments) segment_kinds.emplace_back(k, b.kind);
     const json* data = s.get("value");
-    b.value = parse_data(data ? *data : json(), s.path("value"), data_parts(pde), has_exact);
+    if (s.get("fix")) {
+      b.component = read_fixed_component(s, b, pde);
+      if (b.component && data && data->is_array())
+        throw InputError(s.path("value"), std::string("expected one datum (a number, an expression or \"exact\") for the "
+                                                      "fixed component u_") + (*b.component == 0 ? "x" : "y") +
+                                              " alone, the other is free" + got(*data));
+    }
+    if (b.component) {
+      // The fixed component's datum; the free one's is never used (a constant 0 in the spec).
+      b.value = std::vector<ScalarData>(2, ScalarData{DataKind::constant, 0.0, nullptr});
+      b.value[static_cast<std::size_t>(*b.component)] =
+          parse_data(data ? *data : json(), s.path("value"), 1, has_exact).front();
+    } else {
+      b.value = parse_data(data ? *data : json(), s.path("value"), data_parts(pde), has_exact);
+    }
     if (is_crack_part(b.part)) check_crack_part(s, b, crack_count);
     out.push_back(b);
   }
+  if (pde.kind == PdeKind::elasticity) check_no_traction_on_dirichlet(out, domain);
   // The kind of each segment is that of the last entry naming it.
   std::stable_sort(segment_kinds.begin(), segment_kinds.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -81,7 +134,9 @@ std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain
   // data alone, unless k² is a Neumann eigenvalue, which the solve then reports).
   if (!any_dirichlet && !reaction && pde.kind != PdeKind::helmholtz)
     throw InputError("boundary", std::string("every segment is neumann (later entries override earlier ones): the ") +
-                                     (pde.kind == PdeKind::poisson ? "Poisson problem" : "problem with reaction 0") +
+                                     (pde.kind == PdeKind::poisson      ? "Poisson problem"
+                                      : pde.kind == PdeKind::elasticity ? "elastic problem (rigid-body motions)"
+                                                                        : "problem with reaction 0") +
                                      " then has no unique solution; make at least one part dirichlet");
   return out;
 }
@@ -114,8 +169,16 @@ EssentialOptions parse_essential(const json& value, PuKind pu, int order, const 
 
 json boundary_json(const std::vector<BoundarySpec>& boundary) {
   json out = json::array();
-  for (const BoundarySpec& b : boundary)
+  for (const BoundarySpec& b : boundary) {
+    if (b.component) {
+      out.push_back({{"part", b.part},
+                     {"kind", name_in(boundary_kinds, b.kind)},
+                     {"fix", *b.component == 0 ? "x" : "y"},
+                     {"value", data_json({b.value.at(static_cast<std::size_t>(*b.component))})}});
+      continue;
+    }
     out.push_back({{"part", b.part}, {"kind", name_in(boundary_kinds, b.kind)}, {"value", data_json(b.value)}});
+  }
   return out;
 }
 

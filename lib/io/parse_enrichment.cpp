@@ -174,11 +174,13 @@ std::vector<EnrichmentSpec> crack_tip_entries(int crack, const std::vector<Crack
   return out;
 }
 
-std::vector<EnrichmentSpec> parse_heaviside_enrichment(const Section& s, const ParsedCracks& cracks) {
+std::vector<EnrichmentSpec> parse_heaviside_enrichment(const Section& s, const ParsedCracks& cracks, BranchFunctions) {
   return heaviside_entries(read_crack_index(s, cracks), cracks);
 }
 
-std::vector<EnrichmentSpec> parse_crack_tip_enrichment(const Section& s, const ParsedCracks& cracks) {
+/// `default_functions`: the branch functions of the PDE (scalar, or elastic for elasticity).
+std::vector<EnrichmentSpec> parse_crack_tip_enrichment(const Section& s, const ParsedCracks& cracks,
+                                                       BranchFunctions default_functions) {
   const int crack = read_crack_index(s, cracks);
   const Crack& geometry = *cracks.geometry[static_cast<std::size_t>(crack)];
   const TipChoice choice = s.kind("tip", tip_choices, TipChoice::all);
@@ -195,7 +197,7 @@ std::vector<EnrichmentSpec> parse_crack_tip_enrichment(const Section& s, const P
                                           " lies on the domain's boundary (an edge crack starts there): it is not a tip");
     ends.push_back(end);
   }
-  const BranchFunctions functions = s.kind("functions", branch_functions, BranchFunctions::scalar);
+  const BranchFunctions functions = s.kind("functions", branch_functions, default_functions);
   const int terms = s.get("terms") ? read_kind_integer(*s.get("terms"), s.path("terms")) : 1;
   double radius = 0.0;
   if (const json* v = s.get("radius")) radius = read_positive(*v, s.path("radius"));
@@ -207,7 +209,7 @@ struct EnrichmentKindEntry {
   std::vector<std::string_view> keys;  ///< the keys it reads, besides "kind" and "where"
   std::shared_ptr<const EnrichmentFunctions> (*parse)(const Section&, const Domain&);
   /// The crack kinds instead (no "where").
-  std::vector<EnrichmentSpec> (*parse_crack)(const Section&, const ParsedCracks&) = nullptr;
+  std::vector<EnrichmentSpec> (*parse_crack)(const Section&, const ParsedCracks&, BranchFunctions) = nullptr;
 };
 
 const EnrichmentKindEntry enrichment_kinds[] = {
@@ -249,13 +251,13 @@ std::vector<KeyRule> enrichment_key_rules() {
 }
 
 std::vector<EnrichmentSpec> parse_enrichment_function(const json& value, const std::string& path, const Domain& domain,
-                                                      const ParsedCracks& cracks) {
+                                                      const ParsedCracks& cracks, BranchFunctions tip_functions) {
   if (!value.is_object()) throw InputError(path, "expected an object {\"kind\": ..., \"where\": ...}" + got(value));
   const Section s(value, path);
   const EnrichmentKindEntry& kind = read_enrichment_kind(s.get("kind"), s.path("kind"));
   s.check_keys(enrichment_key_rules(), kind.name);
   try {
-    if (kind.parse_crack) return kind.parse_crack(s, cracks);
+    if (kind.parse_crack) return kind.parse_crack(s, cracks, tip_functions);
     EnrichmentSpec e;
     e.functions.functions = kind.parse(s, domain);
     const json* where = s.get("where");
@@ -267,8 +269,9 @@ std::vector<EnrichmentSpec> parse_enrichment_function(const json& value, const s
 }
 
 /// The entries a crack gets when the file gives none for it (CrackEnrichment::automatic): the jump
-/// and the leading scalar tip term at every tip, topological or within the crack's tip_radius.
-void add_default_crack_enrichment(EnrichmentSectionSpec& e, const ParsedCracks& cracks) {
+/// and the tip functions of the PDE (the leading scalar term, or the four elastic functions) at every
+/// tip, topological or within the crack's tip_radius.
+void add_default_crack_enrichment(EnrichmentSectionSpec& e, const ParsedCracks& cracks, BranchFunctions tip_functions) {
   for (std::size_t k = 0; k < cracks.specs.size(); ++k) {
     if (cracks.specs[k].enrichment != CrackEnrichment::automatic) continue;
     const int crack = static_cast<int>(k);
@@ -279,7 +282,7 @@ void add_default_crack_enrichment(EnrichmentSectionSpec& e, const ParsedCracks& 
     if (explicit_entry) continue;
     for (EnrichmentSpec& f : heaviside_entries(crack, cracks)) e.functions.push_back(std::move(f));
     const std::vector<CrackEnd> ends = cracks.geometry[k]->tip_ends();
-    for (EnrichmentSpec& f : crack_tip_entries(crack, ends, BranchFunctions::scalar, 1, cracks.tip_radius[k], cracks))
+    for (EnrichmentSpec& f : crack_tip_entries(crack, ends, tip_functions, 1, cracks.tip_radius[k], cracks))
       e.functions.push_back(std::move(f));
   }
 }
@@ -317,7 +320,8 @@ DependencyHandling parse_dependencies(const json& value, const std::string& path
 
 }  // namespace
 
-EnrichmentSectionSpec parse_enrichment(const json& value, const Domain& domain, const ParsedCracks& cracks) {
+EnrichmentSectionSpec parse_enrichment(const json& value, const Domain& domain, const ParsedCracks& cracks,
+                                       BranchFunctions tip_functions) {
   const Section s(value, "enrichment");
   s.check_keys({{"form", {}}, {"functions", {}}, {"dependencies", {}}});
   EnrichmentSectionSpec e;
@@ -327,10 +331,11 @@ EnrichmentSectionSpec parse_enrichment(const json& value, const Domain& domain, 
       throw InputError(s.path("functions"), "expected a list of {\"kind\": ..., \"where\": ...}" + got(*v));
     for (size_t k = 0; k < v->size(); ++k)
       for (EnrichmentSpec& f :
-           parse_enrichment_function((*v)[k], s.path("functions") + "." + std::to_string(k), domain, cracks))
+           parse_enrichment_function((*v)[k], s.path("functions") + "." + std::to_string(k), domain, cracks,
+                                     tip_functions))
         e.functions.push_back(std::move(f));
   }
-  add_default_crack_enrichment(e, cracks);
+  add_default_crack_enrichment(e, cracks, tip_functions);
   const json* dependencies = s.get("dependencies");
   e.dependencies = parse_dependencies(dependencies ? *dependencies : json(), s.path("dependencies"));
   return e;

@@ -61,7 +61,10 @@ inline constexpr Named<FeMeshKind> fe_mesh_kinds[] = {
     {"structured", FeMeshKind::structured}, {"generated", FeMeshKind::generated}, {"gmsh", FeMeshKind::gmsh}};
 inline constexpr Named<PdeKind> pde_kinds[] = {{"poisson", PdeKind::poisson},
                                                 {"reaction_diffusion", PdeKind::reaction_diffusion},
-                                                {"helmholtz", PdeKind::helmholtz}};
+                                                {"helmholtz", PdeKind::helmholtz},
+                                                {"elasticity", PdeKind::elasticity}};
+inline constexpr Named<PlaneModel> plane_models[] = {{"plane_strain", PlaneModel::plane_strain},
+                                                     {"plane_stress", PlaneModel::plane_stress}};
 inline constexpr Named<AnalyticFieldKind> field_kinds[] = {
     {"polynomial", AnalyticFieldKind::polynomial},
     {"sin_sinh", AnalyticFieldKind::sin_sinh},

@@ -14,8 +14,22 @@ PdeSpec parse_pde(const json& value) {
   const Section s(value, "pde");
   PdeSpec p;
   p.kind = s.kind("kind", pde_kinds, p.kind);
-  s.check_keys({{"kind", {}}, {"components", {"poisson"}}, {"reaction", {"reaction_diffusion"}}, {"k", {"helmholtz"}}},
+  s.check_keys({{"kind", {}},
+                {"components", {"poisson"}},
+                {"reaction", {"reaction_diffusion"}},
+                {"k", {"helmholtz"}},
+                {"E", {"elasticity"}},
+                {"nu", {"elasticity"}},
+                {"model", {"elasticity"}}},
                name_in(pde_kinds, p.kind));
+  if (p.kind == PdeKind::elasticity) {
+    p.components = 2;
+    ElasticMaterial& m = p.material;
+    if (const json* v = s.get("E")) m.youngs_modulus = read_finite(*v, s.path("E"));
+    if (const json* v = s.get("nu")) m.poisson_ratio = read_finite(*v, s.path("nu"));
+    m.model = s.kind("model", plane_models, m.model);
+    m.validate();  // InputError "pde.E" / "pde.nu"
+  }
   if (p.kind == PdeKind::helmholtz) {
     const json* k = s.get("k");
     if (!k) throw InputError(s.path("k"), "required for kind \"helmholtz\": the wave number k > 0 (1/length)");
@@ -42,6 +56,11 @@ json pde_json(const PdeSpec& spec) {
   if (spec.kind == PdeKind::poisson) pde["components"] = spec.components;
   if (spec.kind == PdeKind::reaction_diffusion) pde["reaction"] = json::array({spec.reaction.real(), spec.reaction.imag()});
   if (spec.kind == PdeKind::helmholtz) pde["k"] = spec.k;
+  if (spec.kind == PdeKind::elasticity) {
+    pde["E"] = spec.material.youngs_modulus;
+    pde["nu"] = spec.material.poisson_ratio;
+    pde["model"] = name_in(plane_models, spec.material.model);
+  }
   return pde;
 }
 
@@ -132,6 +151,7 @@ AnalyticFieldParams parse_field(const json& value, const std::string& path, cons
 }
 
 std::string parts_name(const PdeSpec& pde) {
+  if (pde.kind == PdeKind::elasticity) return "u_x and u_y";
   return is_complex(pde.kind) ? "the real and the imaginary part" : "one per component";
 }
 

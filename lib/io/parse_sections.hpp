@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "enrichment/crack_tip_enrichment.hpp"
 #include "geometry/crack.hpp"
 #include "geometry/domain.hpp"
 #include "problem/problem_spec.hpp"
@@ -38,7 +39,13 @@ ParsedCracks parse_cracks(const json& value, const Domain& domain);
 json cracks_json(const std::vector<CrackSpec>& cracks);
 
 /// The enrichment entries, then the default crack enrichments (CrackEnrichment::automatic).
-EnrichmentSectionSpec parse_enrichment(const json& value, const Domain& domain, const ParsedCracks& cracks);
+/// `tip_functions`: the crack_tip entries' default "functions" (tip_functions_for(pde)).
+EnrichmentSectionSpec parse_enrichment(const json& value, const Domain& domain, const ParsedCracks& cracks,
+                                       BranchFunctions tip_functions = BranchFunctions::scalar);
+/// The branch functions a PDE's cracks get by default: elastic for elasticity, scalar otherwise.
+inline BranchFunctions tip_functions_for(const PdeSpec& pde) {
+  return pde.kind == PdeKind::elasticity ? BranchFunctions::elastic : BranchFunctions::scalar;
+}
 json enrichment_json(const EnrichmentSectionSpec& spec);
 
 PdeSpec parse_pde(const json& value);

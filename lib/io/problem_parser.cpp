@@ -84,8 +84,9 @@ ProblemSpec parse_problem(const json& problem) {
   }
   const ParsedCracks cracks = parse_cracks(member(problem, "cracks"), domain);
   spec.cracks = cracks.specs;
-  spec.enrichment = parse_enrichment(member(problem, "enrichment"), domain, cracks);
+  // The PDE first: it sets the default branch functions of the crack enrichment.
   spec.pde = parse_pde(member(problem, "pde"));
+  spec.enrichment = parse_enrichment(member(problem, "enrichment"), domain, cracks, tip_functions_for(spec.pde));
   spec.exact = parse_exact(top.get("exact"), domain, spec.pde);
   const bool has_exact = !spec.exact.empty();
   spec.source = parse_data(member(problem, "source"), "source", data_parts(spec.pde), has_exact);

@@ -16,8 +16,9 @@ namespace pum {
 namespace {
 
 /// The field-name suffixes of solution.vtu: one per scalar part.
-std::vector<std::string> part_suffixes(const PipelineResult& s) {
+std::vector<std::string> part_suffixes(const PipelineResult& s, PdeKind kind) {
   if (s.parts == 1) return {""};
+  if (kind == PdeKind::elasticity) return {"_x", "_y"};
   if (s.components == 1) return {"_re", "_im"};
   return {"_0", "_1"};
 }
@@ -133,9 +134,10 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir) 
   std::string vtu;
   if (!out_dir.empty() && spec.output.vtu) {
     Stopwatch watch;
-    const std::vector<std::string> suffixes = part_suffixes(s);
+    const std::vector<std::string> suffixes = part_suffixes(s, spec.pde.kind);
     vtu = solution_vtu(space, s.coefficients, suffixes, built.discretisation.domain, s.exact,
-                       spec.output.resolution[0], spec.output.resolution[1]);
+                       spec.output.resolution[0], spec.output.resolution[1],
+                       spec.pde.kind == PdeKind::elasticity ? &spec.pde.material : nullptr);
     r["vtu_seconds"] = watch.seconds();
   }
   nlohmann::json t = {{"setup", built.setup_seconds}};

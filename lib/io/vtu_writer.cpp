@@ -25,14 +25,17 @@ struct PartSamples {
 struct RowSamples {
   std::vector<double> xyz, valid;
   std::vector<PartSamples> parts;
+  std::vector<double> displacement, sxx, syy, sxy, von_mises;  ///< elasticity only
 };
 
 }  // namespace
 
 std::string solution_vtu(const ApproximationSpace& space, const Eigen::MatrixXd& c, std::span<const std::string> suffixes,
-                         const Domain& domain, std::span<const AnalyticFieldParams> exact, Index nx, Index ny) {
+                         const Domain& domain, std::span<const AnalyticFieldParams> exact, Index nx, Index ny,
+                         const ElasticMaterial* material) {
   if (nx < 2 || ny < 2) throw InputError("output.resolution", "expected at least [2, 2]");
   const std::size_t parts = static_cast<std::size_t>(c.cols());
+  if (material && parts != 2) throw InputError("output", "the elastic fields need the two displacement parts");
   if (suffixes.size() != parts) throw InputError("output", "one field name suffix per solution part expected");
   const bool has_exact = !exact.empty();
   const Box box = domain.bounding_box();
@@ -57,6 +60,7 @@ std::string solution_vtu(const ApproximationSpace& space, const Eigen::MatrixXd&
           ok = false;
         }
         r.valid.push_back(ok ? 1.0 : 0.0);
+        Vec2 displacement = Vec2::Zero(), gradient[2] = {Vec2::Zero(), Vec2::Zero()};
         for (std::size_t p = 0; p < parts; ++p) {
           PartSamples& s = r.parts[p];
           const Eigen::VectorXd column = c.col(static_cast<Index>(p));
@@ -64,6 +68,7 @@ std::string solution_vtu(const ApproximationSpace& space, const Eigen::MatrixXd&
           const Vec2 g = ok ? space.gradient(column, shapes) : Vec2::Zero();
           s.uh.push_back(u);
           s.guh.insert(s.guh.end(), {g.x(), g.y(), 0.0});
+          if (material) displacement[static_cast<Index>(p)] = u, gradient[p] = g;
           if (has_exact) {
             const FieldValue f = evaluate(exact[p], x);
             s.ue.push_back(f.value);
@@ -71,13 +76,26 @@ std::string solution_vtu(const ApproximationSpace& space, const Eigen::MatrixXd&
             s.err.push_back(ok ? f.value - u : 0.0);
           }
         }
+        if (material) {
+          const Voigt sigma = material->stress(strain(gradient[0], gradient[1]));
+          r.displacement.insert(r.displacement.end(), {displacement.x(), displacement.y(), 0.0});
+          r.sxx.push_back(sigma[0]);
+          r.syy.push_back(sigma[1]);
+          r.sxy.push_back(sigma[2]);
+          r.von_mises.push_back(material->von_mises(sigma));
+        }
       }
   });
   // Merge in row order; number the points in the domain.
   std::vector<double> xyz, valid;
   std::vector<PartSamples> all(parts);
+  RowSamples elastic;
   for (const RowSamples& r : chunks) {
     xyz.insert(xyz.end(), r.xyz.begin(), r.xyz.end());
+    for (auto [from, to] : {std::pair{&r.displacement, &elastic.displacement}, std::pair{&r.sxx, &elastic.sxx},
+                            std::pair{&r.syy, &elastic.syy}, std::pair{&r.sxy, &elastic.sxy},
+                            std::pair{&r.von_mises, &elastic.von_mises}})
+      to->insert(to->end(), from->begin(), from->end());
     valid.insert(valid.end(), r.valid.begin(), r.valid.end());
     for (std::size_t p = 0; p < parts; ++p) {
       const PartSamples& from = r.parts[p];
@@ -116,6 +134,13 @@ std::string solution_vtu(const ApproximationSpace& space, const Eigen::MatrixXd&
       data_array(s, "grad_u_exact" + x, 3, all[p].gue);
       data_array(s, "error" + x, 1, all[p].err);
     }
+  }
+  if (material) {
+    data_array(s, "displacement", 3, elastic.displacement);
+    data_array(s, "sigma_xx", 1, elastic.sxx);
+    data_array(s, "sigma_yy", 1, elastic.syy);
+    data_array(s, "sigma_xy", 1, elastic.sxy);
+    data_array(s, "von_mises", 1, elastic.von_mises);
   }
   data_array(s, "valid", 1, valid);
   s << "      </PointData>\n      <Points>\n";

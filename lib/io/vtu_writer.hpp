@@ -4,6 +4,7 @@
 #include <string>
 
 #include "geometry/domain.hpp"
+#include "physics/elastic_material.hpp"
 #include "post/analytic_field.hpp"
 #include "space/approximation_space.hpp"
 
@@ -15,9 +16,12 @@ namespace pum {
 /// u_exact, grad_u_exact, error; two: e.g. {"_0", "_1"} or {"_re", "_im"}); `exact`: one field per
 /// part or empty. A point where the space cannot be evaluated gets 0 and valid = 0. Sampled on
 /// thread_count() threads in chunks of grid rows (the same file for any thread count).
-/// InputError("output.resolution") below 2 × 2.
+/// InputError("output.resolution") below 2 × 2. `material` (plane elasticity, two parts u_x, u_y):
+/// also the vector "displacement" and, from u_h, "sigma_xx", "sigma_yy", "sigma_xy" and
+/// "von_mises" (σzz by the plane model).
 std::string solution_vtu(const ApproximationSpace& space, const Eigen::MatrixXd& coefficients,
                          std::span<const std::string> suffixes, const Domain& domain,
-                         std::span<const AnalyticFieldParams> exact, Index resolution_x, Index resolution_y);
+                         std::span<const AnalyticFieldParams> exact, Index resolution_x, Index resolution_y,
+                         const ElasticMaterial* material = nullptr);
 
 }  // namespace pum

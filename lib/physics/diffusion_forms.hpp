@@ -34,7 +34,7 @@ class PoissonForm final : public DiffusionForm<double> {
   explicit PoissonForm(int components = 1);
   std::string name() const override;
   MatrixClass matrix_class(EssentialMethod method) const override;
-  EnergyWeights energy_weights() const override { return {1.0, 0.0}; }
+  EnergyWeights energy_weights() const override { return {1.0, 0.0, {}}; }
 };
 
 /// −Δu + c·u = f, one complex field. Complex symmetric (Aᵀ = A, not Hermitian unless c is real).
@@ -45,7 +45,7 @@ class ReactionDiffusionForm final : public DiffusionForm<std::complex<double>> {
   std::string name() const override;
   MatrixClass matrix_class(EssentialMethod method) const override;
   Terms<std::complex<double>> value_terms(const ComponentData<std::complex<double>>& source) const override;
-  EnergyWeights energy_weights() const override { return {1.0, std::abs(c_)}; }
+  EnergyWeights energy_weights() const override { return {1.0, std::abs(c_), {}}; }
   std::complex<double> reaction() const { return c_; }
 
  private:

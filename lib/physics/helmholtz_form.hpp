@@ -25,7 +25,7 @@ class HelmholtzForm final : public DiffusionForm<std::complex<double>> {
   /// −i·k ∫u v ds and ∫ g v ds.
   Terms<std::complex<double>> impedance_terms(const ComponentData<std::complex<double>>& g) const override;
   /// √(|e|²_H1 + k²‖e‖²_L2): the norm in which Helmholtz error estimates are stated.
-  EnergyWeights energy_weights() const override { return {1.0, k_ * k_}; }
+  EnergyWeights energy_weights() const override { return {1.0, k_ * k_, {}}; }
   double wave_number() const { return k_; }
 
  private:

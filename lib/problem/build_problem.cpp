@@ -12,6 +12,7 @@
 #include "enrichment/crack_selection.hpp"
 #include "enrichment/node_selection.hpp"
 #include "physics/diffusion_forms.hpp"
+#include "physics/elasticity_form.hpp"
 #include "physics/helmholtz_form.hpp"
 #include "geometry/gmsh_reader.hpp"
 #include "geometry/mesh_generation.hpp"
@@ -390,7 +391,9 @@ PipelineOptions pipeline_options(const ProblemSpec& spec, const ApproximationSpa
   // One exact field per scalar part (components, or re and im of a complex field), zero where the
   // spec gives fewer.
   if (!spec.exact.empty()) {
-    const std::size_t parts = is_complex(spec.pde.kind) ? 2 : static_cast<std::size_t>(spec.pde.components);
+    const std::size_t parts = is_complex(spec.pde.kind)                ? 2
+                              : spec.pde.kind == PdeKind::elasticity ? 2
+                                                                     : static_cast<std::size_t>(spec.pde.components);
     for (std::size_t p = 0; p < parts; ++p) o.exact.push_back(exact_part(spec, p));
   }
   return o;
@@ -409,6 +412,49 @@ SystemData<double> real_data(const ProblemSpec& spec, const Domain& domain, int 
       b.value.push_back(real_datum(spec.boundary[k].value.at(static_cast<std::size_t>(c)),
                                    exact_datum(exact_part(spec, static_cast<std::size_t>(c)), role_of(b.kind))));
     data.conditions.push_back(std::move(b));
+  }
+  return data;
+}
+
+/// Data of plane elasticity, where a datum of kind exact couples both displacement parts: the body
+/// force f = −div σ(u) and the traction σ(u)·n (σ = D ε(u)); Dirichlet data are per component,
+/// none for the free component of a roller.
+SystemData<double> elastic_data(const ProblemSpec& spec, const Domain& domain) {
+  const Eigen::Matrix3d d = spec.pde.material.stiffness();
+  const AnalyticFieldParams ux = exact_part(spec, 0), uy = exact_part(spec, 1);
+  const auto body_force = [d, ux, uy](int c) -> PointData<double> {
+    return [d, ux, uy, c](const Vec2& x, const Vec2&) {
+      const FieldValue fx = evaluate(ux, x), fy = evaluate(uy, x);
+      // ∂ε/∂x and ∂ε/∂y (Voigt) from the Hessians (xx, xy, yy).
+      const Voigt ex(fx.hessian[0], fy.hessian[1], fx.hessian[1] + fy.hessian[0]);
+      const Voigt ey(fx.hessian[1], fy.hessian[2], fx.hessian[2] + fy.hessian[1]);
+      const Voigt sx = d * ex, sy = d * ey;
+      return c == 0 ? -(sx[0] + sy[2]) : -(sx[2] + sy[1]);
+    };
+  };
+  const auto traction = [d, ux, uy](int c) -> PointData<double> {
+    return [d, ux, uy, c](const Vec2& x, const Vec2& n) {
+      const Voigt sigma = d * strain(evaluate(ux, x).gradient, evaluate(uy, x).gradient);
+      return c == 0 ? sigma[0] * n.x() + sigma[2] * n.y() : sigma[2] * n.x() + sigma[1] * n.y();
+    };
+  };
+  SystemData<double> data;
+  for (int c = 0; c < 2; ++c) data.source.push_back(real_datum(spec.source.at(static_cast<std::size_t>(c)), body_force(c)));
+  const auto segments = condition_segments(spec, domain);
+  for (std::size_t k = 0; k < spec.boundary.size(); ++k) {
+    const BoundarySpec& b = spec.boundary[k];
+    BoundaryData<double> out{b.kind, segments[k], {}};
+    for (int c = 0; c < 2; ++c) {
+      const ScalarData& datum = b.value.at(static_cast<std::size_t>(c));
+      if (b.kind == BoundaryKind::dirichlet && b.component && *b.component != c) {
+        out.value.emplace_back();  // free: no datum
+      } else if (b.kind == BoundaryKind::dirichlet) {
+        out.value.push_back(real_datum(datum, exact_datum(c == 0 ? ux : uy, Role::dirichlet)));
+      } else {
+        out.value.push_back(real_datum(datum, traction(c)));
+      }
+    }
+    data.conditions.push_back(std::move(out));
   }
   return data;
 }
@@ -530,6 +576,11 @@ ProblemSolution solve_problem(const ProblemSpec& spec) {
     case PdeKind::reaction_diffusion: {
       const ReactionDiffusionForm form(spec.pde.reaction);
       s.result = run_pipeline(d, form, complex_data(spec, d.domain, {spec.pde.reaction, {}}), options);
+      break;
+    }
+    case PdeKind::elasticity: {
+      const ElasticityForm form(spec.pde.material);
+      s.result = run_pipeline(d, form, elastic_data(spec, d.domain), options);
       break;
     }
     case PdeKind::helmholtz: {

@@ -77,12 +77,21 @@ Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const 
   const EssentialMethod method = o.essential.method;
   Assembled a;
   std::vector<Index> dirichlet_segments = segments_of(data, BoundaryKind::dirichlet);
+  // Each boundary point takes the data of the condition that owns its segment.
+  std::vector<const BoundaryData<Scalar>*> owner(d.domain.segments().size(), nullptr);
+  for (const BoundaryData<Scalar>& c : data.conditions)
+    if (c.kind == BoundaryKind::dirichlet)
+      for (Index s : c.segments) owner[static_cast<std::size_t>(s)] = &c;
+  // A component without a datum is free on its part (elastic rollers): no multipliers there.
+  const ConstrainedComponent constrained = [&owner](int comp, Index segment) {
+    return static_cast<bool>(owner[static_cast<std::size_t>(segment)]->value[static_cast<std::size_t>(comp)]);
+  };
   if (method == EssentialMethod::lagrange && !dirichlet_segments.empty()) {
     double mean_scale = 0.0;
     for (Index i = 0; i < space.node_count(); ++i) mean_scale += space.node_scale(i);
     mean_scale /= double(space.node_count());
     a.pieces = multiplier_pieces(d.domain, dirichlet_segments, mean_scale);
-    a.multipliers = C * multiplier_count(a.pieces);
+    a.multipliers = multiplier_count(dirichlet_segments, a.pieces, C, constrained);
   }
   Stopwatch watch;
   Assembler<Scalar> assembler(space, C, a.multipliers);
@@ -118,16 +127,12 @@ Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const 
     }
   }
   if (method == EssentialMethod::lagrange && a.multipliers > 0) {
-    // Each boundary point takes the data of the condition that owns its segment.
-    std::vector<const BoundaryData<Scalar>*> owner(d.domain.segments().size(), nullptr);
-    for (const BoundaryData<Scalar>& c : data.conditions)
-      if (c.kind == BoundaryKind::dirichlet)
-        for (Index s : c.segments) owner[static_cast<std::size_t>(s)] = &c;
     const auto g = [&owner](int comp, const BoundaryQuadraturePoint& q) {
       return owner[static_cast<std::size_t>(q.segment)]->value[static_cast<std::size_t>(comp)](q.x, q.normal);
     };
     add_lagrange_multipliers<Scalar>(assembler, d.domain, dirichlet_segments, a.pieces, g,
-                                     boundary_quadrature(d.domain, dirichlet_segments, d.boundary_integration));
+                                     boundary_quadrature(d.domain, dirichlet_segments, d.boundary_integration),
+                                     constrained);
   }
   k = assembler.matrix();
   f = assembler.rhs();
@@ -144,16 +149,20 @@ void impose_direct(const Discretisation& d, const SystemData<Scalar>& data, int 
   const ApproximationSpace& space = *d.space;
   std::vector<Index> dofs;
   std::vector<Scalar> values;
-  std::vector<char> done(static_cast<std::size_t>(space.node_count()), 0);
+  // Per (component, node): a component without a datum is free on its part (elastic rollers), so
+  // a corner node between a roller fixing x and one fixing y gets both.
+  std::vector<char> done(static_cast<std::size_t>(C * space.node_count()), 0);
   // Later conditions override earlier ones on shared nodes (the parser made the segments disjoint,
   // but a corner node lies on two).
   for (auto c = data.conditions.rbegin(); c != data.conditions.rend(); ++c) {
     if (c->kind != BoundaryKind::dirichlet || c->segments.empty()) continue;
     for (Index node : nodes_on_segments(space.pu(), d.domain, c->segments)) {
-      if (done[static_cast<std::size_t>(node)]) continue;
-      done[static_cast<std::size_t>(node)] = 1;
       for (int comp = 0; comp < C; ++comp) {
-        dofs.push_back(comp * space.dof_count() + node);
+        if (!c->value[static_cast<std::size_t>(comp)]) continue;
+        const Index dof = comp * space.dof_count() + node;
+        if (done[static_cast<std::size_t>(dof)]) continue;
+        done[static_cast<std::size_t>(dof)] = 1;
+        dofs.push_back(dof);
         values.push_back(c->value[static_cast<std::size_t>(comp)](space.pu().node(node), Vec2::Zero()));
       }
     }

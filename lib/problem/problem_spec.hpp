@@ -20,6 +20,7 @@
 #include "geometry/domain.hpp"
 #include "geometry/mesh_generation.hpp"
 #include "geometry/supports.hpp"
+#include "physics/elastic_material.hpp"
 #include "post/analytic_field.hpp"
 #include "post/expression.hpp"
 #include "pu/fe_element.hpp"
@@ -102,24 +103,27 @@ enum class PdeKind {
   poisson,             ///< −Δu = f: real, symmetric positive definite (Nitsche with β large enough)
   reaction_diffusion,  ///< −Δu + c·u = f with a complex constant c (`reaction`): complex symmetric
   helmholtz,           ///< −Δu − k²u = f, wave number `k`, e^{−iωt}: complex symmetric, indefinite
+  elasticity,          ///< −div σ(u) = f, plane linear elasticity (`material`): 2 real components, SPD
 };
 
 /// One complex field (reaction_diffusion, helmholtz): exact solutions have two parts {re, im}.
-inline bool is_complex(PdeKind kind) { return kind != PdeKind::poisson; }
+inline bool is_complex(PdeKind kind) { return kind == PdeKind::reaction_diffusion || kind == PdeKind::helmholtz; }
 
 /// The PDE. A field has `components` (1 or 2) scalar parts: for poisson, 2 independent fields
-/// (the vector path of the pipeline); for reaction_diffusion, 1 complex field.
+/// (the vector path of the pipeline); for reaction_diffusion, 1 complex field; for elasticity, the
+/// displacement (u_x, u_y), always 2.
 struct PdeSpec {
   PdeKind kind = PdeKind::poisson;
-  int components = 1;                           ///< poisson: 1 or 2
+  int components = 1;                           ///< poisson: 1 or 2; elasticity: 2
   std::complex<double> reaction{0.0, 1.0};      ///< reaction_diffusion: c (finite)
   double k = 1.0;                               ///< helmholtz: wave number k > 0, finite (1/length)
+  ElasticMaterial material;                     ///< elasticity: E, ν, plane strain or stress
 };
 
 /// Where a datum (a source, a Dirichlet value g, a Neumann flux h) comes from.
 enum class DataKind {
   exact,       ///< from the exact solution: f = −Δu + c·u (helmholtz: c = −k²), g = u, h = ∇u·n,
-               ///< impedance g = ∇u·n − i·k·u
+               ///< impedance g = ∇u·n − i·k·u; elasticity: f = −div σ(u), traction h = σ(u)·n
   constant,    ///< `value`
   expression,  ///< `expression` of x, y (post/expression.hpp)
 };
@@ -145,6 +149,9 @@ struct BoundarySpec {
   std::string part = "all";
   BoundaryKind kind = BoundaryKind::dirichlet;
   std::vector<ScalarData> value{ScalarData{}};
+  /// dirichlet of elasticity: only this displacement component (0: x, 1: y) is prescribed, by
+  /// value[component]; the other is free and traction-free (symmetry rollers). Empty: all.
+  std::optional<int> component;
 };
 
 /// Which nodes an enrichment goes to (enrichment/node_selection.hpp). Points named after the domain
@@ -187,7 +194,8 @@ struct EnrichmentSectionSpec {
 /// point to the last. An end strictly inside Ω is a crack tip; an end on ∂Ω starts an edge crack.
 /// Its faces are the boundary part "crack:K" (traction-free, ∂u/∂n = 0, unless a boundary entry
 /// says otherwise). Validated by the parser against the domain (geometry/crack.hpp).
-/// `enrichment`: automatic — the parser adds a heaviside entry and a scalar crack_tip entry per tip
+/// `enrichment`: automatic — the parser adds a heaviside entry and a crack_tip entry per tip (the
+/// scalar functions, or the four elastic ones for pde.kind elasticity)
 /// (topological, or geometric with the crack's "tip_radius") unless enrichment.functions holds
 /// an entry for this crack already; none — the parser adds nothing.
 enum class CrackEnrichment { automatic, none };

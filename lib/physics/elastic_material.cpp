@@ -1,0 +1,54 @@
+#include "physics/elastic_material.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "core/errors.hpp"
+
+namespace pum {
+
+void ElasticMaterial::validate() const {
+  if (!(youngs_modulus > 0.0) || !std::isfinite(youngs_modulus))
+    throw InputError("pde.E", "expected a positive finite Young's modulus, got " + std::to_string(youngs_modulus));
+  // ν → 0.5 makes λ infinite in plane strain; in plane stress ν ≥ 0.5 is no longer positive
+  // definite for a 3D material either. ν ≤ −1 makes μ infinite or negative.
+  if (!(poisson_ratio > -1.0 && poisson_ratio < 0.5))
+    throw InputError("pde.nu", "expected a Poisson ratio in (-1, 0.5), got " + std::to_string(poisson_ratio));
+}
+
+double ElasticMaterial::shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
+
+double ElasticMaterial::lame_lambda() const {
+  const double E = youngs_modulus, nu = poisson_ratio;
+  return model == PlaneModel::plane_strain ? E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu)) : E * nu / (1.0 - nu * nu);
+}
+
+double ElasticMaterial::kolosov() const {
+  const double nu = poisson_ratio;
+  return model == PlaneModel::plane_strain ? 3.0 - 4.0 * nu : (3.0 - nu) / (1.0 + nu);
+}
+
+Eigen::Matrix3d ElasticMaterial::stiffness() const {
+  const double l = lame_lambda(), m = shear_modulus();
+  Eigen::Matrix3d d;
+  d << l + 2.0 * m, l, 0.0,  //
+      l, l + 2.0 * m, 0.0,   //
+      0.0, 0.0, m;
+  return d;
+}
+
+double ElasticMaterial::stiffness_scale() const { return 2.0 * (lame_lambda() + shear_modulus()); }
+
+Voigt ElasticMaterial::stress(const Voigt& strain) const { return stiffness() * strain; }
+
+double ElasticMaterial::out_of_plane_stress(const Voigt& s) const {
+  return model == PlaneModel::plane_strain ? poisson_ratio * (s[0] + s[1]) : 0.0;
+}
+
+double ElasticMaterial::von_mises(const Voigt& s) const {
+  const double zz = out_of_plane_stress(s);
+  const double a = s[0] - s[1], b = s[1] - zz, c = zz - s[0];
+  return std::sqrt(0.5 * (a * a + b * b + c * c) + 3.0 * s[2] * s[2]);
+}
+
+}  // namespace pum
