@@ -30,6 +30,7 @@ pum_test(space LIBS pum_space)
 pum_test(solvers LIBS pum_solvers)
 pum_test(post LIBS pum_post)
 pum_test(assembly LIBS pum_assembly)
+pum_test(physics LIBS pum_physics)
 pum_test(problem LIBS pum_problem)
 pum_test(io LIBS pum_io)
 # End-to-end Galerkin checks (patch tests, fitted convergence rates) through the io layer.

@@ -1,19 +1,31 @@
 #include "physics/elastic_material.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "core/errors.hpp"
 
 namespace pum {
 
+namespace {
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
 void ElasticMaterial::validate() const {
   if (!(youngs_modulus > 0.0) || !std::isfinite(youngs_modulus))
-    throw InputError("pde.E", "expected a positive finite Young's modulus, got " + std::to_string(youngs_modulus));
+    throw InputError("pde.E", "expected a positive finite Young's modulus, got " + number(youngs_modulus));
   // ν → 0.5 makes λ infinite in plane strain; in plane stress ν ≥ 0.5 is no longer positive
   // definite for a 3D material either. ν ≤ −1 makes μ infinite or negative.
   if (!(poisson_ratio > -1.0 && poisson_ratio < 0.5))
-    throw InputError("pde.nu", "expected a Poisson ratio in (-1, 0.5), got " + std::to_string(poisson_ratio));
+    throw InputError("pde.nu", "expected a Poisson ratio in (-1, 0.5), got " + number(poisson_ratio));
 }
 
 double ElasticMaterial::shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }

@@ -54,7 +54,7 @@ TEST_CASE("pde: kinds, components and reaction", "[io][parser][pde]") {
         std::complex<double>(1.0, -2.0));
 
   check_error(R"({"pde": {"kind": "maxwell"}})", "pde.kind",
-              "expected \"poisson\", \"reaction_diffusion\" or \"helmholtz\", got \"maxwell\"");
+              "expected \"poisson\", \"reaction_diffusion\", \"helmholtz\" or \"elasticity\", got \"maxwell\"");
   check_error(R"({"pde": {"components": 3}})", "pde.components", "expected an integer 1..2, got 3");
   check_error(R"({"pde": {"kind": "reaction_diffusion", "components": 2}})", "pde.components",
               "only meaningful for kind poisson");
@@ -266,4 +266,65 @@ TEST_CASE("helmholtz: a point source written once, outside the domain", "[io][pa
               "exact.source", "expected a point outside the domain");
   check_error(R"({"pde": {"kind": "helmholtz", "k": 5}, "exact": {"kind": "point_source", "k": 5}})",
               "exact.source", "required for kind \"point_source\"");
+}
+
+TEST_CASE("pde elasticity: material defaults, rollers, the echo, elastic tip functions", "[io][parser][pde][elasticity]") {
+  const ProblemSpec e = parsed(R"({"pde": {"kind": "elasticity"}})");
+  CHECK(e.pde.kind == PdeKind::elasticity);
+  CHECK(e.pde.components == 2);
+  CHECK(e.pde.material.youngs_modulus == 1.0);
+  CHECK(e.pde.material.poisson_ratio == 0.3);
+  CHECK(e.pde.material.model == PlaneModel::plane_strain);
+  CHECK(e.exact.size() == 2);
+  CHECK(e.source.size() == 2);
+  check_error(R"({"pde": {"kind": "elasticity", "k": 2}})", "pde.k", "only meaningful for kind helmholtz");
+  check_error(R"({"pde": {"kind": "poisson", "E": 2}})", "pde.E", "only meaningful for kind elasticity");
+  check_error(R"({"pde": {"kind": "elasticity", "E": "stiff"}})", "pde.E", "expected");
+
+  const json rollers = json::parse(R"({
+    "pde": {"kind": "elasticity", "E": 200, "nu": 0.25, "model": "plane_stress"},
+    "exact": null,
+    "source": [0, "-x"],
+    "boundary": [{"part": "left", "kind": "dirichlet", "fix": "x", "value": 0.5},
+                 {"part": "bottom", "kind": "dirichlet", "fix": "y", "value": "x*y"},
+                 {"part": "right", "kind": "dirichlet", "fix": "both", "value": [0, 1]},
+                 {"part": "top", "kind": "neumann", "value": [1, "2*x"]}]})");
+  const ProblemSpec r = parse_problem(rollers);
+  REQUIRE(r.boundary.size() == 4);
+  CHECK(r.boundary[0].component == std::optional<int>(0));
+  CHECK(r.boundary[0].value[0].kind == DataKind::constant);
+  CHECK(r.boundary[0].value[0].value == 0.5);
+  CHECK(r.boundary[1].component == std::optional<int>(1));
+  CHECK(r.boundary[1].value[1].kind == DataKind::expression);
+  CHECK_FALSE(r.boundary[2].component);
+  CHECK(r.pde.material.model == PlaneModel::plane_stress);
+  // The echo reproduces the spec.
+  const json once = to_json(r);
+  CHECK(once["boundary"][0]["fix"] == "x");
+  CHECK(once["boundary"][0]["value"] == 0.5);
+  CHECK(once["pde"] == json::parse(R"({"kind": "elasticity", "E": 200.0, "nu": 0.25, "model": "plane_stress"})"));
+  CHECK(to_json(parse_problem(once)) == once);
+
+  // A crack's default tip enrichment, and a crack_tip entry's default functions, are the elastic ones.
+  const json cracked = json::parse(R"({
+    "domain": {"kind": "rectangle", "box": [[-1, -1], [1, 1]]},
+    "pde": {"kind": "elasticity"},
+    "cracks": [{"points": [[-1, 0], [0, 0]]}]})");
+  const auto tip_kind = [](const ProblemSpec& spec) {
+    std::vector<std::string> names;
+    for (const EnrichmentSpec& f : spec.enrichment.functions)
+      if (f.where.kind == NodeRegionKind::crack_tip) names.push_back(to_json(spec)["enrichment"]["functions"].back().dump());
+    return names;
+  };
+  const std::vector<std::string> automatic = tip_kind(parse_problem(cracked));
+  REQUIRE(automatic.size() == 1);
+  CHECK_THAT(automatic[0], Catch::Contains("\"functions\":\"elastic\""));
+  json explicit_entry = cracked;
+  explicit_entry["enrichment"] = json::parse(R"({"functions": [{"kind": "heaviside"}, {"kind": "crack_tip"}]})");
+  const std::vector<std::string> given = tip_kind(parse_problem(explicit_entry));
+  REQUIRE(given.size() == 1);
+  CHECK_THAT(given[0], Catch::Contains("\"functions\":\"elastic\""));
+  json poisson = cracked;
+  poisson.erase("pde");
+  CHECK_THAT(tip_kind(parse_problem(poisson)).at(0), Catch::Contains("\"functions\":\"scalar\""));
 }
