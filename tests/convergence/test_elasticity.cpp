@@ -190,3 +190,80 @@ TEST_CASE("elastic h-convergence: energy rates of FE P1 and MLS n = 2", "[conver
   CHECK(mls >= 1.9);
   CHECK(mls <= 2.6);
 }
+
+namespace {
+
+/// u_h at x, both components.
+Vec2 displacement_at(const ProblemSolution& s, const Vec2& x) {
+  const ApproximationSpace& space = *s.built.discretisation.space;
+  ShapeEvaluation e;
+  space.evaluate(x, Derivatives::values, e);
+  return {space.value(s.result.coefficients.col(0), e), space.value(s.result.coefficients.col(1), e)};
+}
+
+}  // namespace
+
+// A crack through the whole plate (y = 0.6, off the grid lines) splits it in two; the exact field
+// is the uniaxial state σxx = s of both pieces with the upper one moved rigidly by (0, 0.2), so its
+// faces are traction-free. The shifted Heaviside functions in each component, with FE P1 on the
+// cut cells, reproduce it to round-off. Rollers u_x = 0 on the left, u_y prescribed on the bottom
+// and the top, the traction (s, 0) on the right.
+TEST_CASE("elastic crack: the Heaviside enrichment per component reproduces a jump", "[convergence][elasticity]") {
+  const double E = 2.5, nu = 0.3, s = 1.5;
+  const double a = s * (1 - nu * nu) / E, b = s * nu * (1 + nu) / E, jump = 0.2;
+  json problem = elastic({{"domain", {{"kind", "rectangle"}, {"box", {{0, 0}, {2, 1}}}}},
+                          {"nodes", {{"kind", "grid"}, {"n", {9, 5}}}},
+                          {"pu", {{"kind", "fe_hats"}}},
+                          {"cracks", {{{"points", {{0.0, 0.6}, {2.0, 0.6}}}}}},
+                          {"exact", nullptr},
+                          {"source", 0},
+                          {"boundary", {{{"part", "left"}, {"kind", "dirichlet"}, {"fix", "x"}, {"value", 0}},
+                                        {{"part", "bottom"}, {"kind", "dirichlet"}, {"fix", "y"}, {"value", 0}},
+                                        {{"part", "top"}, {"kind", "dirichlet"}, {"fix", "y"}, {"value", -b + jump}},
+                                        {{"part", "right"}, {"kind", "neumann"}, {"value", {s, 0.0}}}}},
+                          {"essential", {{"method", "nitsche"}}},
+                          {"output", {{"vtu", false}, {"condition", "none"}}}});
+  const ProblemSolution solution = solve_problem(parse_problem(problem));
+  CHECK(solution.built.enriched_nodes == 18);  // the two node rows either side of the crack
+  double worst = 0.0;
+  for (const double x : {0.1, 0.55, 1.3, 1.95})
+    for (const double y : {0.05, 0.4, 0.59, 0.61, 0.7, 0.99}) {
+      const Vec2 u = displacement_at(solution, Vec2(x, y));
+      const Vec2 exact(a * x, -b * y + (y > 0.6 ? jump : 0.0));
+      worst = std::max(worst, (u - exact).norm());
+    }
+  INFO("largest |u_h − u| at the sample points: " << worst);
+  CHECK(worst < 1e-10);
+}
+
+// An edge crack (y = 0, x ≤ 0) in [−0.5, 0.5]² under tension σyy = ±1 on the top and the bottom,
+// the right side clamped: the elastic tip functions (the default for pde.kind elasticity) give the
+// opening its √r profile near the tip, COD(4r)/COD(r) = 2 for r → 0.
+TEST_CASE("elastic crack: the four tip functions give the √r opening", "[convergence][elasticity]") {
+  json problem = elastic({{"domain", {{"kind", "rectangle"}, {"box", {{-0.5, -0.5}, {0.5, 0.5}}}}},
+                          {"nodes", {{"kind", "grid"}, {"n", {20, 20}}}},
+                          {"pu", {{"kind", "fe_hats"}}},
+                          {"cracks", {{{"points", {{-0.5, 0.0}, {0.0, 0.0}}}, {"tip_radius", 0.1}}}},
+                          {"exact", nullptr},
+                          {"source", 0},
+                          {"boundary", {{{"part", "right"}, {"kind", "dirichlet"}, {"value", 0}},
+                                        {{"part", "top"}, {"kind", "neumann"}, {"value", {0.0, 1.0}}},
+                                        {{"part", "bottom"}, {"kind", "neumann"}, {"value", {0.0, -1.0}}},
+                                        {{"part", "left"}, {"kind", "neumann"}, {"value", 0}}}},
+                          {"essential", {{"method", "nitsche"}}},
+                          {"output", {{"vtu", false}, {"condition", "none"}}}});
+  const ProblemSolution solution = solve_problem(parse_problem(problem));
+  const json echo = to_json(parse_problem(problem));
+  CHECK(echo["enrichment"]["functions"][1]["functions"] == "elastic");
+  const auto opening = [&](double r) {
+    const double above = displacement_at(solution, Vec2(-r, 1e-9)).y(), below = displacement_at(solution, Vec2(-r, -1e-9)).y();
+    return above - below;
+  };
+  const double r = 0.01, near = opening(r), far = opening(4 * r);
+  // Mirror symmetry of the load: u_y is odd in y, so the faces open by twice u_y(−r, 0⁺).
+  const double above = displacement_at(solution, Vec2(-r, 1e-9)).y();
+  INFO("COD(" << r << ") = " << near << ", COD(" << 4 * r << ") = " << far << ", ratio " << far / near);
+  CHECK(near > 0.0);
+  CHECK(std::abs(near - 2.0 * above) < 1e-6 * near);
+  CHECK(far / near == Approx(2.0).epsilon(0.03));
+}
