@@ -295,6 +295,11 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
   // The hats' traces kink at the boundary nodes: the boundary rules cut there.
   integration.boundary_breakpoints = std::move(boundary_nodes);
   built.cracks = make_cracks(spec, d.domain);
+  // An edge crack's mouth: the jump functions are discontinuous there, so the boundary rules cut
+  // there too (data and Nitsche terms on the sides the crack meets).
+  for (const Crack& c : built.cracks)
+    for (const CrackEnd end : {CrackEnd::start, CrackEnd::end})
+      if (!c.is_tip(end)) integration.boundary_breakpoints.push_back(end == CrackEnd::start ? c.points().front() : c.points().back());
   d.space = make_space(spec, pu, built.cracks, built);
   make_rules(integration, *pu, d);
   cut_rules_by_cracks(integration, built);

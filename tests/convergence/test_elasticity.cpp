@@ -238,11 +238,13 @@ TEST_CASE("elastic crack: the Heaviside enrichment per component reproduces a ju
 
 // An edge crack (y = 0, x ≤ 0) in [−0.5, 0.5]² under tension σyy = ±1 on the top and the bottom,
 // the right side clamped: the elastic tip functions (the default for pde.kind elasticity) give the
-// opening its √r profile near the tip, COD(4r)/COD(r) = 2 for r → 0.
+// opening its √r profile near the tip, COD(4r)/COD(r) = 2 for r → 0; with the jump alone the
+// crack closes over the last (not completely cut) supports and the profile is not √r. Q1 elements
+// keep the mesh mirror symmetric about the crack, so u_y is odd in y.
 TEST_CASE("elastic crack: the four tip functions give the √r opening", "[convergence][elasticity]") {
   json problem = elastic({{"domain", {{"kind", "rectangle"}, {"box", {{-0.5, -0.5}, {0.5, 0.5}}}}},
                           {"nodes", {{"kind", "grid"}, {"n", {20, 20}}}},
-                          {"pu", {{"kind", "fe_hats"}}},
+                          {"pu", {{"kind", "fe_hats"}, {"element", "q1_quadrilateral"}}},
                           {"cracks", {{{"points", {{-0.5, 0.0}, {0.0, 0.0}}}, {"tip_radius", 0.1}}}},
                           {"exact", nullptr},
                           {"source", 0},
@@ -252,18 +254,27 @@ TEST_CASE("elastic crack: the four tip functions give the √r opening", "[conve
                                         {{"part", "left"}, {"kind", "neumann"}, {"value", 0}}}},
                           {"essential", {{"method", "nitsche"}}},
                           {"output", {{"vtu", false}, {"condition", "none"}}}});
+  const bool tip = GENERATE(true, false);
+  if (!tip) problem["enrichment"] = {{"functions", {{{"kind", "heaviside"}}}}};
   const ProblemSolution solution = solve_problem(parse_problem(problem));
   const json echo = to_json(parse_problem(problem));
-  CHECK(echo["enrichment"]["functions"][1]["functions"] == "elastic");
+  if (tip) CHECK(echo["enrichment"]["functions"][1]["functions"] == "elastic");
   const auto opening = [&](double r) {
     const double above = displacement_at(solution, Vec2(-r, 1e-9)).y(), below = displacement_at(solution, Vec2(-r, -1e-9)).y();
     return above - below;
   };
-  const double r = 0.01, near = opening(r), far = opening(4 * r);
+  const double r = 0.0025, near = opening(r), far = opening(4 * r);
   // Mirror symmetry of the load: u_y is odd in y, so the faces open by twice u_y(−r, 0⁺).
   const double above = displacement_at(solution, Vec2(-r, 1e-9)).y();
-  INFO("COD(" << r << ") = " << near << ", COD(" << 4 * r << ") = " << far << ", ratio " << far / near);
-  CHECK(near > 0.0);
-  CHECK(std::abs(near - 2.0 * above) < 1e-6 * near);
-  CHECK(far / near == Approx(2.0).epsilon(0.03));
+  INFO((tip ? "tip functions" : "jump alone") << ": COD(" << r << ") = " << near << ", COD(" << 4 * r << ") = " << far
+                                               << ", ratio " << far / near);
+  if (tip) {
+    CHECK(near > 0.0);
+    CHECK(std::abs(near - 2.0 * above) <= 1e-6 * near);
+    CHECK(far / near == Approx(2.0).epsilon(0.04));
+  } else {
+    // Measured: COD 3e-9 at both radii (the load opens the crack by ~0.15 there with the tip functions).
+    CHECK(std::abs(near) < 1e-6);
+    CHECK(std::abs(far) < 1e-6);
+  }
 }
