@@ -20,14 +20,14 @@ PdeSpec parse_pde(const json& value) {
                 {"k", {"helmholtz"}},
                 {"E", {"elasticity"}},
                 {"nu", {"elasticity"}},
-                {"model", {"elasticity"}}},
+                {"plane", {"elasticity"}}},
                name_in(pde_kinds, p.kind));
   if (p.kind == PdeKind::elasticity) {
     p.components = 2;
     ElasticMaterial& m = p.material;
     if (const json* v = s.get("E")) m.youngs_modulus = read_finite(*v, s.path("E"));
     if (const json* v = s.get("nu")) m.poisson_ratio = read_finite(*v, s.path("nu"));
-    m.model = s.kind("model", plane_models, m.model);
+    m.model = s.kind("plane", plane_models, m.model);
     m.validate();  // InputError "pde.E" / "pde.nu"
   }
   if (p.kind == PdeKind::helmholtz) {
@@ -59,7 +59,7 @@ json pde_json(const PdeSpec& spec) {
   if (spec.kind == PdeKind::elasticity) {
     pde["E"] = spec.material.youngs_modulus;
     pde["nu"] = spec.material.poisson_ratio;
-    pde["model"] = name_in(plane_models, spec.material.model);
+    pde["plane"] = name_in(plane_models, spec.material.model);
   }
   return pde;
 }

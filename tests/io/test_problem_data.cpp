@@ -282,7 +282,7 @@ TEST_CASE("pde elasticity: material defaults, rollers, the echo, elastic tip fun
   check_error(R"({"pde": {"kind": "elasticity", "E": "stiff"}})", "pde.E", "expected");
 
   const json rollers = json::parse(R"({
-    "pde": {"kind": "elasticity", "E": 200, "nu": 0.25, "model": "plane_stress"},
+    "pde": {"kind": "elasticity", "E": 200, "nu": 0.25, "plane": "stress"},
     "exact": null,
     "source": [0, "-x"],
     "boundary": [{"part": "left", "kind": "dirichlet", "fix": "x", "value": 0.5},
@@ -302,7 +302,7 @@ TEST_CASE("pde elasticity: material defaults, rollers, the echo, elastic tip fun
   const json once = to_json(r);
   CHECK(once["boundary"][0]["fix"] == "x");
   CHECK(once["boundary"][0]["value"] == 0.5);
-  CHECK(once["pde"] == json::parse(R"({"kind": "elasticity", "E": 200.0, "nu": 0.25, "model": "plane_stress"})"));
+  CHECK(once["pde"] == json::parse(R"({"kind": "elasticity", "E": 200.0, "nu": 0.25, "plane": "stress"})"));
   CHECK(to_json(parse_problem(once)) == once);
 
   // A crack's default tip enrichment, and a crack_tip entry's default functions, are the elastic ones.
