@@ -71,7 +71,10 @@ inline constexpr Named<AnalyticFieldKind> field_kinds[] = {
     {"plane_wave", AnalyticFieldKind::plane_wave},
     {"point_source", AnalyticFieldKind::point_source},
     {"crack_antiplane", AnalyticFieldKind::crack_antiplane},
-    {"crack_antiplane_interior", AnalyticFieldKind::crack_antiplane_interior}};
+    {"crack_antiplane_interior", AnalyticFieldKind::crack_antiplane_interior},
+    {"williams", AnalyticFieldKind::williams}};
+inline constexpr Named<PlaneCondition> plane_conditions[] = {{"strain", PlaneCondition::strain},
+                                                             {"stress", PlaneCondition::stress}};
 inline constexpr Named<FieldPart> field_parts[] = {{"real", FieldPart::real}, {"imaginary", FieldPart::imaginary}};
 inline constexpr Named<BoundaryKind> boundary_kinds[] = {{"dirichlet", BoundaryKind::dirichlet},
                                                          {"neumann", BoundaryKind::neumann},

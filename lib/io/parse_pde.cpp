@@ -74,8 +74,14 @@ AnalyticFieldParams parse_field(const json& value, const std::string& path, cons
                 {"angle", {"plane_wave"}},
                 {"source", {"point_source"}},
                 {"part", {"plane_wave", "point_source"}},
-                {"tip", {"crack_antiplane"}},
-                {"direction", {"crack_antiplane", "crack_antiplane_interior"}},
+                {"tip", {"crack_antiplane", "williams"}},
+                {"direction", {"crack_antiplane", "crack_antiplane_interior", "williams"}},
+                {"k_i", {"williams"}},
+                {"k_ii", {"williams"}},
+                {"E", {"williams"}},
+                {"nu", {"williams"}},
+                {"plane", {"williams"}},
+                {"component", {"williams"}},
                 {"k_iii", {"crack_antiplane"}},
                 {"mu", {"crack_antiplane", "crack_antiplane_interior"}},
                 {"next_term", {"crack_antiplane"}},
@@ -120,6 +126,17 @@ AnalyticFieldParams parse_field(const json& value, const std::string& path, cons
     if (const json* v = s.get("half_length")) e.half_length = read_positive(*v, s.path("half_length"));
     if (const json* v = s.get("tau")) e.tau = read_finite(*v, s.path("tau"));
     if (const json* v = s.get("mu")) e.mu = read_positive(*v, s.path("mu"));
+  }
+  if (e.kind == AnalyticFieldKind::williams) {
+    if (const json* v = s.get("tip")) e.tip = read_point(*v, s.path("tip"));
+    if (const json* v = s.get("direction")) e.direction = read_finite(*v, s.path("direction"));
+    if (const json* v = s.get("k_i")) e.k_i = read_finite(*v, s.path("k_i"));
+    if (const json* v = s.get("k_ii")) e.k_ii = read_finite(*v, s.path("k_ii"));
+    if (const json* v = s.get("E")) e.material.youngs_modulus = read_finite(*v, s.path("E"));
+    if (const json* v = s.get("nu")) e.material.poisson_ratio = read_finite(*v, s.path("nu"));
+    e.material.condition = s.kind("plane", plane_conditions, e.material.condition);
+    check_material(e.material, path + ".");
+    if (const json* v = s.get("component")) e.component = read_int(*v, s.path("component"), 0, 1);
   }
   if (const json* v = s.get("degree")) e.degree = read_int(*v, s.path("degree"), 0, 10);
   if (const json* v = s.get("a")) e.a = read_positive(*v, s.path("a"));
@@ -178,6 +195,16 @@ json field_json(const AnalyticFieldParams& field) {
       exact["tau"] = field.tau;
       exact["mu"] = field.mu;
       break;
+    case AnalyticFieldKind::williams:
+      exact["tip"] = point_json(field.tip);
+      exact["direction"] = field.direction;
+      exact["k_i"] = field.k_i;
+      exact["k_ii"] = field.k_ii;
+      exact["E"] = field.material.youngs_modulus;
+      exact["nu"] = field.material.poisson_ratio;
+      exact["plane"] = name_in(plane_conditions, field.material.condition);
+      exact["component"] = field.component;
+      break;
     case AnalyticFieldKind::sin_sinh: break;
   }
   return exact;
@@ -210,6 +237,13 @@ std::vector<AnalyticFieldParams> parse_exact(const json* value, const Domain& do
       exact = kind == AnalyticFieldKind::plane_wave ? plane_wave_parts(exact.front().k, exact.front().angle)
                                                      : point_source_parts(exact.front().k, exact.front().source);
     }
+    // Likewise the Williams field of a two-component problem: one object, both displacements.
+    if (parts == 2 && kind == AnalyticFieldKind::williams) {
+      if (value->contains("component"))
+        throw InputError("exact.component", "a single \"williams\" object gives both displacement components; give a "
+                                            "list [u_x, u_y] to set the components one by one");
+      exact = williams_components(exact.front());
+    }
   } else {
     throw InputError("exact", "expected an object {\"kind\": ...}, a list of them (" + parts_name(pde) + ") or null" +
                                   got(*value));
@@ -230,6 +264,17 @@ json exact_json(const std::vector<AnalyticFieldParams>& exact) {
     json wave = field_json(exact[0]);
     wave.erase("part");
     return wave;
+  }
+  const auto williams_pair = [](const AnalyticFieldParams& ux, const AnalyticFieldParams& uy) {
+    const PlaneElasticMaterial &a = ux.material, &b = uy.material;
+    return ux.kind == AnalyticFieldKind::williams && uy.kind == ux.kind && ux.component == 0 && uy.component == 1 &&
+           ux.tip == uy.tip && ux.direction == uy.direction && ux.k_i == uy.k_i && ux.k_ii == uy.k_ii &&
+           a.youngs_modulus == b.youngs_modulus && a.poisson_ratio == b.poisson_ratio && a.condition == b.condition;
+  };
+  if (exact.size() == 2 && williams_pair(exact[0], exact[1])) {
+    json field = field_json(exact[0]);
+    field.erase("component");
+    return field;
   }
   json out = json::array();
   for (const AnalyticFieldParams& field : exact) out.push_back(field_json(field));

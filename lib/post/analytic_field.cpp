@@ -132,6 +132,17 @@ FieldValue crack_antiplane_interior(const AnalyticFieldParams& p, const Vec2& x)
   return out;
 }
 
+// One component of the Williams field: value, gradient row and Hessian of u_component.
+FieldValue williams(const AnalyticFieldParams& p, const Vec2& x) {
+  const WilliamsValue w = evaluate_williams(williams_of(p), x);
+  const auto c = static_cast<Eigen::Index>(p.component);
+  FieldValue f;
+  f.value = w.displacement[c];
+  f.gradient = w.gradient.row(c).transpose();
+  f.hessian = w.hessian[static_cast<std::size_t>(p.component)];
+  return f;
+}
+
 // Fries & Matthies 2004, §5.7: the plane waves Melenk & Babuška's PUM puts in the basis.
 FieldValue plane_wave(const AnalyticFieldParams& p, const Vec2& x) {
   const Vec2 d(std::cos(p.angle), std::sin(p.angle));
@@ -234,6 +245,16 @@ void validate(const AnalyticFieldParams& params) {
       require_finite(params.source.x(), "exact.source");
       require_finite(params.source.y(), "exact.source");
       break;
+    case AnalyticFieldKind::williams:
+      require_finite(params.tip.x(), "exact.tip");
+      require_finite(params.tip.y(), "exact.tip");
+      require_finite(params.direction, "exact.direction");
+      require_finite(params.k_i, "exact.k_i");
+      require_finite(params.k_ii, "exact.k_ii");
+      check_material(params.material, "exact.");
+      if (params.component != 0 && params.component != 1)
+        throw InputError("exact.component", "expected 0 (u_x) or 1 (u_y), got " + std::to_string(params.component));
+      break;
   }
 }
 
@@ -265,6 +286,18 @@ std::vector<AnalyticFieldParams> plane_wave_parts(double k, double angle) {
   return complex_parts(re);
 }
 
+WilliamsField williams_of(const AnalyticFieldParams& p) {
+  return {p.tip, Vec2(std::cos(p.direction), std::sin(p.direction)), p.k_i, p.k_ii, p.material};
+}
+
+std::vector<AnalyticFieldParams> williams_components(const AnalyticFieldParams& p) {
+  AnalyticFieldParams ux = p, uy = p;
+  ux.kind = uy.kind = AnalyticFieldKind::williams;
+  ux.component = 0;
+  uy.component = 1;
+  return {ux, uy};
+}
+
 FieldValue evaluate(const AnalyticFieldParams& params, const Vec2& x) {
   validate(params);
   if (!x.allFinite()) throw InputError("x", "evaluation point is not finite");
@@ -278,6 +311,7 @@ FieldValue evaluate(const AnalyticFieldParams& params, const Vec2& x) {
     case AnalyticFieldKind::point_source: f = point_source(params, x); break;
     case AnalyticFieldKind::crack_antiplane: f = crack_antiplane(params, x); break;
     case AnalyticFieldKind::crack_antiplane_interior: f = crack_antiplane_interior(params, x); break;
+    case AnalyticFieldKind::williams: f = williams(params, x); break;
     case AnalyticFieldKind::linear:
       f.value = params.c0 + params.c1 * x.x() + params.c2 * x.y();
       f.gradient = Vec2(params.c1, params.c2);

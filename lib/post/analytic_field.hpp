@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "post/plane_elasticity.hpp"
+#include "post/williams_field.hpp"
 
 namespace pum {
 
@@ -31,6 +33,10 @@ enum class AnalyticFieldKind {
                              ///< traction-free faces, u → (τ/μ)·η far away; K_III = τ√(πa) at the tip
                              ///< centre + a·(cos, sin)(direction), −τ√(πa) at the other in its own
                              ///< right-handed tip frame (the π-turned frame flips the sign)
+  williams,         ///< one displacement component (`component` 0: u_x, 1: u_y) of the Williams
+                    ///< near-tip field of plane elasticity about `tip`, crack extending along
+                    ///< `direction`, for k_i, k_ii, E, nu and plane strain or stress
+                    ///< (post/williams_field.hpp); equilibrated, traction-free crack faces
 };
 
 /// Which scalar part of a complex field a plane_wave is.
@@ -67,7 +73,19 @@ struct AnalyticFieldParams {
   /// `centre`, `direction` and `mu` above).
   double half_length = 0.5;
   double tau = 1.0;
+  /// williams: K_I and K_II (stress·√length), the material (E, ν, plane strain or stress) and the
+  /// displacement component this part is (also `tip` and `direction` above).
+  double k_i = 1.0;
+  double k_ii = 0.0;
+  PlaneElasticMaterial material;
+  int component = 0;
 };
+
+/// The Williams field of a williams part (its tip, direction, K_I, K_II and material).
+WilliamsField williams_of(const AnalyticFieldParams& params);
+
+/// The two components {u_x, u_y} of a Williams field given by one part's parameters.
+std::vector<AnalyticFieldParams> williams_components(const AnalyticFieldParams& params);
 
 /// The two parts {re, im} of the plane wave e^{i k d·x} (a complex problem's exact solution).
 std::vector<AnalyticFieldParams> plane_wave_parts(double k, double angle);
@@ -97,7 +115,8 @@ struct FieldValue {
 /// (corner_singular), k > 0 and finite, angle finite (plane_wave: "exact.k", "exact.angle"),
 /// k > 0 and source finite (point_source: "exact.k", "exact.source"), tip, direction, k_iii and
 /// next_term finite and mu > 0 (crack_antiplane: "exact.tip", "exact.direction", "exact.k_iii",
-/// "exact.mu", "exact.next_term").
+/// "exact.mu", "exact.next_term"), tip, direction, k_i, k_ii finite, the material valid
+/// (check_material) and component 0 or 1 (williams: "exact.E", "exact.nu", "exact.component", ...).
 void validate(const AnalyticFieldParams& params);
 
 /// Value, gradient and Hessian of the field at x (2-vector, same length unit as the domain).

@@ -10,20 +10,20 @@
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
 #include "geometry/polygon.hpp"
+#include "post/williams_field.hpp"
 #include "quadrature/gauss_legendre.hpp"
 
 namespace pum {
 namespace {
 
-void validate(const InteractionIntegralOptions& o) {
+/// The ring options shared by every mode (not the mode-III shear modulus).
+void validate_rings(const InteractionIntegralOptions& o) {
   if (o.radii.empty()) throw InputError("radii", "expected at least one ring radius");
   for (const double r : o.radii)
     if (!(r > 0.0) || !std::isfinite(r))
       throw InputError("radii", "expected finite radii > 0, got " + std::to_string(r));
   if (!(o.inner_fraction > 0.0 && o.inner_fraction < 1.0))
     throw InputError("inner_fraction", "expected a number in (0, 1), got " + std::to_string(o.inner_fraction));
-  if (!(o.shear_modulus > 0.0) || !std::isfinite(o.shear_modulus))
-    throw InputError("shear_modulus", "expected a finite number > 0, got " + std::to_string(o.shear_modulus));
   if (o.radial_points < 1 || o.radial_points > 64)
     throw InputError("radial_points", "expected an integer 1..64, got " + std::to_string(o.radial_points));
   if (o.angular_points < 2 || o.angular_points > 4096)
@@ -61,22 +61,28 @@ std::vector<RingPoint> ring_rule(const CrackTipFrame& tip, double r_in, double r
   return points;
 }
 
-/// I_w over one ring from the gradients of u at its points (global coordinates).
-double ring_integral(const std::vector<RingPoint>& points, const std::vector<Vec2>& grad_u, const CrackTipFrame& tip) {
-  double sum = 0.0, compensation = 0.0;  // Kahan: thousands of terms of both signs
-  for (std::size_t p = 0; p < points.size(); ++p) {
-    const Vec2& gu = grad_u[p];
-    const Vec2 gw = mode_iii_auxiliary_gradient(points[p].x, tip);
-    const Vec2& gq = points[p].grad_q;
-    const double term = (gu.dot(gq) * gw.dot(tip.direction) + gw.dot(gq) * gu.dot(tip.direction) -
-                         gu.dot(gw) * gq.dot(tip.direction)) *
-                        points[p].weight;
+/// Adds a term to a compensated (Kahan) sum: rings have thousands of terms of both signs.
+struct KahanSum {
+  double sum = 0.0, compensation = 0.0;
+  void add(double term) {
     const double y = term - compensation;
     const double t = sum + y;
     compensation = (t - sum) - y;
     sum = t;
   }
-  return sum;
+};
+
+/// I_w over one ring from the gradients of u at its points (global coordinates).
+double ring_integral(const std::vector<RingPoint>& points, const std::vector<Vec2>& grad_u, const CrackTipFrame& tip) {
+  KahanSum sum;
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    const Vec2& gu = grad_u[p];
+    const Vec2 gw = mode_iii_auxiliary_gradient(points[p].x, tip);
+    const Vec2& gq = points[p].grad_q;
+    sum.add((gu.dot(gq) * gw.dot(tip.direction) + gw.dot(gq) * gu.dot(tip.direction) - gu.dot(gw) * gq.dot(tip.direction)) *
+            points[p].weight);
+  }
+  return sum.sum;
 }
 
 /// The points of `cells` inside the ring, with the same q: the domain rule of the discretisation
@@ -98,22 +104,33 @@ std::vector<RingPoint> ring_points_of(const std::vector<QuadratureCell>& cells, 
   return points;
 }
 
-TipIntensity intensity_from(const std::function<void(const std::vector<RingPoint>&, std::vector<Vec2>&)>& gradients,
-                            const CrackTipFrame& tip_in, const InteractionIntegralOptions& options,
-                            const std::vector<QuadratureCell>* cells = nullptr) {
-  validate(options);
-  CrackTipFrame tip = tip_in;
+/// Fills the gradients of the field at the ring points (Vec2 for mode III, the 2×2 displacement
+/// gradient for modes I and II).
+template <class Gradient>
+using RingGradients = std::function<void(const std::vector<RingPoint>&, std::vector<Gradient>&)>;
+
+/// The frame with a unit direction, or InputError("tip").
+CrackTipFrame normalised(const CrackTipFrame& tip) {
   if (!tip.point.allFinite() || !(tip.direction.norm() > 0.0) || !tip.direction.allFinite())
     throw InputError("tip", "expected a finite tip point and a non-zero direction");
-  tip.direction.normalize();
-  TipIntensity out;
-  out.tip = tip;
-  std::vector<Vec2> grad_u;
+  return {tip.point, tip.direction.normalized()};
+}
+
+/// The rings of `options` about `tip` (normalised): per ring its points (the polar rule, or the
+/// points of `cells` inside it), the field's gradients there (checked finite), and
+/// integrate(r_in, r_out, points, gradients), in the order of options.radii.
+template <class Gradient, class Integrate>
+auto for_each_ring(const RingGradients<Gradient>& gradients, const CrackTipFrame& tip,
+                   const InteractionIntegralOptions& options, const std::vector<QuadratureCell>* cells,
+                   Integrate integrate) {
+  using Ring = decltype(integrate(0.0, 0.0, std::vector<RingPoint>{}, std::vector<Gradient>{}));
+  std::vector<Ring> rings;
+  std::vector<Gradient> grad_u;
   for (const double r_out : options.radii) {
     const double r_in = options.inner_fraction * r_out;
     const std::vector<RingPoint> points = cells ? ring_points_of(*cells, tip, r_in, r_out)
                                                 : ring_rule(tip, r_in, r_out, options.radial_points, options.angular_points);
-    grad_u.assign(points.size(), Vec2::Zero());
+    grad_u.assign(points.size(), Gradient::Zero());
     gradients(points, grad_u);
     for (std::size_t p = 0; p < points.size(); ++p)
       if (!grad_u[p].allFinite()) {
@@ -123,16 +140,124 @@ TipIntensity intensity_from(const std::function<void(const std::vector<RingPoint
           << tip.point.x() << ", " << tip.point.y() << ")";
         throw NumericalError(s.str());
       }
-    out.rings.push_back({r_in, r_out, options.shear_modulus * ring_integral(points, grad_u, tip)});
+    rings.push_back(integrate(r_in, r_out, points, grad_u));
   }
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo, sum = 0.0;
-  for (const RingIntensity& ring : out.rings) {
-    lo = std::min(lo, ring.k);
-    hi = std::max(hi, ring.k);
-    sum += ring.k;
+  return rings;
+}
+
+/// Mean, minimum and maximum of one quantity over the rings.
+struct RingStatistics {
+  double mean = 0.0, lo = 0.0, hi = 0.0;
+};
+template <class Ring, class Get>
+RingStatistics statistics(const std::vector<Ring>& rings, Get get) {
+  RingStatistics s{0.0, std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (const Ring& ring : rings) {
+    const double v = get(ring);
+    s.lo = std::min(s.lo, v);
+    s.hi = std::max(s.hi, v);
+    s.mean += v;
   }
-  out.k = sum / static_cast<double>(out.rings.size());
-  out.spread = out.k != 0.0 ? (hi - lo) / std::abs(out.k) : (hi - lo);
+  s.mean /= static_cast<double>(rings.size());
+  return s;
+}
+
+/// The gradients of u_h at the ring points, threaded; `gradient(s, p)` from the shape functions
+/// at point p.
+template <class Gradient, class FromShapes>
+RingGradients<Gradient> space_gradients(const ApproximationSpace& space, FromShapes from_shapes) {
+  return [&space, from_shapes](const std::vector<RingPoint>& points, std::vector<Gradient>& grad_u) {
+    for_each_chunk(static_cast<Index>(points.size()), 256, [&](Index, ChunkRange range) {
+      ShapeEvaluation s;
+      for (Index p = range.begin; p < range.end; ++p) {
+        space.evaluate(points[static_cast<std::size_t>(p)].x, Derivatives::gradients, s);
+        grad_u[static_cast<std::size_t>(p)] = from_shapes(s);
+      }
+    });
+  };
+}
+
+TipIntensity antiplane_from(const RingGradients<Vec2>& gradients, const CrackTipFrame& tip_in,
+                            const InteractionIntegralOptions& options, const std::vector<QuadratureCell>* cells = nullptr) {
+  validate_rings(options);
+  if (!(options.shear_modulus > 0.0) || !std::isfinite(options.shear_modulus))
+    throw InputError("shear_modulus", "expected a finite number > 0, got " + std::to_string(options.shear_modulus));
+  TipIntensity out;
+  out.tip = normalised(tip_in);
+  out.rings = for_each_ring(gradients, out.tip, options, cells,
+                            [&](double r_in, double r_out, const std::vector<RingPoint>& points,
+                                const std::vector<Vec2>& grad_u) {
+                              return RingIntensity{r_in, r_out,
+                                                   options.shear_modulus * ring_integral(points, grad_u, out.tip)};
+                            });
+  const RingStatistics k = statistics(out.rings, [](const RingIntensity& r) { return r.k; });
+  out.k = k.mean;
+  out.spread = out.k != 0.0 ? (k.hi - k.lo) / std::abs(out.k) : (k.hi - k.lo);
+  return out;
+}
+
+/// The integrands of one point in the tip frame (rotation R = [e1 e2]): the interaction terms
+/// with the mode-I and mode-II auxiliary fields and the J integrand, each times q_,j.
+struct PlaneIntegrands {
+  double mode_i = 0.0, mode_ii = 0.0, j = 0.0;
+};
+
+PlaneIntegrands plane_integrands(const Eigen::Matrix2d& grad_global, const Vec2& x, const Vec2& grad_q_global,
+                                 const Eigen::Matrix2d& rotation, const PlaneElasticMaterial& material,
+                                 const CrackTipFrame& tip) {
+  const Eigen::Matrix2d g = rotation.transpose() * grad_global * rotation;
+  const Vec2 gq = rotation.transpose() * grad_q_global;
+  const Eigen::Matrix2d sigma = plane_stress_of(material, g);
+  // (σ_ij v_i,1 + σ^v_ij u_i,1 − σ_ij v_i,j δ_1j) q_,j for an auxiliary field v; σ symmetric, so
+  // σ_ij ε^v_ij = σ_ij v_i,j.
+  const auto interaction = [&](const Eigen::Matrix2d& gv, const Eigen::Matrix2d& sv) {
+    const Vec2 term = sigma.transpose() * gv.col(0) + sv.transpose() * g.col(0);
+    return term.dot(gq) - (sigma.cwiseProduct(gv)).sum() * gq.x();
+  };
+  const Vec2 local = rotation.transpose() * (x - tip.point);
+  PlaneIntegrands out;
+  for (const bool mode_i : {true, false}) {
+    const WilliamsValue aux =
+        evaluate_williams({Vec2::Zero(), Vec2(1.0, 0.0), mode_i ? 1.0 : 0.0, mode_i ? 0.0 : 1.0, material}, local);
+    (mode_i ? out.mode_i : out.mode_ii) = interaction(aux.gradient, aux.stress);
+  }
+  out.j = (sigma.transpose() * g.col(0)).dot(gq) - 0.5 * sigma.cwiseProduct(g).sum() * gq.x();
+  return out;
+}
+
+PlaneTipIntensity plane_from(const RingGradients<Eigen::Matrix2d>& gradients, const CrackTipFrame& tip_in,
+                             const PlaneElasticMaterial& material, const InteractionIntegralOptions& options,
+                             const std::vector<QuadratureCell>* cells = nullptr) {
+  validate_rings(options);
+  check_material(material);
+  PlaneTipIntensity out;
+  out.tip = normalised(tip_in);
+  Eigen::Matrix2d rotation;
+  rotation.col(0) = out.tip.direction;
+  rotation.col(1) = Vec2(-out.tip.direction.y(), out.tip.direction.x());
+  const double half_modulus = 0.5 * effective_modulus(material);
+  out.rings = for_each_ring(gradients, out.tip, options, cells,
+                            [&](double r_in, double r_out, const std::vector<RingPoint>& points,
+                                const std::vector<Eigen::Matrix2d>& grad_u) {
+                              KahanSum mode_i, mode_ii, j;
+                              for (std::size_t p = 0; p < points.size(); ++p) {
+                                const PlaneIntegrands f = plane_integrands(grad_u[p], points[p].x, points[p].grad_q,
+                                                                           rotation, material, out.tip);
+                                mode_i.add(f.mode_i * points[p].weight);
+                                mode_ii.add(f.mode_ii * points[p].weight);
+                                j.add(f.j * points[p].weight);
+                              }
+                              return PlaneRingIntensity{r_in, r_out, half_modulus * mode_i.sum,
+                                                        half_modulus * mode_ii.sum, j.sum};
+                            });
+  const RingStatistics k1 = statistics(out.rings, [](const PlaneRingIntensity& r) { return r.k_i; });
+  const RingStatistics k2 = statistics(out.rings, [](const PlaneRingIntensity& r) { return r.k_ii; });
+  out.k_i = k1.mean;
+  out.k_ii = k2.mean;
+  out.j = statistics(out.rings, [](const PlaneRingIntensity& r) { return r.j; }).mean;
+  out.j_from_k = (out.k_i * out.k_i + out.k_ii * out.k_ii) / effective_modulus(material);
+  const double range = std::max(k1.hi - k1.lo, k2.hi - k2.lo), magnitude = std::hypot(out.k_i, out.k_ii);
+  out.spread = magnitude > 0.0 ? range / magnitude : range;
   return out;
 }
 
@@ -154,7 +279,7 @@ Vec2 mode_iii_auxiliary_gradient(const Vec2& x, const CrackTipFrame& tip) {
 
 TipIntensity mode_iii_intensity(const std::function<Vec2(const Vec2&)>& gradient, const CrackTipFrame& tip,
                                 const InteractionIntegralOptions& options) {
-  return intensity_from(
+  return antiplane_from(
       [&](const std::vector<RingPoint>& points, std::vector<Vec2>& grad_u) {
         for (std::size_t p = 0; p < points.size(); ++p) grad_u[p] = gradient(points[p].x);
       },
@@ -164,17 +289,35 @@ TipIntensity mode_iii_intensity(const std::function<Vec2(const Vec2&)>& gradient
 TipIntensity mode_iii_intensity(const ApproximationSpace& space, const Eigen::VectorXd& coefficients,
                                 const CrackTipFrame& tip, const InteractionIntegralOptions& options,
                                 const std::vector<QuadratureCell>* cells) {
-  return intensity_from(
-      [&](const std::vector<RingPoint>& points, std::vector<Vec2>& grad_u) {
-        for_each_chunk(static_cast<Index>(points.size()), 256, [&](Index, ChunkRange range) {
-          ShapeEvaluation s;
-          for (Index p = range.begin; p < range.end; ++p) {
-            space.evaluate(points[static_cast<std::size_t>(p)].x, Derivatives::gradients, s);
-            grad_u[static_cast<std::size_t>(p)] = space.gradient(coefficients, s);
-          }
-        });
+  return antiplane_from(
+      space_gradients<Vec2>(space, [&](const ShapeEvaluation& s) { return space.gradient(coefficients, s); }), tip,
+      options, cells);
+}
+
+PlaneTipIntensity plane_intensity(const DisplacementGradient& gradient, const CrackTipFrame& tip,
+                                  const PlaneElasticMaterial& material, const InteractionIntegralOptions& options) {
+  return plane_from(
+      [&](const std::vector<RingPoint>& points, std::vector<Eigen::Matrix2d>& grad_u) {
+        for (std::size_t p = 0; p < points.size(); ++p) grad_u[p] = gradient(points[p].x);
       },
-      tip, options, cells);
+      tip, material, options);
+}
+
+PlaneTipIntensity plane_intensity(const ApproximationSpace& space, const Eigen::MatrixXd& coefficients,
+                                  const CrackTipFrame& tip, const PlaneElasticMaterial& material,
+                                  const InteractionIntegralOptions& options, const std::vector<QuadratureCell>* cells) {
+  if (coefficients.cols() != 2 || coefficients.rows() != space.dof_count())
+    throw InputError("coefficients", "expected dofs × 2 coefficients (one column per displacement component), got " +
+                                         std::to_string(coefficients.rows()) + " × " + std::to_string(coefficients.cols()));
+  const Eigen::VectorXd ux = coefficients.col(0), uy = coefficients.col(1);
+  return plane_from(space_gradients<Eigen::Matrix2d>(space,
+                                                     [&](const ShapeEvaluation& s) {
+                                                       Eigen::Matrix2d g;
+                                                       g.row(0) = space.gradient(ux, s).transpose();
+                                                       g.row(1) = space.gradient(uy, s).transpose();
+                                                       return g;
+                                                     }),
+                    tip, material, options, cells);
 }
 
 double ring_clearance(const CrackTipFrame& tip, const Domain& domain, double straight_length,
@@ -191,6 +334,15 @@ double ring_clearance(const CrackTipFrame& tip, const Domain& domain, double str
 
 std::vector<double> default_ring_radii(double clearance) {
   return {0.3 * clearance, 0.45 * clearance, 0.6 * clearance, 0.75 * clearance};
+}
+
+void check_ring_radii(const std::vector<double>& radii, double clearance, const CrackTipFrame& tip) {
+  for (const double r : radii)
+    if (!(r < clearance))
+      throw InputError("radii", "a ring of radius " + std::to_string(r) + " about the tip (" + std::to_string(tip.point.x()) +
+                                    ", " + std::to_string(tip.point.y()) +
+                                    ") reaches the boundary, another crack or the start of the tip's straight segment (at " +
+                                    std::to_string(clearance) + ")");
 }
 
 }  // namespace pum

@@ -14,6 +14,14 @@
 // tensor Gauss rule in (r, θ) with θ ∈ (−π, π) integrates it without touching the crack faces
 // (θ = ±π), provided the crack is straight within r_out of its tip. Several rings give the
 // plateau check: the integral is path independent, so their spread measures the error.
+//
+// Modes I and II (plane elasticity, post/plane_elasticity.hpp). In the tip frame, with the
+// auxiliary Williams field (post/williams_field.hpp) of K_I = 1 (or K_II = 1) and the mutual
+// energy W^(1,2) = σ_ij ε^aux_ij (Yau, Wang & Corten 1980; Moës, Dolbow & Belytschko 1999, §4),
+//   I = ∫_A [σ_ij u^aux_i,1 + σ^aux_ij u_i,1 − W^(1,2) δ_1j] q_,j dA,   K = (E'/2)·I,
+// E' = E (plane stress) or E/(1 − ν²) (plane strain), since J(u + aux) = J(u) + J(aux) + I and
+// J = (K_I² + K_II²)/E'. J itself is the same domain integral of σ_ij u_i,1 − W δ_1j, W = ½ σ_ij ε_ij,
+// reported next to (K_I² + K_II²)/E' as a check of the pair. Same rings, q and rules as mode III.
 #include <functional>
 #include <vector>
 
@@ -21,6 +29,7 @@
 
 #include "core/types.hpp"
 #include "geometry/domain.hpp"
+#include "post/plane_elasticity.hpp"
 #include "quadrature/quadrature_point.hpp"
 #include "space/approximation_space.hpp"
 
@@ -39,7 +48,7 @@ struct InteractionIntegralOptions {
   double inner_fraction = 0.5;
   int radial_points = 8;     ///< Gauss points in r per ring
   int angular_points = 128;  ///< Gauss points in θ ∈ (−π, π) per ring
-  double shear_modulus = 1.0;  ///< μ > 0
+  double shear_modulus = 1.0;  ///< μ > 0 (mode III only; plane_intensity takes a material)
 };
 
 struct RingIntensity {
@@ -55,6 +64,32 @@ struct TipIntensity {
   double k = 0.0;
   double spread = 0.0;
 };
+
+/// One ring's K_I, K_II (from the interaction integrals) and J (the J integral itself).
+struct PlaneRingIntensity {
+  double inner_radius = 0.0;
+  double outer_radius = 0.0;
+  double k_i = 0.0;
+  double k_ii = 0.0;
+  double j = 0.0;
+};
+
+/// One tip's K_I, K_II and J: per ring and their means; j_from_k = (K_I² + K_II²)/E' of the means;
+/// spread = max(max − min of K_I, of K_II over the rings)/√(K_I² + K_II²) (the plateau check,
+/// relative to the tip's K magnitude so that a vanishing mode does not divide by 0; the absolute
+/// range when both vanish).
+struct PlaneTipIntensity {
+  CrackTipFrame tip;
+  std::vector<PlaneRingIntensity> rings;
+  double k_i = 0.0;
+  double k_ii = 0.0;
+  double j = 0.0;
+  double j_from_k = 0.0;
+  double spread = 0.0;
+};
+
+/// A displacement gradient G(x), G(i, j) = ∂u_i/∂x_j in global coordinates.
+using DisplacementGradient = std::function<Eigen::Matrix2d(const Vec2&)>;
 
 /// K_III of a field given by its gradient ∇u(x) (global coordinates). The caller has checked that
 /// every ring lies in Ω and that the crack is straight inside it. Throws InputError
@@ -72,6 +107,21 @@ TipIntensity mode_iii_intensity(const ApproximationSpace& space, const Eigen::Ve
                                 const CrackTipFrame& tip, const InteractionIntegralOptions& options,
                                 const std::vector<QuadratureCell>* cells = nullptr);
 
+/// K_I, K_II and J of a plane displacement field given by its gradient, on the polar ring rule
+/// (as mode_iii_intensity; options.shear_modulus unused). Throws InputError for options out of
+/// range (as above) and for the material (check_material: "E", "nu"), NumericalError if the
+/// gradient is not finite at a ring point.
+PlaneTipIntensity plane_intensity(const DisplacementGradient& gradient, const CrackTipFrame& tip,
+                                  const PlaneElasticMaterial& material, const InteractionIntegralOptions& options);
+
+/// The same for u_h = (Σ ψ_k c_k0, Σ ψ_k c_k1) of a space: `coefficients` dofs × 2, column c the
+/// coefficients of displacement component c (PipelineResult::coefficients of a two-component
+/// field). `cells` as for mode_iii_intensity.
+PlaneTipIntensity plane_intensity(const ApproximationSpace& space, const Eigen::MatrixXd& coefficients,
+                                  const CrackTipFrame& tip, const PlaneElasticMaterial& material,
+                                  const InteractionIntegralOptions& options,
+                                  const std::vector<QuadratureCell>* cells = nullptr);
+
 /// The room for rings about `tip`: the distance d from the tip to the nearest of ∂Ω, the other
 /// cracks' polylines (`others`), and the start of the tip's own straight last segment
 /// (`straight_length`). InputError("cracks") when d is not > 0 (a tip on ∂Ω or on another crack).
@@ -80,6 +130,11 @@ double ring_clearance(const CrackTipFrame& tip, const Domain& domain, double str
 
 /// Default ring radii: {0.3, 0.45, 0.6, 0.75}·clearance.
 std::vector<double> default_ring_radii(double clearance);
+
+/// Throws InputError("radii") naming the tip and the clearance if a ring's outer radius is not
+/// below `clearance` (ring_clearance): the ring would cross ∂Ω, another crack or the tip's kink,
+/// where the integral is no longer path independent (and q is not 0 on ∂Ω).
+void check_ring_radii(const std::vector<double>& radii, double clearance, const CrackTipFrame& tip);
 
 /// The antiplane reference field's gradient ∇w, w = √(2r/π) sin(θ/2) in the tip frame (global
 /// coordinates; 0 at r = 0). For tests and exact data.
