@@ -81,31 +81,7 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir) 
                          {"tolerance", s.dependencies.tolerance},
                          {"functions", functions}};
   }
-  if (!solution.stress_intensity.empty()) {
-    nlohmann::json tips = nlohmann::json::array();
-    for (const CrackTipIntensity& t : solution.stress_intensity) {
-      const TipIntensity& k = t.intensity;
-      if (!std::isfinite(k.k))
-        throw NumericalError("K_III at the tip (" + std::to_string(k.tip.point.x()) + ", " +
-                             std::to_string(k.tip.point.y()) + ") of crack " + std::to_string(t.crack) + " is not finite");
-      nlohmann::json rings = nlohmann::json::array();
-      for (const RingIntensity& ring : k.rings)
-        rings.push_back({{"inner_radius", ring.inner_radius}, {"outer_radius", ring.outer_radius}, {"k_iii", ring.k}});
-      nlohmann::json tip = {{"crack", t.crack},
-                            {"end", t.end == CrackEnd::start ? "start" : "end"},
-                            {"point", {k.tip.point.x(), k.tip.point.y()}},
-                            {"k_iii", k.k},
-                            {"ring_spread", k.spread},
-                            {"rings", rings}};
-      if (t.reference) {
-        tip["reference"] = *t.reference;
-        tip["relative_error"] = *t.reference != 0.0 ? std::abs(k.k - *t.reference) / std::abs(*t.reference)
-                                                    : std::abs(k.k);
-      }
-      tips.push_back(tip);
-    }
-    r["stress_intensity"] = tips;
-  }
+  if (!solution.stress_intensity.empty()) r["stress_intensity"] = stress_intensity_json(solution.stress_intensity);
   if (s.perturbed)
     r["perturbation"] = {{"iterations", s.perturbed->iterations},
                          {"epsilon", s.perturbed->epsilon},
@@ -162,6 +138,73 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir) 
   return r;
 }
 
+namespace {
+
+/// |k − reference|/|reference|, or |k − reference|/|scale| for a vanishing reference (a mode the
+/// exact field does not have: measured against the tip's K magnitude instead), |k| if both vanish.
+double relative_error(double k, double reference, double scale) {
+  const double d = std::abs(k - reference);
+  if (reference != 0.0) return d / std::abs(reference);
+  return scale != 0.0 ? d / std::abs(scale) : d;
+}
+
+nlohmann::json antiplane_json(const CrackTipIntensity& t) {
+  const TipIntensity& k = t.intensity;
+  nlohmann::json rings = nlohmann::json::array();
+  for (const RingIntensity& ring : k.rings)
+    rings.push_back({{"inner_radius", ring.inner_radius}, {"outer_radius", ring.outer_radius}, {"k_iii", ring.k}});
+  nlohmann::json tip = {{"k_iii", k.k}, {"ring_spread", k.spread}, {"rings", rings}};
+  if (t.reference) {
+    tip["reference"] = *t.reference;
+    tip["relative_error"] = relative_error(k.k, *t.reference, 0.0);
+  }
+  return tip;
+}
+
+nlohmann::json plane_json(const CrackTipIntensity& t) {
+  const PlaneTipIntensity& k = t.plane;
+  nlohmann::json rings = nlohmann::json::array();
+  for (const PlaneRingIntensity& ring : k.rings)
+    rings.push_back({{"inner_radius", ring.inner_radius},
+                     {"outer_radius", ring.outer_radius},
+                     {"k_i", ring.k_i},
+                     {"k_ii", ring.k_ii},
+                     {"j", ring.j}});
+  nlohmann::json tip = {{"k_i", k.k_i},   {"k_ii", k.k_ii},          {"j", k.j},
+                        {"j_from_k", k.j_from_k}, {"ring_spread", k.spread}, {"rings", rings}};
+  if (t.plane_reference) {
+    const PlaneFactors& ref = *t.plane_reference;
+    const double magnitude = std::hypot(ref.k_i, ref.k_ii);
+    tip["reference"] = {{"k_i", ref.k_i}, {"k_ii", ref.k_ii}};
+    tip["relative_error"] = {{"k_i", relative_error(k.k_i, ref.k_i, magnitude)},
+                             {"k_ii", relative_error(k.k_ii, ref.k_ii, magnitude)}};
+  }
+  return tip;
+}
+
+}  // namespace
+
+nlohmann::json stress_intensity_json(const std::vector<CrackTipIntensity>& tips) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const CrackTipIntensity& t : tips) {
+    const bool plane = t.mode == IntensityMode::plane;
+    const CrackTipFrame& frame = plane ? t.plane.tip : t.intensity.tip;
+    const std::vector<double> factors =
+        plane ? std::vector<double>{t.plane.k_i, t.plane.k_ii, t.plane.j} : std::vector<double>{t.intensity.k};
+    for (const double v : factors)
+      if (!std::isfinite(v))
+        throw NumericalError(std::string(plane ? "K_I, K_II or J" : "K_III") + " at the tip (" +
+                             std::to_string(frame.point.x()) + ", " + std::to_string(frame.point.y()) + ") of crack " +
+                             std::to_string(t.crack) + " is not finite");
+    nlohmann::json tip = {{"crack", t.crack},
+                          {"end", t.end == CrackEnd::start ? "start" : "end"},
+                          {"point", {frame.point.x(), frame.point.y()}}};
+    tip.update(plane ? plane_json(t) : antiplane_json(t));
+    out.push_back(tip);
+  }
+  return out;
+}
+
 std::string summary_line(const nlohmann::json& r) {
   std::ostringstream s;
   s.precision(3);
@@ -172,8 +215,15 @@ std::string summary_line(const nlohmann::json& r) {
   if (!r["condition"].is_null()) s << "  cond=" << r["condition"].get<double>();
   if (const auto it = r.find("stress_intensity"); it != r.end())
     for (const auto& tip : *it) {
-      s << "  K_III=" << std::defaultfloat << std::setprecision(6) << tip["k_iii"].get<double>();
-      if (tip.contains("relative_error")) s << " (err " << std::scientific << std::setprecision(2) << tip["relative_error"].get<double>() << ")";
+      s << std::defaultfloat << std::setprecision(6);
+      if (tip.contains("k_iii")) s << "  K_III=" << tip["k_iii"].get<double>();
+      else s << "  K_I=" << tip["k_i"].get<double>() << " K_II=" << tip["k_ii"].get<double>();
+      if (const auto e = tip.find("relative_error"); e != tip.end()) {
+        s << " (err " << std::scientific << std::setprecision(2);
+        if (e->is_number()) s << e->get<double>();
+        else s << (*e)["k_i"].get<double>() << ", " << (*e)["k_ii"].get<double>();
+        s << ")";
+      }
       s << std::scientific << std::setprecision(3);
     }
   s << std::defaultfloat << "  solver=" << r["solver"]["name"].get<std::string>()

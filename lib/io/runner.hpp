@@ -19,6 +19,11 @@ namespace pum {
 /// (written to a temporary name, renamed when complete).
 nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir = "");
 
+/// result.json's "stress_intensity": one object per tip {crack, end, point, ring_spread, rings, ...}
+/// with k_iii (antiplane) or k_i, k_ii, j and j_from_k (plane); reference and relative_error
+/// where the exact field has the tip's factors. NumericalError for a factor that is not finite.
+nlohmann::json stress_intensity_json(const std::vector<CrackTipIntensity>& tips);
+
 /// One-line summary of a result document, e.g.
 ///   mls(order=1) dofs=121 l2=1.2e-3 h1=3.4e-2 total=0.05 s
 std::string summary_line(const nlohmann::json& result);

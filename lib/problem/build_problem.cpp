@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <numbers>
 #include <numeric>
 #include <sstream>
@@ -453,13 +454,57 @@ SystemData<Complex> complex_data(const ProblemSpec& spec, const Domain& domain, 
 
 }  // namespace
 
+namespace {
+
+/// The rings of every tip of built.cracks (crack order, start before end): the clearance, the
+/// default or requested radii (checked against it), then `intensity(tip, options, rule)` fills in
+/// the entry's factors. Times the whole into result.timings ("stress_intensity").
+std::vector<CrackTipIntensity> for_each_tip(
+    const StressIntensitySpec& o, const BuiltProblem& built, PipelineResult& result, InteractionIntegralOptions options,
+    const std::function<void(const CrackTipFrame&, const InteractionIntegralOptions&, const std::vector<QuadratureCell>&,
+                             CrackTipIntensity&)>& intensity) {
+  Stopwatch watch;
+  const Domain& domain = built.discretisation.domain;
+  options.inner_fraction = o.inner_fraction;
+  const std::vector<QuadratureCell> rule = built.discretisation.domain_rule();
+  std::vector<CrackTipIntensity> out;
+  for (std::size_t k = 0; k < built.cracks.size(); ++k) {
+    const Crack& crack = built.cracks[k];
+    std::vector<std::vector<Vec2>> others;
+    for (std::size_t j = 0; j < built.cracks.size(); ++j)
+      if (j != k) others.push_back(built.cracks[j].points());
+    for (const CrackEnd end : crack.tip_ends()) {
+      const CrackTip frame = crack.frame(end);
+      const CrackTipFrame tip{frame.point, frame.direction};
+      // The rings must see the straight end segment only: stop at its other end.
+      const Index n = crack.segment_count();
+      const double straight = end == CrackEnd::end ? crack.length() - crack.arc_length(n - 1) : crack.arc_length(1);
+      const double clearance = ring_clearance(tip, domain, straight, others);
+      options.radii = o.radii.empty() ? default_ring_radii(clearance) : o.radii;
+      try {
+        check_ring_radii(options.radii, clearance, tip);
+      } catch (const InputError& e) {
+        throw InputError("output.stress_intensity.radii",
+                         "crack " + std::to_string(k) + ": " + std::string(e.what()).substr(e.path().size() + 2));
+      }
+      CrackTipIntensity t;
+      t.crack = static_cast<Index>(k);
+      t.end = end;
+      intensity(tip, options, rule, t);
+      out.push_back(std::move(t));
+    }
+  }
+  result.timings.add("stress_intensity", watch.seconds());
+  return out;
+}
+
+}  // namespace
+
 std::vector<CrackTipIntensity> crack_tip_intensities(const ProblemSpec& spec, const BuiltProblem& built,
                                                      PipelineResult& result) {
   const StressIntensitySpec& o = spec.output.stress_intensity;
   if (!o.enabled || built.cracks.empty() || spec.pde.kind != PdeKind::poisson || spec.pde.components != 1) return {};
-  Stopwatch watch;
-  const Domain& domain = built.discretisation.domain;
-  const Box box = domain.bounding_box();
+  const Box box = built.discretisation.domain.bounding_box();
   const double size = std::max(box.width(), box.height());
   const AnalyticFieldParams* exact =
       !spec.exact.empty() && (spec.exact[0].kind == AnalyticFieldKind::crack_antiplane ||
@@ -479,41 +524,40 @@ std::vector<CrackTipIntensity> crack_tip_intensities(const ProblemSpec& spec, co
     return std::nullopt;
   };
   InteractionIntegralOptions options;
-  options.inner_fraction = o.inner_fraction;
   options.shear_modulus = o.shear_modulus ? *o.shear_modulus : exact ? exact->mu : 1.0;
   const Eigen::VectorXd c = result.coefficients.col(0);
-  const std::vector<QuadratureCell> rule = built.discretisation.domain_rule();
-  std::vector<CrackTipIntensity> out;
-  for (std::size_t k = 0; k < built.cracks.size(); ++k) {
-    const Crack& crack = built.cracks[k];
-    std::vector<std::vector<Vec2>> others;
-    for (std::size_t j = 0; j < built.cracks.size(); ++j)
-      if (j != k) others.push_back(built.cracks[j].points());
-    for (const CrackEnd end : crack.tip_ends()) {
-      const CrackTip frame = crack.frame(end);
-      const CrackTipFrame tip{frame.point, frame.direction};
-      // The rings must see the straight end segment only: stop at its other end.
-      const Index n = crack.segment_count();
-      const double straight = end == CrackEnd::end ? crack.length() - crack.arc_length(n - 1) : crack.arc_length(1);
-      const double clearance = ring_clearance(tip, domain, straight, others);
-      options.radii = o.radii.empty() ? default_ring_radii(clearance) : o.radii;
-      for (const double r : options.radii)
-        if (r >= clearance)
-          throw InputError("output.stress_intensity.radii",
-                           "a ring of radius " + std::to_string(r) + " about the tip (" + std::to_string(tip.point.x()) +
-                               ", " + std::to_string(tip.point.y()) + ") of crack " + std::to_string(k) +
-                               " reaches the boundary, another crack or the start of the tip's straight segment (at " +
-                               std::to_string(clearance) + ")");
-      CrackTipIntensity t;
-      t.crack = static_cast<Index>(k);
-      t.end = end;
-      t.intensity = mode_iii_intensity(*built.discretisation.space, c, tip, options, &rule);
-      t.reference = reference_at(tip.point);
-      out.push_back(std::move(t));
-    }
-  }
-  result.timings.add("stress_intensity", watch.seconds());
-  return out;
+  return for_each_tip(o, built, result, options,
+                      [&](const CrackTipFrame& tip, const InteractionIntegralOptions& rings,
+                          const std::vector<QuadratureCell>& rule, CrackTipIntensity& t) {
+                        t.mode = IntensityMode::antiplane;
+                        t.intensity = mode_iii_intensity(*built.discretisation.space, c, tip, rings, &rule);
+                        t.reference = reference_at(tip.point);
+                      });
+}
+
+std::vector<CrackTipIntensity> plane_crack_tip_intensities(const ProblemSpec& spec, const BuiltProblem& built,
+                                                           PipelineResult& result,
+                                                           const PlaneElasticMaterial& material) {
+  const StressIntensitySpec& o = spec.output.stress_intensity;
+  if (!o.enabled || built.cracks.empty()) return {};
+  const Box box = built.discretisation.domain.bounding_box();
+  const double size = std::max(box.width(), box.height());
+  // A williams exact field names its tip and direction: the reference at the tip it is about.
+  const auto reference_at = [&](const CrackTipFrame& tip) -> std::optional<PlaneFactors> {
+    if (spec.exact.empty() || spec.exact[0].kind != AnalyticFieldKind::williams) return std::nullopt;
+    const AnalyticFieldParams& w = spec.exact[0];
+    const Vec2 direction(std::cos(w.direction), std::sin(w.direction));
+    if ((w.tip - tip.point).norm() > 1e-12 * size || (direction - tip.direction).norm() > 1e-9) return std::nullopt;
+    return PlaneFactors{w.k_i, w.k_ii};
+  };
+  return for_each_tip(o, built, result, InteractionIntegralOptions{},
+                      [&](const CrackTipFrame& tip, const InteractionIntegralOptions& rings,
+                          const std::vector<QuadratureCell>& rule, CrackTipIntensity& t) {
+                        t.mode = IntensityMode::plane;
+                        t.plane = plane_intensity(*built.discretisation.space, result.coefficients, tip, material,
+                                                  rings, &rule);
+                        t.plane_reference = reference_at(tip);
+                      });
 }
 
 ProblemSolution solve_problem(const ProblemSpec& spec) {
@@ -527,6 +571,8 @@ ProblemSolution solve_problem(const ProblemSpec& spec) {
       s.stress_intensity = crack_tip_intensities(spec, s.built, s.result);
       break;
     }
+    // Plane elasticity (pde.kind "elasticity") reports K_I, K_II and J here:
+    //   s.stress_intensity = plane_crack_tip_intensities(spec, s.built, s.result, <its PlaneElasticMaterial>);
     case PdeKind::reaction_diffusion: {
       const ReactionDiffusionForm form(spec.pde.reaction);
       s.result = run_pipeline(d, form, complex_data(spec, d.domain, {spec.pde.reaction, {}}), options);

@@ -35,13 +35,27 @@ struct BuiltProblem {
 /// input (e.g. fe_hats on a polygon domain) and PartitionOfUnityError where the PU cannot be built.
 BuiltProblem build_problem(const ProblemSpec& spec);
 
-/// K_III at one crack tip, and the exact field's value there when it is a crack_antiplane field
-/// about this tip (same point to 1e-12 of the domain size).
+/// Which stress intensity factors a solution has: K_III of an antiplane (scalar) field, or K_I, K_II
+/// and J of a plane elasticity (two-component displacement) field.
+enum class IntensityMode { antiplane, plane };
+
+/// An exact field's K_I and K_II at a tip.
+struct PlaneFactors {
+  double k_i = 0.0;
+  double k_ii = 0.0;
+};
+
+/// The stress intensity at one crack tip, and the exact field's value there when it has one about
+/// this tip (same point to 1e-12 of the domain size): a crack_antiplane(_interior) field for
+/// antiplane, a williams field with the tip's direction (to 1e-9) for plane.
 struct CrackTipIntensity {
   Index crack = 0;
   CrackEnd end = CrackEnd::end;
-  TipIntensity intensity;
-  std::optional<double> reference;
+  IntensityMode mode = IntensityMode::antiplane;
+  TipIntensity intensity;                      ///< antiplane: K_III
+  std::optional<double> reference;             ///< antiplane: the exact K_III
+  PlaneTipIntensity plane;                     ///< plane: K_I, K_II, J
+  std::optional<PlaneFactors> plane_reference; ///< plane: the exact K_I, K_II
 };
 
 struct ProblemSolution {
@@ -57,6 +71,16 @@ struct ProblemSolution {
 /// for rings that leave Ω or reach another crack or the start of the tip's last segment.
 std::vector<CrackTipIntensity> crack_tip_intensities(const ProblemSpec& spec, const BuiltProblem& built,
                                                      PipelineResult& result);
+
+/// K_I, K_II and J at every tip of built.cracks from a two-component displacement solution
+/// (result.coefficients dofs × 2) of the plane material `material` (StressIntensitySpec's radii
+/// and inner_fraction; its shear_modulus is not used). Empty when the spec has no cracks or
+/// output.stress_intensity is off. The caller is the PDE that has a material (pde.kind
+/// "elasticity"). Times itself and throws as crack_tip_intensities; InputError("E"/"nu") for a bad
+/// material, InputError("coefficients") unless the solution has 2 components.
+std::vector<CrackTipIntensity> plane_crack_tip_intensities(const ProblemSpec& spec, const BuiltProblem& built,
+                                                           PipelineResult& result,
+                                                           const PlaneElasticMaterial& material);
 
 /// Builds and solves: the weak form of spec.pde.kind with the spec's data (exact, constants or
 /// expressions), through run_pipeline. Throws what build_problem and run_pipeline throw.
