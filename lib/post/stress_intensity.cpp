@@ -30,6 +30,11 @@ void validate_rings(const InteractionIntegralOptions& o) {
     throw InputError("angular_points", "expected an integer 2..4096, got " + std::to_string(o.angular_points));
 }
 
+/// dq/dr of q = 1 − s³(10 − 15s + 6s²), s = (r − r_in)/width: C², so that ∇q has no kink at
+/// the ring's edges, which cross the cells of a cell rule (with the C¹ 1 − s²(3 − 2s) the ring
+/// 0.15 < r < 0.3 on cells of 0.18 was 7.7e-3 off K_I of an exact Williams u_h, with this 1.1e-3).
+double q_slope(double s, double width) { return -30.0 * s * s * (1.0 - s) * (1.0 - s) / width; }
+
 /// One point of a ring rule in the tip frame: position, weight r·dr·dθ, and ∇q (global).
 struct RingPoint {
   Vec2 x;
@@ -37,7 +42,7 @@ struct RingPoint {
   Vec2 grad_q;
 };
 
-/// q(r) = 1 − s²(3 − 2s), s = (r − r_in)/(r_out − r_in): C¹, 1 at r_in, 0 at r_out.
+/// q(r), 1 at r_in and 0 at r_out (q_slope), on a tensor Gauss rule in (r, θ).
 std::vector<RingPoint> ring_rule(const CrackTipFrame& tip, double r_in, double r_out, int nr, int nt) {
   const GaussRule1D radial = gauss_legendre(nr);
   const GaussRule1D angular = gauss_legendre(nt);
@@ -49,7 +54,7 @@ std::vector<RingPoint> ring_rule(const CrackTipFrame& tip, double r_in, double r
   for (Index a = 0; a < radial.size(); ++a) {
     const double s = 0.5 * (radial.nodes[static_cast<std::size_t>(a)] + 1.0);
     const double r = r_in + s * (r_out - r_in);
-    const double dq_dr = -6.0 * s * (1.0 - s) / (r_out - r_in);
+    const double dq_dr = q_slope(s, r_out - r_in);
     for (Index b = 0; b < angular.size(); ++b) {
       const double theta = std::numbers::pi * angular.nodes[static_cast<std::size_t>(b)];
       const Vec2 radial_dir = std::cos(theta) * e1 + std::sin(theta) * e2;
@@ -98,7 +103,7 @@ std::vector<RingPoint> ring_points_of(const std::vector<QuadratureCell>& cells, 
       const double r = d.norm();
       if (!(r > r_in && r < r_out)) continue;
       const double s = (r - r_in) / (r_out - r_in);
-      points.push_back({q.x, q.weight, (-6.0 * s * (1.0 - s) / (r_out - r_in)) * (d / r)});
+      points.push_back({q.x, q.weight, q_slope(s, r_out - r_in) * (d / r)});
     }
   }
   return points;

@@ -9,9 +9,10 @@
 //   I = ∫_A [σ_3j v_,1 + σ^v_3j u_,1 − σ_3k v_,k δ_1j] q_,j dA
 //     = ∫_A [(∇u·∇q) w_,1 + (∇w·∇q) u_,1 − (∇u·∇w) q_,1] dA,
 // with q = 1 at the tip and 0 outside A (the second line because μ cancels in the mixed terms).
-// From J(u + v) = (K_III + 1)²/(2μ) = J(u) + J(v) + I follows I = K_III/μ: K_III = μ·I. Here A is an annulus r_in < r < r_out about the tip and q(r) a C¹ step from
-// 1 at r_in to 0 at r_out, so ∇q vanishes near the tip: the integrand is bounded on A and a
-// tensor Gauss rule in (r, θ) with θ ∈ (−π, π) integrates it without touching the crack faces
+// From J(u + v) = (K_III + 1)²/(2μ) = J(u) + J(v) + I follows I = K_III/μ: K_III = μ·I. Here A
+// is an annulus r_in < r < r_out about the tip and q(r) a C² step from 1 at r_in to 0 at r_out
+// (q = 1 − s³(10 − 15s + 6s²), s = (r − r_in)/(r_out − r_in)), so ∇q vanishes near the tip: the
+// integrand is bounded on A and a tensor Gauss rule in (r, θ) with θ ∈ (−π, π) integrates it without touching the crack faces
 // (θ = ±π), provided the crack is straight within r_out of its tip. Several rings give the
 // plateau check: the integral is path independent, so their spread measures the error.
 //
