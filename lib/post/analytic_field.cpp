@@ -181,6 +181,13 @@ void require_finite(double v, const std::string& path) {
   if (!std::isfinite(v)) throw InputError(path, "expected a finite number, got " + std::to_string(v));
 }
 
+/// The tip and direction of a crack-tip field (crack_antiplane, williams).
+void require_tip_frame(const AnalyticFieldParams& params) {
+  require_finite(params.tip.x(), "exact.tip");
+  require_finite(params.tip.y(), "exact.tip");
+  require_finite(params.direction, "exact.direction");
+}
+
 }  // namespace
 
 void validate(const AnalyticFieldParams& params) {
@@ -220,9 +227,7 @@ void validate(const AnalyticFieldParams& params) {
       require_finite(params.angle, "exact.angle");
       break;
     case AnalyticFieldKind::crack_antiplane:
-      require_finite(params.tip.x(), "exact.tip");
-      require_finite(params.tip.y(), "exact.tip");
-      require_finite(params.direction, "exact.direction");
+      require_tip_frame(params);
       require_finite(params.k_iii, "exact.k_iii");
       require_finite(params.next_term, "exact.next_term");
       if (!(params.mu > 0.0) || !std::isfinite(params.mu))
@@ -246,9 +251,7 @@ void validate(const AnalyticFieldParams& params) {
       require_finite(params.source.y(), "exact.source");
       break;
     case AnalyticFieldKind::williams:
-      require_finite(params.tip.x(), "exact.tip");
-      require_finite(params.tip.y(), "exact.tip");
-      require_finite(params.direction, "exact.direction");
+      require_tip_frame(params);
       require_finite(params.k_i, "exact.k_i");
       require_finite(params.k_ii, "exact.k_ii");
       check_material(params.material, "exact.");

@@ -66,6 +66,12 @@ struct TipIntensity {
   double spread = 0.0;
 };
 
+/// A pair K_I, K_II (stress·√length): a reference value at a tip.
+struct PlaneFactors {
+  double k_i = 0.0;
+  double k_ii = 0.0;
+};
+
 /// One ring's K_I, K_II (from the interaction integrals) and J (the J integral itself).
 struct PlaneRingIntensity {
   double inner_radius = 0.0;

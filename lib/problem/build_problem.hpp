@@ -39,12 +39,6 @@ BuiltProblem build_problem(const ProblemSpec& spec);
 /// and J of a plane elasticity (two-component displacement) field.
 enum class IntensityMode { antiplane, plane };
 
-/// An exact field's K_I and K_II at a tip.
-struct PlaneFactors {
-  double k_i = 0.0;
-  double k_ii = 0.0;
-};
-
 /// The stress intensity at one crack tip, and the exact field's value there when it has one about
 /// this tip (same point to 1e-12 of the domain size): a crack_antiplane(_interior) field for
 /// antiplane, a williams field with the tip's direction (to 1e-9) for plane.
