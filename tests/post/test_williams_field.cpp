@@ -28,7 +28,7 @@ Vec2 at(const WilliamsField& f, double r, double theta) {
 
 }  // namespace
 
-TEST_CASE("Williams field: div sigma = 0 by central differences of the stress", "[williams]") {
+TEST_CASE("Williams field: div sigma = 0 by central differences of the stress and from its Hessians", "[williams]") {
   for (const PlaneCondition condition : {PlaneCondition::strain, PlaneCondition::stress})
     for (const double angle : {0.0, pi / 6.0})
       for (const auto& [k_i, k_ii] : {std::pair{1.0, 0.0}, std::pair{0.0, 1.0}, std::pair{1.3, -0.7}}) {
@@ -44,8 +44,15 @@ TEST_CASE("Williams field: div sigma = 0 by central differences of the stress", 
             divergence += ds.col(j);
           }
           // Relative to the stress gradient's size, |σ|/r.
-          const double scale = evaluate_williams(f, x).stress.norm() / 0.4;
+          const WilliamsValue w = evaluate_williams(f, x);
+          const double scale = w.stress.norm() / 0.4;
           CHECK(divergence.norm() < 1e-6 * scale);
+          // Navier from the closed-form Hessians (what a source −div σ derived from the field
+          // uses): (λ* + μ)∇(div u) + μΔu = 0 to rounding.
+          const double lambda = plane_lambda(f.material), mu = shear_modulus(f.material);
+          const Eigen::Vector3d &h0 = w.hessian[0], &h1 = w.hessian[1];
+          const Vec2 grad_div(h0[0] + h1[1], h0[1] + h1[2]), laplacian(h0[0] + h0[2], h1[0] + h1[2]);
+          CHECK(((lambda + mu) * grad_div + mu * laplacian).norm() < 1e-12 * scale);
         }
       }
 }
