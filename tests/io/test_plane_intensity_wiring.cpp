@@ -8,11 +8,10 @@
 #include <cmath>
 #include <numbers>
 
-#include <Eigen/Dense>
-
 #include "io/problem_parser.hpp"
 #include "io/runner.hpp"
 #include "problem/build_problem.hpp"
+#include "space_fit.hpp"
 
 using namespace pum;
 using nlohmann::json;
@@ -49,20 +48,12 @@ struct Fitted {
 
 Fitted fitted(const ProblemSpec& spec) {
   Fitted f{build_problem(spec), {}};
-  const ApproximationSpace& space = *f.built.discretisation.space;
-  std::vector<Vec2> samples;
-  for (int a = 0; a < 41; ++a)
-    for (int b = 0; b < 41; ++b) samples.push_back(Vec2(-0.99 + 1.98 * a / 40.0, -0.985 + 1.98 * b / 40.0));
-  Eigen::MatrixXd shapes = Eigen::MatrixXd::Zero(static_cast<Index>(samples.size()), space.dof_count());
-  Eigen::MatrixXd values(static_cast<Index>(samples.size()), 2);
-  ShapeEvaluation e;
-  for (std::size_t p = 0; p < samples.size(); ++p) {
-    space.evaluate(samples[p], Derivatives::values, e);
-    for (Index k = 0; k < e.size(); ++k) shapes(static_cast<Index>(p), e.dofs[static_cast<std::size_t>(k)]) = e.values[k];
-    for (Index c = 0; c < 2; ++c) values(static_cast<Index>(p), c) = evaluate(spec.exact[static_cast<std::size_t>(c)], samples[p]).value;
-  }
-  f.result.coefficients = shapes.completeOrthogonalDecomposition().solve(values);
-  REQUIRE((shapes * f.result.coefficients - values).norm() < 1e-10 * values.norm());
+  const testing::SpaceFit fit = testing::fit_two_components(
+      *f.built.discretisation.space, Box{Vec2(-1.0, -1.0), Vec2(1.0, 1.0)}, 41, 0.01, [&](const Vec2& x) {
+        return Vec2(evaluate(spec.exact[0], x).value, evaluate(spec.exact[1], x).value);
+      });
+  REQUIRE(fit.relative_residual < 1e-10);
+  f.result.coefficients = fit.coefficients;
   return f;
 }
 

@@ -5,14 +5,13 @@
 #include <cmath>
 #include <numbers>
 
-#include <Eigen/Dense>
-
 #include "core/errors.hpp"
 #include "enrichment/crack_tip_enrichment.hpp"
 #include "pu/fe_hats.hpp"
 #include "space/approximation_space.hpp"
 #include "post/stress_intensity.hpp"
 #include "post/williams_field.hpp"
+#include "space_fit.hpp"
 
 using namespace pum;
 
@@ -88,20 +87,10 @@ TEST_CASE("K_I and K_II of a discrete field: the branch functions on every node 
   const auto basis = std::make_shared<CrackTipBasis>(frame, BranchFunctions::elastic);
   const ApproximationSpace space(pu, std::vector<std::shared_ptr<const LocalBasis>>(
                                          static_cast<std::size_t>(pu->node_count()), basis));
-  std::vector<Vec2> samples;
-  for (int a = 0; a < 23; ++a)
-    for (int b = 0; b < 23; ++b) samples.push_back(Vec2(-0.97 + 1.94 * a / 22.0, -0.96 + 1.94 * b / 22.0));
-  Eigen::MatrixXd shapes = Eigen::MatrixXd::Zero(static_cast<Index>(samples.size()), space.dof_count());
-  Eigen::MatrixXd values(static_cast<Index>(samples.size()), 2);
-  ShapeEvaluation s;
-  for (std::size_t p = 0; p < samples.size(); ++p) {
-    space.evaluate(samples[p], Derivatives::values, s);
-    for (Index k = 0; k < s.size(); ++k) shapes(static_cast<Index>(p), s.dofs[static_cast<std::size_t>(k)]) = s.values[k];
-    values.row(static_cast<Index>(p)) = evaluate_williams(f, samples[p]).displacement.transpose();
-  }
-  // The branch functions are linearly dependent across nodes (Σ φ_i = 1): the minimum-norm fit.
-  const Eigen::MatrixXd c = shapes.completeOrthogonalDecomposition().solve(values);
-  REQUIRE((shapes * c - values).norm() < 1e-12 * values.norm());
+  const testing::SpaceFit fit = testing::fit_two_components(
+      space, Box{Vec2(-1.0, -1.0), Vec2(1.0, 1.0)}, 23, 0.03, [&](const Vec2& x) { return evaluate_williams(f, x).displacement; });
+  REQUIRE(fit.relative_residual < 1e-12);
+  const Eigen::MatrixXd& c = fit.coefficients;
   InteractionIntegralOptions options;
   options.radii = {0.2, 0.5};
   const PlaneTipIntensity k = plane_intensity(space, c, CrackTipFrame{frame.point, frame.direction}, f.material, options);
