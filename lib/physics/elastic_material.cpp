@@ -28,17 +28,16 @@ void ElasticMaterial::validate() const {
     throw InputError("pde.nu", "expected a Poisson ratio in (-1, 0.5), got " + number(poisson_ratio));
 }
 
-double ElasticMaterial::shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
-
-double ElasticMaterial::lame_lambda() const {
-  const double E = youngs_modulus, nu = poisson_ratio;
-  return model == PlaneModel::plane_strain ? E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu)) : E * nu / (1.0 - nu * nu);
+PlaneElasticMaterial ElasticMaterial::plane() const {
+  return {youngs_modulus, poisson_ratio,
+          model == PlaneModel::plane_strain ? PlaneCondition::strain : PlaneCondition::stress};
 }
 
-double ElasticMaterial::kolosov() const {
-  const double nu = poisson_ratio;
-  return model == PlaneModel::plane_strain ? 3.0 - 4.0 * nu : (3.0 - nu) / (1.0 + nu);
-}
+double ElasticMaterial::shear_modulus() const { return pum::shear_modulus(plane()); }
+
+double ElasticMaterial::lame_lambda() const { return plane_lambda(plane()); }
+
+double ElasticMaterial::kolosov() const { return kolosov_constant(plane()); }
 
 Eigen::Matrix3d ElasticMaterial::stiffness() const {
   const double l = lame_lambda(), m = shear_modulus();

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 
 #include "core/types.hpp"
+#include "post/plane_elasticity.hpp"
 
 namespace pum {
 
@@ -19,6 +20,9 @@ struct ElasticMaterial {
 
   /// Throws InputError("pde.E" | "pde.nu") outside the ranges above (also for non-finite values).
   void validate() const;
+  /// The same constants as the fracture post-processing's material, which owns the formulas for
+  /// μ, λ and κ (post/plane_elasticity.hpp).
+  PlaneElasticMaterial plane() const;
   /// Lamé's μ = E / (2(1 + ν)) (stress).
   double shear_modulus() const;
   /// The in-plane λ: λ = Eν/((1 + ν)(1 − 2ν)) (plane strain), 2λμ/(λ + 2μ) = Eν/(1 − ν²) (plane stress).

@@ -622,8 +622,6 @@ ProblemSolution solve_problem(const ProblemSpec& spec) {
       s.stress_intensity = crack_tip_intensities(spec, s.built, s.result);
       break;
     }
-    // Plane elasticity (pde.kind "elasticity") reports K_I, K_II and J here:
-    //   s.stress_intensity = plane_crack_tip_intensities(spec, s.built, s.result, <its PlaneElasticMaterial>);
     case PdeKind::reaction_diffusion: {
       const ReactionDiffusionForm form(spec.pde.reaction);
       s.result = run_pipeline(d, form, complex_data(spec, d.domain, {spec.pde.reaction, {}}), options);
@@ -632,6 +630,7 @@ ProblemSolution solve_problem(const ProblemSpec& spec) {
     case PdeKind::elasticity: {
       const ElasticityForm form(spec.pde.material);
       s.result = run_pipeline(d, form, elastic_data(spec, d.domain), options);
+      s.stress_intensity = plane_crack_tip_intensities(spec, s.built, s.result, spec.pde.material.plane());
       break;
     }
     case PdeKind::helmholtz: {
