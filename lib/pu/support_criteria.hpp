@@ -1,0 +1,150 @@
+#pragma once
+// The support-modification criteria of Fries & Matthies 2004, §6.4.1–6.4.3 (Organ, Fleming, Terry
+// & Belytschko 1996) against crack polylines, as DistanceCriterion objects for Shepard and MLS
+// (pu/distance_criterion.hpp): the crack itself, not an extrinsic enrichment, makes the PU
+// discontinuous. For node I at x, with the ray (segment) x_I → x:
+//
+//   visibility (§6.4.1):   the ray crosses a crack → node I is invisible from x (w_I = 0).
+//                          The functions jump across the crack and along every "shadow line" from
+//                          a node through a tip (shadow_segments(): integration cuts them too).
+//   diffraction (§6.4.2):  the ray crosses crack k → the ray bends around the tip c_k of k with the
+//                          shorter detour: d_I = s_0 · Π_k (S_k/s_0)^γ, S_k = s_1k + s_2k,
+//                          s_0 = |x − x_I|, s_1k = |c_k − x_I|, s_2k = |x − c_k| (γ ≥ 1, default
+//                          2). One crack: the paper's ((s_1 + s_2)/s_0)^γ s_0. Several cracks on one
+//                          ray: the product of their path ratios, i.e. the extra path *ratios*
+//                          multiply (a documented rule in the spirit of Muravin & Turkel's
+//                          extension, which chains the detours; with one crack per ray the rules
+//                          agree). A crack without tips (both ends on ∂Ω) is opaque.
+//                          d is C¹ across the shadow line (S = s_0 and ∇S = ∇s_0 there), its
+//                          Hessian jumps there and is unbounded at the tip (∇²s_2 ~ 1/s_2).
+//   transparency (§6.4.3): d_I = s_0 + ρ_I Σ_j (s_c,j/s̄_c)^γ over the crossings j of the ray with
+//                          the cracks, s_c,j the arc length along the crack from the crossing to
+//                          the nearest tip (γ ≥ 2, default 2); s_c ≥ s̄_c makes d_I ≥ ρ_I, the
+//                          crack opaque there. Continuous with continuous gradient at the shadow
+//                          line (C² for γ > 2). s̄_c defaults to ρ_I per node. Organ et al.'s special
+//                          treatment of the nodes next to the crack is NOT done: for a node at
+//                          distance δ ≪ s̄_c from the crack the transition happens in a wedge of
+//                          angle ~δ/ρ at the shadow line, where d_I is steep (measured in
+//                          docs/results-support-criteria.md).
+//
+// Rays are tested against every segment of every crack with orientation tests; a zero orientation
+// counts as positive (a symbolic perturbation): a ray through a tip is on the shadow line, where all
+// three criteria agree with the Euclidean distance in value; a ray through a kink crosses exactly
+// one of its two segments or touches both. A node lying on a crack (within 1e-12 of the crack's
+// size) sends its rays from 1e-9·ρ_I off the crack on the + side (the side of Crack::side()), so it
+// belongs to that side, as the points on the crack do.
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geometry/crack.hpp"
+#include "geometry/supports.hpp"
+#include "pu/distance_criterion.hpp"
+
+namespace pum {
+
+enum class SupportCriterionKind { visibility, diffraction, transparency };
+
+/// Which criterion and its parameters. gamma: diffraction ≥ 1, transparency ≥ 2 (both finite;
+/// unused by visibility); opaque_distance: s̄_c of transparency (length), > 0, or 0 for ρ_I.
+struct SupportCriterionParams {
+  SupportCriterionKind kind = SupportCriterionKind::diffraction;
+  double gamma = 2.0;
+  double opaque_distance = 0.0;
+};
+
+/// Throws InputError at "pu.support_criterion.gamma" / ".opaque_distance" unless the parameters
+/// are in range for the kind (like validate(WeightParams)).
+void validate(const SupportCriterionParams& params);
+
+/// "visibility", "diffraction" or "transparency".
+std::string to_string(SupportCriterionKind kind);
+
+/// A straight piece across which the PU functions are discontinuous besides the cracks (the
+/// visibility criterion's shadow lines), from `a` (a tip) to `b` (length units).
+using DiscontinuityLine = std::array<Vec2, 2>;
+
+/// The geometry the three criteria share: the crack segments with their arc lengths and tips,
+/// each node's ray origin and radius. Built once; const and thread-safe afterwards.
+class CrackRayCriterion : public DistanceCriterion {
+ public:
+  /// The shadow lines of the visibility criterion (empty for the others): for each tip c and each
+  /// node I with 0 < |c − x_I| < ρ_I, the segment from c away from x_I to the edge of I's support;
+  /// collinear ones merged (the longest kept).
+  virtual std::vector<DiscontinuityLine> shadow_segments() const { return {}; }
+
+  /// One crossing of the ray o → x with crack segment `segment` at a + u (b − a), u ∈ [0, 1].
+  struct Crossing {
+    Index crack = 0;
+    Index segment = 0;
+    double u = 0.0;
+  };
+
+ protected:
+  /// `cracks`: placed (place_cracks); `supports`: the PU's nodes and radii (circle supports).
+  CrackRayCriterion(const std::vector<Crack>& cracks, const Supports& supports);
+
+  /// The crossings of the ray from node i's origin to x, appended to `out` (cleared first).
+  void crossings(Index i, const Vec2& x, std::vector<Crossing>& out) const;
+
+  struct Segment {
+    Vec2 a, b;
+    Index crack = 0;
+    double arc_a = 0.0;   // arc length of a along its crack
+    double length = 0.0;  // |b − a|
+  };
+  struct CrackInfo {
+    double length = 0.0;
+    bool start_tip = false, end_tip = false;
+    Vec2 start{0.0, 0.0}, end{0.0, 0.0};
+    Box box;  // bounding box of the polyline
+  };
+  std::vector<Segment> segments_;
+  std::vector<CrackInfo> cracks_;
+  std::vector<Vec2> nodes_;
+  std::vector<Vec2> origins_;  // ray origins (nodes_ unless a node lies on a crack)
+  std::vector<double> radii_;
+};
+
+/// §6.4.1: a node is invisible wherever its ray crosses a crack.
+class VisibilityCriterion final : public CrackRayCriterion {
+ public:
+  VisibilityCriterion(const std::vector<Crack>& cracks, const Supports& supports);
+  DistanceStatus distance(Index i, const Vec2& node, const Vec2& x, Derivatives what, NodeDistance& out) const override;
+  std::string name() const override { return "visibility"; }
+  std::vector<DiscontinuityLine> shadow_segments() const override;
+};
+
+/// §6.4.2, with the several-crack rule of the file comment.
+class DiffractionCriterion final : public CrackRayCriterion {
+ public:
+  /// gamma ≥ 1 (InputError "pu.support_criterion.gamma").
+  DiffractionCriterion(const std::vector<Crack>& cracks, const Supports& supports, double gamma);
+  DistanceStatus distance(Index i, const Vec2& node, const Vec2& x, Derivatives what, NodeDistance& out) const override;
+  std::string name() const override;
+
+ private:
+  double gamma_;
+};
+
+/// §6.4.3, summed over the crossings.
+class TransparencyCriterion final : public CrackRayCriterion {
+ public:
+  /// gamma ≥ 2; opaque_distance > 0 or 0 for ρ_I (InputError "pu.support_criterion.*").
+  TransparencyCriterion(const std::vector<Crack>& cracks, const Supports& supports, double gamma,
+                        double opaque_distance);
+  DistanceStatus distance(Index i, const Vec2& node, const Vec2& x, Derivatives what, NodeDistance& out) const override;
+  std::string name() const override;
+
+ private:
+  double gamma_;
+  double opaque_;  // 0: ρ_I
+};
+
+/// The criterion of `params` against `cracks` for the nodes and radii of `supports` (validated).
+std::shared_ptr<const CrackRayCriterion> make_support_criterion(const SupportCriterionParams& params,
+                                                                const std::vector<Crack>& cracks,
+                                                                const Supports& supports);
+
+}  // namespace pum
