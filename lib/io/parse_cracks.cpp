@@ -13,7 +13,7 @@ constexpr Named<CrackEnrichment> crack_enrichments[] = {{"auto", CrackEnrichment
                                                         {"none", CrackEnrichment::none}};
 }
 
-ParsedCracks parse_cracks(const json& value, const Domain& domain) {
+ParsedCracks parse_cracks(const json& value, const Domain& domain, bool intrinsic) {
   ParsedCracks out;
   if (value.is_null()) return out;
   if (!value.is_array()) throw InputError("cracks", "expected a list of {\"points\": [[x, y], ...]}" + got(value));
@@ -23,7 +23,7 @@ ParsedCracks parse_cracks(const json& value, const Domain& domain) {
     if (!value[k].is_object()) throw InputError(path, "expected an object {\"points\": [[x, y], ...]}" + got(value[k]));
     const Section s(value[k], path);
     CrackSpec c;
-    c.enrichment = s.kind("enrichment", crack_enrichments, c.enrichment);
+    c.enrichment = s.kind("enrichment", crack_enrichments, intrinsic ? CrackEnrichment::none : c.enrichment);
     s.check_keys({{"points", {}}, {"enrichment", {}}, {"tip_radius", {"auto"}}}, name_in(crack_enrichments, c.enrichment),
                  "enrichment");
     const json* points = s.get("points");

@@ -1,5 +1,6 @@
 #include "io/parse_sections.hpp"
 
+#include <cmath>
 #include <fstream>
 
 #include "io/parse_helpers.hpp"
@@ -30,6 +31,39 @@ DilatationSpec parse_dilatation(const json& value, const std::string& path, PuKi
   if (const json* v = s.get("factor")) d.factor = read_positive(*v, s.path("factor"));
   if (const json* v = s.get("m")) d.m = read_index(*v, s.path("m"), 1, 100);
   return d;
+}
+
+constexpr Named<SupportCriterionKind> support_criterion_kinds[] = {{"visibility", SupportCriterionKind::visibility},
+                                                                   {"diffraction", SupportCriterionKind::diffraction},
+                                                                   {"transparency", SupportCriterionKind::transparency}};
+
+// pu.support_criterion (Fries & Matthies 2004, §6.4.1–6.4.3): only what differs from the defaults.
+SupportCriterionParams parse_support_criterion(const json& value, const std::string& path, double& max_enlargement,
+                                               bool& cut_shadows) {
+  if (!value.is_object())
+    throw InputError(path, "expected {\"kind\": \"visibility\" | \"diffraction\" | \"transparency\", ...}" + got(value));
+  const Section s(value, path);
+  SupportCriterionParams c;
+  c.kind = s.kind("kind", support_criterion_kinds, c.kind);
+  s.check_keys({{"kind", {}},
+                {"gamma", {"diffraction", "transparency"}},
+                {"opaque_distance", {"transparency"}},
+                {"max_enlargement", {}},
+                {"cut_shadows", {"visibility"}}},
+               name_in(support_criterion_kinds, c.kind));
+  if (const json* v = s.get("gamma"))
+    c.gamma = read_number(*v, s.path("gamma"), c.kind == SupportCriterionKind::diffraction ? ">= 1 for diffraction" : ">= 2 for transparency",
+                          [&](double g) { return std::isfinite(g) && g >= (c.kind == SupportCriterionKind::diffraction ? 1.0 : 2.0); });
+  if (const json* v = s.get("opaque_distance")) c.opaque_distance = read_positive(*v, s.path("opaque_distance"));
+  if (const json* v = s.get("max_enlargement"))
+    max_enlargement = read_number(*v, s.path("max_enlargement"), "in [1, 4]",
+                                  [](double f) { return f >= 1.0 && f <= 4.0; });
+  if (const json* v = s.get("cut_shadows")) {
+    if (!v->is_boolean()) throw InputError(s.path("cut_shadows"), "expected true or false" + got(*v));
+    cut_shadows = v->get<bool>();
+  }
+  validate(c);
+  return c;
 }
 
 LocalRefinement parse_refinement(const json& value, const std::string& path) {
@@ -105,6 +139,7 @@ PuSpec parse_pu(const json& value) {
                 {"weight", {"shepard", "mls"}},
                 {"support", {"shepard", "mls"}},
                 {"dilatation", {"shepard", "mls"}},
+                {"support_criterion", {"shepard", "mls"}},
                 {"element", {"fe_hats"}},
                 {"mesh", {"fe_hats"}}},
                name_in(pu_kinds, p.kind));
@@ -121,6 +156,12 @@ PuSpec parse_pu(const json& value) {
     p.dilatation = parse_dilatation(v ? *v : json(), s.path("dilatation"), p.kind, p.order);
   } else {
     p.dilatation.factor = 0.0;
+  }
+  if (const json* v = s.get("support_criterion")) {
+    p.support_criterion = parse_support_criterion(*v, s.path("support_criterion"), p.max_enlargement, p.cut_shadows);
+    if (p.support == SupportShape::rectangle)
+      throw InputError(s.path("support_criterion"), "needs circular supports (pu.support \"circle\"): the criterion "
+                                                    "replaces the one distance |x - x_i| of a circular weight");
   }
   if (const json* v = s.get("element")) p.element = read_enum(*v, s.path("element"), fe_elements);
   if (const json* v = s.get("mesh")) {
@@ -150,6 +191,15 @@ json pu_json(const PuSpec& spec) {
     dilatation["kind"] = name_in(dilatation_kinds, spec.dilatation.kind);
     dilatation["factor"] = spec.dilatation.factor;
     if (spec.dilatation.kind == DilatationKind::neighbour) dilatation["m"] = spec.dilatation.m;
+    if (const auto& c = spec.support_criterion) {
+      json& criterion = pu["support_criterion"];
+      criterion["kind"] = name_in(support_criterion_kinds, c->kind);
+      if (c->kind != SupportCriterionKind::visibility) criterion["gamma"] = c->gamma;
+      if (c->kind == SupportCriterionKind::transparency && c->opaque_distance > 0.0)
+        criterion["opaque_distance"] = c->opaque_distance;
+      criterion["max_enlargement"] = spec.max_enlargement;
+      if (c->kind == SupportCriterionKind::visibility) criterion["cut_shadows"] = spec.cut_shadows;
+    }
   }
   if (spec.kind == PuKind::fe_hats) pu["element"] = name_in(fe_elements, spec.element);
   if (has_unstructured_mesh(spec)) pu["mesh"] = mesh_json(spec.mesh);

@@ -34,7 +34,9 @@ struct ParsedCracks {
   std::vector<std::shared_ptr<const Crack>> geometry;
   std::vector<double> tip_radius;
 };
-ParsedCracks parse_cracks(const json& value, const Domain& domain);
+/// `intrinsic`: the PU has a support criterion (pu.support_criterion), so a crack without an
+/// "enrichment" key gets none (it is written "none" in the echo); "auto" written out asks for both.
+ParsedCracks parse_cracks(const json& value, const Domain& domain, bool intrinsic = false);
 json cracks_json(const std::vector<CrackSpec>& cracks);
 
 /// The enrichment entries, then the default crack enrichments (CrackEnrichment::automatic).

@@ -82,7 +82,10 @@ ProblemSpec parse_problem(const json& problem) {
                                     std::string(name_in(nodes_kinds, spec.nodes.kind)) +
                                     "\" (an unstructured mesh: pu.mesh, docs/problem-format.md)");
   }
-  const ParsedCracks cracks = parse_cracks(member(problem, "cracks"), domain);
+  const ParsedCracks cracks = parse_cracks(member(problem, "cracks"), domain, spec.pu.support_criterion.has_value());
+  if (spec.pu.support_criterion && cracks.specs.empty())
+    throw InputError("pu.support_criterion", "the problem has no cracks for the criterion to act on (a criterion "
+                                             "against the domain boundary is not implemented yet)");
   spec.cracks = cracks.specs;
   spec.enrichment = parse_enrichment(member(problem, "enrichment"), domain, cracks);
   spec.pde = parse_pde(member(problem, "pde"));

@@ -66,6 +66,14 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir) 
                              {"pieces", c.pieces},                 {"dropped_pieces", c.dropped_pieces},
                              {"dropped_triangles", c.dropped_triangles}, {"dropped_area", c.dropped_area}};
   }
+  if (const auto& c = built.support_criterion) {
+    nlohmann::json enlarged = nlohmann::json::array();
+    for (const auto& [node, factor] : c->enlarged) enlarged.push_back({{"node", node}, {"factor", factor}});
+    r["support_criterion"] = {{"criterion", c->criterion},         {"shadow_lines", c->shadow_lines},
+                              {"failing_points", c->failing_points}, {"enlargement_rounds", c->rounds},
+                              {"enlarged_nodes", c->enlarged.size()}, {"max_factor", c->max_factor},
+                              {"enlarged", enlarged}};
+  }
   if (s.dependencies.functions > 0) {
     nlohmann::json functions = nlohmann::json::array();
     for (const DependentFunction& d : s.dependencies.dependent)

@@ -21,6 +21,7 @@
 #include "pu/moving_least_squares.hpp"
 #include "pu/natural_neighbour.hpp"
 #include "pu/shepard.hpp"
+#include "pu/support_criteria.hpp"
 #include "quadrature/cell_quadrature.hpp"
 #include "quadrature/crack_quadrature.hpp"
 #include "quadrature/gauss_legendre.hpp"
@@ -77,6 +78,32 @@ std::shared_ptr<const TriangleMeshHats> make_mesh_pu(const FeMeshSpec& spec, con
   return std::make_shared<TriangleMeshHats>(std::move(mesh), spec.file);
 }
 
+/// The nodes with their support radii (pu.dilatation) for Shepard and MLS.
+Supports make_supports(const PuSpec& pu, const Box& box, NodeCloud nodes, const std::array<Index, 2>& intervals) {
+  Supports supports{std::move(nodes), {}, pu.support};
+  if (pu.dilatation.kind == DilatationKind::spacing) {
+    const double h = std::max(box.width() / double(intervals[0]), box.height() / double(intervals[1]));
+    supports.radius = dilatation_from_spacing(supports.nodes, pu.dilatation.factor, h);
+  } else {
+    supports.radius = dilatation_from_neighbour(supports.nodes, pu.dilatation.factor, pu.dilatation.m);
+  }
+  return supports;
+}
+
+/// Shepard or MLS on `supports`, with the support criterion of `pu` against `cracks` when it has one
+/// (the criterion is returned in `criterion`, else left alone).
+std::shared_ptr<const WeightedPartitionOfUnity> make_weighted_pu(const PuSpec& pu, Supports supports,
+                                                                 const std::vector<Crack>& cracks,
+                                                                 std::shared_ptr<const CrackRayCriterion>* criterion) {
+  std::shared_ptr<const CrackRayCriterion> c;
+  if (pu.support_criterion && criterion) {
+    c = make_support_criterion(*pu.support_criterion, cracks, supports);
+    *criterion = c;
+  }
+  if (pu.kind == PuKind::shepard) return std::make_shared<Shepard>(std::move(supports), pu.weight, c);
+  return std::make_shared<MovingLeastSquares>(std::move(supports), pu.weight, pu.order, MlsTolerances{}, c);
+}
+
 std::shared_ptr<const PartitionOfUnity> make_pu(const ProblemSpec& spec, const Domain& domain, NodeCloud nodes,
                                                 const std::array<Index, 2>& intervals) {
   const PuSpec& pu = spec.pu;
@@ -94,15 +121,7 @@ std::shared_ptr<const PartitionOfUnity> make_pu(const ProblemSpec& spec, const D
                                                                     ? NaturalNeighbourKind::sibson
                                                                     : NaturalNeighbourKind::laplace);
   }
-  Supports supports{std::move(nodes), {}, pu.support};
-  if (pu.dilatation.kind == DilatationKind::spacing) {
-    const double h = std::max(box.width() / double(intervals[0]), box.height() / double(intervals[1]));
-    supports.radius = dilatation_from_spacing(supports.nodes, pu.dilatation.factor, h);
-  } else {
-    supports.radius = dilatation_from_neighbour(supports.nodes, pu.dilatation.factor, pu.dilatation.m);
-  }
-  if (pu.kind == PuKind::shepard) return std::make_shared<Shepard>(std::move(supports), pu.weight);
-  return std::make_shared<MovingLeastSquares>(std::move(supports), pu.weight, pu.order);
+  return make_weighted_pu(spec.pu, make_supports(spec.pu, box, std::move(nodes), intervals), {}, nullptr);
 }
 
 std::vector<Index> select_nodes(const PartitionOfUnity& pu, const NodeRegionSpec& where,
@@ -201,7 +220,10 @@ std::string scientific(double v) {
 
 /// Cracks: the cells they cut are replaced by the pieces on each side, tip cells get the
 /// almost-polar rule (quadrature/crack_quadrature.hpp), in the domain rule and in the error rule.
-void cut_rules_by_cracks(const IntegrationOptions& integration, BuiltProblem& built) {
+/// `shadows`: further lines to cut along that are not cracks (no tips, no faces): the visibility
+/// criterion's shadow lines.
+void cut_rules_by_cracks(const IntegrationOptions& integration, BuiltProblem& built,
+                         const std::vector<DiscontinuityLine>& shadows = {}) {
   if (built.cracks.empty()) return;
   Discretisation& d = built.discretisation;
   if (!d.smoothing_cells.empty())
@@ -215,6 +237,7 @@ void cut_rules_by_cracks(const IntegrationOptions& integration, BuiltProblem& bu
     cracks.push_back(c.points());
     for (const CrackEnd end : c.tip_ends()) tips.push_back(c.frame(end).point);
   }
+  for (const DiscontinuityLine& l : shadows) cracks.push_back({l[0], l[1]});
   CrackQuadratureOptions options;
   options.degree = integration.degree;
   options.tip_rule = integration.crack_tip_rule;
@@ -259,6 +282,92 @@ void make_rules(const IntegrationOptions& integration, const PartitionOfUnity& p
   d.boundary_integration = integration;
 }
 
+/// pu.support_criterion (Fries & Matthies 2004, §6.4): the PU with the criterion against the cracks,
+/// the rules (cut along the cracks and, for visibility, the shadow lines), and the support
+/// enlargement of §6.4.1's last paragraph: wherever a point of the domain or error rule within reach
+/// of a crack cannot be given the PU (too few visible nodes, a singular MLS moment matrix), the
+/// radius of every node that the criterion would let see the point at the largest radius grows by
+/// 1.25 (capped at max_enlargement × its own); then the rules are cut again and the points checked
+/// again. Where no such node can grow any more, the PartitionOfUnityError of the point is thrown
+/// with the enlargement in its message. built.support_criterion reports what was done.
+std::shared_ptr<const PartitionOfUnity> build_intrinsic_pu(const PuSpec& spec, Supports supports,
+                                                           const IntegrationOptions& integration, BuiltProblem& built) {
+  constexpr double step = 1.25;
+  Discretisation& d = built.discretisation;
+  const std::vector<double> original = supports.radius;
+  Supports widest = supports;
+  double reach = 0.0;
+  for (double& r : widest.radius) reach = std::max(reach, r *= spec.max_enlargement);
+  const auto widest_criterion = make_support_criterion(*spec.support_criterion, built.cracks, widest);
+
+  std::shared_ptr<const CrackRayCriterion> criterion;
+  std::shared_ptr<const WeightedPartitionOfUnity> pu = make_weighted_pu(spec, supports, built.cracks, &criterion);
+  make_rules(integration, *pu, d);
+  const std::vector<QuadratureCell> cells = d.cells, error_cells = d.error_cells;
+  const std::size_t warnings = built.warnings.size();
+  SupportCriterionReport report;
+  report.criterion = criterion->name();
+  for (;; ++report.rounds) {
+    d.cells = cells;
+    d.error_cells = error_cells;
+    built.warnings.resize(warnings);
+    built.crack_quadrature = {};
+    const std::vector<DiscontinuityLine> shadows = spec.cut_shadows ? criterion->shadow_segments() : std::vector<DiscontinuityLine>{};
+    report.shadow_lines = static_cast<Index>(shadows.size());
+    cut_rules_by_cracks(integration, built, shadows);
+
+    std::vector<Vec2> failing;
+    std::optional<PartitionOfUnityError> first;
+    PuEvaluation e;
+    for (const std::vector<QuadratureCell>* rule : {&d.cells, &d.error_cells})
+      for (const QuadratureCell& cell : *rule)
+        for (const QuadraturePoint& q : cell.points) {
+          bool near = false;
+          for (const Crack& c : built.cracks) near = near || c.distance(q.x) < reach;
+          if (!near) continue;
+          try {
+            pu->evaluate(q.x, Derivatives::values, e);
+          } catch (const PartitionOfUnityError& error) {
+            failing.push_back(q.x);
+            if (!first) first = error;
+          }
+        }
+    if (report.rounds == 0) report.failing_points = static_cast<Index>(failing.size());
+    if (failing.empty()) break;
+
+    std::vector<bool> grown(static_cast<std::size_t>(supports.size()), false);
+    bool grew = false;
+    for (const Vec2& x : failing)
+      for (Index i = 0; i < supports.size(); ++i) {
+        const std::size_t k = static_cast<std::size_t>(i);
+        if (grown[k] || !(supports.radius[k] < widest.radius[k])) continue;
+        const Vec2& node = supports.nodes.points[k];
+        if (!((x - node).norm() < widest.radius[k])) continue;
+        NodeDistance nd;
+        if (widest_criterion->distance(i, node, x, Derivatives::values, nd) == DistanceStatus::invisible) continue;
+        supports.radius[k] = std::min(supports.radius[k] * step, widest.radius[k]);
+        grown[k] = grew = true;
+      }
+    if (!grew)
+      throw PartitionOfUnityError(
+          "support enlargement (pu.support_criterion.max_enlargement " + scientific(spec.max_enlargement) +
+              ") cannot help: every node the " + criterion->name() + " criterion lets see the point has reached " +
+              scientific(spec.max_enlargement) + " × its radius (" + std::to_string(failing.size()) +
+              " points fail; raise pu.dilatation.factor or max_enlargement). First failure: " + first->what(),
+          first->point, first->neighbours, first->order, first->rcond, first->consistency_residual);
+    pu = make_weighted_pu(spec, supports, built.cracks, &criterion);
+  }
+  for (Index i = 0; i < supports.size(); ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    if (!(supports.radius[k] > original[k])) continue;
+    const double factor = supports.radius[k] / original[k];
+    report.enlarged.push_back({i, factor});
+    report.max_factor = std::max(report.max_factor, factor);
+  }
+  built.support_criterion = report;
+  return pu;
+}
+
 }  // namespace
 
 BuiltProblem build_problem(const ProblemSpec& spec) {
@@ -290,13 +399,24 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
     if (integration.degree == 0) integration.degree = d.degree;
     if (integration.boundary_degree == 0) integration.boundary_degree = d.boundary_degree;
   }
-  if (!pu) pu = make_pu(spec, d.domain, std::move(nodes), intervals);
   // The hats' traces kink at the boundary nodes: the boundary rules cut there.
   integration.boundary_breakpoints = std::move(boundary_nodes);
   built.cracks = make_cracks(spec, d.domain);
-  d.space = make_space(spec, pu, built.cracks, built);
-  make_rules(integration, *pu, d);
-  cut_rules_by_cracks(integration, built);
+  if (!pu && spec.pu.support_criterion) {
+    // The intrinsic functions jump at an edge crack's mouth on ∂Ω: the boundary rules cut there.
+    for (const Crack& c : built.cracks)
+      for (const CrackEnd end : {CrackEnd::start, CrackEnd::end})
+        if (!c.is_tip(end)) integration.boundary_breakpoints.push_back(c.frame(end).point);
+    // The cracks in the PU itself: its rules, cut along the cracks (and shadow lines), and its
+    // supports enlarged where needed, before the space is built on it.
+    pu = build_intrinsic_pu(spec.pu, make_supports(spec.pu, box, std::move(nodes), intervals), integration, built);
+    d.space = make_space(spec, pu, built.cracks, built);
+  } else {
+    if (!pu) pu = make_pu(spec, d.domain, std::move(nodes), intervals);
+    d.space = make_space(spec, pu, built.cracks, built);
+    make_rules(integration, *pu, d);
+    cut_rules_by_cracks(integration, built);
+  }
   if (const double k = enrichment_needs(spec.enrichment).integration.wave_number; k > 0.0) {
     // Where the degree cap (or a degree given in the file) leaves the waves under-resolved, the
     // quadrature error of the wave products can dominate: say so with the number.

@@ -17,6 +17,18 @@
 namespace pum {
 
 /// Everything built from a spec, before the solve.
+/// What the support criterion (pu.support_criterion) did: the shadow lines cut (visibility), the
+/// points of the rules where the PU could not be formed before any enlargement, the rounds of
+/// enlargement and every enlarged node with its factor ρ_new/ρ (> 1, ≤ max_enlargement).
+struct SupportCriterionReport {
+  std::string criterion;  ///< DistanceCriterion::name()
+  Index shadow_lines = 0;
+  Index failing_points = 0;
+  Index rounds = 0;
+  double max_factor = 1.0;
+  std::vector<std::pair<Index, double>> enlarged;  ///< (node, factor), ascending node
+};
+
 struct BuiltProblem {
   Discretisation discretisation;
   Index nodes = 0;
@@ -28,6 +40,7 @@ struct BuiltProblem {
   /// What cutting the domain rule by the cracks did (all 0 without cracks); pieces below the
   /// cut-fraction threshold are also named in `warnings`.
   CrackQuadratureReport crack_quadrature;
+  std::optional<SupportCriterionReport> support_criterion;  ///< set with pu.support_criterion
 };
 
 /// Nodes, PU, space and integration rules for a spec. Integration cells left 0 (csv nodes) are

@@ -23,6 +23,7 @@
 #include "post/analytic_field.hpp"
 #include "post/expression.hpp"
 #include "pu/fe_element.hpp"
+#include "pu/support_criteria.hpp"
 #include "pu/weight_function.hpp"
 #include "quadrature/quadrature_point.hpp"
 #include "solvers/condition_mode.hpp"
@@ -86,6 +87,17 @@ struct PuSpec {
   DilatationSpec dilatation;           ///< shepard, mls
   FeElement element = FeElement::p1_triangle;   ///< fe_hats
   FeMeshSpec mesh;                     ///< fe_hats
+  /// shepard, mls: the supports modified by the cracks (Fries & Matthies 2004, §6.4.1–6.4.3;
+  /// pu/support_criteria.hpp); absent: Euclidean supports. With a criterion the cracks' default
+  /// enrichment is "none" (the PU holds the discontinuity intrinsically).
+  std::optional<SupportCriterionParams> support_criterion;
+  /// Support enlargement where the criterion leaves a point with a singular MLS moment matrix
+  /// (§6.4.1, last paragraph): each failing point's nearby radii grow by `enlargement_step` until
+  /// the PU can be formed, up to `max_enlargement` × the original radius (1: never enlarge).
+  double max_enlargement = 2.0;
+  /// visibility: cut the integration cells along the shadow lines too (§6.4.1; false only to
+  /// measure what the cut buys, docs/results-support-criteria.md).
+  bool cut_shadows = true;
 };
 
 /// fe_hats on an unstructured mesh (its nodes are the mesh's).

@@ -62,6 +62,11 @@ std::string to_string(SupportCriterionKind kind) {
 
 CrackRayCriterion::CrackRayCriterion(const std::vector<Crack>& cracks, const Supports& supports)
     : nodes_(supports.nodes.points), radii_(supports.radius) {
+  // An end on ∂Ω (not a tip) is continued outside Ω by the end segment's line, as far as any
+  // support reaches: a ray along ∂Ω through the crack's mouth (boundary quadrature points) is
+  // blocked as the crack's faces are, instead of passing exactly through its end point.
+  double reach = 0.0;
+  for (double r : supports.radius) reach = std::max(reach, 2.0 * r);
   for (std::size_t k = 0; k < cracks.size(); ++k) {
     const Crack& c = cracks[k];
     CrackInfo info;
@@ -71,17 +76,24 @@ CrackRayCriterion::CrackRayCriterion(const std::vector<Crack>& cracks, const Sup
     info.start = c.points().front();
     info.end = c.points().back();
     info.box = Box{c.points().front(), c.points().front()};
-    for (Index j = 0; j < c.segment_count(); ++j) {
+    auto add = [&](const Vec2& a, const Vec2& b, double arc_a) {
       Segment s;
-      s.a = c.points()[static_cast<std::size_t>(j)];
-      s.b = c.points()[static_cast<std::size_t>(j + 1)];
+      s.a = a;
+      s.b = b;
       s.crack = static_cast<Index>(k);
-      s.arc_a = c.arc_length(j);
-      s.length = (s.b - s.a).norm();
+      s.arc_a = arc_a;
+      s.length = (b - a).norm();
       segments_.push_back(s);
-      info.box.lo = info.box.lo.cwiseMin(s.b);
-      info.box.hi = info.box.hi.cwiseMax(s.b);
-    }
+      info.box.lo = info.box.lo.cwiseMin(a).cwiseMin(b);
+      info.box.hi = info.box.hi.cwiseMax(a).cwiseMax(b);
+    };
+    const std::vector<Vec2>& p = c.points();
+    const Index n = c.segment_count();
+    if (!info.start_tip && reach > 0.0)
+      add(p[0] - reach * (p[1] - p[0]).normalized(), p[0], -reach);
+    for (Index j = 0; j < n; ++j) add(p[static_cast<std::size_t>(j)], p[static_cast<std::size_t>(j + 1)], c.arc_length(j));
+    if (!info.end_tip && reach > 0.0)
+      add(p.back(), p.back() + reach * (p.back() - p[static_cast<std::size_t>(n - 1)]).normalized(), c.length());
     cracks_.push_back(info);
   }
   // A node on a crack sends its rays from just off the + side (file comment of the header).

@@ -27,6 +27,10 @@
 //                          angle ~δ/ρ at the shadow line, where d_I is steep (measured in
 //                          docs/results-support-criteria.md).
 //
+// An end of a crack on ∂Ω (an edge crack's mouth) is continued outside Ω along its end segment
+// by twice the largest support radius, so that rays along ∂Ω through the mouth (the boundary
+// rule's points) are blocked like the rays through the faces; without it the Nitsche terms on the
+// boundary couple the two faces and even the linear patch test fails (energy error 5e-3 at 20²).
 // Rays are tested against every segment of every crack with orientation tests; a zero orientation
 // counts as positive (a symbolic perturbation): a ray through a tip is on the shadow line, where all
 // three criteria agree with the Euclidean distance in value; a ray through a kink crosses exactly
