@@ -1,0 +1,129 @@
+// pu.support_criterion (Fries & Matthies 2004, §6.4.1–6.4.3; pu/support_criteria.hpp) through the
+// parser and the pipeline: the cracks' default enrichment is off, "auto" asks for both, the echo
+// round-trips; the linear patch test across an edge crack (diffraction and transparency pass to
+// the plain MLS's level, visibility does not: its shadow-line jumps are non-conforming); the
+// antiplane edge crack converges; the support enlargement of §6.4.1 where the modified supports
+// leave the MLS moment matrix singular, bounded, reported, and a typed error where it cannot help.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+#include "core/errors.hpp"
+#include "io/problem_parser.hpp"
+#include "problem/build_problem.hpp"
+
+using namespace pum;
+using nlohmann::json;
+
+namespace {
+
+json edge_crack(json criterion, int n = 10, json exact = nullptr) {
+  json problem = {{"domain", {{"kind", "rectangle"}, {"box", {{-1, -1}, {1, 1}}}}},
+                  {"nodes", {{"n", {n, n}}}},
+                  {"pu", {{"kind", "mls"}, {"order", 1}, {"support_criterion", criterion}}},
+                  {"cracks", {{{"points", {{-1, 0}, {0, 0}}}}}},
+                  {"output", {{"vtu", false}}}};
+  problem["exact"] = exact.is_null() ? json{{"kind", "crack_antiplane"}, {"tip", {0, 0}}, {"direction", 0},
+                                            {"k_iii", 1}, {"mu", 1}}
+                                     : exact;
+  return problem;
+}
+
+const json linear = {{"kind", "linear"}, {"c0", 0.3}, {"c1", 1.0}, {"c2", 0.0}};
+
+}  // namespace
+
+TEST_CASE("support criterion: the cracks' default enrichment is off, \"auto\" asks for both", "[io][criteria]") {
+  const ProblemSpec intrinsic = parse_problem(edge_crack({{"kind", "diffraction"}}));
+  REQUIRE(intrinsic.pu.support_criterion);
+  CHECK(intrinsic.pu.support_criterion->kind == SupportCriterionKind::diffraction);
+  CHECK(intrinsic.pu.support_criterion->gamma == 2.0);
+  CHECK(intrinsic.cracks[0].enrichment == CrackEnrichment::none);
+  CHECK(intrinsic.enrichment.functions.empty());
+
+  json both = edge_crack({{"kind", "visibility"}});
+  both["cracks"][0]["enrichment"] = "auto";
+  const ProblemSpec mixed = parse_problem(both);
+  CHECK(mixed.enrichment.functions.size() == 2);  // heaviside and crack_tip
+
+  // No criterion: the defaults of the cracks section, unchanged.
+  json plain = edge_crack(nullptr);
+  plain["pu"].erase("support_criterion");
+  CHECK(parse_problem(plain).enrichment.functions.size() == 2);
+}
+
+TEST_CASE("support criterion: the echo round-trips", "[io][criteria]") {
+  for (const json& criterion : {json{{"kind", "visibility"}, {"cut_shadows", false}},
+                                json{{"kind", "diffraction"}, {"gamma", 1}},
+                                json{{"kind", "transparency"}, {"gamma", 3}, {"opaque_distance", 0.3}, {"max_enlargement", 1.5}}}) {
+    INFO(criterion.dump());
+    const json once = to_json(parse_problem(edge_crack(criterion)));
+    CHECK(once["pu"].contains("support_criterion"));
+    CHECK(to_json(parse_problem(once)) == once);
+  }
+}
+
+TEST_CASE("support criterion: the linear patch test across an edge crack", "[io][criteria]") {
+  // u = 0.3 + x is traction-free on the crack and in every criterion's space (each PU reproduces
+  // linears pointwise). Plain MLS without the crack: energy error 2.4e-4 at 20² (Nitsche with
+  // Gauss rules on non-polynomial functions); measured with the criteria: diffraction 4.4e-4,
+  // transparency 5.3e-4, visibility 8.6e-3 — its functions jump along the shadow lines inside Ω,
+  // where the weak form has no jump terms: a non-conforming space, not a quadrature error (the
+  // same 8.6e-3 without the shadow cut).
+  auto energy = [](json criterion) {
+    const ProblemSolution s = solve_problem(parse_problem(edge_crack(criterion, 20, linear)));
+    REQUIRE(s.result.errors);
+    return s.result.errors->energy;
+  };
+  CHECK(energy({{"kind", "diffraction"}}) < 1e-3);
+  CHECK(energy({{"kind", "transparency"}}) < 1e-3);
+  const double visibility = energy({{"kind", "visibility"}});
+  CHECK(visibility > 5e-3);
+  CHECK(visibility < 2e-2);
+}
+
+TEST_CASE("support criterion: the antiplane edge crack converges at rate 1/2 with diffraction", "[io][criteria]") {
+  // MLS 1, ρ = 2h, 10², 20², 40²: energy error 0.159, 0.109, 0.076 (rate 0.53 in h, the r^{1/2}
+  // limit), K_III 1.022, 1.006, 1.004.
+  double previous = 0.0;
+  for (const int n : {10, 20, 40}) {
+    const ProblemSolution s = solve_problem(parse_problem(edge_crack({{"kind", "diffraction"}}, n)));
+    REQUIRE(s.result.errors);
+    REQUIRE(s.stress_intensity.size() == 1);
+    const double e = s.result.errors->energy;
+    INFO("n = " << n << ": energy error " << e << ", K_III " << s.stress_intensity[0].intensity.k);
+    CHECK(std::abs(s.stress_intensity[0].intensity.k - 1.0) < 0.03);
+    if (previous > 0.0) CHECK(std::log(previous / e) / std::log((double(2 * n - 1)) / (n - 1)) > 0.45);
+    previous = e;
+    REQUIRE(s.built.support_criterion);
+    CHECK(s.built.support_criterion->enlarged.empty());
+  }
+}
+
+TEST_CASE("support criterion: supports enlarged where the moment matrix is singular", "[io][criteria]") {
+  // MLS 1 with ρ = 1.4h on 10²: beside the crack 180 points of the rules see too few nodes;
+  // one round of ×1.25 on the 40 nodes that can see them fixes it.
+  json problem = edge_crack({{"kind", "diffraction"}});
+  problem["pu"]["dilatation"] = {{"factor", 1.4}};
+  const ProblemSolution s = solve_problem(parse_problem(problem));
+  REQUIRE(s.built.support_criterion);
+  const SupportCriterionReport& r = *s.built.support_criterion;
+  CHECK(r.failing_points == 180);
+  CHECK(r.rounds == 1);
+  CHECK(r.enlarged.size() == 40);
+  CHECK(r.max_factor == Approx(1.25).epsilon(1e-14));
+  for (const auto& [node, factor] : r.enlarged) CHECK((factor > 1.0 && factor <= 2.0));
+  REQUIRE(s.result.errors);
+  CHECK(s.result.errors->energy < 0.2);
+
+  // Enlargement off: the typed error of the MLS at the first point.
+  problem["pu"]["support_criterion"]["max_enlargement"] = 1;
+  CHECK_THROWS_AS(solve_problem(parse_problem(problem)), PartitionOfUnityError);
+
+  // MLS 3 at ρ = 1.2h: 2ρ cannot give the points beside the crack ten visible nodes.
+  problem["pu"]["order"] = 3;
+  problem["pu"]["dilatation"] = {{"factor", 1.2}};
+  problem["pu"]["support_criterion"]["max_enlargement"] = 2;
+  CHECK_THROWS_WITH(solve_problem(parse_problem(problem)), Catch::Contains("cannot help"));
+}
