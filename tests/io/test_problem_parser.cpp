@@ -196,7 +196,7 @@ TEST_CASE("the message format says what was expected and what was got", "[io][pa
   } catch (const InputError& e) {
     CHECK(e.path() == "pu.ordre");
     CHECK(std::string(e.what()) ==
-          "pu.ordre: unknown key; allowed keys for kind \"mls\": kind, order, weight, support, dilatation");
+          "pu.ordre: unknown key; allowed keys for kind \"mls\": kind, order, weight, support, dilatation, support_criterion");
   }
   // A float with an integral value is an integer; 2.5 is not.
   CHECK(parse_problem(json::parse(R"({"pu": {"order": 2.0}})")).pu.order == 2);

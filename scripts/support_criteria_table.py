@@ -1,0 +1,83 @@
+#!/usr/bin/python3
+"""Benchmark 1 of docs/results-support-criteria.md: the antiplane edge crack with MLS and the
+support criteria (visibility, diffraction, transparency) against the extrinsic Heaviside + tip
+enrichment on the same nodes. Runs every configuration with `pum run` and prints one Markdown
+table per dilatation: DOFs, energy error, K_III and its error, ring spread, enlarged nodes, and the
+energy rate in h fitted over the node counts.
+
+Usage: /usr/bin/python3 scripts/support_criteria_table.py build/drivers/pum [--order 1]
+           [--n 10 20 40 80] [--factors 2 3 4] [--no-cut-shadows]
+"""
+import argparse
+import json
+import math
+import subprocess
+import tempfile
+
+CRITERIA = [("visibility", {"kind": "visibility"}),
+            ("diffraction γ=1", {"kind": "diffraction", "gamma": 1}),
+            ("diffraction γ=2", {"kind": "diffraction", "gamma": 2}),
+            ("transparency γ=2", {"kind": "transparency", "gamma": 2}),
+            ("transparency γ=3", {"kind": "transparency", "gamma": 3}),
+            ("Heaviside + tip (extrinsic)", None)]
+
+
+def fit(hs, errors):
+    """Least-squares slope of log(error) against log(h)."""
+    x = [math.log(h) for h in hs]
+    y = [math.log(e) for e in errors]
+    mx, my = sum(x) / len(x), sum(y) / len(y)
+    return sum((a - mx) * (b - my) for a, b in zip(x, y)) / sum((a - mx) ** 2 for a in x)
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("pum")
+    parser.add_argument("--order", type=int, default=1)
+    parser.add_argument("--n", type=int, nargs="+", default=[10, 20, 40])
+    parser.add_argument("--factors", type=float, nargs="+", default=[2, 3])
+    parser.add_argument("--no-cut-shadows", action="store_true")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        for factor in args.factors:
+            print(f"\nMLS {args.order}, ρ/h = {factor:g}\n")
+            print("| criterion | nodes | DOFs | energy error | K_III | K_III error | ring spread | enlarged nodes |")
+            print("|---|---:|---:|---:|---:|---:|---:|---:|")
+            rates = []
+            for label, criterion in CRITERIA:
+                hs, errors = [], []
+                for n in args.n:
+                    pu = {"kind": "mls", "order": args.order, "dilatation": {"factor": factor}}
+                    if criterion is not None:
+                        pu["support_criterion"] = dict(criterion)
+                        if args.no_cut_shadows and criterion["kind"] == "visibility":
+                            pu["support_criterion"]["cut_shadows"] = False
+                    problem = {"domain": {"kind": "rectangle", "box": [[-1, -1], [1, 1]]}, "nodes": {"n": [n, n]},
+                               "pu": pu, "cracks": [{"points": [[-1, 0], [0, 0]]}],
+                               "exact": {"kind": "crack_antiplane", "tip": [0, 0], "direction": 0, "k_iii": 1, "mu": 1},
+                               "output": {"vtu": False}}
+                    with open(f"{tmp}/p.json", "w") as f:
+                        json.dump(problem, f)
+                    run = subprocess.run([args.pum, "run", f"{tmp}/p.json", "--out", f"{tmp}/out"], capture_output=True,
+                                         text=True)
+                    if run.returncode != 0:
+                        print(f"| {label} | {n}² | — | exit {run.returncode}: {run.stderr.strip()[:120]} | | | | |")
+                        continue
+                    with open(f"{tmp}/out/result.json") as f:
+                        r = json.load(f)
+                    k = r["stress_intensity"][0]
+                    enlarged = r.get("support_criterion", {}).get("enlarged_nodes", "—")
+                    e = r["errors"]["energy"]
+                    hs.append(2 / (n - 1))
+                    errors.append(e)
+                    print(f"| {label} | {n}² | {r['dofs']} | {e:.3e} | {k['k_iii']:.6f} | {abs(k['k_iii'] - 1):.1e} | "
+                          f"{k['ring_spread']:.1e} | {enlarged} |")
+                if len(errors) >= 2:
+                    rates.append((label, fit(hs, errors), fit(hs[-2:], errors[-2:])))
+            print("\n| criterion | energy rate in h (all) | (last two) |\n|---|---:|---:|")
+            for label, all_steps, last in rates:
+                print(f"| {label} | {all_steps:.2f} | {last:.2f} |")
+
+
+if __name__ == "__main__":
+    main()
