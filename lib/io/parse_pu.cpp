@@ -39,7 +39,7 @@ constexpr Named<SupportCriterionKind> support_criterion_kinds[] = {{"visibility"
 
 // pu.support_criterion (Fries & Matthies 2004, §6.4.1–6.4.3): only what differs from the defaults.
 SupportCriterionParams parse_support_criterion(const json& value, const std::string& path, double& max_enlargement,
-                                               bool& cut_shadows) {
+                                               bool& cut_shadows, bool& domain_boundary) {
   if (!value.is_object())
     throw InputError(path, "expected {\"kind\": \"visibility\" | \"diffraction\" | \"transparency\", ...}" + got(value));
   const Section s(value, path);
@@ -49,7 +49,8 @@ SupportCriterionParams parse_support_criterion(const json& value, const std::str
                 {"gamma", {"diffraction", "transparency"}},
                 {"opaque_distance", {"transparency"}},
                 {"max_enlargement", {}},
-                {"cut_shadows", {"visibility"}}},
+                {"cut_shadows", {"visibility"}},
+                {"domain_boundary", {}}},
                name_in(support_criterion_kinds, c.kind));
   if (const json* v = s.get("gamma"))
     c.gamma = read_number(*v, s.path("gamma"), c.kind == SupportCriterionKind::diffraction ? ">= 1 for diffraction" : ">= 2 for transparency",
@@ -58,10 +59,11 @@ SupportCriterionParams parse_support_criterion(const json& value, const std::str
   if (const json* v = s.get("max_enlargement"))
     max_enlargement = read_number(*v, s.path("max_enlargement"), "in [1, 4]",
                                   [](double f) { return f >= 1.0 && f <= 4.0; });
-  if (const json* v = s.get("cut_shadows")) {
-    if (!v->is_boolean()) throw InputError(s.path("cut_shadows"), "expected true or false" + got(*v));
-    cut_shadows = v->get<bool>();
-  }
+  for (const auto& [key, flag] : {std::pair<const char*, bool*>{"cut_shadows", &cut_shadows}, {"domain_boundary", &domain_boundary}})
+    if (const json* v = s.get(key)) {
+      if (!v->is_boolean()) throw InputError(s.path(key), "expected true or false" + got(*v));
+      *flag = v->get<bool>();
+    }
   validate(c);
   return c;
 }
@@ -158,7 +160,8 @@ PuSpec parse_pu(const json& value) {
     p.dilatation.factor = 0.0;
   }
   if (const json* v = s.get("support_criterion")) {
-    p.support_criterion = parse_support_criterion(*v, s.path("support_criterion"), p.max_enlargement, p.cut_shadows);
+    p.support_criterion = parse_support_criterion(*v, s.path("support_criterion"), p.max_enlargement, p.cut_shadows,
+                                                  p.domain_boundary);
     if (p.support == SupportShape::rectangle)
       throw InputError(s.path("support_criterion"), "needs circular supports (pu.support \"circle\"): the criterion "
                                                     "replaces the one distance |x - x_i| of a circular weight");
@@ -199,6 +202,7 @@ json pu_json(const PuSpec& spec) {
         criterion["opaque_distance"] = c->opaque_distance;
       criterion["max_enlargement"] = spec.max_enlargement;
       if (c->kind == SupportCriterionKind::visibility) criterion["cut_shadows"] = spec.cut_shadows;
+      criterion["domain_boundary"] = spec.domain_boundary;
     }
   }
   if (spec.kind == PuKind::fe_hats) pu["element"] = name_in(fe_elements, spec.element);

@@ -83,9 +83,12 @@ ProblemSpec parse_problem(const json& problem) {
                                     "\" (an unstructured mesh: pu.mesh, docs/problem-format.md)");
   }
   const ParsedCracks cracks = parse_cracks(member(problem, "cracks"), domain, spec.pu.support_criterion.has_value());
-  if (spec.pu.support_criterion && cracks.specs.empty())
-    throw InputError("pu.support_criterion", "the problem has no cracks for the criterion to act on (a criterion "
-                                             "against the domain boundary is not implemented yet)");
+  if (spec.pu.support_criterion && spec.pu.domain_boundary && reentrant_corner_edges(domain).empty())
+    throw InputError("pu.support_criterion.domain_boundary",
+                     "the domain's outer boundary has no re-entrant corner for the criterion to act on");
+  if (spec.pu.support_criterion && cracks.specs.empty() && !spec.pu.domain_boundary)
+    throw InputError("pu.support_criterion", "the problem has no cracks for the criterion to act on (against "
+                                             "the re-entrant corners of the domain: \"domain_boundary\": true)");
   spec.cracks = cracks.specs;
   spec.enrichment = parse_enrichment(member(problem, "enrichment"), domain, cracks);
   spec.pde = parse_pde(member(problem, "pde"));

@@ -224,7 +224,7 @@ std::string scientific(double v) {
 /// criterion's shadow lines.
 void cut_rules_by_cracks(const IntegrationOptions& integration, BuiltProblem& built,
                          const std::vector<DiscontinuityLine>& shadows = {}) {
-  if (built.cracks.empty()) return;
+  if (built.cracks.empty() && shadows.empty()) return;
   Discretisation& d = built.discretisation;
   if (!d.smoothing_cells.empty())
     throw InputError("integration.scheme",
@@ -295,13 +295,17 @@ std::shared_ptr<const PartitionOfUnity> build_intrinsic_pu(const PuSpec& spec, S
   constexpr double step = 1.25;
   Discretisation& d = built.discretisation;
   const std::vector<double> original = supports.radius;
+  // What the criterion acts against: the cracks, and the edges at re-entrant corners.
+  std::vector<Crack> obstacles = built.cracks;
+  if (spec.domain_boundary)
+    for (Crack& c : reentrant_corner_edges(d.domain)) obstacles.push_back(std::move(c));
   Supports widest = supports;
   double reach = 0.0;
   for (double& r : widest.radius) reach = std::max(reach, r *= spec.max_enlargement);
-  const auto widest_criterion = make_support_criterion(*spec.support_criterion, built.cracks, widest);
+  const auto widest_criterion = make_support_criterion(*spec.support_criterion, obstacles, widest);
 
   std::shared_ptr<const CrackRayCriterion> criterion;
-  std::shared_ptr<const WeightedPartitionOfUnity> pu = make_weighted_pu(spec, supports, built.cracks, &criterion);
+  std::shared_ptr<const WeightedPartitionOfUnity> pu = make_weighted_pu(spec, supports, obstacles, &criterion);
   make_rules(integration, *pu, d);
   const std::vector<QuadratureCell> cells = d.cells, error_cells = d.error_cells;
   const std::size_t warnings = built.warnings.size();
@@ -323,7 +327,7 @@ std::shared_ptr<const PartitionOfUnity> build_intrinsic_pu(const PuSpec& spec, S
       for (const QuadratureCell& cell : *rule)
         for (const QuadraturePoint& q : cell.points) {
           bool near = false;
-          for (const Crack& c : built.cracks) near = near || c.distance(q.x) < reach;
+          for (const Crack& c : obstacles) near = near || c.distance(q.x) < reach;
           if (!near) continue;
           try {
             pu->evaluate(q.x, Derivatives::values, e);
@@ -355,7 +359,7 @@ std::shared_ptr<const PartitionOfUnity> build_intrinsic_pu(const PuSpec& spec, S
               scientific(spec.max_enlargement) + " × its radius (" + std::to_string(failing.size()) +
               " points fail; raise pu.dilatation.factor or max_enlargement). First failure: " + first->what(),
           first->point, first->neighbours, first->order, first->rcond, first->consistency_residual);
-    pu = make_weighted_pu(spec, supports, built.cracks, &criterion);
+    pu = make_weighted_pu(spec, supports, obstacles, &criterion);
   }
   for (Index i = 0; i < supports.size(); ++i) {
     const std::size_t k = static_cast<std::size_t>(i);

@@ -98,6 +98,9 @@ struct PuSpec {
   /// visibility: cut the integration cells along the shadow lines too (§6.4.1; false only to
   /// measure what the cut buys, docs/results-support-criteria.md).
   bool cut_shadows = true;
+  /// The criterion also acts against the edges at the outer ring's re-entrant corners
+  /// (reentrant_corner_edges, pu/support_criteria.hpp), so supports stop reaching across a notch.
+  bool domain_boundary = false;
 };
 
 /// fe_hats on an unstructured mesh (its nodes are the mesh's).

@@ -196,6 +196,8 @@ DistanceStatus DiffractionCriterion::distance(Index i, const Vec2& node, const V
   Eigen::Vector3d hess_f = Eigen::Vector3d::Zero();
   int blocking = 0;
   Index last = -1;
+  std::array<Vec2, 4> used_tips;
+  std::size_t used = 0;
   for (const Crossing& c : hits) {
     if (c.crack == last) continue;  // one detour per crack (crossings come by segment, cracks in order)
     last = c.crack;
@@ -203,13 +205,17 @@ DistanceStatus DiffractionCriterion::distance(Index i, const Vec2& node, const V
     if (!info.start_tip && !info.end_tip) return DistanceStatus::invisible;
     double best = std::numeric_limits<double>::infinity();
     Distance s2{};
+    Vec2 best_tip = Vec2::Zero();
     for (int end = 0; end < 2; ++end) {
       if (!(end == 0 ? info.start_tip : info.end_tip)) continue;
       const Vec2& tip = end == 0 ? info.start : info.end;
       const Distance d2 = distance_to(x, tip);
       const double S = (tip - node).norm() + d2.s;
-      if (S < best) best = S, s2 = d2;
+      if (S < best) best = S, s2 = d2, best_tip = tip;
     }
+    // One detour per tip: the two edges of a re-entrant corner share theirs.
+    if (std::find(used_tips.begin(), used_tips.begin() + used, best_tip) != used_tips.begin() + used) continue;
+    if (used < used_tips.size()) used_tips[used++] = best_tip;
     // At the tip itself S = s_0: the detour vanishes (and ∇²s_2 does not exist).
     if (!(s2.s > 1e-14 * s0.s)) continue;
     ++blocking;
@@ -295,6 +301,29 @@ DistanceStatus TransparencyCriterion::distance(Index i, const Vec2& node, const 
   out.gradient = s0.n + grad;
   if (hess_wanted) out.hessian = (identity3 - outer(s0.n)) / s0.s + hess;
   return DistanceStatus::modified;
+}
+
+std::vector<Crack> reentrant_corner_edges(const Domain& domain) {
+  std::vector<Vec2> ring = domain.outer();
+  double area = 0.0;
+  for (std::size_t k = 0; k < ring.size(); ++k) area += cross(ring[k], ring[(k + 1) % ring.size()]);
+  if (area < 0.0) std::reverse(ring.begin(), ring.end());  // counter-clockwise: Ω on the left
+  const std::size_t n = ring.size();
+  std::vector<bool> reentrant(n, false);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2& prev = ring[(k + n - 1) % n];
+    const Vec2& next = ring[(k + 1) % n];
+    const double scale = (ring[k] - prev).norm() * (next - ring[k]).norm();
+    reentrant[k] = cross(ring[k] - prev, next - ring[k]) < -1e-12 * scale;  // a right turn
+  }
+  std::vector<Crack> out;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t j = (k + 1) % n;
+    if (reentrant[k] || reentrant[j])
+      out.emplace_back(std::vector<Vec2>{ring[k], ring[j]}, std::array<bool, 2>{reentrant[k], reentrant[j]},
+                       static_cast<int>(out.size()));
+  }
+  return out;
 }
 
 std::shared_ptr<const CrackRayCriterion> make_support_criterion(const SupportCriterionParams& params,

@@ -14,7 +14,8 @@
 //                          ray: the product of their path ratios, i.e. the extra path *ratios*
 //                          multiply (a documented rule in the spirit of Muravin & Turkel's
 //                          extension, which chains the detours; with one crack per ray the rules
-//                          agree). A crack without tips (both ends on ∂Ω) is opaque.
+//                          agree). A crack without tips (both ends on ∂Ω) is opaque. Cracks that
+//                          share the chosen tip (the two edges of a re-entrant corner) count once.
 //                          d is C¹ across the shadow line (S = s_0 and ∇S = ∇s_0 there), its
 //                          Hessian jumps there and is unbounded at the tip (∇²s_2 ~ 1/s_2).
 //   transparency (§6.4.3): d_I = s_0 + ρ_I Σ_j (s_c,j/s̄_c)^γ over the crossings j of the ray with
@@ -145,6 +146,15 @@ class TransparencyCriterion final : public CrackRayCriterion {
   double gamma_;
   double opaque_;  // 0: ρ_I
 };
+
+/// The edges of the domain's outer ring at its re-entrant corners (interior angle > π) as
+/// crack-like obstacles for the criteria (Fries & Matthies 2004, §6.4 opening paragraph and
+/// Fig. 17: a support should not reach across a notch): each edge with a re-entrant end, that end a
+/// tip, oriented with Ω on its + (left) side, so nodes and points on it belong to Ω's side. The
+/// other edges need no test (a segment between two points of Ω leaves Ω only next to a re-entrant
+/// corner when, as for an L-shape or a notch, each concave part is one corner with straight edges;
+/// holes are not treated). Empty for a convex outer ring.
+std::vector<Crack> reentrant_corner_edges(const Domain& domain);
 
 /// The criterion of `params` against `cracks` for the nodes and radii of `supports` (validated).
 std::shared_ptr<const CrackRayCriterion> make_support_criterion(const SupportCriterionParams& params,

@@ -54,6 +54,7 @@ const std::map<std::string, Malformed> malformed_files = {
     {"support_criterion_unknown_kind", {"pu.support_criterion.kind", "got \"opaque\""}},
     {"support_criterion_enlargement_range", {"pu.support_criterion.max_enlargement", "expected a number in [1, 4], got 0.5"}},
     {"support_criterion_without_cracks", {"pu.support_criterion", "the problem has no cracks"}},
+    {"support_criterion_domain_boundary_convex", {"pu.support_criterion.domain_boundary", "has no re-entrant corner"}},
     {"order_string", {"pu.order", "expected an integer 0..3, got \"two\""}},
     {"order_out_of_range", {"pu.order", "expected an integer 0..3, got 5"}},
     {"order_for_shepard", {"pu.order", "only meaningful for kind mls (kind is \"shepard\")"}},

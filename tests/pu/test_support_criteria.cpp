@@ -269,3 +269,27 @@ TEST_CASE("support criteria: parameters out of range name their key", "[pu][crit
   CHECK(path_of({SupportCriterionKind::diffraction, 1.0, 0.0}).empty());
   CHECK(path_of({SupportCriterionKind::visibility, 0.0, 0.0}).empty());
 }
+
+TEST_CASE("support criteria: the edges at a re-entrant corner, Ω on their + side", "[pu][criteria]") {
+  // The L-shape in clockwise order: the edges are still oriented with Ω on the left.
+  const Domain l = Domain::polygon({Vec2(-1, 1), Vec2(1, 1), Vec2(1, 0), Vec2(0, 0), Vec2(0, -1), Vec2(-1, -1)});
+  const std::vector<Crack> edges = reentrant_corner_edges(l);
+  REQUIRE(edges.size() == 2);
+  for (const Crack& e : edges) {
+    const bool corner_at_end = e.points().back() == Vec2(0, 0);
+    CHECK((corner_at_end ? e.points().back() : e.points().front()) == Vec2(0, 0));
+    CHECK(e.is_tip(corner_at_end ? CrackEnd::end : CrackEnd::start));
+    CHECK_FALSE(e.is_tip(corner_at_end ? CrackEnd::start : CrackEnd::end));
+    CHECK(e.side(Vec2(-0.5, 0.5)) == 1);  // inside Ω
+  }
+  CHECK(reentrant_corner_edges(Domain::rectangle(square)).empty());
+  // Diffraction: a node above the notch seen from below the corner goes around it once, not once
+  // per edge: d = (s_1 + s_2)²/s_0.
+  Supports s{NodeCloud{{Vec2(0.3, 0.2)}}, {2.0}, SupportShape::circle};
+  const auto criterion = make_support_criterion(diffraction2, edges, s);
+  const Vec2 x(-0.2, -0.4);
+  NodeDistance d;
+  REQUIRE(criterion->distance(0, s.nodes.points[0], x, Derivatives::values, d) == DistanceStatus::modified);
+  const double s0 = (x - s.nodes.points[0]).norm(), s1 = s.nodes.points[0].norm(), s2 = x.norm();
+  CHECK(d.value == Approx((s1 + s2) * (s1 + s2) / s0).epsilon(1e-14));
+}
