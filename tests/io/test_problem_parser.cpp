@@ -54,6 +54,17 @@ const std::map<std::string, Malformed> malformed_files = {
     {"crack_single_point", {"cracks.0.points", "expected a list of >= 2 points"}},
     {"crack_tip_radius_for_none", {"cracks.0.tip_radius", "only meaningful for enrichment auto"}},
     {"exact_crack_mu_zero", {"exact.mu", "expected a number > 0, got 0"}},
+    {"support_criterion_gamma_diffraction", {"pu.support_criterion.gamma", "expected a number >= 1 for diffraction, got 0.5"}},
+    {"support_criterion_gamma_transparency", {"pu.support_criterion.gamma", "expected a number >= 2 for transparency, got 1.5"}},
+    {"support_criterion_opaque_zero", {"pu.support_criterion.opaque_distance", "expected a number > 0, got 0"}},
+    {"support_criterion_fe_hats", {"pu.support_criterion", "only meaningful for kind shepard or mls (kind is \"fe_hats\")"}},
+    {"support_criterion_sibson", {"pu.support_criterion", "only meaningful for kind shepard or mls (kind is \"sibson\")"}},
+    {"support_criterion_rectangle", {"pu.support_criterion", "needs circular supports"}},
+    {"support_criterion_gamma_for_visibility", {"pu.support_criterion.gamma", "(kind is \"visibility\")"}},
+    {"support_criterion_unknown_kind", {"pu.support_criterion.kind", "got \"opaque\""}},
+    {"support_criterion_enlargement_range", {"pu.support_criterion.max_enlargement", "expected a number in [1, 4], got 0.5"}},
+    {"support_criterion_without_cracks", {"pu.support_criterion", "the problem has no cracks"}},
+    {"support_criterion_domain_boundary_convex", {"pu.support_criterion.domain_boundary", "has no re-entrant corner"}},
     {"order_string", {"pu.order", "expected an integer 0..3, got \"two\""}},
     {"order_out_of_range", {"pu.order", "expected an integer 0..3, got 5"}},
     {"order_for_shepard", {"pu.order", "only meaningful for kind mls (kind is \"shepard\")"}},
@@ -196,7 +207,7 @@ TEST_CASE("the message format says what was expected and what was got", "[io][pa
   } catch (const InputError& e) {
     CHECK(e.path() == "pu.ordre");
     CHECK(std::string(e.what()) ==
-          "pu.ordre: unknown key; allowed keys for kind \"mls\": kind, order, weight, support, dilatation");
+          "pu.ordre: unknown key; allowed keys for kind \"mls\": kind, order, weight, support, dilatation, support_criterion");
   }
   // A float with an integral value is an integer; 2.5 is not.
   CHECK(parse_problem(json::parse(R"({"pu": {"order": 2.0}})")).pu.order == 2);
