@@ -1,0 +1,121 @@
+#!/usr/bin/env python3
+"""Issue 12 benchmarks 3 and 4 (docs/results-fracture.md): K_I and K_II of cracks in finite plates
+under remote tension, against their handbook values.
+
+  3. Edge crack, plate W = 1 × height 2, uniform tension σ = 1 on top and bottom, a/W = 0.2 … 0.6:
+     K_I = σ√(πa)·F(a/W), Tada's F(r) = 1.12 − 0.231r + 10.55r² − 21.72r³ + 30.39r⁴ (±0.5 % for
+     r ≤ 0.6; post/fracture_references.hpp has the same formula for the tests).
+  4. Inclined centre crack, half-length a = 1 at β = 20°, 45° from the x-axis, 40 × 40 plate
+     under σ_yy = 1: K_I = σ√(πa)cos²β, K_II = σ√(πa)sinβcosβ (the finite plate leaves ≈ 0.15 %).
+
+The plates are free on their sides. To remove the rigid-body motions without a pure-traction
+problem, both displacement components are fixed on a short segment (length 0.02 for the edge
+crack, 0.2 for the centre crack) in the middle of the right side, far from the crack; the
+constraint is St Venant-local.
+
+  fracture_benchmarks.py PUM [--out DIR]
+
+Prints a markdown table (DOFs, seconds, K, reference, relative errors).
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+
+def tada(r):
+    return 1.12 - 0.231 * r + 10.55 * r**2 - 21.72 * r**3 + 30.39 * r**4
+
+
+def edge_crack(a, n, tip_radius):
+    e = 0.01
+    return {
+        "description": f"edge crack a/W = {a:g}",
+        "domain": {"kind": "polygon", "outer": [[0, -1], [1, -1], [1, -e], [1, e], [1, 1], [0, 1]]},
+        "nodes": {"n": [n, 2 * n]},
+        "pu": {"kind": "fe_hats"},
+        "pde": {"kind": "elasticity"},
+        "cracks": [{"points": [[0, 0], [a, 0]], "tip_radius": tip_radius}],
+        "exact": None,
+        "source": 0,
+        "boundary": [{"part": "edge:2", "kind": "dirichlet", "value": 0},
+                     {"part": "edge:0", "kind": "neumann", "value": [0, -1]},
+                     {"part": "edge:4", "kind": "neumann", "value": [0, 1]}],
+        "essential": {"method": "nitsche"},
+        "output": {"vtu": False, "stress_intensity": True},
+    }
+
+
+def inclined_crack(beta_deg, size, tip_size, tip_radius):
+    b = math.radians(beta_deg)
+    c, s = math.cos(b), math.sin(b)
+    e = 0.1
+    tips = [[-c, -s], [c, s]]
+    return {
+        "description": f"inclined centre crack β = {beta_deg:g}°",
+        "domain": {"kind": "polygon", "outer": [[-20, -20], [20, -20], [20, -e], [20, e], [20, 20], [-20, 20]]},
+        "pu": {"kind": "fe_hats", "mesh": {"kind": "generated", "size": size,
+                                            "refine_near": [{"point": t, "size": tip_size, "radius": 1.0} for t in tips]}},
+        "pde": {"kind": "elasticity"},
+        "cracks": [{"points": tips, "tip_radius": tip_radius}],
+        "exact": None,
+        "source": 0,
+        "boundary": [{"part": "edge:2", "kind": "dirichlet", "value": 0},
+                     {"part": "edge:0", "kind": "neumann", "value": [0, -1]},
+                     {"part": "edge:4", "kind": "neumann", "value": [0, 1]}],
+        "essential": {"method": "nitsche"},
+        "output": {"vtu": False, "stress_intensity": True},
+    }
+
+
+def run(pum, problem, work):
+    path = os.path.join(work, "case.json")
+    with open(path, "w") as f:
+        json.dump(problem, f)
+    out = os.path.join(work, "out")
+    p = subprocess.run([pum, "run", path, "--out", out], capture_output=True, text=True)
+    if p.returncode != 0:
+        raise SystemExit(f"{problem['description']}: exit {p.returncode}: {p.stderr.strip()}")
+    with open(os.path.join(out, "result.json")) as f:
+        return json.load(f)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("pum")
+    a = ap.parse_args()
+    pum = os.path.abspath(a.pum)
+    rows = []
+    with tempfile.TemporaryDirectory() as work:
+        for ratio in (0.2, 0.3, 0.4, 0.5, 0.6):
+            for n in (40, 80):
+                r = run(pum, edge_crack(ratio, n, 0.1), work)
+                tip = r["stress_intensity"][0]
+                ref = math.sqrt(math.pi * ratio) * tada(ratio)
+                rows.append((f"edge crack a/W = {ratio:g}, FE P1 {n}×{2 * n}, geometric r = 0.1", r["dofs"],
+                             r["timings"]["total"], tip["k_i"], ref, tip["k_ii"], 0.0, tip["ring_spread"]))
+        for beta in (20, 45):
+            for size, tip_size in ((2.0, 0.05), (2.0, 0.025)):
+                r = run(pum, inclined_crack(beta, size, tip_size, 0.25), work)
+                b = math.radians(beta)
+                k0 = math.sqrt(math.pi)
+                for tip in r["stress_intensity"]:
+                    rows.append((f"inclined crack β = {beta}°, tip {tip['end']}, mesh size {size:g}, "
+                                 f"{tip_size:g} at the tips, geometric r = 0.25", r["dofs"], r["timings"]["total"],
+                                 tip["k_i"], k0 * math.cos(b)**2, tip["k_ii"], k0 * math.sin(b) * math.cos(b),
+                                 tip["ring_spread"]))
+    print("| case | DOFs | s | K_I | reference | error | K_II | reference | error | ring spread |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for case, dofs, seconds, ki, ki_ref, kii, kii_ref, spread in rows:
+        e1 = (ki - ki_ref) / ki_ref
+        e2 = (kii - kii_ref) / kii_ref if kii_ref else kii / ki_ref
+        print(f"| {case} | {dofs} | {seconds:.2f} | {ki:.5f} | {ki_ref:.5f} | {e1:+.2e} | {kii:.5f} | {kii_ref:.5f} | "
+              f"{e2:+.2e} | {spread:.1e} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
