@@ -59,6 +59,30 @@ bool support_contains(const SupportGeometry& support, const Vec2& x) {
   return false;
 }
 
+bool support_inside_disc(const SupportGeometry& support, const Vec2& centre, double radius) {
+  switch (support.shape) {
+    case SupportGeometry::Shape::circle: return (support.centre - centre).norm() + support.radius <= radius;
+    case SupportGeometry::Shape::box: {
+      const Box& b = support.box;
+      for (const Vec2& corner : {b.lo, b.hi, Vec2(b.lo.x(), b.hi.y()), Vec2(b.hi.x(), b.lo.y())})
+        if ((corner - centre).norm() > radius) return false;
+      return true;
+    }
+    case SupportGeometry::Shape::polygon:
+      // The disc is convex: the polygon lies inside it when its vertices do.
+      return std::all_of(support.polygon.begin(), support.polygon.end(),
+                         [&](const Vec2& v) { return (v - centre).norm() <= radius; });
+  }
+  return false;
+}
+
+std::vector<Index> nodes_inside_disc(const PartitionOfUnity& pu, const Vec2& centre, double radius) {
+  std::vector<Index> out;
+  for (Index i = 0; i < pu.node_count(); ++i)
+    if (support_inside_disc(pu.support_geometry(i), centre, radius)) out.push_back(i);
+  return out;
+}
+
 std::vector<Index> nodes_cut_by_crack(const PartitionOfUnity& pu, const Crack& crack) {
   std::vector<Index> out;
   for (Index i = 0; i < pu.node_count(); ++i)

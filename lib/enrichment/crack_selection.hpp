@@ -13,6 +13,13 @@
 //  * crack_tip, geometric (Laborde et al. 2005, Béchet et al. 2005): every node x_i with
 //    |x_i − tip| ≤ radius, together with the topological ones (so that a radius smaller than the
 //    spacing still enriches the supports around the tip).
+//  * crack_tip with a cut-off χ (crack_tip_enrichment.hpp): geometric with the radius r1 where χ
+//    vanishes; the jump then leaves only the nodes whose supports lie inside the disc r ≤ r0, where
+//    χ = 1. (Every node whose support meets r < r1 would make Σ φ_i = 1 wherever χ ≠ 0, but the
+//    nodes whose supports only graze the disc carry functions of size χ ~ (δ/(r1 − r0))³ on a
+//    sliver, which the cell rule resolves so badly relative to their size that their large
+//    coefficients put gradient spikes of O(1) at r ≈ r1 that do not shrink with h. Without them
+//    Σ φ_i ≠ 1 only where χ ≤ 10(ρ/(r1 − r0))³, ρ the support size: an O(h^{5/2}) energy error.)
 // All results are node indices, ascending, without repeats.
 #include <vector>
 
@@ -26,6 +33,12 @@ bool support_cut_by(const SupportGeometry& support, const Crack& crack);
 
 /// Whether `point` lies strictly inside `support` (farther than 1e-12 of its size from its rim).
 bool support_contains(const SupportGeometry& support, const Vec2& point);
+
+/// Whether the support lies inside the closed disc |x − centre| ≤ radius.
+bool support_inside_disc(const SupportGeometry& support, const Vec2& centre, double radius);
+
+/// The nodes whose supports lie inside the disc (radius ≥ 0).
+std::vector<Index> nodes_inside_disc(const PartitionOfUnity& pu, const Vec2& centre, double radius);
 
 std::vector<Index> nodes_cut_by_crack(const PartitionOfUnity& pu, const Crack& crack);
 

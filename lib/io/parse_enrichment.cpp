@@ -139,6 +139,8 @@ std::shared_ptr<const EnrichmentFunctions> parse_plane_wave_enrichment(const Sec
 constexpr Named<BranchFunctions> branch_functions[] = {{"scalar", BranchFunctions::scalar},
                                                        {"elastic", BranchFunctions::elastic}};
 enum class TipChoice { start, end, all };
+enum class TipBlending { none, cutoff };
+constexpr Named<TipBlending> tip_blendings[] = {{"none", TipBlending::none}, {"cutoff", TipBlending::cutoff}};
 constexpr Named<TipChoice> tip_choices[] = {{"start", TipChoice::start}, {"end", TipChoice::end}, {"all", TipChoice::all}};
 
 int read_crack_index(const Section& s, const ParsedCracks& cracks) {
@@ -159,16 +161,20 @@ std::vector<EnrichmentSpec> heaviside_entries(int crack, const ParsedCracks& cra
 }
 
 std::vector<EnrichmentSpec> crack_tip_entries(int crack, const std::vector<CrackEnd>& ends, BranchFunctions functions,
-                                              int terms, double radius, const ParsedCracks& cracks) {
+                                              int terms, double radius, const ParsedCracks& cracks,
+                                              TipCutoff cutoff = {}) {
   std::vector<EnrichmentSpec> out;
   const Crack& geometry = *cracks.geometry[static_cast<std::size_t>(crack)];
   for (CrackEnd end : ends) {
     EnrichmentSpec e;
-    e.functions.functions = std::make_shared<CrackTipEnrichment>(crack, end, geometry.frame(end), functions, terms);
+    e.functions.functions =
+        std::make_shared<CrackTipEnrichment>(crack, end, geometry.frame(end), functions, terms, cutoff);
     e.where.kind = NodeRegionKind::crack_tip;
     e.where.crack = crack;
     e.where.tip = end;
     e.where.radius = radius;
+    e.where.cutoff_inner = cutoff.inner;
+    e.where.cutoff_outer = cutoff.outer;
     out.push_back(e);
   }
   return out;
@@ -199,7 +205,23 @@ std::vector<EnrichmentSpec> parse_crack_tip_enrichment(const Section& s, const P
   const int terms = s.get("terms") ? read_kind_integer(*s.get("terms"), s.path("terms")) : 1;
   double radius = 0.0;
   if (const json* v = s.get("radius")) radius = read_positive(*v, s.path("radius"));
-  return crack_tip_entries(crack, ends, functions, terms, radius, cracks);
+  TipCutoff cutoff;
+  if (s.kind("blending", tip_blendings, TipBlending::none) == TipBlending::cutoff) {
+    const json* radii = s.get("cutoff_radii");
+    if (!radii)
+      throw InputError(s.path("cutoff_radii"), "required for blending \"cutoff\": [r0, r1], 0 <= r0 < r1, χ = 1 "
+                                               "for r <= r0 and 0 for r >= r1 about the tip");
+    const Vec2 r = read_point(*radii, s.path("cutoff_radii"));
+    if (!(r.x() >= 0.0 && r.x() < r.y()))
+      throw InputError(s.path("cutoff_radii"), "expected [r0, r1] with 0 <= r0 < r1" + got(*radii));
+    if (s.get("radius"))
+      throw InputError(s.path("radius"), "not with blending \"cutoff\": its nodes are those whose supports meet "
+                                         "the disc of radius r1 (cutoff_radii)");
+    cutoff = {r.x(), r.y()};
+  } else if (s.get("cutoff_radii")) {
+    throw InputError(s.path("cutoff_radii"), "only with \"blending\": \"cutoff\"");
+  }
+  return crack_tip_entries(crack, ends, functions, terms, radius, cracks, cutoff);
 }
 
 struct EnrichmentKindEntry {
@@ -216,7 +238,8 @@ const EnrichmentKindEntry enrichment_kinds[] = {
     {"corner_singular", {"corner", "theta0", "interior_angle"}, parse_corner_singular_enrichment},
     {"plane_wave", {"directions", "k", "theta0"}, parse_plane_wave_enrichment},
     {"heaviside", {"crack"}, nullptr, parse_heaviside_enrichment},
-    {"crack_tip", {"crack", "tip", "functions", "terms", "radius"}, nullptr, parse_crack_tip_enrichment},
+    {"crack_tip", {"crack", "tip", "functions", "terms", "radius", "blending", "cutoff_radii"}, nullptr,
+     parse_crack_tip_enrichment},
 };
 
 const EnrichmentKindEntry& read_enrichment_kind(const json* value, const std::string& path) {

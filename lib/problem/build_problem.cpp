@@ -124,8 +124,10 @@ std::vector<Index> select_nodes(const PartitionOfUnity& pu, const NodeRegionSpec
       return nodes;
     }
     case NodeRegionKind::crack_cut: return nodes_cut_by_crack(pu, cracks.at(static_cast<std::size_t>(where.crack)));
-    case NodeRegionKind::crack_tip:
-      return nodes_near_tip(pu, cracks.at(static_cast<std::size_t>(where.crack)).frame(where.tip).point, where.radius);
+    case NodeRegionKind::crack_tip: {
+      const Vec2 tip = cracks.at(static_cast<std::size_t>(where.crack)).frame(where.tip).point;
+      return nodes_near_tip(pu, tip, where.cutoff_outer > 0.0 ? where.cutoff_outer : where.radius);
+    }
   }
   return {};
 }
@@ -164,16 +166,20 @@ std::shared_ptr<ApproximationSpace> make_space(const ProblemSpec& spec, std::sha
     }
   }
   // A node enriched at a tip of a crack does not get that crack's jump: the branch functions hold
-  // the jump already (Fries & Matthies 2004, §6.4.4).
+  // the jump already (Fries & Matthies 2004, §6.4.4). With a cut-off only where χ = 1 on the whole
+  // support: elsewhere χF holds only part of it.
   for (std::size_t k = 0; k < enrichments.size(); ++k) {
     const NodeRegionSpec& where = spec.enrichment.functions[k].where;
     if (where.kind != NodeRegionKind::crack_cut) continue;
     for (std::size_t t = 0; t < enrichments.size(); ++t) {
       const NodeRegionSpec& tip = spec.enrichment.functions[t].where;
       if (tip.kind != NodeRegionKind::crack_tip || tip.crack != where.crack) continue;
-      std::erase_if(enrichments[k].nodes, [&](Index i) {
-        return std::binary_search(enrichments[t].nodes.begin(), enrichments[t].nodes.end(), i);
-      });
+      const std::vector<Index> jump_free =
+          tip.cutoff_outer > 0.0
+              ? nodes_inside_disc(*pu, cracks.at(static_cast<std::size_t>(tip.crack)).frame(tip.tip).point, tip.cutoff_inner)
+              : enrichments[t].nodes;
+      std::erase_if(enrichments[k].nodes,
+                    [&](Index i) { return std::binary_search(jump_free.begin(), jump_free.end(), i); });
     }
   }
   for (std::size_t k = 0; k < enrichments.size(); ++k)
@@ -294,6 +300,13 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
   // The hats' traces kink at the boundary nodes: the boundary rules cut there.
   integration.boundary_breakpoints = std::move(boundary_nodes);
   built.cracks = make_cracks(spec, d.domain);
+  // An edge crack's end on ∂Ω is where the traces of the jump and the branch functions jump: a
+  // boundary rule across it would integrate a step with a Gauss rule (an O(h) error in the Nitsche
+  // terms that stalls the convergence).
+  for (const Crack& c : built.cracks) {
+    if (!c.is_tip(CrackEnd::start)) integration.boundary_breakpoints.push_back(c.points().front());
+    if (!c.is_tip(CrackEnd::end)) integration.boundary_breakpoints.push_back(c.points().back());
+  }
   d.space = make_space(spec, pu, built.cracks, built);
   make_rules(integration, *pu, d);
   cut_rules_by_cracks(integration, built);

@@ -168,6 +168,10 @@ struct NodeRegionSpec {
   Vec2 point{0.0, 0.0};   ///< near
   int crack = 0;          ///< crack_cut, crack_tip: index into ProblemSpec::cracks
   CrackEnd tip = CrackEnd::end;  ///< crack_tip
+  /// crack_tip with a cut-off χ (blending "cutoff", crack_tip_enrichment.hpp), cutoff_outer > 0:
+  /// the nodes within cutoff_outer of the tip instead of `radius` (enrichment/crack_selection.hpp),
+  /// and the jump leaves only the nodes whose supports lie inside r ≤ cutoff_inner.
+  double cutoff_inner = 0.0, cutoff_outer = 0.0;
 };
 
 /// One entry of enrichment.functions: the functions (nodes still empty) and where they go.

@@ -70,6 +70,41 @@ TEST_CASE("crack tip functions: derivatives match differences", "[enrichment][cr
   }
 }
 
+TEST_CASE("crack tip functions with a cut-off: χF, derivatives match differences", "[enrichment][crack]") {
+  const auto functions = GENERATE(BranchFunctions::scalar, BranchFunctions::elastic);
+  const double angle = pi / 6;
+  const CrackTip tip{{0.2, -0.1}, {std::cos(angle), std::sin(angle)}};
+  const TipCutoff cutoff{0.2, 0.5};
+  const int terms = functions == BranchFunctions::scalar ? 2 : 1;
+  const CrackTipBasis plain(tip, functions, terms), cut(tip, functions, terms, cutoff);
+  const Vec2 e1 = tip.direction, e2(-e1.y(), e1.x());
+  BasisEvaluation p, c;
+  for (const double r : {0.05, 0.19, 0.23, 0.35, 0.49, 0.51, 0.7})
+    for (const double theta : {-2.5, -0.3, 1.0, 3.0}) {
+      const Vec2 x = tip.point + r * (std::cos(theta) * e1 + std::sin(theta) * e2);
+      INFO("r " << r << ", theta " << theta);
+      plain.evaluate(x, x, 1.0, Derivatives::hessians, p);
+      cut.evaluate(x, x, 1.0, Derivatives::hessians, c);
+      const double t = std::clamp((r - 0.2) / 0.3, 0.0, 1.0);
+      const double chi = 1.0 - t * t * t * (10.0 - 15.0 * t + 6.0 * t * t);
+      // Inside r0 the branch functions themselves, to the last bit; beyond r1 nothing.
+      if (r < 0.2) {
+        CHECK(c.values == p.values);
+        CHECK(c.gradients == p.gradients);
+        CHECK(c.hessians == p.hessians);
+      }
+      if (r > 0.5) {
+        CHECK(c.values.isZero(0.0));
+        CHECK(c.gradients.isZero(0.0));
+      }
+      CHECK((c.values - chi * p.values).cwiseAbs().maxCoeff() < 1e-15);
+      if (r > 0.21 && r < 0.49) CHECK(test::max_derivative_error(cut, x, x, 1.0, 1e-5) < 1e-6);
+    }
+  CHECK(cut.name().find("cutoff=[0.2, 0.5]") != std::string::npos);
+  CHECK_THROWS_AS(CrackTipEnrichment(0, CrackEnd::end, tip, functions, terms, TipCutoff{0.5, 0.5}), EnrichmentError);
+  CHECK_THROWS_AS(CrackTipEnrichment(0, CrackEnd::end, tip, functions, terms, TipCutoff{-0.1, 0.5}), EnrichmentError);
+}
+
 TEST_CASE("crack tip functions: closed forms, harmonic, traction-free faces, finite at the tip", "[enrichment][crack]") {
   const double angle = pi / 6;
   const CrackTip tip{{0.1, 0.3}, {std::cos(angle), std::sin(angle)}};
