@@ -135,7 +135,7 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir) 
     Stopwatch watch;
     const std::vector<std::string> suffixes = part_suffixes(s);
     vtu = solution_vtu(space, s.coefficients, suffixes, built.discretisation.domain, s.exact,
-                       spec.output.resolution[0], spec.output.resolution[1]);
+                       spec.output.resolution[0], spec.output.resolution[1], built.cracks);
     r["vtu_seconds"] = watch.seconds();
   }
   nlohmann::json t = {{"setup", built.setup_seconds}};
