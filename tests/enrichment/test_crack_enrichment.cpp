@@ -303,3 +303,30 @@ TEST_CASE("crack enrichment: the space reproduces the crack fields", "[enrichmen
     CHECK(test::fit_residual(ApproximationSpace(pu), y, u) > 1e-2);
   }
 }
+
+TEST_CASE("cut-off selection: supports inside a disc (circle, box, polygon)", "[enrichment][crack]") {
+  const Vec2 tip(0.0, 0.0);
+  SupportGeometry circle;
+  circle.shape = SupportGeometry::Shape::circle;
+  circle.centre = Vec2(0.3, 0.0);
+  circle.radius = 0.2;
+  circle.box = Box{{0.1, -0.2}, {0.5, 0.2}};
+  CHECK(support_inside_disc(circle, tip, 0.5));  // reaches 0.5 exactly: closed disc
+  CHECK_FALSE(support_inside_disc(circle, tip, 0.49));
+  SupportGeometry box;
+  box.box = Box{{-0.3, -0.4}, {0.3, 0.4}};
+  CHECK(support_inside_disc(box, tip, 0.5));  // corners at 0.5
+  CHECK_FALSE(support_inside_disc(box, tip, 0.499));
+  // A non-convex L-shaped polygon: inside when its vertices are (the disc is convex).
+  SupportGeometry ell;
+  ell.shape = SupportGeometry::Shape::polygon;
+  ell.polygon = {{0, 0}, {0.4, 0}, {0.4, 0.1}, {0.1, 0.1}, {0.1, 0.4}, {0, 0.4}};
+  ell.box = Box{{0, 0}, {0.4, 0.4}};
+  CHECK(support_inside_disc(ell, tip, 0.42));
+  CHECK_FALSE(support_inside_disc(ell, tip, 0.41));  // (0.4, 0.1) is at 0.412
+  // On a 5 × 5 grid of FE hats on [−1, 1]² (h = 0.5) only the centre node's support, the
+  // hexagon of its six P1 elements reaching the corners (±0.5, ±0.5), fits into r ≤ 0.75.
+  const FiniteElementHats hats(square, 4, 4, FeElement::p1_triangle);
+  CHECK(nodes_inside_disc(hats, tip, 0.75) == std::vector<Index>{12});
+  CHECK(nodes_inside_disc(hats, tip, 0.7).empty());
+}
