@@ -13,22 +13,24 @@ namespace pum::parse {
 
 namespace {
 
-/// "crack:K" with K < crack_count, traction-free: the only crack-face condition implemented (it is
-/// the natural one and needs no integral; data on the faces need points on both faces).
-void check_crack_part(const Section& s, const BoundarySpec& b, std::size_t crack_count) {
+/// "crack:K" with K < crack_count: Neumann data on both faces (the real scalar problem; the
+/// traction-free condition, value 0, for every PDE, since it is the natural one and needs no
+/// integral).
+void check_crack_part(const Section& s, const BoundarySpec& b, std::size_t crack_count, const PdeSpec& pde) {
   const std::string number = b.part.substr(6);
   const bool digits = !number.empty() && number.size() < 9 && number.find_first_not_of("0123456789") == std::string::npos;
   if (!digits || std::stoul(number) >= crack_count)
     throw InputError(s.path("part"), "\"" + b.part + "\" names no crack: the problem has " + std::to_string(crack_count) +
                                          (crack_count == 1 ? " crack (\"crack:0\")" : " cracks (\"crack:0\" ...)"));
-  const bool traction_free = b.kind == BoundaryKind::neumann &&
-                             std::all_of(b.value.begin(), b.value.end(), [](const ScalarData& d) {
-                               return d.kind == DataKind::constant && d.value == 0.0;
-                             });
-  if (!traction_free)
-    throw InputError(s.path(b.kind == BoundaryKind::neumann ? "value" : "kind"),
-                     "crack faces take only the traction-free condition (kind \"neumann\", value 0) for now: other "
-                     "conditions on crack faces are not implemented yet");
+  if (b.kind != BoundaryKind::neumann)
+    throw InputError(s.path("kind"), "crack faces take Neumann data only (kind \"neumann\"): other conditions on "
+                                     "crack faces are not implemented yet");
+  const bool traction_free = std::all_of(b.value.begin(), b.value.end(), [](const ScalarData& d) {
+    return d.kind == DataKind::constant && d.value == 0.0;
+  });
+  if (!traction_free && !(pde.kind == PdeKind::poisson && pde.components == 1))
+    throw InputError(s.path("value"), "non-zero data on crack faces need pde.kind \"poisson\" with one component "
+                                      "(the antiplane problem); other PDEs take the traction-free value 0 only");
 }
 
 }  // namespace
@@ -63,7 +65,7 @@ std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain
     for (const Index k : segments) segment_kinds.emplace_back(k, b.kind);
     const json* data = s.get("value");
     b.value = parse_data(data ? *data : json(), s.path("value"), data_parts(pde), has_exact);
-    if (is_crack_part(b.part)) check_crack_part(s, b, crack_count);
+    if (is_crack_part(b.part)) check_crack_part(s, b, crack_count, pde);
     out.push_back(b);
   }
   // The kind of each segment is that of the last entry naming it.

@@ -334,8 +334,8 @@ namespace {
 std::vector<std::vector<Index>> condition_segments(const ProblemSpec& spec, const Domain& domain) {
   std::vector<std::vector<Index>> segments;
   for (std::size_t k = 0; k < spec.boundary.size(); ++k) {
-    // Crack faces ("crack:K") are not segments of ∂Ω; the parser admits them traction-free only,
-    // which is the natural condition: nothing to integrate.
+    // Crack faces ("crack:K") are not segments of ∂Ω: Neumann data on them are integrated on points
+    // of both faces (crack_face_points), traction-free needs nothing.
     if (is_crack_part(spec.boundary[k].part)) {
       segments.emplace_back();
       continue;
@@ -409,7 +409,65 @@ PipelineOptions pipeline_options(const ProblemSpec& spec, const ApproximationSpa
   return o;
 }
 
-SystemData<double> real_data(const ProblemSpec& spec, const Domain& domain, int components) {
+/// The points of a Neumann integral on both faces of `crack`: each segment cut where it crosses
+/// the lines of the background grid (the PU's kinks for FE hats on their grid, and where cells
+/// change), each part with the boundary Gauss rule in boundary_subdivisions pieces; every point
+/// twice, 1e-9 of a cell off the crack on either side, with that side's outward normal (towards
+/// the crack), so that the jump and the branch functions take that face's values.
+std::vector<BoundaryQuadraturePoint> crack_face_points(const Crack& crack, const Domain& domain,
+                                                       const IntegrationOptions& o) {
+  const Box box = domain.bounding_box();
+  const double wx = box.width() / double(std::max<Index>(o.cells_x, 1)), wy = box.height() / double(std::max<Index>(o.cells_y, 1));
+  const int degree = o.boundary_degree > 0 ? o.boundary_degree : o.degree;
+  const GaussRule1D rule = gauss_legendre((degree + 2) / 2);
+  const double offset = 1e-9 * std::min(wx, wy);
+  std::vector<BoundaryQuadraturePoint> out;
+  for (std::size_t k = 0; k + 1 < crack.points().size(); ++k) {
+    const Vec2 a = crack.points()[k], b = crack.points()[k + 1], d = b - a;
+    std::vector<double> cuts{0.0, 1.0};
+    for (int axis = 0; axis < 2; ++axis) {
+      if (d[axis] == 0.0) continue;
+      const double w = axis == 0 ? wx : wy, lo = box.lo[axis];
+      const double t0 = std::min(a[axis], b[axis]), t1 = std::max(a[axis], b[axis]);
+      for (double line = lo + std::ceil((t0 - lo) / w) * w; line < t1; line += w) {
+        const double t = (line - a[axis]) / d[axis];
+        if (t > 0.0 && t < 1.0) cuts.push_back(t);
+      }
+    }
+    std::sort(cuts.begin(), cuts.end());
+    const Vec2 n = Vec2(-d.y(), d.x()).normalized();
+    const Index pieces = std::max<Index>(o.boundary_subdivisions, 1);
+    for (std::size_t c = 0; c + 1 < cuts.size(); ++c)
+      for (Index p = 0; p < pieces; ++p) {
+        const double s0 = cuts[c] + (cuts[c + 1] - cuts[c]) * double(p) / double(pieces);
+        const double s1 = cuts[c] + (cuts[c + 1] - cuts[c]) * double(p + 1) / double(pieces);
+        const double length = (s1 - s0) * d.norm();
+        if (!(length > 0.0)) continue;
+        // The piece at a tip: s − s_tip = (s1 − s0)·u², so that the branch functions' traces
+        // r^{k−1/2} become polynomials in u (a plain Gauss rule would integrate √r to O(h^{3/2})).
+        const bool tip_first = c == 0 && p == 0 && k == 0 && crack.is_tip(CrackEnd::start);
+        const bool tip_last = c + 2 == cuts.size() && p + 1 == pieces && k + 2 == crack.points().size() &&
+                              crack.is_tip(CrackEnd::end);
+        for (Index g = 0; g < rule.size(); ++g) {
+          const double u = 0.5 * (rule.nodes[std::size_t(g)] + 1.0);
+          double at = s0 + (s1 - s0) * u, jacobian = 1.0;
+          if (tip_first || tip_last) {
+            at = tip_first ? s0 + (s1 - s0) * u * u : s1 - (s1 - s0) * u * u;
+            jacobian = 2.0 * u;
+          }
+          const Vec2 x = a + at * d;
+          const double weight = 0.5 * length * rule.weights[std::size_t(g)] * jacobian;
+          out.push_back({x + offset * n, weight, -n, static_cast<Index>(k)});
+          out.push_back({x - offset * n, weight, n, static_cast<Index>(k)});
+        }
+      }
+  }
+  return out;
+}
+
+SystemData<double> real_data(const ProblemSpec& spec, const Discretisation& d, const std::vector<Crack>& cracks,
+                             int components) {
+  const Domain& domain = d.domain;
   SystemData<double> data;
   for (int c = 0; c < components; ++c) {
     const AnalyticFieldParams u = exact_part(spec, static_cast<std::size_t>(c));
@@ -417,10 +475,14 @@ SystemData<double> real_data(const ProblemSpec& spec, const Domain& domain, int 
   }
   const auto segments = condition_segments(spec, domain);
   for (std::size_t k = 0; k < spec.boundary.size(); ++k) {
-    BoundaryData<double> b{spec.boundary[k].kind, segments[k], {}};
+    BoundaryData<double> b{spec.boundary[k].kind, segments[k], {}, {}};
     for (int c = 0; c < components; ++c)
       b.value.push_back(real_datum(spec.boundary[k].value.at(static_cast<std::size_t>(c)),
                                    exact_datum(exact_part(spec, static_cast<std::size_t>(c)), role_of(b.kind))));
+    // Traction-free faces need no integral; data on them points on both faces.
+    const ScalarData& datum = spec.boundary[k].value.at(0);
+    if (is_crack_part(spec.boundary[k].part) && !(datum.kind == DataKind::constant && datum.value == 0.0))
+      b.faces = crack_face_points(cracks.at(std::stoul(spec.boundary[k].part.substr(6))), domain, d.boundary_integration);
     data.conditions.push_back(std::move(b));
   }
   return data;
@@ -536,7 +598,7 @@ ProblemSolution solve_problem(const ProblemSpec& spec) {
   switch (spec.pde.kind) {
     case PdeKind::poisson: {
       const PoissonForm form(spec.pde.components);
-      s.result = run_pipeline(d, form, real_data(spec, d.domain, spec.pde.components), options);
+      s.result = run_pipeline(d, form, real_data(spec, d, s.built.cracks, spec.pde.components), options);
       s.stress_intensity = crack_tip_intensities(spec, s.built, s.result);
       break;
     }

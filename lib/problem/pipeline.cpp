@@ -98,6 +98,8 @@ Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const 
   }
   // Boundary parts in the order given; each condition's own data.
   for (const BoundaryData<Scalar>& c : data.conditions) {
+    if (c.kind == BoundaryKind::neumann && !c.faces.empty())
+      assembler.integrate(c.faces, pointers(form.neumann_terms(c.value)));
     if (c.segments.empty()) continue;
     if (c.kind == BoundaryKind::neumann) {
       // With SCNI, on the smoothing cells' own edge points (see boundary_points()).

@@ -37,7 +37,7 @@ const std::map<std::string, Malformed> malformed_files = {
     {"crack_tip_on_boundary", {"enrichment.functions.0.tip", "lies on the domain's boundary"}},
     {"crack_crossing_boundary", {"cracks.0.points", "meet ∂Ω only at its ends"}},
     {"crack_inner_point_on_boundary", {"cracks.0.points.1", "an inner point of the polyline lies on the domain's boundary"}},
-    {"crack_face_neumann_nonzero", {"boundary.1.value", "not implemented yet"}},
+    {"crack_face_dirichlet", {"boundary.1.kind", "crack faces take Neumann data only"}},
     {"crack_part_unknown", {"boundary.1.part", "\"crack:1\" names no crack"}},
     {"heaviside_without_cracks", {"enrichment.functions.0.crack", "the problem has no cracks"}},
     {"crack_enrichment_where", {"enrichment.functions.0.where", "(kind is \"heaviside\")"}},
