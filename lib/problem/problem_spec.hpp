@@ -137,8 +137,8 @@ struct ScalarData {
 /// override earlier ones on shared segments. `value`: one datum per field component (the
 /// data of reaction_diffusion are real: its one entry is the real part, the imaginary part is 0
 /// unless the datum is `exact`).
-/// A boundary part naming the faces of a crack, "crack:K" (K into ProblemSpec::cracks). Today only
-/// traction-free (neumann, value 0) is accepted for them, which needs no integral.
+/// A boundary part naming the faces of a crack, "crack:K" (K into ProblemSpec::cracks): Neumann
+/// data only, integrated on both faces (traction-free, value 0, needs no integral).
 inline bool is_crack_part(const std::string& part) { return part.rfind("crack:", 0) == 0; }
 
 struct BoundarySpec {
