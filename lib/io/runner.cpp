@@ -121,7 +121,7 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir) 
     const std::vector<std::string> suffixes = part_suffixes(s, spec.pde.kind);
     vtu = solution_vtu(space, s.coefficients, suffixes, built.discretisation.domain, s.exact,
                        spec.output.resolution[0], spec.output.resolution[1],
-                       spec.pde.kind == PdeKind::elasticity ? &spec.pde.material : nullptr);
+                       spec.pde.kind == PdeKind::elasticity ? &spec.pde.material : nullptr, built.cracks);
     r["vtu_seconds"] = watch.seconds();
   }
   nlohmann::json t = {{"setup", built.setup_seconds}};

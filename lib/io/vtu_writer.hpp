@@ -3,6 +3,7 @@
 #include <span>
 #include <string>
 
+#include "geometry/crack.hpp"
 #include "geometry/domain.hpp"
 #include "physics/elastic_material.hpp"
 #include "post/analytic_field.hpp"
@@ -19,9 +20,14 @@ namespace pum {
 /// InputError("output.resolution") below 2 × 2. `material` (plane elasticity, two parts u_x, u_y):
 /// also the vector "displacement" and, from u_h, "sigma_xx", "sigma_yy", "sigma_xy" and
 /// "von_mises" (σzz by the plane model).
+/// `cracks`: a grid quad that a crack meets is replaced by its two halves on either side of the
+/// line of the crack segment nearest its centre (VTK polygons), each with points of its own, so
+/// that the points on the crack appear twice, once per face, with the values of that face (the
+/// jump shows instead of being smeared over the quad). A quad holding a kink or a second crack is
+/// cut by one segment only.
 std::string solution_vtu(const ApproximationSpace& space, const Eigen::MatrixXd& coefficients,
                          std::span<const std::string> suffixes, const Domain& domain,
                          std::span<const AnalyticFieldParams> exact, Index resolution_x, Index resolution_y,
-                         const ElasticMaterial* material = nullptr);
+                         const ElasticMaterial* material = nullptr, std::span<const Crack> cracks = {});
 
 }  // namespace pum

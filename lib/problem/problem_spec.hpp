@@ -156,8 +156,8 @@ struct ScalarData {
 /// override earlier ones on shared segments. `value`: one datum per field component (the
 /// data of reaction_diffusion are real: its one entry is the real part, the imaginary part is 0
 /// unless the datum is `exact`).
-/// A boundary part naming the faces of a crack, "crack:K" (K into ProblemSpec::cracks). Today only
-/// traction-free (neumann, value 0) is accepted for them, which needs no integral.
+/// A boundary part naming the faces of a crack, "crack:K" (K into ProblemSpec::cracks): Neumann
+/// data only, integrated on both faces (traction-free, value 0, needs no integral).
 inline bool is_crack_part(const std::string& part) { return part.rfind("crack:", 0) == 0; }
 
 struct BoundarySpec {
@@ -190,6 +190,10 @@ struct NodeRegionSpec {
   Vec2 point{0.0, 0.0};   ///< near
   int crack = 0;          ///< crack_cut, crack_tip: index into ProblemSpec::cracks
   CrackEnd tip = CrackEnd::end;  ///< crack_tip
+  /// crack_tip with a cut-off χ (blending "cutoff", crack_tip_enrichment.hpp), cutoff_outer > 0:
+  /// the nodes within cutoff_outer of the tip instead of `radius` (enrichment/crack_selection.hpp),
+  /// and the jump leaves only the nodes whose supports lie inside r ≤ cutoff_inner.
+  double cutoff_inner = 0.0, cutoff_outer = 0.0;
 };
 
 /// One entry of enrichment.functions: the functions (nodes still empty) and where they go.

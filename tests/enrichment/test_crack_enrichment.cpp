@@ -70,6 +70,41 @@ TEST_CASE("crack tip functions: derivatives match differences", "[enrichment][cr
   }
 }
 
+TEST_CASE("crack tip functions with a cut-off: χF, derivatives match differences", "[enrichment][crack]") {
+  const auto functions = GENERATE(BranchFunctions::scalar, BranchFunctions::elastic);
+  const double angle = pi / 6;
+  const CrackTip tip{{0.2, -0.1}, {std::cos(angle), std::sin(angle)}};
+  const TipCutoff cutoff{0.2, 0.5};
+  const int terms = functions == BranchFunctions::scalar ? 2 : 1;
+  const CrackTipBasis plain(tip, functions, terms), cut(tip, functions, terms, cutoff);
+  const Vec2 e1 = tip.direction, e2(-e1.y(), e1.x());
+  BasisEvaluation p, c;
+  for (const double r : {0.05, 0.19, 0.23, 0.35, 0.49, 0.51, 0.7})
+    for (const double theta : {-2.5, -0.3, 1.0, 3.0}) {
+      const Vec2 x = tip.point + r * (std::cos(theta) * e1 + std::sin(theta) * e2);
+      INFO("r " << r << ", theta " << theta);
+      plain.evaluate(x, x, 1.0, Derivatives::hessians, p);
+      cut.evaluate(x, x, 1.0, Derivatives::hessians, c);
+      const double t = std::clamp((r - 0.2) / 0.3, 0.0, 1.0);
+      const double chi = 1.0 - t * t * t * (10.0 - 15.0 * t + 6.0 * t * t);
+      // Inside r0 the branch functions themselves, to the last bit; beyond r1 nothing.
+      if (r < 0.2) {
+        CHECK(c.values == p.values);
+        CHECK(c.gradients == p.gradients);
+        CHECK(c.hessians == p.hessians);
+      }
+      if (r > 0.5) {
+        CHECK(c.values.isZero(0.0));
+        CHECK(c.gradients.isZero(0.0));
+      }
+      CHECK((c.values - chi * p.values).cwiseAbs().maxCoeff() < 1e-15);
+      if (r > 0.21 && r < 0.49) CHECK(test::max_derivative_error(cut, x, x, 1.0, 1e-5) < 1e-6);
+    }
+  CHECK(cut.name().find("cutoff=[0.2, 0.5]") != std::string::npos);
+  CHECK_THROWS_AS(CrackTipEnrichment(0, CrackEnd::end, tip, functions, terms, TipCutoff{0.5, 0.5}), EnrichmentError);
+  CHECK_THROWS_AS(CrackTipEnrichment(0, CrackEnd::end, tip, functions, terms, TipCutoff{-0.1, 0.5}), EnrichmentError);
+}
+
 TEST_CASE("crack tip functions: closed forms, harmonic, traction-free faces, finite at the tip", "[enrichment][crack]") {
   const double angle = pi / 6;
   const CrackTip tip{{0.1, 0.3}, {std::cos(angle), std::sin(angle)}};
@@ -267,4 +302,31 @@ TEST_CASE("crack enrichment: the space reproduces the crack fields", "[enrichmen
     CHECK(test::fit_residual(space, y, u) < 1e-12);
     CHECK(test::fit_residual(ApproximationSpace(pu), y, u) > 1e-2);
   }
+}
+
+TEST_CASE("cut-off selection: supports inside a disc (circle, box, polygon)", "[enrichment][crack]") {
+  const Vec2 tip(0.0, 0.0);
+  SupportGeometry circle;
+  circle.shape = SupportGeometry::Shape::circle;
+  circle.centre = Vec2(0.3, 0.0);
+  circle.radius = 0.2;
+  circle.box = Box{{0.1, -0.2}, {0.5, 0.2}};
+  CHECK(support_inside_disc(circle, tip, 0.5));  // reaches 0.5 exactly: closed disc
+  CHECK_FALSE(support_inside_disc(circle, tip, 0.49));
+  SupportGeometry box;
+  box.box = Box{{-0.3, -0.4}, {0.3, 0.4}};
+  CHECK(support_inside_disc(box, tip, 0.5));  // corners at 0.5
+  CHECK_FALSE(support_inside_disc(box, tip, 0.499));
+  // A non-convex L-shaped polygon: inside when its vertices are (the disc is convex).
+  SupportGeometry ell;
+  ell.shape = SupportGeometry::Shape::polygon;
+  ell.polygon = {{0, 0}, {0.4, 0}, {0.4, 0.1}, {0.1, 0.1}, {0.1, 0.4}, {0, 0.4}};
+  ell.box = Box{{0, 0}, {0.4, 0.4}};
+  CHECK(support_inside_disc(ell, tip, 0.42));
+  CHECK_FALSE(support_inside_disc(ell, tip, 0.41));  // (0.4, 0.1) is at 0.412
+  // On a 5 × 5 grid of FE hats on [−1, 1]² (h = 0.5) only the centre node's support, the
+  // hexagon of its six P1 elements reaching the corners (±0.5, ±0.5), fits into r ≤ 0.75.
+  const FiniteElementHats hats(square, 4, 4, FeElement::p1_triangle);
+  CHECK(nodes_inside_disc(hats, tip, 0.75) == std::vector<Index>{12});
+  CHECK(nodes_inside_disc(hats, tip, 0.7).empty());
 }

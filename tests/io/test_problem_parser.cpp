@@ -37,7 +37,7 @@ const std::map<std::string, Malformed> malformed_files = {
     {"crack_tip_on_boundary", {"enrichment.functions.0.tip", "lies on the domain's boundary"}},
     {"crack_crossing_boundary", {"cracks.0.points", "meet ∂Ω only at its ends"}},
     {"crack_inner_point_on_boundary", {"cracks.0.points.1", "an inner point of the polyline lies on the domain's boundary"}},
-    {"crack_face_neumann_nonzero", {"boundary.1.value", "not implemented yet"}},
+    {"crack_face_dirichlet", {"boundary.1.kind", "crack faces take Neumann data only"}},
     {"elastic_nu_half", {"pde.nu", "expected a Poisson ratio in (-1, 0.5), got 0.5"}},
     {"elastic_nu_minus_one", {"pde.nu", "expected a Poisson ratio in (-1, 0.5), got -1"}},
     {"elastic_nu_half_plane_stress", {"pde.nu", "expected a Poisson ratio in (-1, 0.5), got 0.5"}},
