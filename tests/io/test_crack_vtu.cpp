@@ -46,7 +46,7 @@ TEST_CASE("solution.vtu: points on both crack faces carry the jump", "[io][crack
   const Index resolution = 41;
   const std::string vtu = solution_vtu(*s.built.discretisation.space, s.result.coefficients, suffixes,
                                        s.built.discretisation.domain, std::span(&exact, 1), resolution, resolution,
-                                       s.built.cracks);
+                                       nullptr, s.built.cracks);
   const std::vector<double> xyz = data_array(vtu, "coordinates"), uh = data_array(vtu, "u_h"),
                             ue = data_array(vtu, "u_exact"), types = data_array(vtu, "types");
   const std::size_t points = uh.size();
