@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
-"""Issue 12 benchmarks 3 and 4 (docs/results-fracture.md): K_I and K_II of cracks in finite plates
-under remote tension, against their handbook values.
+"""Issue 12 benchmarks (docs/results-fracture.md): K_I and K_II against their reference values.
+
+  1, 2. The near-tip studies problems/elastic_mode_i_study.json and elastic_mixed_mode_study.json,
+     each series at 20², 40² and 80² nodes, plus FE P1 with the cut-off blending: energy error,
+     K_I and K_II against the Williams field's.
 
   3. Edge crack, plate W = 1 × height 2, uniform tension σ = 1 on top and bottom, a/W = 0.2 … 0.6:
      K_I = σ√(πa)·F(a/W), Tada's F(r) = 1.12 − 0.231r + 10.55r² − 21.72r³ + 30.39r⁴ (±0.5 % for
@@ -71,6 +74,28 @@ def inclined_crack(beta_deg, size, tip_size, tip_radius):
     }
 
 
+def study_cases(path, sizes):
+    """(label, problem) for every series of a study file at every size: base + set, nodes.n."""
+    with open(path) as f:
+        study = json.loads("".join(line for line in f if not line.lstrip().startswith("//")))
+    for series in study["series"]:
+        for n in sizes:
+            problem = json.loads(json.dumps(study["base"]))
+            problem.update(series.get("set", {}))
+            problem["nodes"] = dict(problem.get("nodes", {}), n=[n, n])
+            problem.setdefault("output", {})["stress_intensity"] = True
+            yield f"{series['label']}, {n}²", problem
+
+
+def with_cutoff(problem, radii):
+    """The FE P1 problem's crack with the cut-off blending instead of its geometric tip zone."""
+    p = json.loads(json.dumps(problem))
+    p["cracks"] = [{"points": p["cracks"][0]["points"], "enrichment": "none"}]
+    p["enrichment"] = {"functions": [{"kind": "heaviside", "crack": 0},
+                                     {"kind": "crack_tip", "crack": 0, "blending": "cutoff", "cutoff_radii": radii}]}
+    return p
+
+
 def run(pum, problem, work):
     path = os.path.join(work, "case.json")
     with open(path, "w") as f:
@@ -89,13 +114,27 @@ def main():
     a = ap.parse_args()
     pum = os.path.abspath(a.pum)
     rows = []
+    source = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     with tempfile.TemporaryDirectory() as work:
+        for study in ("elastic_mode_i_study.json", "elastic_mixed_mode_study.json"):
+            cases = list(study_cases(os.path.join(source, "problems", study), (20, 40, 80)))
+            cases += [(label.replace("geometric tip r = 0.1", "cut-off [0.05, 0.3]"), with_cutoff(p, [0.05, 0.3]))
+                      for label, p in cases if label.startswith("FE P1, geometric") or label.startswith("K_I = K_II = 1, turned 30°, tip inside a cell, FE P1")]
+            for label, problem in cases:
+                r = run(pum, problem, work)
+                if not r.get("stress_intensity"):
+                    continue
+                tip = r["stress_intensity"][0]
+                ref = tip.get("reference", {})
+                rows.append((f"{label} (energy error {r['errors']['energy']:.2e})", r["unknowns"], r["timings"]["total"],
+                             tip["k_i"], ref.get("k_i", float("nan")), tip["k_ii"], ref.get("k_ii", 0.0),
+                             tip["ring_spread"]))
         for ratio in (0.2, 0.3, 0.4, 0.5, 0.6):
             for n in (40, 80):
                 r = run(pum, edge_crack(ratio, n, 0.1), work)
                 tip = r["stress_intensity"][0]
                 ref = math.sqrt(math.pi * ratio) * tada(ratio)
-                rows.append((f"edge crack a/W = {ratio:g}, FE P1 {n}×{2 * n}, geometric r = 0.1", r["dofs"],
+                rows.append((f"edge crack a/W = {ratio:g}, FE P1 {n}×{2 * n}, geometric r = 0.1", r["unknowns"],
                              r["timings"]["total"], tip["k_i"], ref, tip["k_ii"], 0.0, tip["ring_spread"]))
         for beta in (20, 45):
             for size, tip_size in ((2.0, 0.05), (2.0, 0.025)):
@@ -104,10 +143,10 @@ def main():
                 k0 = math.sqrt(math.pi)
                 for tip in r["stress_intensity"]:
                     rows.append((f"inclined crack β = {beta}°, tip {tip['end']}, mesh size {size:g}, "
-                                 f"{tip_size:g} at the tips, geometric r = 0.25", r["dofs"], r["timings"]["total"],
+                                 f"{tip_size:g} at the tips, geometric r = 0.25", r["unknowns"], r["timings"]["total"],
                                  tip["k_i"], k0 * math.cos(b)**2, tip["k_ii"], k0 * math.sin(b) * math.cos(b),
                                  tip["ring_spread"]))
-    print("| case | DOFs | s | K_I | reference | error | K_II | reference | error | ring spread |")
+    print("| case | unknowns | s | K_I | reference | error | K_II | reference | error | ring spread |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for case, dofs, seconds, ki, ki_ref, kii, kii_ref, spread in rows:
         e1 = (ki - ki_ref) / ki_ref
