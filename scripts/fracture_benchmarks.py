@@ -33,13 +33,13 @@ def tada(r):
     return 1.12 - 0.231 * r + 10.55 * r**2 - 21.72 * r**3 + 30.39 * r**4
 
 
-def edge_crack(a, n, tip_radius):
+def edge_crack(a, size, tip_size, tip_radius):
     e = 0.01
     return {
         "description": f"edge crack a/W = {a:g}",
         "domain": {"kind": "polygon", "outer": [[0, -1], [1, -1], [1, -e], [1, e], [1, 1], [0, 1]]},
-        "nodes": {"n": [n, 2 * n]},
-        "pu": {"kind": "fe_hats"},
+        "pu": {"kind": "fe_hats", "mesh": {"kind": "generated", "size": size,
+                                            "refine_near": [{"point": [a, 0], "size": tip_size, "radius": 0.3}]}},
         "pde": {"kind": "elasticity"},
         "cracks": [{"points": [[0, 0], [a, 0]], "tip_radius": tip_radius}],
         "exact": None,
@@ -61,7 +61,7 @@ def inclined_crack(beta_deg, size, tip_size, tip_radius):
         "description": f"inclined centre crack β = {beta_deg:g}°",
         "domain": {"kind": "polygon", "outer": [[-20, -20], [20, -20], [20, -e], [20, e], [20, 20], [-20, 20]]},
         "pu": {"kind": "fe_hats", "mesh": {"kind": "generated", "size": size,
-                                            "refine_near": [{"point": t, "size": tip_size, "radius": 1.0} for t in tips]}},
+                                            "refine_near": [{"point": t, "size": tip_size, "radius": 3.0} for t in tips]}},
         "pde": {"kind": "elasticity"},
         "cracks": [{"points": tips, "tip_radius": tip_radius}],
         "exact": None,
@@ -108,17 +108,35 @@ def run(pum, problem, work):
         return json.load(f)
 
 
+class Rows(list):
+    """Prints each row as it is added (a long run shows its progress, and a failure keeps the rows)."""
+
+    def __init__(self):
+        super().__init__()
+        print("| case | unknowns | s | K_I | reference | error | K_II | reference | error | ring spread |")
+        print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|", flush=True)
+
+    def append(self, row):
+        super().append(row)
+        case, dofs, seconds, ki, ki_ref, kii, kii_ref, spread = row
+        e1 = (ki - ki_ref) / ki_ref
+        e2 = (kii - kii_ref) / kii_ref if kii_ref else kii / ki_ref
+        print(f"| {case} | {dofs} | {seconds:.2f} | {ki:.5f} | {ki_ref:.5f} | {e1:+.2e} | {kii:.5f} | {kii_ref:.5f} | "
+              f"{e2:+.2e} | {spread:.1e} |", flush=True)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("pum")
     a = ap.parse_args()
     pum = os.path.abspath(a.pum)
-    rows = []
+    rows = Rows()
     source = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     with tempfile.TemporaryDirectory() as work:
         for study in ("elastic_mode_i_study.json", "elastic_mixed_mode_study.json"):
             cases = list(study_cases(os.path.join(source, "problems", study), (20, 40, 80)))
-            cases += [(label.replace("geometric tip r = 0.1", "cut-off [0.05, 0.3]"), with_cutoff(p, [0.05, 0.3]))
+            cases += [(label.replace("geometric tip r = 0.1", "cut-off [0.05, 0.3]").replace("geometric r = 0.1", "cut-off [0.05, 0.3]"),
+                       with_cutoff(p, [0.05, 0.3]))
                       for label, p in cases if label.startswith("FE P1, geometric") or label.startswith("K_I = K_II = 1, turned 30°, tip inside a cell, FE P1")]
             for label, problem in cases:
                 r = run(pum, problem, work)
@@ -130,14 +148,15 @@ def main():
                              tip["k_i"], ref.get("k_i", float("nan")), tip["k_ii"], ref.get("k_ii", 0.0),
                              tip["ring_spread"]))
         for ratio in (0.2, 0.3, 0.4, 0.5, 0.6):
-            for n in (40, 80):
-                r = run(pum, edge_crack(ratio, n, 0.1), work)
+            for size, tip_size in ((0.05, 0.01), (0.025, 0.005)):
+                r = run(pum, edge_crack(ratio, size, tip_size, 0.1), work)
                 tip = r["stress_intensity"][0]
                 ref = math.sqrt(math.pi * ratio) * tada(ratio)
-                rows.append((f"edge crack a/W = {ratio:g}, FE P1 {n}×{2 * n}, geometric r = 0.1", r["unknowns"],
+                rows.append((f"edge crack a/W = {ratio:g}, FE P1 mesh {size:g}, {tip_size:g} at the tip, geometric r = 0.1",
+                             r["unknowns"],
                              r["timings"]["total"], tip["k_i"], ref, tip["k_ii"], 0.0, tip["ring_spread"]))
         for beta in (20, 45):
-            for size, tip_size in ((2.0, 0.05), (2.0, 0.025)):
+            for size, tip_size in ((1.0, 0.02), (1.0, 0.01)):
                 r = run(pum, inclined_crack(beta, size, tip_size, 0.25), work)
                 b = math.radians(beta)
                 k0 = math.sqrt(math.pi)
@@ -146,13 +165,6 @@ def main():
                                  f"{tip_size:g} at the tips, geometric r = 0.25", r["unknowns"], r["timings"]["total"],
                                  tip["k_i"], k0 * math.cos(b)**2, tip["k_ii"], k0 * math.sin(b) * math.cos(b),
                                  tip["ring_spread"]))
-    print("| case | unknowns | s | K_I | reference | error | K_II | reference | error | ring spread |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
-    for case, dofs, seconds, ki, ki_ref, kii, kii_ref, spread in rows:
-        e1 = (ki - ki_ref) / ki_ref
-        e2 = (kii - kii_ref) / kii_ref if kii_ref else kii / ki_ref
-        print(f"| {case} | {dofs} | {seconds:.2f} | {ki:.5f} | {ki_ref:.5f} | {e1:+.2e} | {kii:.5f} | {kii_ref:.5f} | "
-              f"{e2:+.2e} | {spread:.1e} |")
     return 0
 
 
