@@ -33,15 +33,15 @@ def tada(r):
     return 1.12 - 0.231 * r + 10.55 * r**2 - 21.72 * r**3 + 30.39 * r**4
 
 
-def edge_crack(a, size, tip_size, tip_radius):
-    e = 0.01
+def plate(description, outer, mesh, cracks):
+    """A plate under σ_yy = 1 on edge 0 (bottom) and edge 4 (top), free sides, both displacement
+    components fixed on edge 2 (the short segment in the middle of the right side)."""
     return {
-        "description": f"edge crack a/W = {a:g}",
-        "domain": {"kind": "polygon", "outer": [[0, -1], [1, -1], [1, -e], [1, e], [1, 1], [0, 1]]},
-        "pu": {"kind": "fe_hats", "mesh": {"kind": "generated", "size": size,
-                                            "refine_near": [{"point": [a, 0], "size": tip_size, "radius": 0.3}]}},
+        "description": description,
+        "domain": {"kind": "polygon", "outer": outer},
+        "pu": {"kind": "fe_hats", "mesh": dict(kind="generated", **mesh)},
         "pde": {"kind": "elasticity"},
-        "cracks": [{"points": [[0, 0], [a, 0]], "tip_radius": tip_radius}],
+        "cracks": cracks,
         "exact": None,
         "source": 0,
         "boundary": [{"part": "edge:2", "kind": "dirichlet", "value": 0},
@@ -50,6 +50,13 @@ def edge_crack(a, size, tip_size, tip_radius):
         "essential": {"method": "nitsche"},
         "output": {"vtu": False, "stress_intensity": True},
     }
+
+
+def edge_crack(a, size, tip_size, tip_radius):
+    e = 0.01
+    return plate(f"edge crack a/W = {a:g}", [[0, -1], [1, -1], [1, -e], [1, e], [1, 1], [0, 1]],
+                 {"size": size, "refine_near": [{"point": [a, 0], "size": tip_size, "radius": 0.3}]},
+                 [{"points": [[0, 0], [a, 0]], "tip_radius": tip_radius}])
 
 
 def inclined_crack(beta_deg, size, tip_size, tip_radius):
@@ -57,21 +64,10 @@ def inclined_crack(beta_deg, size, tip_size, tip_radius):
     c, s = math.cos(b), math.sin(b)
     e = 0.1
     tips = [[-c, -s], [c, s]]
-    return {
-        "description": f"inclined centre crack β = {beta_deg:g}°",
-        "domain": {"kind": "polygon", "outer": [[-20, -20], [20, -20], [20, -e], [20, e], [20, 20], [-20, 20]]},
-        "pu": {"kind": "fe_hats", "mesh": {"kind": "generated", "size": size,
-                                            "refine_near": [{"point": t, "size": tip_size, "radius": 3.0} for t in tips]}},
-        "pde": {"kind": "elasticity"},
-        "cracks": [{"points": tips, "tip_radius": tip_radius}],
-        "exact": None,
-        "source": 0,
-        "boundary": [{"part": "edge:2", "kind": "dirichlet", "value": 0},
-                     {"part": "edge:0", "kind": "neumann", "value": [0, -1]},
-                     {"part": "edge:4", "kind": "neumann", "value": [0, 1]}],
-        "essential": {"method": "nitsche"},
-        "output": {"vtu": False, "stress_intensity": True},
-    }
+    return plate(f"inclined centre crack β = {beta_deg:g}°",
+                 [[-20, -20], [20, -20], [20, -e], [20, e], [20, 20], [-20, 20]],
+                 {"size": size, "refine_near": [{"point": t, "size": tip_size, "radius": 3.0} for t in tips]},
+                 [{"points": tips, "tip_radius": tip_radius}])
 
 
 def study_cases(path, sizes):
