@@ -13,11 +13,21 @@ option(PUM_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra)
 if(PUM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # UBSan without its vptr, alignment and null checks: together they made a sanitized translation
+  # unit compile 1.4-1.7x slower (CPU time, g++ 12 -O1: a test TU 11.5 s -> 6.6 s, the CGAL cut-cell
+  # TU 60 s -> 44 s), and the sanitized build is most of CI's time. What they would catch is
+  # covered otherwise: ASan reports a null dereference (SEGV on address 0x0, with its stack);
+  # x86-64 loads misaligned data, and Eigen's fixed-size members are aligned by its allocator;
+  # pum downcasts its few polymorphic hierarchies (PartitionOfUnity, LocalBasis, WeakForm) only by
+  # dynamic_cast, which checks the dynamic type itself.
+  # Every other -fsanitize=undefined check stays (signed overflow, shifts, bounds, division by
+  # zero, bool/enum loads, unreachable, return, pointer overflow, ...), and none recovers.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr,alignment,null
+                      -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   # GCC 12 at -O1 with ASan reports -Wmaybe-uninitialized inside libstdc++'s std::function
   # (through std::regex in Catch2's headers): false positives in system headers only.
   add_compile_options(-Wno-maybe-uninitialized)
-  add_link_options(-fsanitize=address,undefined)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr,alignment,null)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -4,7 +4,8 @@
 #   2. AddressSanitizer + UndefinedBehaviorSanitizer build: the quick unit tests (the fuzzer with
 #      60 cases instead of 200: a sanitized pum run is ~5× slower, and CI has 35 minutes).
 #      -g1 (line tables only) keeps file:line in the sanitizers' stack traces and compiles about a
-#      third faster than -g, which matters most in the CGAL translation units.
+#      third faster than -g, which matters most in the CGAL translation units. UBSan runs without
+#      its vptr, alignment and null checks (CMakeLists.txt says why): another ~30 % of the time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh

@@ -1,5 +1,6 @@
 #include "core/errors.hpp"
 
+#include <cmath>
 #include <sstream>
 
 namespace pum {
@@ -10,8 +11,11 @@ std::string describe(const std::string& message, const Vec2& point, Index neighb
   std::ostringstream s;
   s.precision(17);
   s << message << " at x = (" << point.x() << ", " << point.y() << "): " << neighbours
-    << " neighbours, order " << order << ", rcond(M) = " << rcond
-    << ", consistency residual = " << residual;
+    << " neighbours, order " << order;
+  // NaN marks a quantity the failing step never computed (the moment matrix was not factorised,
+  // or the residual not evaluated): say nothing rather than print "nan".
+  if (!std::isnan(rcond)) s << ", rcond(M) = " << rcond;
+  if (!std::isnan(residual)) s << ", consistency residual = " << residual;
   return s.str();
 }
 }  // namespace

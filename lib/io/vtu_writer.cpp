@@ -166,7 +166,7 @@ std::string solution_vtu(const ApproximationSpace& space, const Eigen::MatrixXd&
       const Index v[4] = {id[static_cast<std::size_t>(j * nx + i)], id[static_cast<std::size_t>(j * nx + i + 1)],
                           id[static_cast<std::size_t>((j + 1) * nx + i + 1)], id[static_cast<std::size_t>((j + 1) * nx + i)]};
       if (v[0] < 0 || v[1] < 0 || v[2] < 0 || v[3] < 0) continue;
-      Vec2 origin, normal;
+      Vec2 origin = Vec2::Zero(), normal = Vec2::Zero();  // set by crack_line_in when it returns true
       if (!crack_line_in(cracks, Box{point(i, j), point(i + 1, j + 1)}, origin, normal)) {
         connectivity.insert(connectivity.end(), v, v + 4);
         offsets.push_back(static_cast<Index>(connectivity.size()));
