@@ -304,24 +304,13 @@ DistanceStatus TransparencyCriterion::distance(Index i, const Vec2& node, const 
 }
 
 std::vector<Crack> reentrant_corner_edges(const Domain& domain) {
-  std::vector<Vec2> ring = domain.outer();
-  double area = 0.0;
-  for (std::size_t k = 0; k < ring.size(); ++k) area += cross(ring[k], ring[(k + 1) % ring.size()]);
-  if (area < 0.0) std::reverse(ring.begin(), ring.end());  // counter-clockwise: Ω on the left
-  const std::size_t n = ring.size();
-  std::vector<bool> reentrant(n, false);
-  for (std::size_t k = 0; k < n; ++k) {
-    const Vec2& prev = ring[(k + n - 1) % n];
-    const Vec2& next = ring[(k + 1) % n];
-    const double scale = (ring[k] - prev).norm() * (next - ring[k]).norm();
-    reentrant[k] = cross(ring[k] - prev, next - ring[k]) < -1e-12 * scale;  // a right turn
-  }
+  std::vector<Vec2> corners;  // the outer ring's right turns and the convex vertices of holes
+  for (const DomainCorner& c : domain.reentrant_corners()) corners.push_back(c.point);
+  const auto is_corner = [&](const Vec2& p) { return std::find(corners.begin(), corners.end(), p) != corners.end(); };
   std::vector<Crack> out;
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t j = (k + 1) % n;
-    if (reentrant[k] || reentrant[j])
-      out.emplace_back(std::vector<Vec2>{ring[k], ring[j]}, std::array<bool, 2>{reentrant[k], reentrant[j]},
-                       static_cast<int>(out.size()));
+  for (const BoundarySegment& e : domain.segments()) {  // directed with Ω on the left
+    const std::array<bool, 2> tips{is_corner(e.a), is_corner(e.b)};
+    if (tips[0] || tips[1]) out.emplace_back(std::vector<Vec2>{e.a, e.b}, tips, static_cast<int>(out.size()));
   }
   return out;
 }

@@ -147,13 +147,15 @@ class TransparencyCriterion final : public CrackRayCriterion {
   double opaque_;  // 0: ρ_I
 };
 
-/// The edges of the domain's outer ring at its re-entrant corners (interior angle > π) as
-/// crack-like obstacles for the criteria (Fries & Matthies 2004, §6.4 opening paragraph and
-/// Fig. 17: a support should not reach across a notch): each edge with a re-entrant end, that end a
-/// tip, oriented with Ω on its + (left) side, so nodes and points on it belong to Ω's side. The
-/// other edges need no test (a segment between two points of Ω leaves Ω only next to a re-entrant
-/// corner when, as for an L-shape or a notch, each concave part is one corner with straight edges;
-/// holes are not treated). Empty for a convex outer ring.
+/// The edges of ∂Ω at its re-entrant corners as crack-like obstacles for the criteria (Fries &
+/// Matthies 2004, §6.4 opening paragraph and Fig. 17: a support should not reach across a notch or
+/// a hole): each edge with a re-entrant end (interior angle > π: a right turn of the outer ring,
+/// a convex vertex of a hole), that end a tip, oriented with Ω on its + (left) side, so nodes and
+/// points on it belong to Ω's side. An edge of a convex hole has two tips. The other edges need no
+/// test: a segment between two points of Ω can leave Ω only past a re-entrant corner when each
+/// concave part of the outer ring is one corner with straight edges (an L-shape, a notch) and
+/// every hole is convex; a non-convex hole's edges between two non-re-entrant vertices are not
+/// obstacles. Empty for a convex outer ring without holes.
 std::vector<Crack> reentrant_corner_edges(const Domain& domain);
 
 /// The criterion of `params` against `cracks` for the nodes and radii of `supports` (validated).

@@ -293,3 +293,54 @@ TEST_CASE("support criteria: the edges at a re-entrant corner, Ω on their + sid
   const double s0 = (x - s.nodes.points[0]).norm(), s1 = s.nodes.points[0].norm(), s2 = x.norm();
   CHECK(d.value == Approx((s1 + s2) * (s1 + s2) / s0).epsilon(1e-14));
 }
+
+TEST_CASE("support criteria: a hole's edges are obstacles with two tips; MLS reproduces linears around it",
+          "[pu][criteria]") {
+  // A thin slot |x| < 0.5, |y| < 0.05 in [−1, 1]² (no node of the 10 × 10 grid falls in it): the
+  // four edges of the hole, each with both ends re-entrant for Ω, oriented with Ω on their left.
+  const Domain slot = Domain::polygon({Vec2(-1, -1), Vec2(1, -1), Vec2(1, 1), Vec2(-1, 1)},
+                                      {{Vec2(-0.5, -0.05), Vec2(0.5, -0.05), Vec2(0.5, 0.05), Vec2(-0.5, 0.05)}});
+  const std::vector<Crack> edges = reentrant_corner_edges(slot);
+  REQUIRE(edges.size() == 4);
+  for (const Crack& e : edges) {
+    CHECK(e.is_tip(CrackEnd::start));
+    CHECK(e.is_tip(CrackEnd::end));
+    const Vec2 a = e.points().front(), b = e.points().back(), t = (b - a).normalized();
+    CHECK(e.side(0.5 * (a + b) + 0.01 * Vec2(-t.y(), t.x())) == 1);  // Ω on the left is the + side
+    CHECK_FALSE(slot.contains(0.5 * (a + b) - 0.01 * Vec2(-t.y(), t.x())));
+  }
+  // Seen from a node above the slot, a point below it is hidden; beside the slot it is not.
+  const Supports one{NodeCloud{{Vec2(0.0, 0.3)}}, {1.0}, SupportShape::circle};
+  const auto vis = make_support_criterion(visibility, edges, one);
+  NodeDistance d;
+  CHECK(vis->distance(0, one.nodes.points[0], Vec2(0.0, -0.3), Derivatives::values, d) == DistanceStatus::invisible);
+  CHECK(vis->distance(0, one.nodes.points[0], Vec2(0.0, 0.2), Derivatives::values, d) != DistanceStatus::invisible);
+  // MLS n = 1 under visibility: a partition of unity reproducing linears above, below and beside
+  // the slot, next to its corners.
+  Supports s = grid_supports(1);
+  const auto criterion = make_support_criterion(visibility, edges, s);
+  const MovingLeastSquares mls(std::move(s), WeightParams{WeightKind::cubic_spline, 1, 0.4}, 1, MlsTolerances{},
+                               criterion);
+  // Without the criterion the supports of the nodes just above the slot reach below it.
+  const MovingLeastSquares plain(grid_supports(1), WeightParams{WeightKind::cubic_spline, 1, 0.4}, 1);
+  PuEvaluation across;
+  plain.evaluate(Vec2(0.0, -0.07), Derivatives::values, across);
+  CHECK(std::count_if(across.nodes.begin(), across.nodes.end(), [&](Index i) { return plain.node(i).y() > 0.02; }) > 0);
+  for (const Vec2& x : {Vec2(0.0, 0.07), Vec2(0.0, -0.07), Vec2(0.52, 0.0), Vec2(-0.55, 0.06), Vec2(0.3, -0.2)}) {
+    PuEvaluation e;
+    mls.evaluate(x, Derivatives::gradients, e);
+    INFO("x = (" << x.x() << ", " << x.y() << ")");
+    Vec2 first = Vec2::Zero();
+    for (Index k = 0; k < e.size(); ++k) {
+      const Index i = e.nodes[static_cast<std::size_t>(k)];
+      const Vec2 xi = mls.node(i);
+      // No node on the other side of the slot contributes.
+      CHECK(criterion->distance(i, xi, x, Derivatives::values, d) != DistanceStatus::invisible);
+      CHECK_FALSE((xi.y() > 0.02 && x.y() < -0.02 && std::abs(x.x()) < 0.45 && std::abs(xi.x()) < 0.45));
+      first += e.values(k) * (xi - x);
+    }
+    CHECK(std::abs(e.values.sum() - 1.0) < 1e-12);
+    CHECK(first.norm() < 1e-12);
+    CHECK(e.gradients.colwise().sum().norm() < 1e-10);
+  }
+}
