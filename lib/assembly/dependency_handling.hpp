@@ -4,7 +4,10 @@
 // remove them from the system or keep them and solve the semi-definite system with Babuška's
 // perturbation (solvers/perturbed_solver.hpp).
 #include "solvers/perturbed_solver.hpp"
+#include <optional>
+
 #include "space/linear_dependency.hpp"
+#include "space/local_orthonormalisation.hpp"
 
 namespace pum {
 
@@ -19,6 +22,10 @@ struct DependencyHandling {
   DependencyOptions options;
   DependencyTreatment treatment = DependencyTreatment::remove;
   PerturbedSolveOptions perturbation;
+  /// Set: each enriched node's basis is orthonormalised by the SVD of its local Gram matrix before
+  /// the assembly (space/local_orthonormalisation.hpp), truncating relative singular values at or
+  /// below the threshold; the detection above then runs on the new space.
+  std::optional<OrthonormalisationOptions> orthonormalise;
 };
 
 }  // namespace pum

@@ -327,8 +327,18 @@ DependencyHandling parse_dependencies(const json& value, const std::string& path
   DependencyHandling d;
   d.treatment = s.kind("treatment", dependency_treatments, d.treatment);
   s.check_keys({{"detect", {}}, {"tolerance", {}}, {"greedy_limit", {}}, {"treatment", {}}, {"epsilon", {"perturb"}},
-                {"max_iterations", {"perturb"}}},
+                {"max_iterations", {"perturb"}}, {"orthonormalise", {}}, {"svd_threshold", {}}},
                name_in(dependency_treatments, d.treatment), "treatment");
+  if (const json* v = s.get("orthonormalise")) {
+    if (!v->is_boolean()) throw InputError(s.path("orthonormalise"), "expected true or false" + got(*v));
+    if (v->get<bool>()) d.orthonormalise = OrthonormalisationOptions{};
+  }
+  if (const json* v = s.get("svd_threshold")) {
+    if (!d.orthonormalise)
+      throw InputError(s.path("svd_threshold"), "only with \"orthonormalise\": true (the per-node SVD)");
+    d.orthonormalise->threshold =
+        read_number(*v, s.path("svd_threshold"), "in (0, 1)", [](double t) { return t > 0.0 && t < 1.0; });
+  }
   const DependencyDetection detect = s.kind("detect", dependency_detections, DependencyDetection::all);
   d.options.local = detect == DependencyDetection::all || detect == DependencyDetection::local;
   d.options.global = detect == DependencyDetection::all || detect == DependencyDetection::global;
@@ -398,6 +408,10 @@ json enrichment_json(const EnrichmentSectionSpec& spec) {
   dependencies["tolerance"] = d.options.tolerance;
   dependencies["greedy_limit"] = d.options.greedy_limit;
   dependencies["treatment"] = name_in(dependency_treatments, d.treatment);
+  if (d.orthonormalise) {
+    dependencies["orthonormalise"] = true;
+    dependencies["svd_threshold"] = d.orthonormalise->threshold;
+  }
   if (d.treatment == DependencyTreatment::perturb) {
     dependencies["epsilon"] = d.perturbation.epsilon;
     dependencies["max_iterations"] = d.perturbation.max_iterations;

@@ -90,6 +90,15 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir) 
                          {"tolerance", s.dependencies.tolerance},
                          {"functions", functions}};
   }
+  if (const auto& o = built.orthonormalisation)
+    r["orthonormalisation"] = {{"threshold", o->threshold},
+                               {"nodes", o->nodes},
+                               {"functions_before", o->functions_before},
+                               {"dropped", o->dropped},
+                               {"nodes_with_drops", o->nodes_with_drops},
+                               {"smallest_kept", o->smallest_kept},
+                               {"largest_dropped", o->largest_dropped},
+                               {"seconds", o->seconds}};
   if (!solution.stress_intensity.empty()) r["stress_intensity"] = stress_intensity_json(solution.stress_intensity);
   if (s.perturbed)
     r["perturbation"] = {{"iterations", s.perturbed->iterations},

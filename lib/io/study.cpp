@@ -454,7 +454,7 @@ std::string write_study_outputs(const StudyResult& result, const std::string& ou
     std::ofstream csv = open("results.csv");
     csv << "series,label,step,status,nodes,dofs,nonzeros,h,l2,h1,energy,condition,"
            "setup,pu_eval,assembly,solve,post,total,degree,dependent,coefficient_ratio,dependencies_time,"
-           "condition_time\n";
+           "condition_time,orthonormalised_dropped\n";
     const auto number = [](const json* v) {
       if (!v || !v->is_number()) return std::string();
       if (v->is_number_integer()) return v->dump();
@@ -465,7 +465,7 @@ std::string write_study_outputs(const StudyResult& result, const std::string& ou
         "errors.l2",        "errors.h1",          "errors.energy",      "condition",     "timings.setup",
         "timings.pu_eval",  "timings.assembly",   "timings.solve",      "timings.post",  "timings.total",
         "enrichment_degree", "dependencies.dependent", "coefficient_ratio", "timings.dependencies",
-        "timings.condition"};
+        "timings.condition", "orthonormalisation.dropped"};
     for (const StudyRunResult& r : result.runs) {
       csv << r.run.series << "," << csv_field(r.run.label) << "," << r.run.step << ","
           << (r.failed ? "failed" : "ok");

@@ -431,6 +431,11 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
     make_rules(integration, *pu, d);
     cut_rules_by_cracks(integration, built);
   }
+  if (const auto& o = spec.enrichment.dependencies.orthonormalise; o && !d.space->is_plain_pu()) {
+    OrthonormalisationReport report;
+    d.space = orthonormalise_node_bases(*d.space, d.domain_rule(), *o, &report);
+    built.orthonormalisation = report;
+  }
   if (const double k = enrichment_needs(spec.enrichment).integration.wave_number; k > 0.0) {
     // Where the degree cap (or a degree given in the file) leaves the waves under-resolved, the
     // quadrature error of the wave products can dominate: say so with the number.
@@ -800,10 +805,40 @@ std::vector<CrackTipIntensity> plane_crack_tip_intensities(const ProblemSpec& sp
                       });
 }
 
+namespace {
+
+void solve_by_kind(const ProblemSpec& spec, ProblemSolution& s, const PipelineOptions& options);
+
+/// A failed solve of an orthonormalised space names what the per-node SVD dropped: the reader
+/// of "singular, rank r of n" needs to know whether the space was already truncated.
+SolverError with_orthonormalisation(const SolverError& e, const OrthonormalisationReport& o) {
+  SolverError out(e.reason + "; the per-node SVD (enrichment.dependencies.orthonormalise, svd_threshold " +
+                      scientific(o.threshold) + ") had dropped " + std::to_string(o.dropped) + " of " +
+                      std::to_string(o.functions_before) + " functions, the smallest kept relative singular value " +
+                      scientific(o.smallest_kept) + "; dependency detection \"all\" removes global near-dependencies",
+                  e.solver, e.unknowns, e.nonzeros, e.rank, e.rcond);
+  return out;
+}
+
+}  // namespace
+
 ProblemSolution solve_problem(const ProblemSpec& spec) {
   ProblemSolution s{build_problem(spec), {}};
   const Discretisation& d = s.built.discretisation;
   const PipelineOptions options = pipeline_options(spec, *d.space);
+  try {
+    solve_by_kind(spec, s, options);
+  } catch (const SolverError& e) {
+    if (!s.built.orthonormalisation) throw;
+    throw with_orthonormalisation(e, *s.built.orthonormalisation);
+  }
+  return s;
+}
+
+namespace {
+
+void solve_by_kind(const ProblemSpec& spec, ProblemSolution& s, const PipelineOptions& options) {
+  const Discretisation& d = s.built.discretisation;
   switch (spec.pde.kind) {
     case PdeKind::poisson: {
       const PoissonForm form(spec.pde.components);
@@ -829,7 +864,8 @@ ProblemSolution solve_problem(const ProblemSpec& spec) {
       break;
     }
   }
-  return s;
 }
+
+}  // namespace
 
 }  // namespace pum

@@ -41,6 +41,9 @@ struct BuiltProblem {
   /// cut-fraction threshold are also named in `warnings`.
   CrackQuadratureReport crack_quadrature;
   std::optional<SupportCriterionReport> support_criterion;  ///< set with pu.support_criterion
+  /// Set with enrichment.dependencies.orthonormalise on an enriched space: what the per-node SVD
+  /// dropped (discretisation.space is then the orthonormalised space).
+  std::optional<OrthonormalisationReport> orthonormalisation;
 };
 
 /// Nodes, PU, space and integration rules for a spec. Integration cells left 0 (csv nodes) are

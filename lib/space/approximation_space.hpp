@@ -38,6 +38,9 @@ class ApproximationSpace {
     return offsets_[static_cast<std::size_t>(node) + 1] - offsets_[static_cast<std::size_t>(node)];
   }
   const PartitionOfUnity& pu() const { return *pu_; }
+  std::shared_ptr<const PartitionOfUnity> pu_pointer() const { return pu_; }
+  /// Node i's local basis ({1} for a node given none).
+  const std::shared_ptr<const LocalBasis>& node_basis(Index node) const { return bases_[static_cast<std::size_t>(node)]; }
   /// The length scale handed to node i's basis: half the larger side of its support box.
   double node_scale(Index node) const { return scales_[static_cast<std::size_t>(node)]; }
   /// True when every node carries the basis {1} (the space is the PU).

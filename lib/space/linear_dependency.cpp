@@ -35,9 +35,6 @@ std::vector<Index> DependencyReport::kept_dofs() const {
   return kept;
 }
 
-namespace {
-
-/// The unscaled evaluation matrix sqrt(w_q) ψ_j(x_q) and its column norms ‖ψ_j‖_L2.
 SparseMatrix weighted_evaluation_matrix(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
                                         Eigen::VectorXd& norms) {
   // Rows are numbered cell by cell; the cells are evaluated in chunks on thread_count() threads
@@ -79,6 +76,8 @@ SparseMatrix weighted_evaluation_matrix(const ApproximationSpace& space, const s
   }
   return b;
 }
+
+namespace {
 
 void scale_columns(SparseMatrix& b, const Eigen::VectorXd& norms) {
   for (Index j = 0; j < b.outerSize(); ++j) {

@@ -108,6 +108,11 @@ DependencyReport detect_linear_dependencies(const ApproximationSpace& space,
 /// ‖ψ_j‖ = 0 (a function vanishing at every point) stay zero (and are dependent). Points with
 /// w_q ≤ 0 (only the fallback fans of background_cell_quadrature have them) give zero rows. Exact
 /// zeros are not stored.
+/// The unscaled evaluation matrix sqrt(w_q) ψ_j(x_q) (rows as scaled_evaluation_matrix) and its
+/// column norms ‖ψ_j‖_L2 (`norms`, dof_count).
+SparseMatrix weighted_evaluation_matrix(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
+                                        Eigen::VectorXd& norms);
+
 SparseMatrix scaled_evaluation_matrix(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells);
 
 }  // namespace pum

@@ -267,3 +267,112 @@ TEST_CASE("helmholtz: FE P1 converges to a point-source field from outside the s
   INFO("L2 " << l2.front() << " .. " << l2.back() << ", rate " << fit_rate(h, l2));
   CHECK(fit_rate(h, l2) == Approx(2.0).margin(0.2));
 }
+
+namespace {
+
+/// FE Q1 on cells × cells of the square [0, side]², Q plane waves of wave number k at θ₀ = 0,
+/// exact wave at `angle`, impedance all round; local dependency detection only (the plane-wave
+/// study's settings), no condition estimate unless asked.
+ProblemSpec wave_pum(Index cells, int q, double k, double angle, double side = 1.0) {
+  ProblemSpec spec = wave_problem(cells + 1, k, angle, FeElement::q1_quadrilateral);
+  spec.domain.box = Box{{0.0, 0.0}, {side, side}};
+  spec.enrichment.functions.push_back({Enrichment{std::make_shared<PlaneWaveEnrichment>(q, k, 0.0), {}}, {}});
+  spec.enrichment.dependencies.options.global = false;
+  return spec;
+}
+
+bool finite_result(const PipelineResult& r) {
+  return r.errors && std::isfinite(r.errors->l2) && std::isfinite(r.errors->h1) && std::isfinite(r.solution_l2) &&
+         std::isfinite(r.coefficient_ratio);
+}
+
+}  // namespace
+
+TEST_CASE("helmholtz: plane-wave PUM converges in h at fixed Q and in Q at fixed h", "[problem][helmholtz]") {
+  // k = 10, wave at π/7 (off every basis direction), FE Q1 × Q waves. Measured (L2): Q = 8 on
+  // 2, 3, 4 cells 3.96e-3, 1.04e-3, 2.26e-4 (rate > 4 in h); Q = 8, 12, 16 on 2 × 2 cells 4.0e-3,
+  // 9.4e-6, 1.5e-8 (a factor > 100 per 4 directions).
+  const double k = 10.0, angle = std::numbers::pi / 7;
+  std::vector<double> h, e;
+  for (Index cells : {2, 3, 4}) {
+    const ProblemSolution s = solve_problem(wave_pum(cells, 8, k, angle));
+    REQUIRE(s.result.errors);
+    h.push_back(1.0 / double(cells));
+    e.push_back(s.result.errors->l2);
+  }
+  INFO("h-errors " << e[0] << " " << e[1] << " " << e[2]);
+  CHECK(fit_rate(h, e) > 3.5);
+  double previous = 1.0;
+  for (int q : {8, 12, 16}) {
+    const ProblemSolution s = solve_problem(wave_pum(2, q, k, angle));
+    REQUIRE(s.result.errors);
+    INFO("Q = " << q << ": L2 " << s.result.errors->l2);
+    CHECK(s.result.errors->l2 < previous / 100.0);
+    previous = s.result.errors->l2;
+  }
+}
+
+TEST_CASE("helmholtz: the per-node SVD at Q = 32, k h = 5 drops what is singular and reports it",
+          "[problem][helmholtz]") {
+  // FE Q1 2 × 2 cells, k = 10, Q = 32. Measured (docs/results-helmholtz.md): without the SVD
+  // L2 2.7e-8, κ ≥ 1e12, ratio 0.27; with it (threshold 1e-8) 40 of 297 functions dropped, the
+  // smallest kept relative singular value 2.5e-8, L2 1.5e-7, κ still ≥ 1e12: the near-dependencies
+  // that remain are global (between nodes), which a per-node SVD cannot see.
+  ProblemSpec spec = wave_pum(2, 32, 10.0, std::numbers::pi / 7);
+  spec.enrichment.dependencies.orthonormalise = OrthonormalisationOptions{1e-8};
+  const ProblemSolution s = solve_problem(spec);
+  REQUIRE(s.built.orthonormalisation);
+  REQUIRE(finite_result(s.result));
+  const OrthonormalisationReport& o = *s.built.orthonormalisation;
+  INFO("L2 " << s.result.errors->l2 << ", dropped " << o.dropped << ", smallest kept " << o.smallest_kept
+             << ", ratio " << s.result.coefficient_ratio);
+  CHECK(o.nodes == 9);
+  CHECK(o.functions_before == 9 * 33);
+  CHECK(o.dropped == 40);
+  CHECK(o.nodes_with_drops == 8);  // the corner and edge nodes: the centre's support is the widest
+  CHECK(s.result.dofs == 9 * 33 - o.dropped);
+  CHECK(o.largest_dropped <= 1e-8);
+  CHECK(o.smallest_kept > 1e-8);
+  CHECK(s.result.errors->l2 < 1e-6);
+}
+
+TEST_CASE("helmholtz extremes: k = 200 with Q = 40, k·h ≪ 1 with Q = 32: correct results or typed errors",
+          "[problem][helmholtz]") {
+  // Each case with and without the per-node SVD: a finite result below the bound, or a typed
+  // NumericalError (with the SVD, naming the dropped count), never NaN.
+  struct Case {
+    const char* what;
+    Index cells;
+    int q;
+    double k, side, bound;
+  };
+  for (const Case& c : {Case{"k = 200, Q = 40, 2 × 2 cells of a 0.08 square (k·h = 8)", 2, 40, 200.0, 0.08, 1e-6},
+                        Case{"k = 1, Q = 32, 4 × 4 cells (k·h = 0.25)", 4, 32, 1.0, 1.0, 2e-2}})
+    for (const bool svd : {false, true}) {
+      ProblemSpec spec = wave_pum(c.cells, c.q, c.k, std::numbers::pi / 7, c.side);
+      if (svd) spec.enrichment.dependencies.orthonormalise = OrthonormalisationOptions{};
+      INFO(c.what << (svd ? ", per-node SVD" : ""));
+      try {
+        const ProblemSolution s = solve_problem(spec);
+        REQUIRE(finite_result(s.result));
+        INFO("L2 " << s.result.errors->l2 << ", ratio " << s.result.coefficient_ratio);
+        CHECK(s.result.errors->l2 < c.bound);
+        CHECK(static_cast<bool>(s.built.orthonormalisation) == svd);
+      } catch (const NumericalError& e) {
+        INFO(e.what());
+        if (svd) CHECK_THAT(e.what(), Catch::Contains("had dropped"));
+        SUCCEED();
+      }
+    }
+  // k·h ≪ 1 with the SVD and local detection: the kept waves still hold global near-dependencies,
+  // and the solve fails with the typed error that says so (measured: UMFPACK singular, SPQR rank
+  // 330 of 342; 483 of 825 functions dropped).
+  ProblemSpec spec = wave_pum(4, 32, 1.0, std::numbers::pi / 7);
+  spec.enrichment.dependencies.orthonormalise = OrthonormalisationOptions{};
+  try {
+    const ProblemSolution s = solve_problem(spec);
+    CHECK(finite_result(s.result));
+  } catch (const SolverError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("had dropped 483 of 825 functions"));
+  }
+}
