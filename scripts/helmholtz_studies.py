@@ -78,9 +78,10 @@ def poly_series(k, kh, degrees, tag):
 
 def tau_study(k):
     plain_taus = [4, 6, 10, 16, 24] if k <= 40 else [4, 8, 12]
-    top = 8 if k <= 60 else 6 if k <= 80 else 5
+    # Sized to run in minutes on two shared cores: fewer degrees and directions at large k.
+    top = 8 if k <= 60 else 5 if k <= 80 else 4
     series = [wave_series(k, 10, [8, 12, 16, 20, 24, 28, 32], "pw10"),
-              wave_series(k, 5, [8, 12, 16, 20, 24], "pw5"),
+              wave_series(k, 5, [8, 12, 16, 20, 24] if k <= 80 else [8, 12, 16], "pw5"),
               plain_series(k, plain_taus),
               poly_series(k, 4, list(range(2, top + 1)), "poly4")]
     if k <= 40:
