@@ -79,12 +79,12 @@ def poly_series(k, kh, degrees, tag):
 def tau_study(k):
     plain_taus = [4, 6, 10, 16, 24] if k <= 40 else [4, 8, 12]
     # Sized to run in minutes on two shared cores: fewer degrees and directions at large k.
-    top = 8 if k <= 60 else 5 if k <= 80 else 4
+    top = 8 if k <= 20 else 6 if k <= 40 else 5 if k <= 80 else 4
     series = [wave_series(k, 10, [8, 12, 16, 20, 24, 28, 32], "pw10"),
               wave_series(k, 5, [8, 12, 16, 20, 24] if k <= 80 else [8, 12, 16], "pw5"),
               plain_series(k, plain_taus),
               poly_series(k, 4, list(range(2, top + 1)), "poly4")]
-    if k <= 40:
+    if k <= 20:
         series.append(poly_series(k, 2, [2, 3, 4, 5, 6], "poly2"))
     return {"description": f"Helmholtz k = {k}: relative L2 error against DOFs, plane waves vs plain and p-enriched Q1",
             "base": base(k), "series": series, "norms": ["l2"]}
@@ -95,8 +95,7 @@ def speed_study(k=60):
     study["description"] = f"Helmholtz k = {k}: error against wall time (speed-accuracy front)"
     study["x"] = "seconds"
     study["series"] = [wave_series(k, 10, [8, 12, 16, 20, 24], "pw10"), wave_series(k, 7.5, [8, 12, 16, 20], "pw7"),
-                       poly_series(k, 4, [3, 4, 5, 6, 7, 8], "poly4"), poly_series(k, 3, [3, 4, 5, 6], "poly3"),
-                       poly_series(k, 6, [4, 5, 6, 7, 8], "poly6")]
+                       poly_series(k, 4, [2, 3, 4, 5, 6], "poly4"), poly_series(k, 6, [3, 4, 5, 6, 7], "poly6")]
     return study
 
 
