@@ -172,13 +172,28 @@ def report(out):
     axes[0].set_ylabel("relative L2 error")
     fig.tight_layout()
     fig.savefig(os.path.join(fig_dir, "tau_study.png"), dpi=110)
+    print("\n| series | k | smallest τ with L2 ≤ 1 % (DOFs, L2, seconds) |\n|---|---:|---|")
+    for tag, title in kinds:
+        for k in KS:
+            sel = sorted((tau_of(k, r["dofs"]), r) for r in rows(out, f"tau_k{k}") if r["label"].startswith(tag))
+            hit = next(((t, r) for t, r in sel if float(r["l2"]) <= 1e-2), None)
+            if sel:
+                print(f"| {title} | {k} | " + (f"{hit[0]:.2f} ({hit[1]['dofs']}, {float(hit[1]['l2']):.2e}, {float(hit[1]['total']):.1f} s)"
+                                                if hit else f"not reached (τ ≤ {sel[-1][0]:.1f})") + " |")
+    speed = rows(out, "speed_k60")
+    if speed:
+        print("\n| k = 60 series | step | DOFs | τ | L2 | seconds | without dependency detection |\n|---|---:|---:|---:|---:|---:|---:|")
+        for r in speed:
+            dep = float(r["dependencies_time"] or 0.0)
+            print(f"| {r['label']} | {r['step']} | {r['dofs']} | {tau_of(60, r['dofs']):.2f} | {float(r['l2']):.2e} | "
+                  f"{float(r['total']):.2f} | {float(r['total']) - dep:.2f} |")
     print("\n| series | k | error at τ = 3 | at τ = 4 | at τ = 6 |\n|---|---:|---:|---:|---:|")
     fig2, ax2 = plt.subplots(figsize=(5, 4))
     for title, by_k in pollution.items():
         for k, (e3, e4, e6) in sorted(by_k.items()):
             f = lambda e: f"{e:.2e}" if e else "—"
             print(f"| {title} | {k} | {f(e3)} | {f(e4)} | {f(e6)} |")
-        for idx, tau in ((0, 3), (1, 4)):
+        for idx, tau in ((1, 4), (2, 6)):
             ks = [k for k, v in sorted(by_k.items()) if v[idx]]
             if len(ks) >= 2:
                 ax2.loglog(ks, [by_k[k][idx] for k in ks], "o-", label=f"{title}, τ = {tau}", ms=3)
