@@ -148,7 +148,7 @@ def report(out):
              ("[poly2]", "Q1 × Legendre, k·h ≈ 2")]
     fig, axes = plt.subplots(1, len(kinds), figsize=(4.2 * len(kinds), 4), sharey=True)
     pollution = {}
-    print("| k | series | step | DOFs | τ | L2 | κ | ratio | dropped | seconds |\n|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print("| k | series | step | DOFs | τ | L2 | κ | ratio | seconds |\n|---:|---|---:|---:|---:|---:|---:|---:|---:|")
     for k in KS:
         data = rows(out, f"tau_k{k}")
         for ax, (tag, title) in zip(axes, kinds):
@@ -160,9 +160,9 @@ def report(out):
             ax.set_title(title, fontsize=9)
             pollution.setdefault(title, {})[k] = (at_tau(pts, 3.0), at_tau(pts, 4.0), at_tau(pts, 6.0))
         for r in data:
+            kappa = f"{float(r['condition']):.1e}" if r["condition"] else "inf"
             print(f"| {k} | {r['label']} | {r['step']} | {r['dofs']} | {tau_of(k, r['dofs']):.2f} | {float(r['l2']):.2e} | "
-                  f"{r['condition'] or 'inf'} | {float(r['coefficient_ratio']):.3g} | {r.get('orthonormalised_dropped', '')} | "
-                  f"{float(r['total']):.2f} |")
+                  f"{kappa} | {float(r['coefficient_ratio']):.3g} | {float(r['total']):.2f} |")
     for ax in axes:
         ax.axhline(1e-2, color="grey", lw=0.5)
         ax.axvline(3.0, color="grey", lw=0.5)
