@@ -17,12 +17,16 @@ namespace {
 /// "crack:K" with K < crack_count: Neumann data on both faces (the real scalar problem; the
 /// traction-free condition, value 0, for every PDE, since it is the natural one and needs no
 /// integral).
-void check_crack_part(const Section& s, const BoundarySpec& b, std::size_t crack_count, const PdeSpec& pde) {
+void check_crack_number(const Section& s, const BoundarySpec& b, std::size_t crack_count) {
   const std::string number = b.part.substr(6);
   const bool digits = !number.empty() && number.size() < 9 && number.find_first_not_of("0123456789") == std::string::npos;
   if (!digits || std::stoul(number) >= crack_count)
     throw InputError(s.path("part"), "\"" + b.part + "\" names no crack: the problem has " + std::to_string(crack_count) +
                                          (crack_count == 1 ? " crack (\"crack:0\")" : " cracks (\"crack:0\" ...)"));
+}
+
+void check_crack_part(const Section& s, const BoundarySpec& b, std::size_t crack_count, const PdeSpec& pde) {
+  check_crack_number(s, b, crack_count);
   if (b.kind != BoundaryKind::neumann)
     throw InputError(s.path("kind"), "crack faces take Neumann data only (kind \"neumann\"): other conditions on "
                                      "crack faces are not implemented yet");
@@ -30,8 +34,11 @@ void check_crack_part(const Section& s, const BoundarySpec& b, std::size_t crack
     return d.kind == DataKind::constant && d.value == 0.0;
   });
   if (!traction_free && !(pde.kind == PdeKind::poisson && pde.components == 1))
-    throw InputError(s.path("value"), "non-zero data on crack faces need pde.kind \"poisson\" with one component "
-                                      "(the antiplane problem); other PDEs take the traction-free value 0 only");
+    throw InputError(s.path("value"), pde.kind == PdeKind::elasticity
+                                          ? "a traction vector on crack faces is not implemented: load them by "
+                                            "\"pressure\" (the traction −p·n on both faces)"
+                                          : "non-zero data on crack faces need pde.kind \"poisson\" with one component "
+                                            "(the antiplane problem) or \"elasticity\" with \"pressure\"");
 }
 
 constexpr Named<int> fixed_components[] = {{"x", 0}, {"y", 1}, {"both", -1}};
@@ -88,7 +95,7 @@ std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain
   for (size_t i = 0; i < value.size(); ++i) {
     const Section s(value[i], "boundary." + std::to_string(i));
     if (value[i].is_null()) throw InputError(s.path(), "expected an object {\"part\": ..., \"kind\": ...}, got null");
-    s.check_keys({{"part", {}}, {"kind", {}}, {"value", {}}, {"fix", {}}});
+    s.check_keys({{"part", {}}, {"kind", {}}, {"value", {}}, {"fix", {}}, {"pressure", {}}});
     BoundarySpec b;
     const json* part = s.get("part");
     if (!part) throw InputError(s.path("part"), "required: a boundary part name such as \"all\", \"left\", \"edge:0\"");
@@ -114,10 +121,18 @@ std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain
       b.value = std::vector<ScalarData>(2, ScalarData{DataKind::constant, 0.0, nullptr});
       b.value[static_cast<std::size_t>(*b.component)] =
           parse_data(data ? *data : json(), s.path("value"), 1, has_exact).front();
+    } else if (const json* p = s.get("pressure")) {
+      if (pde.kind != PdeKind::elasticity || b.kind != BoundaryKind::neumann)
+        throw InputError(s.path("pressure"), "a pressure (the traction −p·n) needs pde.kind \"elasticity\" and kind "
+                                             "\"neumann\"");
+      if (data) throw InputError(s.path("value"), "give either \"value\" (a traction [t_x, t_y]) or \"pressure\", not both");
+      b.pressure = parse_data(*p, s.path("pressure"), 1, false).front();
+      b.value = std::vector<ScalarData>(2, ScalarData{DataKind::constant, 0.0, nullptr});
     } else {
       b.value = parse_data(data ? *data : json(), s.path("value"), data_parts(pde), has_exact);
     }
-    if (is_crack_part(b.part)) check_crack_part(s, b, crack_count, pde);
+    if (is_crack_part(b.part) && !b.pressure) check_crack_part(s, b, crack_count, pde);
+    if (is_crack_part(b.part) && b.pressure) check_crack_number(s, b, crack_count);
     out.push_back(b);
   }
   if (pde.kind == PdeKind::elasticity) check_no_traction_on_dirichlet(out, domain);
@@ -177,6 +192,10 @@ json boundary_json(const std::vector<BoundarySpec>& boundary) {
                      {"kind", name_in(boundary_kinds, b.kind)},
                      {"fix", *b.component == 0 ? "x" : "y"},
                      {"value", data_json({b.value.at(static_cast<std::size_t>(*b.component))})}});
+      continue;
+    }
+    if (b.pressure) {
+      out.push_back({{"part", b.part}, {"kind", name_in(boundary_kinds, b.kind)}, {"pressure", data_json({*b.pressure})}});
       continue;
     }
     out.push_back({{"part", b.part}, {"kind", name_in(boundary_kinds, b.kind)}, {"value", data_json(b.value)}});

@@ -63,8 +63,6 @@ inline constexpr Named<PdeKind> pde_kinds[] = {{"poisson", PdeKind::poisson},
                                                 {"reaction_diffusion", PdeKind::reaction_diffusion},
                                                 {"helmholtz", PdeKind::helmholtz},
                                                 {"elasticity", PdeKind::elasticity}};
-inline constexpr Named<PlaneModel> plane_models[] = {{"strain", PlaneModel::plane_strain},
-                                                     {"stress", PlaneModel::plane_stress}};
 inline constexpr Named<AnalyticFieldKind> field_kinds[] = {
     {"polynomial", AnalyticFieldKind::polynomial},
     {"sin_sinh", AnalyticFieldKind::sin_sinh},

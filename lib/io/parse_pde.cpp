@@ -27,8 +27,8 @@ PdeSpec parse_pde(const json& value) {
     ElasticMaterial& m = p.material;
     if (const json* v = s.get("E")) m.youngs_modulus = read_finite(*v, s.path("E"));
     if (const json* v = s.get("nu")) m.poisson_ratio = read_finite(*v, s.path("nu"));
-    m.model = s.kind("plane", plane_models, m.model);
-    m.validate();  // InputError "pde.E" / "pde.nu"
+    m.condition = s.kind("plane", plane_conditions, m.condition);
+    m.validate("pde.");
   }
   if (p.kind == PdeKind::helmholtz) {
     const json* k = s.get("k");
@@ -59,7 +59,7 @@ json pde_json(const PdeSpec& spec) {
   if (spec.kind == PdeKind::elasticity) {
     pde["E"] = spec.material.youngs_modulus;
     pde["nu"] = spec.material.poisson_ratio;
-    pde["plane"] = name_in(plane_models, spec.material.model);
+    pde["plane"] = name_in(plane_conditions, spec.material.condition);
   }
   return pde;
 }
@@ -74,7 +74,7 @@ std::size_t data_parts(const PdeSpec& pde) {
 
 namespace {
 
-AnalyticFieldParams parse_field(const json& value, const std::string& path, const Domain& domain) {
+AnalyticFieldParams parse_field(const json& value, const std::string& path, const Domain& domain, const PdeSpec& pde) {
   if (!value.is_object()) throw InputError(path, "expected an object {\"kind\": ...}" + got(value));
   const Section s(value, path);
   AnalyticFieldParams e;
@@ -151,10 +151,26 @@ AnalyticFieldParams parse_field(const json& value, const std::string& path, cons
     if (const json* v = s.get("direction")) e.direction = read_finite(*v, s.path("direction"));
     if (const json* v = s.get("k_i")) e.k_i = read_finite(*v, s.path("k_i"));
     if (const json* v = s.get("k_ii")) e.k_ii = read_finite(*v, s.path("k_ii"));
+    // Under pde.kind "elasticity" the field is that PDE's solution only with the PDE's material:
+    // taken from "pde" by default, and a different E, ν or plane is an error, not a silent mismatch.
+    const bool elastic = pde.kind == PdeKind::elasticity;
+    if (elastic) e.material = pde.material;
     if (const json* v = s.get("E")) e.material.youngs_modulus = read_finite(*v, s.path("E"));
     if (const json* v = s.get("nu")) e.material.poisson_ratio = read_finite(*v, s.path("nu"));
     e.material.condition = s.kind("plane", plane_conditions, e.material.condition);
-    check_material(e.material, path + ".");
+    if (elastic) {
+      const ElasticMaterial& m = pde.material;
+      if (e.material.youngs_modulus != m.youngs_modulus)
+        throw InputError(s.path("E"), "expected the PDE's Young's modulus (pde.E = " + format_number(m.youngs_modulus) +
+                                          ") or no \"E\", got " + format_number(e.material.youngs_modulus));
+      if (e.material.poisson_ratio != m.poisson_ratio)
+        throw InputError(s.path("nu"), "expected the PDE's Poisson ratio (pde.nu = " + format_number(m.poisson_ratio) +
+                                           ") or no \"nu\", got " + format_number(e.material.poisson_ratio));
+      if (e.material.condition != m.condition)
+        throw InputError(s.path("plane"), std::string("expected the PDE's plane condition (pde.plane = \"") +
+                                              std::string(name_in(plane_conditions, m.condition)) + "\") or no \"plane\"");
+    }
+    e.material.validate(path + ".");
     if (const json* v = s.get("component")) e.component = read_int(*v, s.path("component"), 0, 1);
   }
   if (const json* v = s.get("degree")) e.degree = read_int(*v, s.path("degree"), 0, 10);
@@ -243,9 +259,9 @@ std::vector<AnalyticFieldParams> parse_exact(const json* value, const Domain& do
     if (value->size() != parts)
       throw InputError("exact", "expected " + std::to_string(parts) + (parts == 1 ? " object" : " objects") +
                                     " {\"kind\": ...} (" + parts_name(pde) + ")" + got(*value));
-    for (std::size_t k = 0; k < parts; ++k) exact[k] = parse_field((*value)[k], "exact." + std::to_string(k), domain);
+    for (std::size_t k = 0; k < parts; ++k) exact[k] = parse_field((*value)[k], "exact." + std::to_string(k), domain, pde);
   } else if (value->is_object()) {
-    exact.front() = parse_field(*value, "exact", domain);
+    exact.front() = parse_field(*value, "exact", domain, pde);
     // A complex field's plane wave is written once: the object gives both parts of e^{i k d·x}.
     const AnalyticFieldKind kind = exact.front().kind;
     if (parts == 2 && (kind == AnalyticFieldKind::plane_wave || kind == AnalyticFieldKind::point_source)) {
@@ -286,7 +302,7 @@ json exact_json(const std::vector<AnalyticFieldParams>& exact) {
     return wave;
   }
   const auto williams_pair = [](const AnalyticFieldParams& ux, const AnalyticFieldParams& uy) {
-    const PlaneElasticMaterial &a = ux.material, &b = uy.material;
+    const ElasticMaterial &a = ux.material, &b = uy.material;
     return ux.kind == AnalyticFieldKind::williams && uy.kind == ux.kind && ux.component == 0 && uy.component == 1 &&
            ux.tip == uy.tip && ux.direction == uy.direction && ux.k_i == uy.k_i && ux.k_ii == uy.k_ii &&
            a.youngs_modulus == b.youngs_modulus && a.poisson_ratio == b.poisson_ratio && a.condition == b.condition;

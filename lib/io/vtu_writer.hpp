@@ -5,7 +5,7 @@
 
 #include "geometry/crack.hpp"
 #include "geometry/domain.hpp"
-#include "physics/elastic_material.hpp"
+#include "post/plane_elasticity.hpp"
 #include "post/analytic_field.hpp"
 #include "space/approximation_space.hpp"
 

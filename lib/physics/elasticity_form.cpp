@@ -10,7 +10,7 @@ ElasticityForm::ElasticityForm(const ElasticMaterial& material) : material_(mate
 
 std::string ElasticityForm::name() const {
   std::ostringstream s;
-  s << "elasticity(" << (material_.model == PlaneModel::plane_strain ? "plane_strain" : "plane_stress")
+  s << "elasticity(" << (material_.condition == PlaneCondition::strain ? "plane_strain" : "plane_stress")
     << ", E=" << material_.youngs_modulus << ", nu=" << material_.poisson_ratio << ")";
   return s.str();
 }

@@ -1,12 +1,12 @@
 #pragma once
-// Plane linear elasticity −div σ(u) = f in Ω, σ = D ε(u) (physics/elastic_material.hpp), for the
+// Plane linear elasticity −div σ(u) = f in Ω, σ = D ε(u) (post/plane_elasticity.hpp), for the
 // displacement u = (u_x, u_y): two real components over the one scalar space (component-blocked,
 // docs/pipeline.md). Weak form ∫ ε(v) : D : ε(u) = ∫ f·v + ∫_Γ_N t̄·v; Neumann data are the
 // traction t̄ = σ(u)·n per component; Dirichlet u_c = g_c per component (both, or one: rollers) by
 // Nitsche, penalty, Lagrange multipliers or direct nodal values. Crack faces are traction-free:
 // the natural condition, nothing to integrate. SPD except with multipliers (a saddle point).
 // Energy norm √(∫ ε(e) : D : ε(e)).
-#include "physics/elastic_material.hpp"
+#include "post/plane_elasticity.hpp"
 #include "physics/weak_form.hpp"
 
 namespace pum {

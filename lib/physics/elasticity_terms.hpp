@@ -1,5 +1,5 @@
 #pragma once
-// Integrands of plane linear elasticity −div σ(u) = f, σ = D ε(u) (physics/elastic_material.hpp),
+// Integrands of plane linear elasticity −div σ(u) = f, σ = D ε(u) (post/plane_elasticity.hpp),
 // for the two displacement components u = (u_x, u_y) in the component-blocked layout of
 // assembly/integrand.hpp (rows c·m + a: component c, shape a). The body force and the traction
 // are LoadIntegrands (physics/diffusion_terms.hpp): one datum per component.
@@ -7,7 +7,7 @@
 // A Dirichlet datum per component may be empty (a default-constructed std::function): that
 // component is free on the part (symmetry rollers fix one component, the other is traction-free).
 #include "physics/diffusion_terms.hpp"
-#include "physics/elastic_material.hpp"
+#include "post/plane_elasticity.hpp"
 
 namespace pum {
 

@@ -88,7 +88,7 @@ FieldValue corner_singular(const AnalyticFieldParams& p, const Vec2& x) {
 // The crack-tip enrichment's own functions (one formula, one θ branch), so that the enriched space
 // reproduces the field to round-off.
 FieldValue crack_antiplane(const AnalyticFieldParams& p, const Vec2& x) {
-  const CrackTip tip{p.tip, Vec2(std::cos(p.direction), std::sin(p.direction))};
+  const CrackTip tip{p.tip, Vec2(std::cos(p.direction), std::sin(p.direction)), {}};
   const CrackTipBasis g(tip, BranchFunctions::scalar, 2);
   thread_local BasisEvaluation e;
   g.evaluate(x, p.tip, 1.0, Derivatives::hessians, e);
@@ -254,7 +254,7 @@ void validate(const AnalyticFieldParams& params) {
       require_tip_frame(params);
       require_finite(params.k_i, "exact.k_i");
       require_finite(params.k_ii, "exact.k_ii");
-      check_material(params.material, "exact.");
+      params.material.validate("exact.");
       if (params.component != 0 && params.component != 1)
         throw InputError("exact.component", "expected 0 (u_x) or 1 (u_y), got " + std::to_string(params.component));
       break;

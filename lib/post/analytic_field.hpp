@@ -77,7 +77,7 @@ struct AnalyticFieldParams {
   /// displacement component this part is (also `tip` and `direction` above).
   double k_i = 1.0;
   double k_ii = 0.0;
-  PlaneElasticMaterial material;
+  ElasticMaterial material;
   int component = 0;
 };
 
@@ -116,7 +116,7 @@ struct FieldValue {
 /// k > 0 and source finite (point_source: "exact.k", "exact.source"), tip, direction, k_iii and
 /// next_term finite and mu > 0 (crack_antiplane: "exact.tip", "exact.direction", "exact.k_iii",
 /// "exact.mu", "exact.next_term"), tip, direction, k_i, k_ii finite, the material valid
-/// (check_material) and component 0 or 1 (williams: "exact.E", "exact.nu", "exact.component", ...).
+/// (ElasticMaterial::validate) and component 0 or 1 (williams: "exact.E", "exact.nu", "exact.component", ...).
 void validate(const AnalyticFieldParams& params);
 
 /// Value, gradient and Hessian of the field at x (2-vector, same length unit as the domain).

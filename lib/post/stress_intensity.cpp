@@ -208,11 +208,11 @@ struct PlaneIntegrands {
 };
 
 PlaneIntegrands plane_integrands(const Eigen::Matrix2d& grad_global, const Vec2& x, const Vec2& grad_q_global,
-                                 const Eigen::Matrix2d& rotation, const PlaneElasticMaterial& material,
+                                 const Eigen::Matrix2d& rotation, const ElasticMaterial& material,
                                  const CrackTipFrame& tip) {
   const Eigen::Matrix2d g = rotation.transpose() * grad_global * rotation;
   const Vec2 gq = rotation.transpose() * grad_q_global;
-  const Eigen::Matrix2d sigma = plane_stress_of(material, g);
+  const Eigen::Matrix2d sigma = material.stress_of_gradient(g);
   // (σ_ij v_i,1 + σ^v_ij u_i,1 − σ_ij v_i,j δ_1j) q_,j for an auxiliary field v; σ symmetric, so
   // σ_ij ε^v_ij = σ_ij v_i,j.
   const auto interaction = [&](const Eigen::Matrix2d& gv, const Eigen::Matrix2d& sv) {
@@ -230,17 +230,60 @@ PlaneIntegrands plane_integrands(const Eigen::Matrix2d& grad_global, const Vec2&
   return out;
 }
 
+/// The face terms of a ring r_in < r < r_out (file comment): −∫ t_i u^aux_i,1 q ds for the mode-I
+/// and mode-II auxiliary fields (in `out.mode_i`, `out.mode_ii`, before the factor E'/2) and
+/// −∫ t_i u_i,1 q ds for J, on both faces of the straight segment behind the tip.
+PlaneIntegrands face_terms(const RingGradients<Eigen::Matrix2d>& gradients, const CrackTipFrame& tip,
+                           const Eigen::Matrix2d& rotation, const ElasticMaterial& material,
+                           const std::function<double(const Vec2&)>& pressure, double r_in, double r_out) {
+  const GaussRule1D rule = gauss_legendre(16);
+  // (r, weight·q(r)) on [0, r_in] (r = r_in·u², q = 1) and [r_in, r_out].
+  std::vector<std::pair<double, double>> stations;
+  for (Index g = 0; g < rule.size(); ++g) {
+    const double u = 0.5 * (rule.nodes[std::size_t(g)] + 1.0), w = 0.5 * rule.weights[std::size_t(g)];
+    stations.emplace_back(r_in * u * u, w * 2.0 * u * r_in);
+    const double s = u, width = r_out - r_in;
+    stations.emplace_back(r_in + s * width, w * width * (1.0 - s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)));
+  }
+  // The faces θ = ±π: e2 points into the upper face's body, whose outward normal is −e2, so the
+  // traction −p·n is +p·e2 there and −p·e2 on the lower face (tip-frame components).
+  const Vec2 e2 = rotation.col(1);
+  std::vector<RingPoint> points;
+  std::vector<double> traction_y;  // the tip-frame t₂ at each point
+  for (const auto& [r, w] : stations)
+    for (const double side : {1.0, -1.0}) {
+      const Vec2 on_face = tip.point - r * tip.direction;
+      points.push_back({on_face + side * 1e-9 * r_out * e2, w, Vec2::Zero()});
+      traction_y.push_back(side * pressure(on_face));
+    }
+  std::vector<Eigen::Matrix2d> grad_u(points.size(), Eigen::Matrix2d::Zero());
+  gradients(points, grad_u);
+  PlaneIntegrands out;
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    const Vec2 local = rotation.transpose() * (points[p].x - tip.point);
+    const double t2 = traction_y[p], w = points[p].weight;
+    for (const bool mode_i : {true, false}) {
+      const WilliamsValue aux =
+          evaluate_williams({Vec2::Zero(), Vec2(1.0, 0.0), mode_i ? 1.0 : 0.0, mode_i ? 0.0 : 1.0, material}, local);
+      (mode_i ? out.mode_i : out.mode_ii) -= t2 * aux.gradient(1, 0) * w;
+    }
+    const Eigen::Matrix2d g = rotation.transpose() * grad_u[p] * rotation;
+    out.j -= t2 * g(1, 0) * w;
+  }
+  return out;
+}
+
 PlaneTipIntensity plane_from(const RingGradients<Eigen::Matrix2d>& gradients, const CrackTipFrame& tip_in,
-                             const PlaneElasticMaterial& material, const InteractionIntegralOptions& options,
+                             const ElasticMaterial& material, const InteractionIntegralOptions& options,
                              const std::vector<QuadratureCell>* cells = nullptr) {
   validate_rings(options);
-  check_material(material);
+  material.validate();
   PlaneTipIntensity out;
   out.tip = normalised(tip_in);
   Eigen::Matrix2d rotation;
   rotation.col(0) = out.tip.direction;
   rotation.col(1) = Vec2(-out.tip.direction.y(), out.tip.direction.x());
-  const double half_modulus = 0.5 * effective_modulus(material);
+  const double half_modulus = 0.5 * material.effective_modulus();
   out.rings = for_each_ring(gradients, out.tip, options, cells,
                             [&](double r_in, double r_out, const std::vector<RingPoint>& points,
                                 const std::vector<Eigen::Matrix2d>& grad_u) {
@@ -252,6 +295,13 @@ PlaneTipIntensity plane_from(const RingGradients<Eigen::Matrix2d>& gradients, co
                                 mode_ii.add(f.mode_ii * points[p].weight);
                                 j.add(f.j * points[p].weight);
                               }
+                              if (options.face_pressure) {
+                                const PlaneIntegrands f = face_terms(gradients, out.tip, rotation, material,
+                                                                     options.face_pressure, r_in, r_out);
+                                mode_i.add(f.mode_i);
+                                mode_ii.add(f.mode_ii);
+                                j.add(f.j);
+                              }
                               return PlaneRingIntensity{r_in, r_out, half_modulus * mode_i.sum,
                                                         half_modulus * mode_ii.sum, j.sum};
                             });
@@ -260,7 +310,7 @@ PlaneTipIntensity plane_from(const RingGradients<Eigen::Matrix2d>& gradients, co
   out.k_i = k1.mean;
   out.k_ii = k2.mean;
   out.j = statistics(out.rings, [](const PlaneRingIntensity& r) { return r.j; }).mean;
-  out.j_from_k = (out.k_i * out.k_i + out.k_ii * out.k_ii) / effective_modulus(material);
+  out.j_from_k = (out.k_i * out.k_i + out.k_ii * out.k_ii) / material.effective_modulus();
   const double range = std::max(k1.hi - k1.lo, k2.hi - k2.lo), magnitude = std::hypot(out.k_i, out.k_ii);
   out.spread = magnitude > 0.0 ? range / magnitude : range;
   return out;
@@ -300,7 +350,7 @@ TipIntensity mode_iii_intensity(const ApproximationSpace& space, const Eigen::Ve
 }
 
 PlaneTipIntensity plane_intensity(const DisplacementGradient& gradient, const CrackTipFrame& tip,
-                                  const PlaneElasticMaterial& material, const InteractionIntegralOptions& options) {
+                                  const ElasticMaterial& material, const InteractionIntegralOptions& options) {
   return plane_from(
       [&](const std::vector<RingPoint>& points, std::vector<Eigen::Matrix2d>& grad_u) {
         for (std::size_t p = 0; p < points.size(); ++p) grad_u[p] = gradient(points[p].x);
@@ -309,7 +359,7 @@ PlaneTipIntensity plane_intensity(const DisplacementGradient& gradient, const Cr
 }
 
 PlaneTipIntensity plane_intensity(const ApproximationSpace& space, const Eigen::MatrixXd& coefficients,
-                                  const CrackTipFrame& tip, const PlaneElasticMaterial& material,
+                                  const CrackTipFrame& tip, const ElasticMaterial& material,
                                   const InteractionIntegralOptions& options, const std::vector<QuadratureCell>* cells) {
   if (coefficients.cols() != 2 || coefficients.rows() != space.dof_count())
     throw InputError("coefficients", "expected dofs × 2 coefficients (one column per displacement component), got " +

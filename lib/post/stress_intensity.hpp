@@ -23,6 +23,13 @@
 // E' = E (plane stress) or E/(1 − ν²) (plane strain), since J(u + aux) = J(u) + J(aux) + I and
 // J = (K_I² + K_II²)/E'. J itself is the same domain integral of σ_ij u_i,1 − W δ_1j, W = ½ σ_ij ε_ij,
 // reported next to (K_I² + K_II²)/E' as a check of the pair. Same rings, q and rules as mode III.
+//
+// Loaded crack faces (a pressure p on both faces, the traction t = −p·n with n the body's outward
+// normal): the divergence theorem on the annulus leaves the faces inside it, where n₁ = 0 and σn = t,
+// so J = ∫_A (σ_ij u_i,1 − W δ_1j) q_,j dA − ∫_{Γ+ ∪ Γ−} t_i u_i,1 q ds, and since the auxiliary
+// fields are traction-free on the faces the interaction integral gains −∫_{Γ+ ∪ Γ−} t_i u^aux_i,1 q ds
+// (q = 1 on the faces from the tip to r_in; the auxiliary fields are evaluated at θ = ±π). u^aux_i,1 ~ r^{-1/2}:
+// the faces are integrated in r = r_in·u² on [0, r_in] (polynomial in u) and by Gauss on [r_in, r_out].
 #include <functional>
 #include <vector>
 
@@ -50,6 +57,9 @@ struct InteractionIntegralOptions {
   int radial_points = 8;     ///< Gauss points in r per ring
   int angular_points = 128;  ///< Gauss points in θ ∈ (−π, π) per ring
   double shear_modulus = 1.0;  ///< μ > 0 (mode III only; plane_intensity takes a material)
+  /// Modes I and II: the pressure p(x) on both faces of the tip's straight last segment (stress
+  /// units; traction −p·n). Empty: traction-free faces.
+  std::function<double(const Vec2&)> face_pressure;
 };
 
 struct RingIntensity {
@@ -116,16 +126,16 @@ TipIntensity mode_iii_intensity(const ApproximationSpace& space, const Eigen::Ve
 
 /// K_I, K_II and J of a plane displacement field given by its gradient, on the polar ring rule
 /// (as mode_iii_intensity; options.shear_modulus unused). Throws InputError for options out of
-/// range (as above) and for the material (check_material: "E", "nu"), NumericalError if the
+/// range (as above) and for the material (ElasticMaterial::validate: "E", "nu"), NumericalError if the
 /// gradient is not finite at a ring point.
 PlaneTipIntensity plane_intensity(const DisplacementGradient& gradient, const CrackTipFrame& tip,
-                                  const PlaneElasticMaterial& material, const InteractionIntegralOptions& options);
+                                  const ElasticMaterial& material, const InteractionIntegralOptions& options);
 
 /// The same for u_h = (Σ ψ_k c_k0, Σ ψ_k c_k1) of a space: `coefficients` dofs × 2, column c the
 /// coefficients of displacement component c (PipelineResult::coefficients of a two-component
 /// field). `cells` as for mode_iii_intensity.
 PlaneTipIntensity plane_intensity(const ApproximationSpace& space, const Eigen::MatrixXd& coefficients,
-                                  const CrackTipFrame& tip, const PlaneElasticMaterial& material,
+                                  const CrackTipFrame& tip, const ElasticMaterial& material,
                                   const InteractionIntegralOptions& options,
                                   const std::vector<QuadratureCell>* cells = nullptr);
 

@@ -14,7 +14,7 @@ WilliamsValue evaluate_williams(const WilliamsField& f, const Vec2& x) {
   const C z(d.dot(e1), d.dot(e2) + 0.0);
   WilliamsValue out;
   if (!(std::abs(z) > 1e-300)) return out;
-  const double mu = shear_modulus(f.material), kappa = kolosov_constant(f.material);
+  const double mu = f.material.shear_modulus(), kappa = f.material.kolosov();
   const C a = C(f.k_i, -f.k_ii) / std::sqrt(2.0 * std::numbers::pi);
   const C b = std::conj(a) - 0.5 * a;
   const C s = std::sqrt(z);
@@ -45,7 +45,7 @@ WilliamsValue evaluate_williams(const WilliamsField& f, const Vec2& x) {
     const Eigen::Matrix2d h = r * (r(c, 0) * h_local[0] + r(c, 1) * h_local[1]) * r.transpose();
     out.hessian[static_cast<std::size_t>(c)] = Eigen::Vector3d(h(0, 0), h(0, 1), h(1, 1));
   }
-  out.stress = plane_stress_of(f.material, out.gradient);
+  out.stress = f.material.stress_of_gradient(out.gradient);
   return out;
 }
 

@@ -26,7 +26,7 @@ struct WilliamsField {
   Vec2 direction{1.0, 0.0};  ///< the crack's extension direction (normalised on use)
   double k_i = 1.0;
   double k_ii = 0.0;
-  PlaneElasticMaterial material;
+  ElasticMaterial material;
 };
 
 struct WilliamsValue {
@@ -39,7 +39,7 @@ struct WilliamsValue {
 
 /// The field at x (global coordinates). At the tip itself (r ≤ 1e-300) every entry is 0 (the
 /// derivatives are singular there, as for the crack_antiplane field). The material is not
-/// validated here (check_material).
+/// validated here (ElasticMaterial::validate).
 WilliamsValue evaluate_williams(const WilliamsField& field, const Vec2& x);
 
 }  // namespace pum

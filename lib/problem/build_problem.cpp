@@ -614,22 +614,23 @@ SystemData<double> real_data(const ProblemSpec& spec, const Discretisation& d, c
 /// Data of plane elasticity, where a datum of kind exact couples both displacement parts: the body
 /// force f = −div σ(u) and the traction σ(u)·n (σ = D ε(u)); Dirichlet data are per component,
 /// none for the free component of a roller.
-SystemData<double> elastic_data(const ProblemSpec& spec, const Domain& domain) {
-  const Eigen::Matrix3d d = spec.pde.material.stiffness();
+SystemData<double> elastic_data(const ProblemSpec& spec, const Discretisation& d, const std::vector<Crack>& cracks) {
+  const Domain& domain = d.domain;
+  const ElasticMaterial m = spec.pde.material;
   const AnalyticFieldParams ux = exact_part(spec, 0), uy = exact_part(spec, 1);
-  const auto body_force = [d, ux, uy](int c) -> PointData<double> {
-    return [d, ux, uy, c](const Vec2& x, const Vec2&) {
+  const auto body_force = [m, ux, uy](int c) -> PointData<double> {
+    return [m, ux, uy, c](const Vec2& x, const Vec2&) {
       const FieldValue fx = evaluate(ux, x), fy = evaluate(uy, x);
       // ∂ε/∂x and ∂ε/∂y (Voigt) from the Hessians (xx, xy, yy).
       const Voigt ex(fx.hessian[0], fy.hessian[1], fx.hessian[1] + fy.hessian[0]);
       const Voigt ey(fx.hessian[1], fy.hessian[2], fx.hessian[2] + fy.hessian[1]);
-      const Voigt sx = d * ex, sy = d * ey;
+      const Voigt sx = m.stress(ex), sy = m.stress(ey);
       return c == 0 ? -(sx[0] + sy[2]) : -(sx[2] + sy[1]);
     };
   };
-  const auto traction = [d, ux, uy](int c) -> PointData<double> {
-    return [d, ux, uy, c](const Vec2& x, const Vec2& n) {
-      const Voigt sigma = d * strain(evaluate(ux, x).gradient, evaluate(uy, x).gradient);
+  const auto traction = [m, ux, uy](int c) -> PointData<double> {
+    return [m, ux, uy, c](const Vec2& x, const Vec2& n) {
+      const Voigt sigma = m.stress(strain(evaluate(ux, x).gradient, evaluate(uy, x).gradient));
       return c == 0 ? sigma[0] * n.x() + sigma[2] * n.y() : sigma[2] * n.x() + sigma[1] * n.y();
     };
   };
@@ -638,17 +639,23 @@ SystemData<double> elastic_data(const ProblemSpec& spec, const Domain& domain) {
   const auto segments = condition_segments(spec, domain);
   for (std::size_t k = 0; k < spec.boundary.size(); ++k) {
     const BoundarySpec& b = spec.boundary[k];
-    BoundaryData<double> out{b.kind, segments[k], {}};
+    BoundaryData<double> out{b.kind, segments[k], {}, {}};
     for (int c = 0; c < 2; ++c) {
       const ScalarData& datum = b.value.at(static_cast<std::size_t>(c));
       if (b.kind == BoundaryKind::dirichlet && b.component && *b.component != c) {
         out.value.emplace_back();  // free: no datum
       } else if (b.kind == BoundaryKind::dirichlet) {
         out.value.push_back(real_datum(datum, exact_datum(c == 0 ? ux : uy, Role::dirichlet)));
+      } else if (b.pressure) {
+        const PointData<double> p = real_datum(*b.pressure, nullptr);
+        out.value.push_back([p, c](const Vec2& x, const Vec2& n) { return -p(x, n) * n[c]; });
       } else {
         out.value.push_back(real_datum(datum, traction(c)));
       }
     }
+    // A loaded crack: the traction on points of both faces (crack_face_points).
+    if (is_crack_part(b.part) && b.pressure)
+      out.faces = crack_face_points(cracks.at(std::stoul(b.part.substr(6))), domain, d.boundary_integration);
     data.conditions.push_back(std::move(out));
   }
   return data;
@@ -775,9 +782,24 @@ std::vector<CrackTipIntensity> crack_tip_intensities(const ProblemSpec& spec, co
                       });
 }
 
+namespace {
+
+/// The pressure on crack k's faces ("crack:K" with "pressure"; the last such entry), or empty.
+std::function<double(const Vec2&)> face_pressure(const ProblemSpec& spec, std::size_t crack) {
+  std::function<double(const Vec2&)> out;
+  for (const BoundarySpec& b : spec.boundary)
+    if (b.pressure && is_crack_part(b.part) && std::stoul(b.part.substr(6)) == crack) {
+      const PointData<double> p = real_datum(*b.pressure, nullptr);
+      out = [p](const Vec2& x) { return p(x, Vec2::Zero()); };
+    }
+  return out;
+}
+
+}  // namespace
+
 std::vector<CrackTipIntensity> plane_crack_tip_intensities(const ProblemSpec& spec, const BuiltProblem& built,
                                                            PipelineResult& result,
-                                                           const PlaneElasticMaterial& material) {
+                                                           const ElasticMaterial& material) {
   const StressIntensitySpec& o = spec.output.stress_intensity;
   if (!o.enabled || built.cracks.empty()) return {};
   const Box box = built.discretisation.domain.bounding_box();
@@ -794,14 +816,16 @@ std::vector<CrackTipIntensity> plane_crack_tip_intensities(const ProblemSpec& sp
                       [&](const CrackTipFrame& tip, const InteractionIntegralOptions& rings,
                           const std::vector<QuadratureCell>& rule, CrackTipIntensity& t) {
                         t.mode = IntensityMode::plane;
+                        InteractionIntegralOptions loaded = rings;
+                        loaded.face_pressure = face_pressure(spec, static_cast<std::size_t>(t.crack));
                         t.plane = plane_intensity(*built.discretisation.space, result.coefficients, tip, material,
-                                                  rings, &rule);
+                                                  loaded, &rule);
                         t.plane_reference = reference_at(tip);
                       });
 }
 
 ProblemSolution solve_problem(const ProblemSpec& spec) {
-  ProblemSolution s{build_problem(spec), {}};
+  ProblemSolution s{build_problem(spec), {}, {}};
   const Discretisation& d = s.built.discretisation;
   const PipelineOptions options = pipeline_options(spec, *d.space);
   switch (spec.pde.kind) {
@@ -818,8 +842,8 @@ ProblemSolution solve_problem(const ProblemSpec& spec) {
     }
     case PdeKind::elasticity: {
       const ElasticityForm form(spec.pde.material);
-      s.result = run_pipeline(d, form, elastic_data(spec, d.domain), options);
-      s.stress_intensity = plane_crack_tip_intensities(spec, s.built, s.result, spec.pde.material.plane());
+      s.result = run_pipeline(d, form, elastic_data(spec, d, s.built.cracks), options);
+      s.stress_intensity = plane_crack_tip_intensities(spec, s.built, s.result, spec.pde.material);
       break;
     }
     case PdeKind::helmholtz: {

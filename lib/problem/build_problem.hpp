@@ -87,7 +87,7 @@ std::vector<CrackTipIntensity> crack_tip_intensities(const ProblemSpec& spec, co
 /// material, InputError("coefficients") unless the solution has 2 components.
 std::vector<CrackTipIntensity> plane_crack_tip_intensities(const ProblemSpec& spec, const BuiltProblem& built,
                                                            PipelineResult& result,
-                                                           const PlaneElasticMaterial& material);
+                                                           const ElasticMaterial& material);
 
 /// Builds and solves: the weak form of spec.pde.kind with the spec's data (exact, constants or
 /// expressions), through run_pipeline. Throws what build_problem and run_pipeline throw.

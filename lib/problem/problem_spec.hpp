@@ -20,7 +20,7 @@
 #include "geometry/domain.hpp"
 #include "geometry/mesh_generation.hpp"
 #include "geometry/supports.hpp"
-#include "physics/elastic_material.hpp"
+#include "post/plane_elasticity.hpp"
 #include "post/analytic_field.hpp"
 #include "post/expression.hpp"
 #include "pu/fe_element.hpp"
@@ -167,6 +167,9 @@ struct BoundarySpec {
   /// dirichlet of elasticity: only this displacement component (0: x, 1: y) is prescribed, by
   /// value[component]; the other is free and traction-free (symmetry rollers). Empty: all.
   std::optional<int> component;
+  /// neumann of elasticity: a pressure p (constant or expression), the traction −p·n with n the
+  /// outward normal (on "crack:K" both faces, each with its own n); `value` is then unused.
+  std::optional<ScalarData> pressure;
 };
 
 /// Which nodes an enrichment goes to (enrichment/node_selection.hpp). Points named after the domain

@@ -60,7 +60,7 @@ std::vector<Index> grid_nodes(Index n, const std::vector<std::pair<int, int>>& i
 TEST_CASE("crack tip functions: derivatives match differences", "[enrichment][crack]") {
   const auto functions = GENERATE(BranchFunctions::scalar, BranchFunctions::elastic);
   const double angle = GENERATE(0.0, pi / 6, -2.0);
-  const CrackTip tip{{0.2, -0.1}, {std::cos(angle), std::sin(angle)}};
+  const CrackTip tip{{0.2, -0.1}, {std::cos(angle), std::sin(angle)}, {}};
   const CrackTipBasis basis(tip, functions, functions == BranchFunctions::scalar ? 3 : 1);
   CHECK(basis.size() == (functions == BranchFunctions::scalar ? 3 : 4));
   for (const Vec2& local : {Vec2(0.3, 0.2), Vec2(-0.25, 0.1), Vec2(-0.3, -0.05), Vec2(0.05, -0.4)}) {
@@ -73,7 +73,7 @@ TEST_CASE("crack tip functions: derivatives match differences", "[enrichment][cr
 TEST_CASE("crack tip functions with a cut-off: χF, derivatives match differences", "[enrichment][crack]") {
   const auto functions = GENERATE(BranchFunctions::scalar, BranchFunctions::elastic);
   const double angle = pi / 6;
-  const CrackTip tip{{0.2, -0.1}, {std::cos(angle), std::sin(angle)}};
+  const CrackTip tip{{0.2, -0.1}, {std::cos(angle), std::sin(angle)}, {}};
   const TipCutoff cutoff{0.2, 0.5};
   const int terms = functions == BranchFunctions::scalar ? 2 : 1;
   const CrackTipBasis plain(tip, functions, terms), cut(tip, functions, terms, cutoff);
@@ -107,7 +107,7 @@ TEST_CASE("crack tip functions with a cut-off: χF, derivatives match difference
 
 TEST_CASE("crack tip functions: closed forms, harmonic, traction-free faces, finite at the tip", "[enrichment][crack]") {
   const double angle = pi / 6;
-  const CrackTip tip{{0.1, 0.3}, {std::cos(angle), std::sin(angle)}};
+  const CrackTip tip{{0.1, 0.3}, {std::cos(angle), std::sin(angle)}, {}};
   const Vec2 e1 = tip.direction, e2(-e1.y(), e1.x());
   const CrackTipBasis scalar(tip, BranchFunctions::scalar, 3), elastic(tip, BranchFunctions::elastic);
   BasisEvaluation s, e;
@@ -136,7 +136,7 @@ TEST_CASE("crack tip functions: closed forms, harmonic, traction-free faces, fin
     CHECK(s.values[0] == Approx(side * std::sqrt(0.4)));
   }
   // On the faces' line itself θ = +π: the + face's values, zero normal derivative.
-  const CrackTip straight{{0.0, 0.0}, {1.0, 0.0}};
+  const CrackTip straight{{0.0, 0.0}, {1.0, 0.0}, {}};
   const CrackTipBasis on_line(straight, BranchFunctions::scalar, 3);
   on_line.evaluate(Vec2(-0.4, 0.0), Vec2(0, 0), 1.0, Derivatives::gradients, s);
   CHECK(s.values[0] == Approx(std::sqrt(0.4)));

@@ -38,7 +38,7 @@ json edge_crack(Index n, double k_i, double k_ii, double angle) {
           {"output", {{"vtu", false}, {"condition", "none"}}}};
 }
 
-const PlaneElasticMaterial material{2.0, 0.3, PlaneCondition::strain};
+const ElasticMaterial material{2.0, 0.3, PlaneCondition::strain};
 
 /// The built problem and a result whose coefficients (dofs × 2) fit the exact field.
 struct Fitted {
@@ -91,14 +91,15 @@ TEST_CASE("a williams exact field gives both components of a two-component probl
   CHECK_THAT(error_of(problem), Catch::StartsWith("exact.component: a single \"williams\" object gives both"));
   problem["exact"] = williams_exact(1.0, 0.0, 0.0);
   problem["exact"]["nu"] = 0.5;
-  CHECK_THAT(error_of(problem), Catch::StartsWith("exact.nu: expected a Poisson ratio in (−1, 0.5) for plane strain"));
+  CHECK_THAT(error_of(problem), Catch::StartsWith("exact.nu: expected a Poisson ratio in (-1, 0.5), got 0.5"));
+  problem["exact"]["nu"] = 0.45;
   problem["exact"]["plane"] = "stress";
   CHECK(error_of(problem).empty());
   problem["exact"]["plane"] = "membrane";
   CHECK_THAT(error_of(problem), Catch::StartsWith("exact.plane: expected \"strain\" or \"stress\""));
   problem["exact"] = williams_exact(1.0, 0.0, 0.0);
   problem["exact"]["E"] = 0.0;
-  CHECK_THAT(error_of(problem), Catch::StartsWith("exact.E: expected a finite Young's modulus > 0"));
+  CHECK_THAT(error_of(problem), Catch::StartsWith("exact.E: expected a positive finite Young's modulus"));
 }
 
 TEST_CASE("K_I, K_II and J of a discrete Williams field through the pipeline, reported per tip",

@@ -274,7 +274,7 @@ TEST_CASE("pde elasticity: material defaults, rollers, the echo, elastic tip fun
   CHECK(e.pde.components == 2);
   CHECK(e.pde.material.youngs_modulus == 1.0);
   CHECK(e.pde.material.poisson_ratio == 0.3);
-  CHECK(e.pde.material.model == PlaneModel::plane_strain);
+  CHECK(e.pde.material.condition == PlaneCondition::strain);
   CHECK(e.exact.size() == 2);
   CHECK(e.source.size() == 2);
   check_error(R"({"pde": {"kind": "elasticity", "k": 2}})", "pde.k", "only meaningful for kind helmholtz");
@@ -297,7 +297,7 @@ TEST_CASE("pde elasticity: material defaults, rollers, the echo, elastic tip fun
   CHECK(r.boundary[1].component == std::optional<int>(1));
   CHECK(r.boundary[1].value[1].kind == DataKind::expression);
   CHECK_FALSE(r.boundary[2].component);
-  CHECK(r.pde.material.model == PlaneModel::plane_stress);
+  CHECK(r.pde.material.condition == PlaneCondition::stress);
   // The echo reproduces the spec.
   const json once = to_json(r);
   CHECK(once["boundary"][0]["fix"] == "x");

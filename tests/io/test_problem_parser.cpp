@@ -42,6 +42,8 @@ const std::map<std::string, Malformed> malformed_files = {
     {"elastic_nu_minus_one", {"pde.nu", "expected a Poisson ratio in (-1, 0.5), got -1"}},
     {"elastic_nu_half_plane_stress", {"pde.nu", "expected a Poisson ratio in (-1, 0.5), got 0.5"}},
     {"elastic_youngs_zero", {"pde.E", "expected a positive finite Young's modulus, got 0"}},
+    {"elastic_williams_nu_mismatch", {"exact.nu", "expected the PDE's Poisson ratio (pde.nu = 0.3) or no \"nu\""}},
+    {"elastic_williams_plane_mismatch", {"exact.plane", "expected the PDE's plane condition (pde.plane = \"stress\")"}},
     {"elastic_plane_unknown", {"pde.plane", "expected \"strain\" or \"stress\", got \"plane\""}},
     {"elastic_traction_on_dirichlet", {"boundary.1.part", "a traction on a Dirichlet part"}},
     {"elastic_fix_unknown_component", {"boundary.0.fix", "expected \"x\", \"y\" or \"both\", got \"z\""}},

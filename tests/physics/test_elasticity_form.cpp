@@ -12,8 +12,8 @@
 using namespace pum;
 
 TEST_CASE("elastic material: Hooke's law in plane strain and plane stress", "[physics][elasticity]") {
-  ElasticMaterial strain_model{2.0, 0.25, PlaneModel::plane_strain};
-  ElasticMaterial stress_model{2.0, 0.25, PlaneModel::plane_stress};
+  ElasticMaterial strain_model{2.0, 0.25, PlaneCondition::strain};
+  ElasticMaterial stress_model{2.0, 0.25, PlaneCondition::stress};
   // Plane strain: D = E/((1+ν)(1−2ν)) [[1−ν, ν, 0], [ν, 1−ν, 0], [0, 0, (1−2ν)/2]].
   const double a = 2.0 / (1.25 * 0.5);
   Eigen::Matrix3d expected;
@@ -40,12 +40,12 @@ TEST_CASE("elastic material: Hooke's law in plane strain and plane stress", "[ph
 
 TEST_CASE("elastic material: E and ν out of range are input errors", "[physics][elasticity]") {
   for (const double nu : {0.5, -1.0, 0.7, std::nan("")})
-    for (const PlaneModel model : {PlaneModel::plane_strain, PlaneModel::plane_stress})
+    for (const PlaneCondition model : {PlaneCondition::strain, PlaneCondition::stress})
       CHECK_THROWS_AS((ElasticMaterial{1.0, nu, model}.validate()), InputError);
-  CHECK_THROWS_AS((ElasticMaterial{0.0, 0.3}.validate()), InputError);
-  CHECK_THROWS_AS((ElasticMaterial{-1.0, 0.3}.validate()), InputError);
-  CHECK_NOTHROW((ElasticMaterial{1.0, 0.4999, PlaneModel::plane_strain}.validate()));
-  CHECK_NOTHROW((ElasticMaterial{1.0, -0.999, PlaneModel::plane_stress}.validate()));
+  CHECK_THROWS_AS((ElasticMaterial{0.0, 0.3, PlaneCondition::strain}.validate()), InputError);
+  CHECK_THROWS_AS((ElasticMaterial{-1.0, 0.3, PlaneCondition::strain}.validate()), InputError);
+  CHECK_NOTHROW((ElasticMaterial{1.0, 0.4999, PlaneCondition::strain}.validate()));
+  CHECK_NOTHROW((ElasticMaterial{1.0, -0.999, PlaneCondition::stress}.validate()));
 }
 
 // At an interior point of FE P1 hats: the local stiffness is symmetric positive semi-definite
@@ -57,7 +57,7 @@ TEST_CASE("elastic stiffness: symmetric, rigid-body motions in the null space", 
   const Vec2 x(0.37, 0.41);
   space.evaluate(x, Derivatives::gradients, s);
   const Index m = s.size();
-  const ElasticMaterial material{3.0, 0.2, PlaneModel::plane_stress};
+  const ElasticMaterial material{3.0, 0.2, PlaneCondition::stress};
   LocalMatrix<double> k = LocalMatrix<double>::Zero(2 * m, 2 * m);
   ElasticStiffnessIntegrand(material.stiffness()).add_matrix(s, IntegrationPoint{x, 1.0}, k);
   CHECK((k - k.transpose()).norm() < 1e-14 * k.norm());

@@ -105,7 +105,7 @@ TEST_CASE("plane interaction-integral options and material out of range are type
   const CrackTipFrame tip{Vec2(0.0, 0.0), Vec2(1.0, 0.0)};
   const auto g = [](const Vec2&) { return Eigen::Matrix2d::Identity().eval(); };
   InteractionIntegralOptions options;
-  PlaneElasticMaterial material;
+  ElasticMaterial material;
   CHECK_THROWS_AS(plane_intensity(g, tip, material, options), InputError);  // no radii
   options.radii = {0.5};
   material.poisson_ratio = 0.5;

@@ -49,7 +49,7 @@ TEST_CASE("Williams field: div sigma = 0 by central differences of the stress an
           CHECK(divergence.norm() < 1e-6 * scale);
           // Navier from the closed-form Hessians (what a source −div σ derived from the field
           // uses): (λ* + μ)∇(div u) + μΔu = 0 to rounding.
-          const double lambda = plane_lambda(f.material), mu = shear_modulus(f.material);
+          const double lambda = f.material.lame_lambda(), mu = f.material.shear_modulus();
           const Eigen::Vector3d &h0 = w.hessian[0], &h1 = w.hessian[1];
           const Vec2 grad_div(h0[0] + h1[1], h0[1] + h1[2]), laplacian(h0[0] + h0[2], h1[0] + h1[2]);
           CHECK(((lambda + mu) * grad_div + mu * laplacian).norm() < 1e-12 * scale);
@@ -61,7 +61,7 @@ TEST_CASE("Williams field: the crack faces are traction-free and the jumps have 
   for (const PlaneCondition condition : {PlaneCondition::strain, PlaneCondition::stress}) {
     const WilliamsField f = field(1.3, -0.7, pi / 6.0, condition);
     const Vec2 e1 = f.direction, e2(-e1.y(), e1.x());
-    const double mu = shear_modulus(f.material), kappa = kolosov_constant(f.material);
+    const double mu = f.material.shear_modulus(), kappa = f.material.kolosov();
     for (const double r : {0.01, 0.3, 2.0}) {
       // Just above and just below the crack line (a point on it, after the rotation, could round
       // to either side).
@@ -99,7 +99,7 @@ TEST_CASE("Williams field: sigma_22 + i sigma_12 = (K_I + i K_II)/sqrt(2 pi r) a
 TEST_CASE("Williams field: the closed-form displacement matches the polar formula, its derivatives finite differences",
           "[williams]") {
   const WilliamsField f = field(1.3, -0.7, pi / 6.0, PlaneCondition::strain);
-  const double mu = shear_modulus(f.material), kappa = kolosov_constant(f.material);
+  const double mu = f.material.shear_modulus(), kappa = f.material.kolosov();
   const Vec2 e1 = f.direction, e2(-e1.y(), e1.x());
   for (const double theta : {-3.0, -0.4, 0.0, 1.1, 3.1}) {
     const double r = 0.7, c = std::sqrt(r / (2.0 * pi)) / (2.0 * mu), h = 0.5 * theta;

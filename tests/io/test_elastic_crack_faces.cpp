@@ -1,0 +1,82 @@
+// Loaded crack faces in plane elasticity ("crack:K" with "pressure", issue 12): the traction −p·n
+// on both faces, in the weak form and in the interaction integral's face term.
+//  - A hydrostatic field σ = −p·I (u linear) has the traction −p·n on every surface, the crack
+//    faces included: with the pressure on the faces it is the solution, in the space, and its
+//    K_I, K_II vanish only with the face term (without, the domain integral alone is O(p√a)).
+//  - A pressurised centre crack in a large plate: K_I = p√(πa)·√sec(πa/W) (Feddersen's width
+//    correction, 0.15 % for a/W = 1/40), K_II = 0.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "io/problem_parser.hpp"
+#include "problem/build_problem.hpp"
+
+using namespace pum;
+using nlohmann::json;
+
+namespace {
+
+// [−1, 1]², edge crack y = 0 from x = −1 to the tip (0.01, 0.003) off the grid, FE P1, plane strain
+// E = 1, ν = 0.3, u = a·(x, y) with 2(λ + μ)·a = −p: σ = −p·I.
+json hydrostatic(bool faces_loaded) {
+  const ElasticMaterial m;
+  const double p = 0.7, a = -p / (2.0 * (m.lame_lambda() + m.shear_modulus()));
+  json boundary = {{{"part", "all"}, {"kind", "dirichlet"}, {"value", "exact"}}};
+  if (faces_loaded) boundary.push_back({{"part", "crack:0"}, {"kind", "neumann"}, {"pressure", p}});
+  return {{"domain", {{"kind", "rectangle"}, {"box", {{-1, -1}, {1, 1}}}}},
+          {"nodes", {{"n", {12, 12}}}},
+          {"pu", {{"kind", "fe_hats"}}},
+          {"pde", {{"kind", "elasticity"}}},
+          {"cracks", {{{"points", {{-1, 0.003}, {0.01, 0.003}}}, {"tip_radius", 0.3}}}},
+          {"exact", {{{"kind", "linear"}, {"c1", a}}, {{"kind", "linear"}, {"c2", a}}}},
+          {"source", 0},
+          {"boundary", boundary},
+          {"output", {{"vtu", false}, {"condition", "none"}, {"stress_intensity", true}}}};
+}
+
+}  // namespace
+
+TEST_CASE("pressurised crack faces: a hydrostatic field is exact and has K = 0", "[io][crack][faces][elasticity]") {
+  const ProblemSolution loaded = solve_problem(parse_problem(hydrostatic(true)));
+  REQUIRE(loaded.result.errors);
+  CHECK(loaded.result.errors->energy < 1e-7);
+  REQUIRE(loaded.stress_intensity.size() == 1);
+  const PlaneTipIntensity& k = loaded.stress_intensity[0].plane;
+  // The scale: p√(πa) with the distance to the left side.
+  const double scale = 0.7 * std::sqrt(std::numbers::pi);
+  CHECK(std::abs(k.k_i) < 1e-6 * scale);
+  CHECK(std::abs(k.k_ii) < 1e-6 * scale);
+  // Without the face data the field is not the solution (the faces are free).
+  const ProblemSolution free = solve_problem(parse_problem(hydrostatic(false)));
+  REQUIRE(free.result.errors);
+  CHECK(free.result.errors->energy > 1e-2);
+}
+
+TEST_CASE("pressurised crack faces: input errors and the echo", "[io][crack][faces][elasticity]") {
+  json problem = hydrostatic(true);
+  const ProblemSpec spec = parse_problem(problem);
+  CHECK(to_json(spec)["boundary"][1]["pressure"] == 0.7);
+  CHECK(to_json(parse_problem(to_json(spec)))["boundary"] == to_json(spec)["boundary"]);
+  const auto error_of = [](const json& p) -> std::string {
+    try {
+      parse_problem(p);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  problem["boundary"][1]["value"] = 1;
+  CHECK_THAT(error_of(problem), Catch::StartsWith("boundary.1.value: give either"));
+  problem = hydrostatic(true);
+  problem["boundary"][1].erase("pressure");
+  problem["boundary"][1]["value"] = {0, 1};
+  CHECK_THAT(error_of(problem), Catch::StartsWith("boundary.1.value: a traction vector on crack faces"));
+  problem = hydrostatic(true);
+  problem["boundary"][1]["kind"] = "dirichlet";
+  CHECK_THAT(error_of(problem), Catch::StartsWith("boundary.1.pressure: a pressure"));
+  problem = hydrostatic(true);
+  problem["boundary"][1]["pressure"] = "exact";
+  CHECK_THAT(error_of(problem), Catch::StartsWith("boundary.1.pressure"));
+}
