@@ -19,6 +19,17 @@ constraint is St Venant-local.
   fracture_benchmarks.py PUM [--out DIR]
 
 Prints a markdown table (DOFs, seconds, K, reference, relative errors).
+
+  fracture_benchmarks.py PUM --energy
+
+Benchmark 1's energy target (energy error ≤ 1 % at ≤ 10⁴ unknowns): FE P1 with larger tip zones,
+the cut-off, a CGAL mesh graded to the tip, MLS 1 and MLS 2 (geometric and cut-off), each row with
+unknowns, seconds, κ, ‖c‖/‖u_h‖, the energy error and the K errors (about 10 min on 2 cores).
+
+  fracture_benchmarks.py PUM --pressure
+
+A pressurised centre crack (half-length 1, pressure 1 on both faces, 40 × 40 plate, free sides):
+K_I against p√(πa)·√sec(πa/W) (Feddersen's width correction, 0.15 %).
 """
 import argparse
 import json
@@ -92,6 +103,68 @@ def with_cutoff(problem, radii):
     return p
 
 
+def mode_i(n, pu=None, radius=0.1, cutoff=None, mesh=None, local_dependencies=False, cells=None):
+    """Benchmark 1 (problems/elastic_mode_i.json) on n × n nodes or a generated mesh: geometric
+    tip zone `radius`, or the cut-off [r0, r1]; `local_dependencies`: only the per-node dependency
+    check (the global SPQR check costs most of an MLS cut-off run and finds nothing there)."""
+    p = {"description": "mode-I near-tip field",
+         "domain": {"kind": "rectangle", "box": [[-0.5, -0.5], [0.5, 0.5]]},
+         "nodes": {"kind": "grid", "n": [n, n]}, "pu": pu or {"kind": "fe_hats"},
+         "cracks": [{"points": [[-0.5, 0.0], [0.0, 0.0]], "tip_radius": radius}],
+         "pde": {"kind": "elasticity"},
+         "exact": {"kind": "williams", "tip": [0, 0], "direction": 0, "k_i": 1, "k_ii": 0},
+         "source": 0, "boundary": [{"part": "all", "kind": "dirichlet", "value": "exact"}],
+         "essential": {"method": "nitsche"}, "output": {"vtu": False, "stress_intensity": True}}
+    if mesh:
+        p["pu"] = {"kind": "fe_hats", "mesh": mesh}
+        del p["nodes"]
+    if cutoff:
+        p = with_cutoff(p, cutoff)
+    if local_dependencies:
+        p.setdefault("enrichment", {})["dependencies"] = {"detect": "local"}
+    if cells:
+        p["integration"] = {"cells": [cells, cells]}
+    return p
+
+
+def energy_table(pum, work):
+    print("| case | unknowns | s | κ | ‖c‖/‖u_h‖ | energy error | K_I error | K_II/K_I | ring spread |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|", flush=True)
+    mls1, mls2 = {"kind": "mls", "order": 1}, {"kind": "mls", "order": 2}
+    graded = {"kind": "generated", "size": 0.025, "refine_near": [{"point": [0, 0], "size": 0.004, "radius": 0.3}]}
+    cases = [(f"FE P1, geometric r = {r:g}, 40²", mode_i(40, radius=r)) for r in (0.1, 0.2, 0.3)]
+    cases += [("FE P1, cut-off [0.1, 0.4], 20²", mode_i(20, cutoff=[0.1, 0.4])),
+              ("FE P1, CGAL mesh 0.025, 0.004 at the tip, geometric r = 0.1", mode_i(0, mesh=graded))]
+    cases += [(f"MLS 1, geometric r = {r:g}, 20²", mode_i(20, mls1, radius=r)) for r in (0.1, 0.2)]
+    cases += [(f"MLS 1, cut-off [0.05, 0.3], {n}²", mode_i(n, mls1, cutoff=[0.05, 0.3], local_dependencies=n > 20))
+              for n in (10, 20, 30, 40)]
+    cases += [(f"MLS 1, cut-off [0.05, 0.3], cells 2(n − 1)², {n}²",
+               mode_i(n, mls1, cutoff=[0.05, 0.3], local_dependencies=True, cells=2 * (n - 1))) for n in (20, 30, 40)]
+    cases += [(f"MLS 2, geometric r = 0.1, {n}²", mode_i(n, mls2)) for n in (10, 20, 30)]
+    cases += [("MLS 2, geometric r = 0.2, 20²", mode_i(20, mls2, radius=0.2)),
+              ("MLS 2, cut-off [0.05, 0.3], 20²", mode_i(20, mls2, cutoff=[0.05, 0.3], local_dependencies=True))]
+    for label, problem in cases:
+        r = run(pum, problem, work)
+        tip = r["stress_intensity"][0]
+        print(f"| {label} | {r['unknowns']} | {r['timings']['total']:.1f} | {r.get('condition', float('nan')):.1e} | "
+              f"{r.get('coefficient_ratio', float('nan')):.1f} | {r['errors']['energy']:.2e} | {tip['k_i'] - 1:+.1e} | "
+              f"{tip['k_ii']:+.1e} | {tip['ring_spread']:.1e} |", flush=True)
+
+
+def pressurised(pum, work):
+    rows = Rows()
+    k = math.sqrt(math.pi) * math.sqrt(1.0 / math.cos(math.pi / 40.0))
+    for tip_size in (0.02, 0.01):
+        p = inclined_crack(0, 1.0, tip_size, 0.25)
+        p["description"] = "pressurised centre crack"
+        p["boundary"] = [{"part": "edge:2", "kind": "dirichlet", "value": 0},
+                         {"part": "crack:0", "kind": "neumann", "pressure": 1}]
+        r = run(pum, p, work)
+        for tip in r["stress_intensity"]:
+            rows.append((f"pressurised centre crack, tip {tip['end']}, mesh size 1, {tip_size:g} at the tips, geometric r = 0.25",
+                         r["unknowns"], r["timings"]["total"], tip["k_i"], k, tip["k_ii"], 0.0, tip["ring_spread"]))
+
+
 def run(pum, problem, work):
     path = os.path.join(work, "case.json")
     with open(path, "w") as f:
@@ -124,8 +197,14 @@ class Rows(list):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("pum")
+    ap.add_argument("--energy", action="store_true", help="benchmark 1's energy table only")
+    ap.add_argument("--pressure", action="store_true", help="the pressurised centre crack only")
     a = ap.parse_args()
     pum = os.path.abspath(a.pum)
+    if a.energy or a.pressure:
+        with tempfile.TemporaryDirectory() as work:
+            energy_table(pum, work) if a.energy else pressurised(pum, work)
+        return 0
     rows = Rows()
     source = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     with tempfile.TemporaryDirectory() as work:

@@ -147,8 +147,8 @@ TEST_CASE("the williams analytic field gives one displacement component per part
   p.component = 2;
   CHECK_THROWS_AS(evaluate(p, x), InputError);
   p.component = 0;
-  p.material.poisson_ratio = 0.5;
-  CHECK_NOTHROW(evaluate(p, x));  // plane stress admits ν = 1/2
+  p.material.poisson_ratio = 0.5;  // the one rule of ElasticMaterial::validate: −1 < ν < 1/2
+  CHECK_THROWS_WITH(evaluate(p, x), Catch::Contains("exact.nu"));
   p.material.condition = PlaneCondition::strain;
   CHECK_THROWS_WITH(evaluate(p, x), Catch::Contains("exact.nu"));
   p.material.poisson_ratio = 0.3;
