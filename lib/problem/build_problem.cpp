@@ -536,7 +536,10 @@ PipelineOptions pipeline_options(const ProblemSpec& spec, const ApproximationSpa
 /// the lines of the background grid (the PU's kinks for FE hats on their grid, and where cells
 /// change), each part with the boundary Gauss rule in boundary_subdivisions pieces; every point
 /// twice, 1e-9 of a cell off the crack on either side, with that side's outward normal (towards
-/// the crack), so that the jump and the branch functions take that face's values.
+/// the crack), so that the jump and the branch functions take that face's values. On an unstructured
+/// mesh the background grid is unrelated to the elements: a part then spans many elements whose
+/// kinks its rule does not see (docs/results-fracture.md, "Loaded crack faces": set
+/// integration.cells so that the grid is as fine as the elements along the crack).
 std::vector<BoundaryQuadraturePoint> crack_face_points(const Crack& crack, const Domain& domain,
                                                        const IntegrationOptions& o) {
   const Box box = domain.bounding_box();
@@ -695,7 +698,8 @@ SystemData<Complex> complex_data(const ProblemSpec& spec, const Domain& domain, 
   const auto segments = condition_segments(spec, domain);
   for (std::size_t k = 0; k < spec.boundary.size(); ++k)
     data.conditions.push_back({spec.boundary[k].kind, segments[k],
-                               {complex_datum(spec.boundary[k].value.at(0), spec, role_of(spec.boundary[k].kind), c)}});
+                               {complex_datum(spec.boundary[k].value.at(0), spec, role_of(spec.boundary[k].kind), c)},
+                               {}});
   return data;
 }
 
