@@ -71,7 +71,7 @@ struct CrackTip {
   Vec2 direction{1.0, 0.0};  ///< e1, unit: the direction in which the crack would extend
   /// The crack beyond the tip's own segment: its vertices from the first kink to the far end
   /// (empty for a straight crack), for the cut of θ (file comment).
-  std::vector<Vec2> beyond;
+  std::vector<Vec2> beyond{};
   /// (ψ, e2-coordinate) = ((x − point)·e1, (x − point)·e2).
   Vec2 local(const Vec2& x) const;
   /// r and θ; at the tip itself (r = 0) θ = 0; on the backward ray θ = +π; θ continued into

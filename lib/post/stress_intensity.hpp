@@ -59,7 +59,7 @@ struct InteractionIntegralOptions {
   double shear_modulus = 1.0;  ///< μ > 0 (mode III only; plane_intensity takes a material)
   /// Modes I and II: the pressure p(x) on both faces of the tip's straight last segment (stress
   /// units; traction −p·n). Empty: traction-free faces.
-  std::function<double(const Vec2&)> face_pressure;
+  std::function<double(const Vec2&)> face_pressure{};
 };
 
 struct RingIntensity {

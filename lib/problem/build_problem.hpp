@@ -69,7 +69,7 @@ struct ProblemSolution {
   BuiltProblem built;
   PipelineResult result;
   /// One entry per crack tip (crack order, start before end) when StressIntensitySpec applies.
-  std::vector<CrackTipIntensity> stress_intensity;
+  std::vector<CrackTipIntensity> stress_intensity{};
 };
 
 /// K_III at every tip of built.cracks from the solution (StressIntensitySpec); empty when the

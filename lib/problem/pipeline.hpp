@@ -53,7 +53,7 @@ struct BoundaryData {
   /// Neumann data on crack faces ("crack:K"): points on both faces, each a hair off the crack on
   /// its side with that side's outward normal (problem/build_problem.cpp), integrated besides
   /// `segments`.
-  std::vector<BoundaryQuadraturePoint> faces;
+  std::vector<BoundaryQuadraturePoint> faces{};
 };
 
 /// The data of one solve: the source f per component and the boundary conditions.

@@ -166,10 +166,10 @@ struct BoundarySpec {
   std::vector<ScalarData> value{ScalarData{}};
   /// dirichlet of elasticity: only this displacement component (0: x, 1: y) is prescribed, by
   /// value[component]; the other is free and traction-free (symmetry rollers). Empty: all.
-  std::optional<int> component;
+  std::optional<int> component{};
   /// neumann of elasticity: a pressure p (constant or expression), the traction −p·n with n the
   /// outward normal (on "crack:K" both faces, each with its own n); `value` is then unused.
-  std::optional<ScalarData> pressure;
+  std::optional<ScalarData> pressure{};
 };
 
 /// Which nodes an enrichment goes to (enrichment/node_selection.hpp). Points named after the domain
