@@ -72,7 +72,7 @@ struct ProblemSolution {
   BuiltProblem built;
   PipelineResult result;
   /// One entry per crack tip (crack order, start before end) when StressIntensitySpec applies.
-  std::vector<CrackTipIntensity> stress_intensity;
+  std::vector<CrackTipIntensity> stress_intensity{};
 };
 
 /// K_III at every tip of built.cracks from the solution (StressIntensitySpec); empty when the
@@ -90,7 +90,7 @@ std::vector<CrackTipIntensity> crack_tip_intensities(const ProblemSpec& spec, co
 /// material, InputError("coefficients") unless the solution has 2 components.
 std::vector<CrackTipIntensity> plane_crack_tip_intensities(const ProblemSpec& spec, const BuiltProblem& built,
                                                            PipelineResult& result,
-                                                           const PlaneElasticMaterial& material);
+                                                           const ElasticMaterial& material);
 
 /// Builds and solves: the weak form of spec.pde.kind with the spec's data (exact, constants or
 /// expressions), through run_pipeline. Throws what build_problem and run_pipeline throw.
