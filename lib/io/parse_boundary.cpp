@@ -143,12 +143,9 @@ std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain
   return out;
 }
 
-EssentialOptions parse_essential(const json& value, PuKind pu, int order, const EnrichmentSectionSpec& enrichment) {
+EssentialOptions parse_essential(const json& value, PuKind pu, const EnrichmentSectionSpec& enrichment) {
   const Section s(value, "essential");
-  EssentialOptions e;
-  const int degree = enrichment_needs(enrichment).polynomial_degree;
-  // Resolved here, so the echo shows the value used.
-  e.nitsche_beta = default_nitsche_beta(order, degree);
+  EssentialOptions e;  // nitsche_beta 0: "auto", γ from the space (physics/nitsche_parameter.hpp)
   const bool enriched = !enrichment.functions.empty();
   const EssentialMethod fallback = is_interpolating(pu) && !enriched ? EssentialMethod::direct : EssentialMethod::nitsche;
   e.method = s.kind("method", essential_methods, fallback);
@@ -164,7 +161,8 @@ EssentialOptions parse_essential(const json& value, PuKind pu, int order, const 
                                        "penalty or lagrange");
   // Beyond 1e150 the boundary terms (β or the penalty times h^-1 and |u|) overflow the matrix.
   const auto bounded = [](double v) { return v > 0.0 && v <= 1e150; };
-  if (const json* v = s.get("beta")) e.nitsche_beta = read_number(*v, s.path("beta"), "in (0, 1e150]", bounded);
+  if (const json* v = s.get("beta"); v && !(v->is_string() && v->get_ref<const std::string&>() == "auto"))
+    e.nitsche_beta = read_number(*v, s.path("beta"), "in (0, 1e150] or \"auto\"", bounded);
   if (const json* v = s.get("penalty")) e.penalty = read_number(*v, s.path("penalty"), "in (0, 1e150]", bounded);
   return e;
 }
@@ -187,7 +185,8 @@ json boundary_json(const std::vector<BoundarySpec>& boundary) {
 json essential_json(const EssentialOptions& spec) {
   json essential;
   essential["method"] = name_in(essential_methods, spec.method);
-  if (spec.method == EssentialMethod::nitsche) essential["beta"] = spec.nitsche_beta;
+  if (spec.method == EssentialMethod::nitsche)
+    essential["beta"] = spec.nitsche_beta > 0.0 ? json(spec.nitsche_beta) : json("auto");
   if (spec.method == EssentialMethod::penalty) essential["penalty"] = spec.penalty;
   return essential;
 }

@@ -73,7 +73,7 @@ std::vector<BoundarySpec> parse_boundary(const json& value, const Domain& domain
                                          std::size_t crack_count = 0);
 json boundary_json(const std::vector<BoundarySpec>& boundary);
 
-EssentialOptions parse_essential(const json& value, PuKind pu, int order, const EnrichmentSectionSpec& enrichment);
+EssentialOptions parse_essential(const json& value, PuKind pu, const EnrichmentSectionSpec& enrichment);
 json essential_json(const EssentialOptions& spec);
 
 IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const NodesSpec& nodes, const Domain& domain,

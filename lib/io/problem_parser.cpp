@@ -97,7 +97,7 @@ ProblemSpec parse_problem(const json& problem) {
   const bool has_exact = !spec.exact.empty();
   spec.source = parse_data(member(problem, "source"), "source", data_parts(spec.pde), has_exact);
   spec.boundary = parse_boundary(member(problem, "boundary"), domain, spec.pde, has_exact, spec.cracks.size());
-  spec.essential = parse_essential(member(problem, "essential"), spec.pu.kind, spec.pu.order, spec.enrichment);
+  spec.essential = parse_essential(member(problem, "essential"), spec.pu.kind, spec.enrichment);
   if (spec.enrichment.dependencies.treatment == DependencyTreatment::perturb &&
       spec.essential.method == EssentialMethod::lagrange)
     throw InputError("enrichment.dependencies.treatment",

@@ -54,6 +54,9 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir) 
   r["condition"] = s.condition ? nlohmann::json(*s.condition) : nlohmann::json(nullptr);
   r["condition_method"] = s.condition_method;
   if (s.nitsche_beta > 0) r["nitsche_beta"] = s.nitsche_beta;
+  if (const auto& e = s.nitsche_estimate)
+    r["nitsche_estimate"] = {{"patches", e->patches}, {"largest_patch", e->largest_patch},
+                             {"beta_min", e->beta_min}, {"beta_max", e->beta_max}};
   std::vector<std::string> warnings = built.warnings;
   warnings.insert(warnings.end(), s.warnings.begin(), s.warnings.end());
   r["warnings"] = warnings;

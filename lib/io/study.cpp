@@ -454,18 +454,19 @@ std::string write_study_outputs(const StudyResult& result, const std::string& ou
     std::ofstream csv = open("results.csv");
     csv << "series,label,step,status,nodes,dofs,nonzeros,h,l2,h1,energy,condition,"
            "setup,pu_eval,assembly,solve,post,total,degree,dependent,coefficient_ratio,dependencies_time,"
-           "condition_time\n";
+           "condition_time,nitsche_time\n";
     const auto number = [](const json* v) {
       if (!v || !v->is_number()) return std::string();
       if (v->is_number_integer()) return v->dump();
       return format("%.12g", v->get<double>());
     };
-    // "condition" is the estimate, so the times of the two diagnostic stages carry a suffix.
+    // "condition" is the estimate, so the times of the diagnostic stages (and of the Nitsche β
+    // estimate) carry a suffix.
     static constexpr const char* columns[] = {
         "errors.l2",        "errors.h1",          "errors.energy",      "condition",     "timings.setup",
         "timings.pu_eval",  "timings.assembly",   "timings.solve",      "timings.post",  "timings.total",
         "enrichment_degree", "dependencies.dependent", "coefficient_ratio", "timings.dependencies",
-        "timings.condition"};
+        "timings.condition", "timings.nitsche_beta"};
     for (const StudyRunResult& r : result.runs) {
       csv << r.run.series << "," << csv_field(r.run.label) << "," << r.run.step << ","
           << (r.failed ? "failed" : "ok");

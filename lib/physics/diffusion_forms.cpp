@@ -34,9 +34,9 @@ Terms<Scalar> DiffusionForm<Scalar>::neumann_terms(const ComponentData<Scalar>& 
 }
 
 template <class Scalar>
-Terms<Scalar> DiffusionForm<Scalar>::nitsche_terms(const ApproximationSpace& space, const ComponentData<Scalar>& g,
-                                                   double beta) const {
-  return one<Scalar, NitscheIntegrand<Scalar>>(space, g, beta);
+BoundaryFlux DiffusionForm<Scalar>::nitsche_flux(const ComponentData<Scalar>&) const {
+  const int components = components_;
+  return [components](const ShapeEvaluation& s, const Vec2& n) { return normal_derivative_flux(s, n, components); };
 }
 
 template <class Scalar>

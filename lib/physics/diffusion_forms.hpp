@@ -18,8 +18,7 @@ class DiffusionForm : public WeakForm<Scalar> {
   Terms<Scalar> gradient_terms() const override;
   Terms<Scalar> value_terms(const ComponentData<Scalar>& source) const override;
   Terms<Scalar> neumann_terms(const ComponentData<Scalar>& flux) const override;
-  Terms<Scalar> nitsche_terms(const ApproximationSpace& space, const ComponentData<Scalar>& g,
-                              double beta) const override;
+  BoundaryFlux nitsche_flux(const ComponentData<Scalar>& g) const override;
   Terms<Scalar> penalty_terms(const ApproximationSpace& space, const ComponentData<Scalar>& g,
                               double alpha) const override;
 

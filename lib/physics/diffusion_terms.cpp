@@ -1,5 +1,6 @@
 #include "physics/diffusion_terms.hpp"
 
+#include <algorithm>
 #include <complex>
 #include <type_traits>
 
@@ -43,15 +44,36 @@ void LoadIntegrand<Scalar>::add_vector(const ShapeEvaluation& s, const Integrati
 }
 
 template <class Scalar>
+double EssentialIntegrand<Scalar>::scaled(const ShapeEvaluation& s) const {
+  if (!node_gamma_) return parameter_ / local_length_scale(space_, s);
+  double gamma = 0.0;
+  for (Index node : s.pu.nodes) gamma = std::max(gamma, (*node_gamma_)[static_cast<std::size_t>(node)]);
+  return gamma;
+}
+
+Eigen::MatrixXd normal_derivative_flux(const ShapeEvaluation& s, const Vec2& normal, int components) {
+  const Index m = s.size();
+  Eigen::MatrixXd t = Eigen::MatrixXd::Zero(components * m, components);
+  const Eigen::VectorXd dn = s.gradients * normal;
+  for (int c = 0; c < components; ++c) t.block(c * m, c, m, 1) = dn;
+  return t;
+}
+
+template <class Scalar>
 void NitscheIntegrand<Scalar>::add_matrix(const ShapeEvaluation& s, const IntegrationPoint& p,
                                           LocalMatrix<Scalar>& k) const {
   const Index m = s.size();
-  const Eigen::VectorXd dn = s.gradients * p.normal;
-  Eigen::MatrixXd block = -p.weight * (s.values * dn.transpose() + dn * s.values.transpose());
-  block.noalias() += (p.weight * this->scaled(s)) * s.values * s.values.transpose();
+  const Eigen::MatrixXd t = flux_(s, p.normal);
+  const double gamma = this->scaled(s);
+  const Eigen::MatrixXd mass = (p.weight * gamma) * s.values * s.values.transpose();
   for (std::size_t c = 0; c < this->g_.size(); ++c) {
+    if (!this->g_[c]) continue;
     const Index o = static_cast<Index>(c) * m;
-    k.block(o, o, m, m) += block.template cast<Scalar>();
+    const Eigen::VectorXd tc = p.weight * t.col(static_cast<Index>(c));
+    // −t_c(ψ_b) ψ_a in rows of component c, −ψ_b t_c(ψ_a) in its columns.
+    k.middleRows(o, m) -= (s.values * tc.transpose()).template cast<Scalar>();
+    k.middleCols(o, m) -= (tc * s.values.transpose()).template cast<Scalar>();
+    k.block(o, o, m, m) += mass.template cast<Scalar>();
   }
 }
 
@@ -59,9 +81,14 @@ template <class Scalar>
 void NitscheIntegrand<Scalar>::add_vector(const ShapeEvaluation& s, const IntegrationPoint& p,
                                           LocalVector<Scalar>& f) const {
   const Index m = s.size();
-  const Eigen::VectorXd test = this->scaled(s) * s.values - s.gradients * p.normal;
-  for (std::size_t c = 0; c < this->g_.size(); ++c)
-    f.segment(static_cast<Index>(c) * m, m) += (p.weight * this->g_[c](p.x, p.normal)) * test.template cast<Scalar>();
+  const Eigen::MatrixXd t = flux_(s, p.normal);
+  const double gamma = this->scaled(s);
+  for (std::size_t c = 0; c < this->g_.size(); ++c) {
+    if (!this->g_[c]) continue;
+    const Scalar gc = p.weight * this->g_[c](p.x, p.normal);
+    f -= gc * t.col(static_cast<Index>(c)).template cast<Scalar>();
+    f.segment(static_cast<Index>(c) * m, m) += (gc * gamma) * s.values.template cast<Scalar>();
+  }
 }
 
 template <class Scalar>
@@ -88,6 +115,7 @@ void PenaltyIntegrand<Scalar>::add_vector(const ShapeEvaluation& s, const Integr
   template class DiffusionIntegrand<Scalar>;   \
   template class ReactionIntegrand<Scalar>;    \
   template class LoadIntegrand<Scalar>;        \
+  template class EssentialIntegrand<Scalar>;   \
   template class NitscheIntegrand<Scalar>;     \
   template class PenaltyIntegrand<Scalar>;
 PUM_INSTANTIATE(double)

@@ -3,6 +3,7 @@
 // components, real or complex, and of the weak imposition of u = g (Fries & Matthies 2004, §6.1).
 // Block layout: assembly/integrand.hpp (component c's rows are c·m + a).
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "assembly/integrand.hpp"
@@ -59,36 +60,65 @@ class LoadIntegrand final : public Integrand<Scalar> {
   ComponentData<Scalar> f_;
 };
 
+/// The boundary flux of every unknown at a boundary point: (C·m) × C, column c the flux t_c of
+/// each ψ_b e_d in row d·m + b (diffusion: ∂ψ_b/∂n in block c; elasticity: the traction
+/// component c of ψ_b e_d). A column of a component without a datum (an elastic roller) is zero.
+/// Made by WeakForm::nitsche_flux; the Nitsche terms and the β estimate (physics/nitsche_parameter.hpp)
+/// use the same one.
+using BoundaryFlux = std::function<Eigen::MatrixXd(const ShapeEvaluation& s, const Vec2& normal)>;
+
+/// The Nitsche stabilisation γ(x) (units of the flux over the value, 1/length for diffusion): a
+/// fixed dimensionless β (> 0) scaled by s/ρ at the point (s the form's essential_scale(), ρ the
+/// local length scale), or, with `node_gamma` set, γ(x) = max_i γ_i over the PU nodes non-zero at x
+/// (γ_i from the eigenproblem of node i's boundary patch, physics/nitsche_parameter.hpp).
+struct NitscheParameter {
+  double beta = 0.0;
+  std::shared_ptr<const std::vector<double>> node_gamma;
+};
+
 /// A weak essential condition u_c = g_c: the data, the space (for the local length scale) and a
-/// dimensionless parameter scaled by 1/ρ at the point.
+/// dimensionless parameter scaled by 1/ρ at the point (or per-node values, NitscheParameter).
 template <class Scalar>
 class EssentialIntegrand : public Integrand<Scalar> {
  public:
-  EssentialIntegrand(const ApproximationSpace& space, ComponentData<Scalar> g, double parameter)
-      : space_(space), g_(std::move(g)), parameter_(parameter) {}
+  EssentialIntegrand(const ApproximationSpace& space, ComponentData<Scalar> g, double parameter,
+                     std::shared_ptr<const std::vector<double>> node_gamma = nullptr)
+      : space_(space), g_(std::move(g)), parameter_(parameter), node_gamma_(std::move(node_gamma)) {}
   bool has_matrix() const override { return true; }
   bool has_vector() const override { return true; }
 
  protected:
-  /// parameter / ρ at the point.
-  double scaled(const ShapeEvaluation& s) const { return parameter_ / local_length_scale(space_, s); }
+  /// parameter / ρ at the point, or max γ_i over the nodes non-zero there.
+  double scaled(const ShapeEvaluation& s) const;
   const ApproximationSpace& space_;
   ComponentData<Scalar> g_;
   double parameter_;
+  std::shared_ptr<const std::vector<double>> node_gamma_;
 };
 
-/// Symmetric Nitsche on Γ_D (Nitsche 1971; Fries & Matthies §6.1), per component:
-///   a += −∫ (∂ψ_b/∂n ψ_a + ψ_b ∂ψ_a/∂n) ds + ∫ (β/ρ) ψ_b ψ_a ds,
-///   l += −∫ g ∂ψ_a/∂n ds + ∫ (β/ρ) g ψ_a ds,
-/// ρ = local_length_scale. β must exceed the inverse-inequality constant of the space
-/// (default_nitsche_beta, assembly/boundary_conditions.hpp).
+/// Symmetric Nitsche on Γ_D (Nitsche 1971; Fries & Matthies §6.1), for each component c with a
+/// datum, with t_c the form's flux (BoundaryFlux: ∂u/∂n, or the traction σ(u)·n):
+///   a += −∫ (t_c(ψ_b) ψ_a + ψ_b t_c(ψ_a)) ds + ∫ γ ψ_b ψ_a ds,
+///   l += −∫ g_c t_c(ψ_a) ds + ∫ γ g_c ψ_a ds,
+/// γ from NitscheParameter. Coercive when γ exceeds twice the inverse trace constant of the
+/// space, ∫_Γ t(v)² ≤ C a(v, v) (the default: physics/nitsche_parameter.hpp).
 template <class Scalar>
 class NitscheIntegrand final : public EssentialIntegrand<Scalar> {
  public:
-  using EssentialIntegrand<Scalar>::EssentialIntegrand;
+  /// `scale` multiplies a fixed β (WeakForm::essential_scale).
+  NitscheIntegrand(const ApproximationSpace& space, ComponentData<Scalar> g, const NitscheParameter& parameter,
+                   BoundaryFlux flux, double scale = 1.0)
+      : EssentialIntegrand<Scalar>(space, std::move(g), parameter.beta * scale, parameter.node_gamma),
+        flux_(std::move(flux)) {}
   void add_matrix(const ShapeEvaluation& s, const IntegrationPoint& p, LocalMatrix<Scalar>& k) const override;
   void add_vector(const ShapeEvaluation& s, const IntegrationPoint& p, LocalVector<Scalar>& f) const override;
+
+ private:
+  BoundaryFlux flux_;
 };
+
+/// ∂ψ/∂n in every component's block (the diffusion forms' BoundaryFlux).
+Eigen::MatrixXd normal_derivative_flux(const ShapeEvaluation& s, const Vec2& normal, int components);
 
 /// Penalty: a += ∫ (α/ρ) ψ_b ψ_a ds, l += ∫ (α/ρ) g ψ_a ds. Consistent only as α → ∞: the
 /// boundary error is O(ρ/α).

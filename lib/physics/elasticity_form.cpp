@@ -1,5 +1,6 @@
 #include "physics/elasticity_form.hpp"
 
+#include <array>
 #include <sstream>
 
 #include "physics/elasticity_terms.hpp"
@@ -37,11 +38,10 @@ Terms<double> ElasticityForm::neumann_terms(const ComponentData<double>& tractio
   return t;
 }
 
-Terms<double> ElasticityForm::nitsche_terms(const ApproximationSpace& space, const ComponentData<double>& g,
-                                            double beta) const {
-  Terms<double> t;
-  t.push_back(std::make_unique<ElasticNitscheIntegrand>(space, g, beta, material_));
-  return t;
+BoundaryFlux ElasticityForm::nitsche_flux(const ComponentData<double>& g) const {
+  const std::array<bool, 2> prescribed{static_cast<bool>(g.at(0)), static_cast<bool>(g.at(1))};
+  const Eigen::Matrix3d d = material_.stiffness();
+  return [prescribed, d](const ShapeEvaluation& s, const Vec2& n) { return traction_flux(s, n, d, prescribed); };
 }
 
 Terms<double> ElasticityForm::penalty_terms(const ApproximationSpace& space, const ComponentData<double>& g,

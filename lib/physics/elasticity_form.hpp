@@ -22,8 +22,8 @@ class ElasticityForm final : public WeakForm<double> {
   Terms<double> value_terms(const ComponentData<double>& body_force) const override;
   Terms<double> neumann_terms(const ComponentData<double>& traction) const override;
   /// `g`: u_x, u_y; an empty function leaves that component free.
-  Terms<double> nitsche_terms(const ApproximationSpace& space, const ComponentData<double>& g,
-                              double beta) const override;
+  BoundaryFlux nitsche_flux(const ComponentData<double>& g) const override;
+  double essential_scale() const override { return material_.stiffness_scale(); }
   Terms<double> penalty_terms(const ApproximationSpace& space, const ComponentData<double>& g,
                               double alpha) const override;
   EnergyWeights energy_weights() const override;

@@ -35,40 +35,16 @@ void ElasticStiffnessIntegrand::add_matrix(const ShapeEvaluation& s, const Integ
   }
 }
 
-ElasticNitscheIntegrand::ElasticNitscheIntegrand(const ApproximationSpace& space, ComponentData<double> g,
-                                                 double beta, const ElasticMaterial& material)
-    : EssentialIntegrand<double>(space, std::move(g), beta * material.stiffness_scale()), d_(material.stiffness()) {}
-
-void ElasticNitscheIntegrand::add_matrix(const ShapeEvaluation& s, const IntegrationPoint& p,
-                                         LocalMatrix<double>& k) const {
+Eigen::MatrixXd traction_flux(const ShapeEvaluation& s, const Vec2& normal, const Eigen::Matrix3d& d,
+                              const std::array<bool, 2>& prescribed) {
   const Index m = s.size();
-  const Eigen::MatrixXd b[2] = {strain_rows(s, 0), strain_rows(s, 1)};
-  const double gamma = this->scaled(s);
+  Eigen::MatrixXd t = Eigen::MatrixXd::Zero(2 * m, 2);
   for (int c = 0; c < 2; ++c) {
-    if (!g_[static_cast<std::size_t>(c)]) continue;
-    const Eigen::Vector3d dn = d_ * traction_row(p.normal, c);
-    for (int e = 0; e < 2; ++e) {
-      // t_c(ψ_b e_e) for every b.
-      const Eigen::VectorXd t = b[e] * dn;
-      k.block(c * m, e * m, m, m).noalias() -= p.weight * s.values * t.transpose();
-      k.block(e * m, c * m, m, m).noalias() -= p.weight * t * s.values.transpose();
-    }
-    k.block(c * m, c * m, m, m).noalias() += (p.weight * gamma) * s.values * s.values.transpose();
+    if (!prescribed[static_cast<std::size_t>(c)]) continue;
+    const Eigen::Vector3d dn = d * traction_row(normal, c);
+    for (int e = 0; e < 2; ++e) t.block(e * m, c, m, 1) = strain_rows(s, e) * dn;
   }
-}
-
-void ElasticNitscheIntegrand::add_vector(const ShapeEvaluation& s, const IntegrationPoint& p,
-                                         LocalVector<double>& f) const {
-  const Index m = s.size();
-  const double gamma = this->scaled(s);
-  for (int c = 0; c < 2; ++c) {
-    const PointData<double>& g = g_[static_cast<std::size_t>(c)];
-    if (!g) continue;
-    const double gc = p.weight * g(p.x, p.normal);
-    const Eigen::Vector3d dn = d_ * traction_row(p.normal, c);
-    for (int e = 0; e < 2; ++e) f.segment(e * m, m).noalias() -= gc * (strain_rows(s, e) * dn);
-    f.segment(c * m, m) += (gc * gamma) * s.values;
-  }
+  return t;
 }
 
 ElasticPenaltyIntegrand::ElasticPenaltyIntegrand(const ApproximationSpace& space, ComponentData<double> g,

@@ -6,6 +6,8 @@
 //
 // A Dirichlet datum per component may be empty (a default-constructed std::function): that
 // component is free on the part (symmetry rollers fix one component, the other is traction-free).
+#include <array>
+
 #include "physics/diffusion_terms.hpp"
 #include "physics/elastic_material.hpp"
 
@@ -23,22 +25,12 @@ class ElasticStiffnessIntegrand final : public Integrand<double> {
   Eigen::Matrix3d d_;
 };
 
-/// Symmetric Nitsche for elasticity on Γ_D, for each prescribed component c (Nitsche 1971; Fries &
-/// Matthies 2004, §6.1, with the flux ∂u/∂n replaced by the traction t(u) = σ(u)·n):
-///   a += −∫ (t_c(u) v_c + u_c t_c(v)) ds + ∫ (β s/ρ) u_c v_c ds,
-///   l += −∫ g_c t_c(v) ds + ∫ (β s/ρ) g_c v_c ds,
-/// s = ElasticMaterial::stiffness_scale() (β is dimensionless as for diffusion), ρ the local length
-/// scale. With one component prescribed (rollers) the other's traction is the natural condition 0.
-class ElasticNitscheIntegrand final : public EssentialIntegrand<double> {
- public:
-  ElasticNitscheIntegrand(const ApproximationSpace& space, ComponentData<double> g, double beta,
-                          const ElasticMaterial& material);
-  void add_matrix(const ShapeEvaluation& s, const IntegrationPoint& p, LocalMatrix<double>& k) const override;
-  void add_vector(const ShapeEvaluation& s, const IntegrationPoint& p, LocalVector<double>& f) const override;
-
- private:
-  Eigen::Matrix3d d_;
-};
+/// The traction flux of elasticity for Nitsche (Fries & Matthies 2004, §6.1, with ∂u/∂n replaced
+/// by t(u) = σ(u)·n): (2m) × 2, column c the traction component t_c(ψ_b e_e) in row e·m + b, zero
+/// for a component that is not prescribed (a roller leaves the other's traction the natural
+/// condition 0). `d` the material's D.
+Eigen::MatrixXd traction_flux(const ShapeEvaluation& s, const Vec2& normal, const Eigen::Matrix3d& d,
+                              const std::array<bool, 2>& prescribed);
 
 /// Penalty a += ∫ (α s/ρ) u_c v_c ds, l += ∫ (α s/ρ) g_c v_c ds for each prescribed component c.
 class ElasticPenaltyIntegrand final : public EssentialIntegrand<double> {

@@ -42,9 +42,19 @@ class WeakForm {
   virtual Terms<Scalar> impedance_terms(const ComponentData<Scalar>& /*g*/) const {
     throw InputError("boundary", "an impedance boundary needs pde.kind \"helmholtz\"; " + name() + " has none");
   }
-  /// Weak imposition of u = g on a Dirichlet part by Nitsche (parameter β) or a penalty (α).
-  virtual Terms<Scalar> nitsche_terms(const ApproximationSpace& space, const ComponentData<Scalar>& g,
-                                      double beta) const = 0;
+  /// The flux t(u) the Nitsche terms pair with the trace (diffusion ∂u/∂n, elasticity σ(u)·n), for
+  /// the components with a datum in `g` (physics/diffusion_terms.hpp, BoundaryFlux).
+  virtual BoundaryFlux nitsche_flux(const ComponentData<Scalar>& g) const = 0;
+  /// The material's scale of a fixed dimensionless β and of the penalty (elasticity: 2(λ + μ)).
+  virtual double essential_scale() const { return 1.0; }
+  /// Weak imposition of u = g on a Dirichlet part by Nitsche with the form's own flux.
+  Terms<Scalar> nitsche_terms(const ApproximationSpace& space, const ComponentData<Scalar>& g,
+                              const NitscheParameter& parameter) const {
+    Terms<Scalar> t;
+    t.push_back(std::make_unique<NitscheIntegrand<Scalar>>(space, g, parameter, nitsche_flux(g), essential_scale()));
+    return t;
+  }
+  /// … or by a penalty (α).
   virtual Terms<Scalar> penalty_terms(const ApproximationSpace& space, const ComponentData<Scalar>& g,
                                       double alpha) const = 0;
   /// The energy norm's weights (post/error_norms.hpp).

@@ -512,12 +512,9 @@ Role role_of(BoundaryKind kind) {
   return Role::impedance;
 }
 
-PipelineOptions pipeline_options(const ProblemSpec& spec, const ApproximationSpace& space) {
+PipelineOptions pipeline_options(const ProblemSpec& spec) {
   PipelineOptions o;
   o.essential = spec.essential;
-  if (o.essential.method == EssentialMethod::nitsche && !(o.essential.nitsche_beta > 0.0))
-    o.essential.nitsche_beta =
-        default_nitsche_beta(space.pu().consistency_order(), enrichment_needs(spec.enrichment).polynomial_degree);
   o.solver = spec.solver;
   o.condition = spec.output.condition;
   o.dependencies = spec.enrichment.dependencies;
@@ -803,7 +800,7 @@ std::vector<CrackTipIntensity> plane_crack_tip_intensities(const ProblemSpec& sp
 ProblemSolution solve_problem(const ProblemSpec& spec) {
   ProblemSolution s{build_problem(spec), {}};
   const Discretisation& d = s.built.discretisation;
-  const PipelineOptions options = pipeline_options(spec, *d.space);
+  const PipelineOptions options = pipeline_options(spec);
   switch (spec.pde.kind) {
     case PdeKind::poisson: {
       const PoissonForm form(spec.pde.components);

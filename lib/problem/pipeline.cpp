@@ -7,6 +7,7 @@
 #include "assembly/essential_conditions.hpp"
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
+#include "physics/nitsche_parameter.hpp"
 #include "quadrature/boundary_quadrature.hpp"
 #include "solvers/condition_estimate.hpp"
 
@@ -97,13 +98,53 @@ Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const 
   Assembler<Scalar> assembler(space, C, a.multipliers);
   const Terms<Scalar> gradient = form.gradient_terms();
   const Terms<Scalar> value = form.value_terms(data.source);
+  // The default Nitsche γ needs the gradient terms' matrix alone (physics/nitsche_parameter.hpp):
+  // taken between the two passes, or after the one pass when the value terms add no matrix
+  // (Poisson, elasticity: loads only), so only Helmholtz and reaction pay a second pass.
+  const bool estimate = method == EssentialMethod::nitsche && !(o.essential.nitsche_beta > 0.0) &&
+                        !dirichlet_segments.empty();
+  const bool value_matrix = std::any_of(value.begin(), value.end(), [](const auto& t) { return t->has_matrix(); });
+  // (The snapshot's conversion of the triplets is the assembly's own work, done earlier: it stays
+  // in "assembly"; "nitsche_beta" times the estimate.)
+  Matrix<Scalar> stiffness;
+  const auto snapshot = [&] { stiffness = assembler.matrix(); };
   if (d.smoothing_cells.empty()) {
     std::vector<const Integrand<Scalar>*> all = pointers(gradient);
-    for (const auto& t : value) all.push_back(t.get());
-    assembler.integrate(d.cells, all);
+    if (estimate && value_matrix) {
+      assembler.integrate(d.cells, all);
+      snapshot();
+      assembler.integrate(d.cells, pointers(value));
+    } else {
+      for (const auto& t : value) all.push_back(t.get());
+      assembler.integrate(d.cells, all);
+      if (estimate) snapshot();
+    }
   } else {
     assembler.integrate_smoothed(d.smoothing_cells, pointers(gradient));
+    if (estimate) snapshot();
     assembler.integrate(interior_quadrature(d.smoothing_cells), pointers(value));
+  }
+  // Each Dirichlet condition's boundary rule, and the Nitsche parameter from them.
+  std::vector<std::vector<BoundaryQuadraturePoint>> dirichlet_rule(data.conditions.size());
+  NitscheParameter nitsche{o.essential.nitsche_beta, nullptr};
+  double estimate_seconds = 0.0;
+  if (method == EssentialMethod::nitsche) {
+    std::vector<NitscheBoundaryPart> parts;
+    for (std::size_t k = 0; k < data.conditions.size(); ++k) {
+      const BoundaryData<Scalar>& c = data.conditions[k];
+      if (c.kind != BoundaryKind::dirichlet || c.segments.empty()) continue;
+      dirichlet_rule[k] = boundary_quadrature(d.domain, c.segments, d.boundary_integration);
+      if (const double inset = space.pu().boundary_flux_inset(); inset > 0.0)
+        for (BoundaryQuadraturePoint& q : dirichlet_rule[k]) q.x -= inset * q.normal;
+      parts.push_back({&dirichlet_rule[k], form.nitsche_flux(c.value)});
+    }
+    if (estimate) {
+      Stopwatch w;
+      out.nitsche_estimate = estimate_nitsche_parameter(space, C, stiffness, parts, form.essential_scale());
+      nitsche.node_gamma = out.nitsche_estimate->node_gamma;
+      stiffness = Matrix<Scalar>();
+      estimate_seconds = w.seconds();
+    }
   }
   // Boundary parts in the order given; each condition's own data.
   for (const BoundaryData<Scalar>& c : data.conditions) {
@@ -121,8 +162,8 @@ Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const 
                           pointers(form.impedance_terms(c.value)));
     } else if (method == EssentialMethod::nitsche) {
       out.nitsche_beta = o.essential.nitsche_beta;
-      assembler.integrate(boundary_quadrature(d.domain, c.segments, d.boundary_integration),
-                          pointers(form.nitsche_terms(space, c.value, o.essential.nitsche_beta)));
+      assembler.integrate(dirichlet_rule[static_cast<std::size_t>(&c - data.conditions.data())],
+                          pointers(form.nitsche_terms(space, c.value, nitsche)));
     } else if (method == EssentialMethod::penalty) {
       assembler.integrate(boundary_quadrature(d.domain, c.segments, d.boundary_integration),
                           pointers(form.penalty_terms(space, c.value, o.essential.penalty)));
@@ -140,7 +181,8 @@ Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const 
   f = assembler.rhs();
   out.quadrature_points = assembler.points();
   out.timings.add("pu_eval", assembler.evaluation_seconds());
-  out.timings.add("assembly", watch.seconds() - assembler.evaluation_seconds());
+  out.timings.add("assembly", watch.seconds() - assembler.evaluation_seconds() - estimate_seconds);
+  if (estimate) out.timings.add("nitsche_beta", estimate_seconds);
   return a;
 }
 
@@ -273,8 +315,6 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
     throw InputError("essential.method",
                      "direct imposition needs an interpolating PU without enrichment (Kronecker delta); " +
                          space.pu().name() + " is not: use nitsche, penalty or lagrange");
-  if (method == EssentialMethod::nitsche && has_dirichlet && !(o.essential.nitsche_beta > 0.0))
-    throw InputError("essential.beta", "expected a positive Nitsche parameter (default_nitsche_beta)");
 
   PipelineResult out;
   out.weak_form = form.name();
@@ -340,9 +380,12 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
   out.timings.add("solve", watch.seconds());
   if (method == EssentialMethod::nitsche && out.matrix_class == MatrixClass::spd && out.solve.solver != "cholmod" &&
       o.solver.kind == SolverKind::automatic)
-    out.warnings.push_back("the Nitsche system is not positive definite (" + out.solve.fallback_reason +
-                           "): essential.beta = " + std::to_string(out.nitsche_beta) +
-                           " is below the coercivity bound of this space; raise it");
+    out.warnings.push_back("the Nitsche system is not positive definite (" + out.solve.fallback_reason + "): " +
+                           (out.nitsche_estimate ? "the patch estimate of β (" +
+                                                       std::to_string(out.nitsche_estimate->beta_min) + " to " +
+                                                       std::to_string(out.nitsche_estimate->beta_max) + ")"
+                                                 : "essential.beta = " + std::to_string(out.nitsche_beta)) +
+                           " is below the coercivity bound of this space; raise essential.beta");
   out.coefficients.resize(out.dofs, out.parts);
   for (int c = 0; c < C; ++c) {
     const auto block = x.segment(c * out.dofs, out.dofs);

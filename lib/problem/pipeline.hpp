@@ -13,6 +13,7 @@
 #include "assembly/smoothed_integration.hpp"
 #include "core/timer.hpp"
 #include "geometry/domain.hpp"
+#include "physics/nitsche_parameter.hpp"
 #include "physics/weak_form.hpp"
 #include "post/analytic_field.hpp"
 #include "post/error_norms.hpp"
@@ -97,7 +98,9 @@ struct PipelineResult {
   /// when not estimated, ∞ (null in result.json) when K is numerically singular
   std::optional<double> condition;
   std::string condition_method;
-  double nitsche_beta = 0.0;  ///< the β used (Nitsche only)
+  double nitsche_beta = 0.0;  ///< the fixed β used (Nitsche with essential.beta; 0: estimated)
+  /// The patch-wise estimate of the Nitsche parameter (default β, physics/nitsche_parameter.hpp).
+  std::optional<NitscheEstimate> nitsche_estimate;
   /// What the detector found (functions = 0: not run, the plain PU or detection off).
   DependencyReport dependencies;
   /// Unknowns taken out of the system ("remove": dependent functions × components; 0 with "perturb").
@@ -111,7 +114,7 @@ struct PipelineResult {
   /// Things a researcher should know about the run that did not stop it, e.g. a Nitsche
   /// system that is not positive definite (β too small) or a failed condition estimate.
   std::vector<std::string> warnings;
-  StageTimings timings;  ///< pu_eval, assembly, dependencies, solve, condition, post (seconds)
+  StageTimings timings;  ///< pu_eval, assembly, nitsche_beta, dependencies, solve, condition, post (seconds)
   int threads = 1;       ///< threads of the parallel loops
 };
 

@@ -80,6 +80,12 @@ class NaturalNeighbour final : public PartitionOfUnity {
   bool is_interpolating() const override { return true; }
   Derivatives smoothness() const override { return Derivatives::gradients; }
   int consistency_order() const override { return 1; }
+  /// 1e-8 · the diameter of the nodes (10⁴ hull tolerances): on the hull the gradient has no normal
+  /// component, so Nitsche's flux term would vanish and leave a penalty, whose O(ρ/β) error failed
+  /// the linear patch test (L2 6e-3 with β = 40 on a 10 × 6 grid, 2.4e-4 with β = 1000, not
+  /// changed by the quadrature). At this depth the gradient's round-off (~1e-16 · diameter / inset)
+  /// and the value's shift (~inset · |∇u|) are both ~1e-8 relative.
+  double boundary_flux_inset() const override { return 1e4 * hull_tolerance_; }
   std::string name() const override;
 
   NaturalNeighbourKind kind() const { return kind_; }

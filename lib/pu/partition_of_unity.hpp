@@ -88,6 +88,11 @@ class PartitionOfUnity {
   virtual bool is_interpolating() const = 0;
   /// Highest derivative the functions have almost everywhere (FE P1 hats: 1 with zero Hessian).
   virtual Derivatives smoothness() const { return Derivatives::hessians; }
+  /// How far inside the domain (along the inward normal, in the nodes' length unit) the boundary
+  /// flux must be evaluated: 0 when the gradient on the boundary is the one-sided limit (every PU
+  /// but the natural-neighbour ones, whose gradient on the hull is tangential only, see
+  /// natural_neighbour.hpp). The Nitsche terms and their β estimate take their points there.
+  virtual double boundary_flux_inset() const { return 0.0; }
   /// Polynomial degree the PU reproduces exactly (Shepard 0, MLS n, P1/Q1 1, Sibson/Laplace 1).
   virtual int consistency_order() const = 0;
   /// Integration on the PU's own mesh: one cell per element with a rule exact to `degree`

@@ -234,11 +234,12 @@ TEST_CASE("an empty problem resolves to the documented defaults", "[io][parser]"
   CHECK(spec.boundary[0].part == "all");
   CHECK(spec.boundary[0].kind == BoundaryKind::dirichlet);
   CHECK(spec.essential.method == EssentialMethod::nitsche);
-  CHECK(spec.essential.nitsche_beta == default_nitsche_beta(1));
-  CHECK(spec.essential.nitsche_beta > 0.0);
-  // Resolved by order, so the echo states the β the assembly uses.
-  CHECK(parse_problem(json::parse(R"({"pu": {"order": 3}})")).essential.nitsche_beta == default_nitsche_beta(3));
+  // "auto" (0): γ from a local eigenproblem per boundary patch (physics/nitsche_parameter.hpp).
+  CHECK(spec.essential.nitsche_beta == 0.0);
+  CHECK(parse_problem(json::parse(R"({"essential": {"beta": "auto"}})")).essential.nitsche_beta == 0.0);
   CHECK(parse_problem(json::parse(R"({"essential": {"beta": 7.5}})")).essential.nitsche_beta == 7.5);
+  CHECK_THROWS_WITH(parse_problem(json::parse(R"({"essential": {"beta": "big"}})")),
+                    Catch::Contains("essential.beta") && Catch::Contains("\"auto\""));
   CHECK(spec.integration.cells_x == 10);
   CHECK(spec.integration.cells_y == 10);
   CHECK(spec.integration.degree == 4);
@@ -506,13 +507,13 @@ TEST_CASE("enrichment: named corners, graded integration and degree-dependent de
   CHECK(corner.integration.degree == 8);
   CHECK(corner.essential.method == EssentialMethod::nitsche);
 
-  // Polynomial enrichment of degree p: integration degree + 2p, Nitsche β × (p + 1)²/4, and an
-  // FE PU switches from direct imposition to Nitsche.
+  // Polynomial enrichment of degree p: integration degree + 2p, and an FE PU switches from direct
+  // imposition to Nitsche (β from the enriched space's own patch eigenproblems).
   const ProblemSpec p3 = parse_problem(
       {{"pu", {{"kind", "fe_hats"}}}, {"enrichment", {{"functions", {{{"kind", "polynomial"}, {"degree", 3}}}}}}});
   CHECK(p3.integration.degree == 2 + 6);
   CHECK(p3.essential.method == EssentialMethod::nitsche);
-  CHECK(p3.essential.nitsche_beta == Approx(default_nitsche_beta(1) * 4.0).epsilon(1e-15));
+  CHECK(p3.essential.nitsche_beta == 0.0);
   CHECK(p3.enrichment.form == ApproximationForm::pum);
   const auto* p = dynamic_cast<const PolynomialEnrichment*>(p3.enrichment.functions[0].functions.functions.get());
   REQUIRE(p);

@@ -221,10 +221,10 @@ TEST_CASE("run_study with a fake runner: progress, results.csv and rates", "[io]
   CHECK(rows[0] == std::vector<std::string>{"series", "label", "step", "status", "nodes", "dofs", "nonzeros", "h",
                                             "l2", "h1", "energy", "condition", "setup", "pu_eval", "assembly",
                                             "solve", "post", "total", "degree", "dependent", "coefficient_ratio",
-                                            "dependencies_time", "condition_time"});
+                                            "dependencies_time", "condition_time", "nitsche_time"});
   for (size_t k = 1; k < rows.size(); ++k) {
     const auto& row = rows[k];
-    REQUIRE(row.size() == 23);
+    REQUIRE(row.size() == 24);
     const int n[] = {5, 9, 17, 33};
     const double dofs = n[(k - 1) % 4] * n[(k - 1) % 4];
     CHECK(row[0] == std::to_string((k - 1) / 4));

@@ -53,9 +53,7 @@ class FlippedImpedance final : public WeakForm<Complex> {
     t.push_back(std::make_unique<LoadIntegrand<Complex>>(g));
     return t;
   }
-  Terms<Complex> nitsche_terms(const ApproximationSpace& s, const ComponentData<Complex>& g, double b) const override {
-    return form_.nitsche_terms(s, g, b);
-  }
+  BoundaryFlux nitsche_flux(const ComponentData<Complex>& g) const override { return form_.nitsche_flux(g); }
   Terms<Complex> penalty_terms(const ApproximationSpace& s, const ComponentData<Complex>& g, double a) const override {
     return form_.penalty_terms(s, g, a);
   }
