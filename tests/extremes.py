@@ -99,7 +99,13 @@ KNOWN = {
                                 "Shepard functions' quadrature on 4 × 4 cells, or near-dependence)",
     "shepard × P8, 5×5 nodes": "as P6; numerically singular, solved by the perturbation",
     "shepard × P10, 5×5 nodes": "as P6; numerically singular, solved by the perturbation",
-    "sibson × P10, 5×5 nodes": "the default Nitsche β is not coercive (warned): issue 15 item 3",
+    # Since the Nitsche β is estimated (issue 15 item 3) Sibson × P1 has energy error 0.025 (0.126
+    # with the old table), and P4…P10 (coercive now, no warning; 0.035–0.11, about as before) are
+    # above it: the natural-neighbour functions' kinks inside background cells, not analysed.
+    "sibson × P4, 5×5 nodes": "energy error above P1's: Sibson × P_p on background cells (kinks inside cells), not analysed",
+    "sibson × P6, 5×5 nodes": "as P4",
+    "sibson × P8, 5×5 nodes": "as P4; numerically singular, solved by the perturbation",
+    "sibson × P10, 5×5 nodes": "as P4",
     "MLS n=1, exp(−1000 r²), 11×11": "unresolved bump (width 0.03, h = 0.1): energy error above 1, "
                                      "not yet analysed (quadrature of the steep source, or Nitsche)",
 }

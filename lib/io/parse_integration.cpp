@@ -20,7 +20,7 @@ IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const 
   const Box box = domain.bounding_box();
   const Section s(value, "integration");
   s.check_keys({{"scheme", {}}, {"cells", {}}, {"degree", {}}, {"boundary_degree", {}}, {"singular_points", {}},
-                {"singular_levels", {}}, {"crack_tip_rule", {}}, {"crack_min_fraction", {}}});
+                {"singular_levels", {}}, {"crack_tip_rule", {}}, {"crack_min_fraction", {}}, {"subdivision", {}}});
   Index node_count = 0;
   if (nodes.kind == NodesKind::halton) node_count = nodes.count + 4 * nodes.boundary_per_edge;
   const EnrichmentNeeds needs = enrichment_needs(enrichment);
@@ -46,6 +46,23 @@ IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const 
                                             " cells in all" + got(*v));
     o.cells_x = cells[0];
     o.cells_y = cells[1];
+  }
+  // Each cell split into k × k: the circles of meshfree supports cut every cell, and the rational
+  // shape functions' kinks then cap the rate (MLS n = 2: docs/results.md). Applied here, so the
+  // echo's cells are the cells used (and the echo has no subdivision).
+  if (const json* v = s.get("subdivision")) {
+    const Index k = read_index(*v, s.path("subdivision"), 1, 16);
+    if (o.cells_x == 0)
+      throw InputError(s.path("subdivision"), "needs the cells it splits: give integration.cells with csv nodes");
+    if (o.cells_x * k > max_cells_per_direction || o.cells_y * k > max_cells_per_direction ||
+        o.cells_x * o.cells_y * k * k > max_cells)
+      throw InputError(s.path("subdivision"), "[" + std::to_string(o.cells_x) + ", " + std::to_string(o.cells_y) +
+                                                  "] cells split " + std::to_string(k) + " × " + std::to_string(k) +
+                                                  " exceed the limits of integration.cells (" +
+                                                  integer_range(1, max_cells_per_direction) + " each, at most " +
+                                                  std::to_string(max_cells) + " in all)");
+    o.cells_x *= k;
+    o.cells_y *= k;
   }
   if (const json* v = s.get("degree")) o.degree = read_int(*v, s.path("degree"), 1, 30);
   o.boundary_degree = o.degree;

@@ -84,7 +84,7 @@ template <class Scalar>
 NitscheEstimate estimate_nitsche_parameter(const ApproximationSpace& space, int components,
                                            const SystemMatrix<Scalar>& stiffness,
                                            const std::vector<NitscheBoundaryPart>& parts, double essential_scale,
-                                           double safety) {
+                                           double safety, double beta_floor) {
   // The flux of every unknown at every point, in parallel over chunks of points.
   std::vector<std::pair<const BoundaryQuadraturePoint*, const BoundaryFlux*>> points;
   for (const NitscheBoundaryPart& p : parts)
@@ -126,7 +126,8 @@ NitscheEstimate estimate_nitsche_parameter(const ApproximationSpace& space, int 
   for_each_chunk(static_cast<Index>(nodes.size()), 1, [&](Index k, ChunkRange) {
     const Index i = nodes[static_cast<std::size_t>(k)];
     const double lambda = patch_eigenvalue(stiffness, patch[static_cast<std::size_t>(i)], sizes[static_cast<std::size_t>(k)]);
-    (*gamma)[static_cast<std::size_t>(i)] = safety * 2.0 * lambda;
+    (*gamma)[static_cast<std::size_t>(i)] =
+        std::max(safety * 2.0 * lambda, beta_floor * essential_scale / space.node_scale(i));
   });
   NitscheEstimate e;
   e.patches = static_cast<Index>(nodes.size());
@@ -144,9 +145,9 @@ NitscheEstimate estimate_nitsche_parameter(const ApproximationSpace& space, int 
 }
 
 template NitscheEstimate estimate_nitsche_parameter<double>(const ApproximationSpace&, int, const SystemMatrix<double>&,
-                                                            const std::vector<NitscheBoundaryPart>&, double, double);
+                                                            const std::vector<NitscheBoundaryPart>&, double, double, double);
 template NitscheEstimate estimate_nitsche_parameter<std::complex<double>>(
     const ApproximationSpace&, int, const SystemMatrix<std::complex<double>>&, const std::vector<NitscheBoundaryPart>&,
-    double, double);
+    double, double, double);
 
 }  // namespace pum

@@ -378,7 +378,16 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
     solve_stage(k, f, x, out.matrix_class, enriched, o, out);
   }
   out.timings.add("solve", watch.seconds());
+  // With the estimated β the form is coercive patch by patch: a factorisation that then fails as
+  // numerically singular (rcond at round-off) has nearly dependent functions (nodes closer than
+  // the supports resolve), which a larger β would not cure.
+  const bool singular = out.nitsche_estimate && out.solve.fallback_reason.find("numerically singular") != std::string::npos;
   if (method == EssentialMethod::nitsche && out.matrix_class == MatrixClass::spd && out.solve.solver != "cholmod" &&
+      o.solver.kind == SolverKind::automatic && singular)
+    out.warnings.push_back("the system is numerically singular (" + out.solve.fallback_reason +
+                           "): nearly dependent shape functions (nodes closer than the supports resolve?), not "
+                           "the Nitsche β, which is estimated coercive per boundary patch");
+  else if (method == EssentialMethod::nitsche && out.matrix_class == MatrixClass::spd && out.solve.solver != "cholmod" &&
       o.solver.kind == SolverKind::automatic)
     out.warnings.push_back("the Nitsche system is not positive definite (" + out.solve.fallback_reason + "): " +
                            (out.nitsche_estimate ? "the patch estimate of β (" +
