@@ -59,8 +59,9 @@ TEST_CASE("nitsche parameter: coercive, ∝ 1/h, invariant under scaling the dom
   const PoissonForm poisson;
   const Estimated coarse = estimate_on(poisson, Box{}, 4);
   const Estimated fine = estimate_on(poisson, Box{}, 8);
-  CHECK(coarse.estimate.patches == 16);
-  CHECK(fine.estimate.patches == 32);
+  // The boundary nodes and the row inside: its hats vanish on Γ, their normal derivatives do not.
+  CHECK(coarse.estimate.patches == 4 * 4 + 4 * 2);
+  CHECK(fine.estimate.patches == 4 * 8 + 4 * 6);
   CHECK(coarse.smallest_eigenvalue > 1e-3);
   CHECK(fine.smallest_eigenvalue > 1e-3);
   // The same local configurations at every h: the equivalent dimensionless β (γ ρ) is the same.
