@@ -130,8 +130,10 @@ TEST_CASE("support criterion: supports enlarged where the moment matrix is singu
 
 TEST_CASE("support criterion: against the re-entrant corner of the L-shape", "[io][criteria]") {
   // (−1,1)² \ [0,1)×(−1,0], u = r^{2/3} sin(2θ/3), MLS 1 on 17² (nodes on the notch's edges).
-  // Measured H1 error: plain 6.66e-2, visibility 6.77e-2, diffraction 5.88e-2, transparency
-  // 5.29e-2 (docs/results-support-criteria.md, rate 2/3 for all).
+  // Measured H1 error with the table's Nitsche β = 40: plain 6.66e-2, visibility 6.77e-2,
+  // diffraction 5.88e-2, transparency 5.29e-2 (docs/results-support-criteria.md, rate 2/3 for
+  // all); with the estimated β (issue 15 item 3) plain 6.51e-2, visibility 6.86e-2, transparency
+  // 5.30e-2.
   auto h1 = [](json criterion) {
     json problem = {{"domain", {{"kind", "polygon"}, {"outer", {{-1, -1}, {0, -1}, {0, 0}, {1, 0}, {1, 1}, {-1, 1}}}}},
                     {"pu", {{"kind", "mls"}}},
@@ -144,8 +146,8 @@ TEST_CASE("support criterion: against the re-entrant corner of the L-shape", "[i
     return s.result.errors->h1;
   };
   const double plain = h1(nullptr);
-  CHECK(plain == Approx(6.663e-2).epsilon(1e-3));
+  CHECK(plain == Approx(6.514e-2).epsilon(1e-3));
   CHECK(h1({{"kind", "diffraction"}, {"domain_boundary", true}}) < 0.9 * plain);
-  CHECK(h1({{"kind", "transparency"}, {"domain_boundary", true}}) < 0.8 * plain);
-  CHECK(std::abs(h1({{"kind", "visibility"}, {"domain_boundary", true}}) / plain - 1.0) < 0.03);
+  CHECK(h1({{"kind", "transparency"}, {"domain_boundary", true}}) < 0.85 * plain);
+  CHECK(std::abs(h1({{"kind", "visibility"}, {"domain_boundary", true}}) / plain - 1.0) < 0.06);
 }
