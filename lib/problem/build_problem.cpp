@@ -517,12 +517,9 @@ Role role_of(BoundaryKind kind) {
   return Role::impedance;
 }
 
-PipelineOptions pipeline_options(const ProblemSpec& spec, const ApproximationSpace& space) {
+PipelineOptions pipeline_options(const ProblemSpec& spec) {
   PipelineOptions o;
   o.essential = spec.essential;
-  if (o.essential.method == EssentialMethod::nitsche && !(o.essential.nitsche_beta > 0.0))
-    o.essential.nitsche_beta =
-        default_nitsche_beta(space.pu().consistency_order(), enrichment_needs(spec.enrichment).polynomial_degree);
   o.solver = spec.solver;
   o.condition = spec.output.condition;
   o.dependencies = spec.enrichment.dependencies;
@@ -853,7 +850,7 @@ SolverError with_orthonormalisation(const SolverError& e, const Orthonormalisati
 ProblemSolution solve_problem(const ProblemSpec& spec) {
   ProblemSolution s{build_problem(spec), {}, {}};
   const Discretisation& d = s.built.discretisation;
-  const PipelineOptions options = pipeline_options(spec, *d.space);
+  const PipelineOptions options = pipeline_options(spec);
   try {
     solve_by_kind(spec, s, options);
   } catch (const SolverError& e) {
