@@ -5,10 +5,14 @@
 //   pum run problems/mls_patch_test.json --out out/patch
 //   pum study problems/mls_h_convergence.json --out out/mls-h
 //   pum run problems/l_shape.json --threads 2      # or PUM_THREADS=2 pum run ...
+//   pum grow problems/growth_smoke.json --out out/grow      # crack growth, a few seconds
+//   pum grow problems/growth_smoke.json --out out/grow --restart 2
 //
 // Description: `run` parses a problem file (docs/problem-format.md), solves it and writes
 // DIR/result.json and DIR/solution.vtu; `study` runs a base problem under sweeps and writes
-// results.csv, rates.md, convergence.png and front.png. Bad input: a message naming the JSON path, exit
+// results.csv, rates.md, convergence.png and front.png; `grow` runs the crack-growth loop of a
+// problem with a "growth" section and writes path.csv, path.png, k_history.png and a VTU per
+// step (io/growth_runner.hpp). Bad input: a message naming the JSON path, exit
 // code 2, nothing written. Numerical failure: a message with its context, exit code 3.
 #include <charconv>
 #include <cstdlib>
@@ -21,6 +25,7 @@
 
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
+#include "io/growth_runner.hpp"
 #include "io/problem_parser.hpp"
 #include "io/runner.hpp"
 #include "io/study.hpp"
@@ -32,6 +37,8 @@ constexpr const char* main_help = R"(usage: pum <command> [options]
 commands:
   run [FILE.json] [--out DIR]    solve one problem (default: problems/default.json)
   study FILE.json [--out DIR]    run a convergence study (a base problem plus sweeps)
+  grow FILE.json [--out DIR] [--restart STEP]
+                                 grow the cracks of a problem with a "growth" section
   help [command]                 this text, or a command's help
 
 options of run and study:
@@ -62,21 +69,40 @@ DIR/convergence.png and DIR/front.png (error against wall time, the front ringed
 Default DIR: out/<study file name without .json>. --threads N as for run.
 )";
 
+constexpr const char* grow_help = R"(usage: pum grow FILE.json [--out DIR] [--restart STEP] [--threads N]
+
+FILE.json is a plane-elasticity problem with cracks and a "growth" section (docs/problem-format.md,
+"Crack growth"). Each step solves, computes K_I and K_II at every tip, turns each tip by the
+direction criterion, extends it by its increment and rebuilds; one progress line per step. Stops
+at growth.steps, growth.max_length, K_eq below growth.k_threshold, or when a tip would leave the
+domain or meet another crack (the reason is printed and in growth.json: not an error).
+Writes DIR/path.csv, costs.csv, path.png, k_history.png, step_NNNN.vtu with growth.pvd (when
+output.vtu), and state/ for --restart STEP, which continues from that step of an earlier run
+of the same problem in DIR (growth.steps, max_length and k_threshold may differ).
+Default DIR: out/<problem file name without .json>. --threads N as for run.
+)";
+
 struct Arguments {
   std::string command, file, out;
   std::optional<std::string> threads;  // --threads as given
+  std::optional<std::string> restart;  // --restart as given
   bool print_problem = false, help = false;
 };
 
-/// A thread count as given on the command line or in PUM_THREADS: an integer >= 1.
-int parse_thread_count(const std::string& text, const std::string& name) {
+/// An integer >= `least` as given on the command line or in the environment (`what` it counts).
+int parse_count(const std::string& text, const std::string& name, int least, const std::string& what) {
   int n = 0;
   const char* first = text.data();
   const char* last = text.data() + text.size();
   const auto [end, ec] = std::from_chars(first, last, n);
-  if (text.empty() || ec != std::errc() || end != last || n < 1)
-    throw pum::InputError(name, "expected an integer >= 1 (the number of threads), got \"" + text + "\"");
+  if (text.empty() || ec != std::errc() || end != last || n < least)
+    throw pum::InputError(name, "expected an integer >= " + std::to_string(least) + " (" + what + "), got \"" + text + "\"");
   return n;
+}
+
+/// A thread count as given on the command line or in PUM_THREADS: an integer >= 1.
+int parse_thread_count(const std::string& text, const std::string& name) {
+  return parse_count(text, name, 1, "the number of threads");
 }
 
 /// --threads wins over PUM_THREADS; both are validated before anything runs.
@@ -98,6 +124,9 @@ Arguments parse_arguments(int argc, char** argv) {
     } else if (s == "--threads") {
       if (k + 1 >= args.size()) throw pum::InputError("--threads", "expected an integer >= 1 after --threads");
       a.threads = args[++k];
+    } else if (s == "--restart") {
+      if (k + 1 >= args.size()) throw pum::InputError("--restart", "expected a step number after --restart");
+      a.restart = args[++k];
     } else if (s == "--print-problem") a.print_problem = true;
     else if (!s.empty() && s[0] == '-') throw pum::InputError(s, "unknown option (see pum --help)");
     else if (a.command.empty()) a.command = s;
@@ -143,6 +172,26 @@ int study(const Arguments& a) {
   return 0;
 }
 
+int grow(const Arguments& a) {
+  if (a.file.empty()) throw pum::InputError("grow", "expected a problem file (see pum grow --help)");
+  const std::filesystem::path path(a.file);
+  const pum::GrowthProblem problem = pum::parse_growth_problem(pum::load_json_file(a.file));
+  std::optional<pum::Index> restart;
+  if (a.restart) restart = parse_count(*a.restart, "--restart", 0, "a step written in the output directory");
+  const std::string out = a.out.empty() ? "out/" + path.stem().string() : a.out;
+  pum::check_output_directory(out, pum::growth_output_files());
+  pum::PlotOptions plot;
+  plot.python = PUM_PYTHON;
+  plot.script = std::string(PUM_SOURCE_DIR) + "/scripts/plot_growth.py";
+  std::string warning;
+  const pum::GrowthOutcome outcome = pum::run_growth(problem, out, std::cout, restart, warning, plot);
+  std::cout << "stopped: " << pum::growth_stop_name(outcome.stop) << " after step " << outcome.last.step << "\n";
+  if (!warning.empty()) std::cerr << "pum: warning: " << warning << "\n";
+  std::cout << "wrote " << out << "/path.csv, costs.csv" << (warning.empty() ? ", path.png, k_history.png" : "")
+            << (problem.problem.output.vtu ? ", step_*.vtu, growth.pvd" : "") << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -150,7 +199,7 @@ int main(int argc, char** argv) {
     const Arguments a = parse_arguments(argc, argv);
     if (a.command.empty() || a.command == "help") {
       const std::string& topic = a.file;
-      std::cout << (topic == "run" ? run_help : topic == "study" ? study_help : main_help);
+      std::cout << (topic == "run" ? run_help : topic == "study" ? study_help : topic == "grow" ? grow_help : main_help);
       return 0;
     }
     if (a.command == "run") {
@@ -163,7 +212,12 @@ int main(int argc, char** argv) {
       set_threads(a);
       return study(a);
     }
-    throw pum::InputError(a.command, "unknown command; expected run, study or help");
+    if (a.command == "grow") {
+      if (a.help) return std::cout << grow_help, 0;
+      set_threads(a);
+      return grow(a);
+    }
+    throw pum::InputError(a.command, "unknown command; expected run, study, grow or help");
   } catch (const pum::InputError& e) {
     std::cerr << "pum: error: " << e.what() << "\n";
     return 2;

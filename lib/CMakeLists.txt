@@ -1,5 +1,5 @@
 # One static library per module, linking only downward (../shared/STYLE.md):
-#   core <- geometry <- pu <- enrichment <- space <- assembly <- physics <- problem <- io
+#   core <- geometry <- pu <- enrichment <- space <- assembly <- physics <- problem <- fracture <- io
 #                    <- quadrature <-/
 #   core <- solvers;  space <- post
 # A module's sources are every .cpp in its folder; a wrong include arrow is a link error.
@@ -35,4 +35,5 @@ pum_module(post DEPS pum_space pum_quadrature PRIVATE_DEPS PkgConfig::MUPARSER)
 pum_module(assembly DEPS pum_space pum_quadrature pum_solvers pum_post)
 pum_module(physics DEPS pum_assembly pum_post)
 pum_module(problem DEPS pum_physics pum_assembly)
-pum_module(io DEPS pum_problem nlohmann_json::nlohmann_json)
+pum_module(fracture DEPS pum_problem)
+pum_module(io DEPS pum_problem pum_fracture nlohmann_json::nlohmann_json)

@@ -32,6 +32,7 @@ pum_test(post LIBS pum_post)
 pum_test(assembly LIBS pum_assembly)
 pum_test(physics LIBS pum_physics)
 pum_test(problem LIBS pum_problem)
+pum_test(fracture LIBS pum_fracture)
 pum_test(io LIBS pum_io)
 # End-to-end Galerkin checks (patch tests, fitted convergence rates) through the io layer.
 pum_test(convergence LIBS pum_io)
@@ -74,6 +75,11 @@ if(TARGET pum)
                      -DWORK=${CMAKE_BINARY_DIR}/cli/${case} -DCASE=${case} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_cli_error.cmake)
     set_tests_properties(cli.${case} PROPERTIES LABELS quick)
   endforeach()
+  # `pum grow` (issue 14): run, restart, and the restart of another problem (exit 2).
+  add_test(NAME cli.grow
+           COMMAND ${CMAKE_COMMAND} -DPUM=$<TARGET_FILE:pum> -DSOURCE=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_BINARY_DIR}/cli/grow -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_grow.cmake)
+  set_tests_properties(cli.grow PROPERTIES LABELS "smoke;quick")
   # The seeded fuzzer (tests/fuzz.py, docs/reliability.md): PUM_FUZZ_CASES mutated problem files
   # under the exit-code contract, 2 at a time, 20 s and 4 GB each. The long run: -DPUM_FUZZ_CASES=5000.
   set(PUM_FUZZ_CASES 200 CACHE STRING "cases of the fuzz.quick test (tests/fuzz.py)")

@@ -9,6 +9,7 @@
 #include <typeinfo>
 
 #include "core/errors.hpp"
+#include "io/growth_runner.hpp"
 #include "io/parse_helpers.hpp"
 #include "io/parse_sections.hpp"
 
@@ -51,7 +52,11 @@ ProblemSpec parse_problem(const json& problem) {
                   {"essential", {}},
                   {"integration", {}},
                   {"solver", {}},
-                  {"output", {}}});
+                  {"output", {}},
+                  {"growth", {}}});
+  // The growth section is `pum grow`'s (io/growth_runner.hpp); `pum run` solves the initial
+  // configuration. Validated here too, so that no command accepts a bad one.
+  if (const json* g = top.get("growth")) parse_growth(*g);
   ProblemSpec spec;
   if (const json* v = top.get("description")) spec.description = read_string(*v, "description");
   spec.domain = parse_domain(member(problem, "domain"));

@@ -543,17 +543,23 @@ std::string write_study_outputs(const StudyResult& result, const std::string& ou
     if (!file) throw InputError("--out", "writing study.json in \"" + out_dir + "\" failed");
   }
 
+  return run_plot_script(plot, "plot_study.py", out_dir, {"convergence.png", "front.png"},
+                         "results.csv and rates.md are in \"" + out_dir + "\"");
+}
+
+std::string run_plot_script(const PlotOptions& plot, const std::string& default_script, const std::string& out_dir,
+                            const std::vector<std::string>& pngs, const std::string& written) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
   std::string script = plot.script;
 #ifdef PUM_SOURCE_DIR
-  if (script.empty()) script = std::string(PUM_SOURCE_DIR) + "/scripts/plot_study.py";
+  if (script.empty()) script = std::string(PUM_SOURCE_DIR) + "/scripts/" + default_script;
 #endif
-  if (script.empty() && fs::exists("scripts/plot_study.py")) script = "scripts/plot_study.py";  // run from the source tree
-  if (script.empty())
-    return "no plot script given (PlotOptions::script), no convergence.png; results.csv and rates.md are in \"" +
-           out_dir + "\"";
-  const fs::path png = fs::path(out_dir) / "convergence.png", front_png = fs::path(out_dir) / "front.png";
-  fs::remove(png, ec);
-  fs::remove(front_png, ec);
+  if (script.empty() && fs::exists("scripts/" + default_script)) script = "scripts/" + default_script;  // run from the source tree
+  std::string names;
+  for (const std::string& png : pngs) names += (names.empty() ? "" : ", ") + png;
+  if (script.empty()) return "no plot script given (PlotOptions::script), no " + names + "; " + written;
+  for (const std::string& png : pngs) fs::remove(fs::path(out_dir) / png, ec);
   const std::string command =
       shell_quote(plot.python) + " " + shell_quote(script) + " " + shell_quote(out_dir) + " 2>&1";
   std::string output;
@@ -563,10 +569,12 @@ std::string write_study_outputs(const StudyResult& result, const std::string& ou
     while (size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
     status = pclose(pipe);
   }
-  if (status != 0 || !fs::exists(png) || !fs::exists(front_png)) {
+  bool drawn = status == 0;
+  for (const std::string& png : pngs) drawn = drawn && fs::exists(fs::path(out_dir) / png);
+  if (!drawn) {
     if (output.size() > 2000) output = "..." + output.substr(output.size() - 2000);
-    return "the plots failed (convergence.png, front.png; " + command + ", status " + std::to_string(status) +
-           "):\n" + output + "results.csv and rates.md are in \"" + out_dir + "\"";
+    return "the plots failed (" + names + "; " + command + ", status " + std::to_string(status) + "):\n" + output +
+           written;
   }
   return {};
 }

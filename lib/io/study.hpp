@@ -156,6 +156,13 @@ struct PlotOptions {
 std::string write_study_outputs(const StudyResult& result, const std::string& out_dir,
                          const PlotOptions& plot = {});
 
+/// Runs `python script out_dir` (script: plot.script, else scripts/<default_script> of the source
+/// tree) and checks that it drew every one of `pngs` in out_dir (removed first). Returns "" on
+/// success, else a warning naming the missing plots, the command and its output, ending with
+/// `written` (what is there without the plots).
+std::string run_plot_script(const PlotOptions& plot, const std::string& default_script, const std::string& out_dir,
+                            const std::vector<std::string>& pngs, const std::string& written);
+
 std::string_view spec_name(StudyAxis axis);
 std::string_view spec_name(ErrorNorm norm);
 

@@ -267,10 +267,12 @@ void cut_rules_by_cracks(const IntegrationOptions& integration, BuiltProblem& bu
 }
 
 /// The integration rules: the PU's own elements where it has a mesh, SCNI on its Voronoi cells
-/// where asked, background cells otherwise; error norms on a rule two degrees higher.
-void make_rules(const IntegrationOptions& integration, const PartitionOfUnity& pu, Discretisation& d) {
+/// where asked, background cells otherwise; error norms on a rule two degrees higher. Returns
+/// whether the rules are the PU's elements.
+bool make_rules(const IntegrationOptions& integration, const PartitionOfUnity& pu, Discretisation& d) {
   d.cells = pu.element_quadrature(integration.degree);
-  if (!d.cells.empty()) {
+  const bool elements = !d.cells.empty();
+  if (elements) {
     // Element rules stop at degree 30 (pu/fe_quadrature.hpp); the oscillating enrichments'
     // default reaches it at large k·h.
     d.error_cells = pu.element_quadrature(std::min(integration.degree + 2, 30));
@@ -288,6 +290,7 @@ void make_rules(const IntegrationOptions& integration, const PartitionOfUnity& p
     d.error_cells = background_cell_quadrature(d.domain, finer);
   }
   d.boundary_integration = integration;
+  return elements;
 }
 
 /// pu.support_criterion (Fries & Matthies 2004, §6.4): the PU with the criterion against the cracks,
@@ -382,17 +385,22 @@ std::shared_ptr<const PartitionOfUnity> build_intrinsic_pu(const PuSpec& spec, S
 
 }  // namespace
 
-BuiltProblem build_problem(const ProblemSpec& spec) {
+BuiltProblem build_problem(const ProblemSpec& spec, ReusableParts* reuse) {
   Stopwatch watch;
   BuiltProblem built;
   Discretisation& d = built.discretisation;
   d.domain = make_domain(spec.domain);
   const Box box = d.domain.bounding_box();
+  if (spec.pu.support_criterion) reuse = nullptr;  // that PU depends on the cracks
+  const bool reusing = reuse && reuse->pu;
   // An unstructured mesh brings its nodes: the PU first, then the sizes from its node count.
   std::shared_ptr<const PartitionOfUnity> pu;
   NodeCloud nodes;
   std::vector<Vec2> boundary_nodes;
-  if (has_unstructured_mesh(spec.pu)) {
+  if (reusing) {
+    pu = reuse->pu;
+    built.nodes = reuse->nodes;
+  } else if (has_unstructured_mesh(spec.pu)) {
     const auto mesh_pu = make_mesh_pu(spec.pu.mesh, d.domain);
     for (const auto& e : mesh_pu->mesh().boundary_edges()) boundary_nodes.push_back(mesh_pu->node(e[0]));
     pu = mesh_pu;
@@ -402,18 +410,35 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
     built.nodes = nodes.size();
   }
   const std::array<Index, 2> intervals = node_intervals(sizing_nodes(spec.nodes, spec.pu, box), box, built.nodes);
-  IntegrationOptions integration = spec.integration;
-  // Left 0: csv nodes or a Gmsh mesh (the count is known only now) or a spec filled in from C++.
-  if (integration.cells_x == 0 || integration.degree == 0) {
-    const IntegrationOptions d =
-        default_integration(spec.pu, intervals, enrichment_needs(spec.enrichment).integration, built.discretisation.domain.bounding_box());
-    if (integration.cells_x == 0) integration.cells_x = d.cells_x, integration.cells_y = d.cells_y;
-    if (integration.degree == 0) integration.degree = d.degree;
-    if (integration.boundary_degree == 0) integration.boundary_degree = d.boundary_degree;
+  IntegrationOptions integration = reusing ? reuse->integration : spec.integration;
+  if (reusing && integration.singular_points != spec.integration.singular_points) {
+    // The tips moved: the boundary rules grade towards the new ones, and so do background cells.
+    integration.singular_points = spec.integration.singular_points;
+    reuse->integration.singular_points = integration.singular_points;
+    if (!reuse->element_rules) {
+      make_rules(integration, *pu, d);
+      reuse->cells = d.cells;
+      reuse->error_cells = d.error_cells;
+    }
   }
-  // The hats' traces kink at the boundary nodes: the boundary rules cut there.
-  integration.boundary_breakpoints = std::move(boundary_nodes);
+  if (!reusing) {
+    // Left 0: csv nodes or a Gmsh mesh (the count is known only now) or a spec filled in from C++.
+    if (integration.cells_x == 0 || integration.degree == 0) {
+      const IntegrationOptions d =
+          default_integration(spec.pu, intervals, enrichment_needs(spec.enrichment).integration, built.discretisation.domain.bounding_box());
+      if (integration.cells_x == 0) integration.cells_x = d.cells_x, integration.cells_y = d.cells_y;
+      if (integration.degree == 0) integration.degree = d.degree;
+      if (integration.boundary_degree == 0) integration.boundary_degree = d.boundary_degree;
+    }
+    // The hats' traces kink at the boundary nodes: the boundary rules cut there.
+    integration.boundary_breakpoints = std::move(boundary_nodes);
+  }
   built.cracks = make_cracks(spec, d.domain);
+  if (reuse && !reusing) {
+    if (!pu) pu = make_pu(spec, d.domain, std::move(nodes), intervals);
+    const bool elements = make_rules(integration, *pu, d);
+    *reuse = ReusableParts{pu, built.nodes, integration, d.cells, d.error_cells, elements, watch.seconds()};
+  }
   // An edge crack's mouth: the jump functions (and the intrinsic ones of a support criterion) are
   // discontinuous there, so the boundary rules cut there too (data and Nitsche terms on the sides
   // the crack meets).
@@ -428,7 +453,13 @@ BuiltProblem build_problem(const ProblemSpec& spec) {
   } else {
     if (!pu) pu = make_pu(spec, d.domain, std::move(nodes), intervals);
     d.space = make_space(spec, pu, built.cracks, built);
-    make_rules(integration, *pu, d);
+    if (reuse) {
+      d.cells = reuse->cells;
+      d.error_cells = reuse->error_cells;
+      d.boundary_integration = integration;
+    } else {
+      make_rules(integration, *pu, d);
+    }
     cut_rules_by_cracks(integration, built);
   }
   if (const double k = enrichment_needs(spec.enrichment).integration.wave_number; k > 0.0) {
@@ -800,8 +831,8 @@ std::vector<CrackTipIntensity> plane_crack_tip_intensities(const ProblemSpec& sp
                       });
 }
 
-ProblemSolution solve_problem(const ProblemSpec& spec) {
-  ProblemSolution s{build_problem(spec), {}};
+ProblemSolution solve_problem(const ProblemSpec& spec, ReusableParts* reuse) {
+  ProblemSolution s{build_problem(spec, reuse), {}};
   const Discretisation& d = s.built.discretisation;
   const PipelineOptions options = pipeline_options(spec, *d.space);
   switch (spec.pde.kind) {

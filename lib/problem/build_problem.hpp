@@ -43,10 +43,27 @@ struct BuiltProblem {
   std::optional<SupportCriterionReport> support_criterion;  ///< set with pu.support_criterion
 };
 
+/// What a rebuild can keep when only the cracks have changed (the growth loop,
+/// fracture/crack_growth.hpp): the PU — nodes, mesh, supports and their neighbour search — and the
+/// integration rules before the crack cut. build_problem fills it in on the first call and uses it
+/// on the next ones; the caller guarantees that nothing but spec.cracks changed in between. Not
+/// used with pu.support_criterion (that PU is built from the cracks).
+struct ReusableParts {
+  std::shared_ptr<const PartitionOfUnity> pu;
+  Index nodes = 0;
+  IntegrationOptions integration;              ///< resolved, boundary breakpoints without the cracks'
+  std::vector<QuadratureCell> cells, error_cells;  ///< uncut
+  /// The rules are the PU's elements (independent of integration.singular_points); background
+  /// cells graded towards the singular points (the tips) are made again when those move.
+  bool element_rules = false;
+  double setup_seconds = 0.0;                  ///< what building them cost the first time
+};
+
 /// Nodes, PU, space and integration rules for a spec. Integration cells left 0 (csv nodes) are
 /// sized with default_integration() once the nodes are read. Throws InputError for inconsistent
 /// input (e.g. fe_hats on a polygon domain) and PartitionOfUnityError where the PU cannot be built.
-BuiltProblem build_problem(const ProblemSpec& spec);
+/// `reuse` (optional): see ReusableParts.
+BuiltProblem build_problem(const ProblemSpec& spec, ReusableParts* reuse = nullptr);
 
 /// Which stress intensity factors a solution has: K_III of an antiplane (scalar) field, or K_I, K_II
 /// and J of a plane elasticity (two-component displacement) field.
@@ -91,6 +108,7 @@ std::vector<CrackTipIntensity> plane_crack_tip_intensities(const ProblemSpec& sp
 
 /// Builds and solves: the weak form of spec.pde.kind with the spec's data (exact, constants or
 /// expressions), through run_pipeline. Throws what build_problem and run_pipeline throw.
-ProblemSolution solve_problem(const ProblemSpec& spec);
+/// `reuse` as for build_problem.
+ProblemSolution solve_problem(const ProblemSpec& spec, ReusableParts* reuse = nullptr);
 
 }  // namespace pum

@@ -1,0 +1,185 @@
+#include "fracture/crack_growth.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "core/timer.hpp"
+
+namespace pum {
+
+std::string_view growth_stop_name(GrowthStop stop) {
+  switch (stop) {
+    case GrowthStop::steps: return "steps";
+    case GrowthStop::length: return "length";
+    case GrowthStop::below_threshold: return "below_threshold";
+    case GrowthStop::left_domain: return "left_domain";
+    case GrowthStop::crossed_crack: return "crossed_crack";
+  }
+  return "?";
+}
+
+Vec2 extended_tip(const CrackTip& tip, double theta, double increment) {
+  const double c = std::cos(theta), s = std::sin(theta);
+  const Vec2 e1 = tip.direction, e2(-e1.y(), e1.x());
+  return tip.point + increment * (c * e1 + s * e2);
+}
+
+bool segment_leaves_domain(const Domain& domain, const Vec2& from, const Vec2& to) {
+  if (!domain.contains(to)) return true;
+  for (const BoundarySegment& s : domain.segments())
+    if (segments_intersect(from, to, s.a, s.b)) return true;
+  return false;
+}
+
+bool segment_meets_cracks(const std::vector<Crack>& cracks, Index own, const Vec2& from, const Vec2& to) {
+  for (std::size_t k = 0; k < cracks.size(); ++k) {
+    const std::vector<Vec2>& p = cracks[k].points();
+    for (std::size_t j = 0; j + 1 < p.size(); ++j) {
+      // The tip's own segment ends at `from`: it touches the new segment there by construction.
+      if (static_cast<Index>(k) == own && (p[j] == from || p[j + 1] == from)) continue;
+      if (segments_intersect(from, to, p[j], p[j + 1])) return true;
+    }
+  }
+  return false;
+}
+
+GrowthState initial_growth_state(const ProblemSpec& spec) {
+  GrowthState s;
+  for (const CrackSpec& c : spec.cracks) s.cracks.push_back(c.points);
+  return s;
+}
+
+GrowthOutcome grow_cracks(const ConfigurationSpec& configuration, const GrowthSpec& growth, GrowthState state,
+                          const std::function<void(const GrowthStepReport&)>& on_step,
+                          const ConfigurationSolver& given) {
+  ReusableParts reuse;
+  const ConfigurationSolver solve =
+      given ? given : [&](const ProblemSpec& s) { return solve_problem(s, growth.reuse ? &reuse : nullptr); };
+  GrowthOutcome outcome;
+  for (;;) {
+    Stopwatch watch;
+    const ProblemSpec spec = configuration(state.cracks);
+    const ProblemSolution solution = solve(spec);
+    const std::vector<CrackTipIntensity>& tips = solution.stress_intensity;
+    const Domain& domain = solution.built.discretisation.domain;
+    const std::vector<Crack>& cracks = solution.built.cracks;
+    if (tips.empty())
+      throw InputError("growth", "the problem gives no stress intensity factors: growth needs pde.kind "
+                                 "\"elasticity\", a crack with a tip and output.stress_intensity on");
+
+    GrowthStepReport report;
+    report.solution = &solution;
+    report.spec = &spec;
+    std::vector<GrowthDirection> directions;
+    std::vector<double> rates;
+    for (const CrackTipIntensity& t : tips) {
+      directions.push_back(growth_direction(growth.criterion, t.plane.k_i, t.plane.k_ii));
+      // Quasi-static: every tip above the threshold by Δa; fatigue: by its Paris rate.
+      const double k_eq = directions.back().k_eq;
+      rates.push_back(growth.paris ? growth.paris->rate(k_eq) : (k_eq > growth.k_threshold ? 1.0 : 0.0));
+    }
+    double cycles = 0.0;
+    if (growth.paris) {
+      cycles = state.cycles;
+      if (state.lead >= 0) {
+        const double now = rates.at(static_cast<std::size_t>(state.lead));
+        cycles += now > 0.0 ? state.lead_increment * 0.5 * (1.0 / state.lead_rate + 1.0 / now)
+                            : state.lead_increment / state.lead_rate;
+      }
+    }
+    std::vector<double> increments = scaled_increments(rates, growth.da);
+
+    // Stops that need no new segment.
+    std::optional<GrowthStop> stop;
+    double longest = 0.0;
+    for (const Crack& c : cracks) longest = std::max(longest, c.length());
+    if (state.step >= growth.max_steps) stop = GrowthStop::steps;
+    else if (longest >= growth.max_length * (1.0 - 1e-12)) stop = GrowthStop::length;
+    else if (growth.k_threshold > 0.0 &&
+             std::all_of(directions.begin(), directions.end(),
+                         [&](const GrowthDirection& d) { return d.k_eq < growth.k_threshold; }))
+      stop = GrowthStop::below_threshold;
+
+    // The increments, cut so that no crack passes max_length.
+    if (!stop && std::isfinite(growth.max_length)) {
+      for (std::size_t k = 0; k < cracks.size(); ++k) {
+        double sum = 0.0;
+        for (std::size_t t = 0; t < tips.size(); ++t)
+          if (tips[t].crack == static_cast<Index>(k)) sum += increments[t];
+        const double room = growth.max_length - cracks[k].length();
+        if (sum > room && sum > 0.0)
+          for (std::size_t t = 0; t < tips.size(); ++t)
+            if (tips[t].crack == static_cast<Index>(k)) increments[t] *= room / sum;
+      }
+    }
+    // The new points, checked against ∂Ω and the cracks.
+    std::vector<std::vector<Vec2>> next = state.cracks;
+    if (!stop) {
+      for (std::size_t t = 0; t < tips.size() && !stop; ++t) {
+        if (!(increments[t] > 0.0)) continue;
+        const Crack& crack = cracks.at(static_cast<std::size_t>(tips[t].crack));
+        const CrackTip frame = crack.frame(tips[t].end);
+        const Vec2 to = extended_tip(frame, directions[t].theta, increments[t]);
+        if (segment_leaves_domain(domain, frame.point, to)) stop = GrowthStop::left_domain;
+        else if (segment_meets_cracks(cracks, tips[t].crack, frame.point, to)) stop = GrowthStop::crossed_crack;
+        std::vector<Vec2>& p = next.at(static_cast<std::size_t>(tips[t].crack));
+        const bool straight = std::abs(directions[t].theta) < growth.straight_angle;
+        if (tips[t].end == CrackEnd::end) {
+          if (straight) p.back() = to;
+          else p.push_back(to);
+        } else {
+          if (straight) p.front() = to;
+          else p.insert(p.begin(), to);
+        }
+      }
+    }
+    if (stop) std::fill(increments.begin(), increments.end(), 0.0);
+
+    const double seconds = watch.seconds();
+    for (std::size_t t = 0; t < tips.size(); ++t) {
+      GrowthTipRecord r;
+      r.step = state.step;
+      r.crack = tips[t].crack;
+      r.end = tips[t].end;
+      r.point = tips[t].plane.tip.point;
+      r.length = cracks.at(static_cast<std::size_t>(r.crack)).length();
+      r.k_i = tips[t].plane.k_i;
+      r.k_ii = tips[t].plane.k_ii;
+      r.theta = directions[t].theta;
+      r.k_eq = directions[t].k_eq;
+      r.increment = increments[t];
+      r.cycles = cycles;
+      r.dofs = solution.result.dofs;
+      r.seconds = seconds;
+      report.tips.push_back(r);
+    }
+    report.timings.add("setup", solution.built.setup_seconds);
+    for (const auto& [stage, s] : solution.result.timings.all()) report.timings.add(stage, s);
+    report.stop = stop;
+    GrowthState current = state;
+    current.cycles = cycles;
+    if (!stop) {
+      GrowthState n;
+      n.step = state.step + 1;
+      n.cracks = next;
+      n.cycles = cycles;
+      if (growth.paris) {
+        n.lead = static_cast<Index>(std::max_element(rates.begin(), rates.end()) - rates.begin());
+        n.lead_increment = increments[static_cast<std::size_t>(n.lead)];
+        n.lead_rate = rates[static_cast<std::size_t>(n.lead)];
+      }
+      report.next = n;
+    }
+    on_step(report);
+    ++outcome.steps;
+    outcome.last = current;
+    if (stop) {
+      outcome.stop = *stop;
+      return outcome;
+    }
+    state = *report.next;
+  }
+}
+
+}  // namespace pum

@@ -1,0 +1,229 @@
+#!/usr/bin/python3
+"""Crack-growth benchmarks of issue 14 (docs/results-growth.md): runs `pum grow` on variants of
+problems/growth_edge_crack.json and problems/growth_inclined.json and prints the tables.
+
+  1. mode-I edge crack: |θ| every step (< 0.1°), K_I against Tada at every a.
+  2. inclined centre crack β = 20, 30, 45, 60°: the first kink against θ_c from the analytic K.
+  3. Paris fatigue of the edge crack, a/W 0.2 → 0.5: N(a) against the Gauss–Legendre integral of
+     da/dN = C(F(a/W)σ√(πa))^m (Tada's F), for Δa = 0.02 and 0.01.
+  4. path convergence: the inclined crack β = 45° grown by 0.8 with Δa = 0.4, 0.2, 0.1, 0.05: the
+     distance between the paths of Δa and Δa/2.
+  5. cost per step: setup (build) of the first configuration against the rebuilds, with and without
+     the reuse of the PU and the uncut rules (growth.reuse).
+
+Usage: /usr/bin/python3 scripts/growth_benchmarks.py build/drivers/pum [WORK_DIR] [--only 1,2,...]
+About 15 minutes on 2 cores. Copies path.png/k_history.png of the main runs to docs/results/growth/.
+"""
+import copy
+import csv
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DOCS = os.path.join(ROOT, "docs", "results", "growth")
+
+
+def load(name):
+    with open(os.path.join(ROOT, "problems", name)) as f:
+        text = re.sub(r"^\s*//.*$", "", f.read(), flags=re.M)
+    return json.loads(text)
+
+
+def tada(r):
+    return 1.12 - 0.231 * r + 10.55 * r**2 - 21.72 * r**3 + 30.39 * r**4
+
+
+def grow(pum, problem, work, name):
+    d = os.path.join(work, name)
+    shutil.rmtree(d, ignore_errors=True)
+    os.makedirs(work, exist_ok=True)
+    f = os.path.join(work, name + ".json")
+    with open(f, "w") as out:
+        json.dump(problem, out, indent=1)
+    r = subprocess.run([pum, "grow", f, "--out", d], capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"pum grow {f} failed ({r.returncode}):\n{r.stdout}\n{r.stderr}")
+    with open(os.path.join(d, "path.csv")) as fh:
+        rows = [{k: (v if k == "end" else float(v)) for k, v in row.items()} for row in csv.DictReader(fh)]
+    with open(os.path.join(d, "costs.csv")) as fh:
+        costs = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(fh)]
+    return d, rows, costs
+
+
+def keep_plots(d, prefix):
+    os.makedirs(DOCS, exist_ok=True)
+    for png in ("path.png", "k_history.png"):
+        if os.path.exists(os.path.join(d, png)):
+            shutil.copy(os.path.join(d, png), os.path.join(DOCS, f"{prefix}_{png}"))
+
+
+def inclined(beta_deg, da, steps):
+    p = load("growth_inclined.json")
+    b = math.radians(beta_deg)
+    c, s = math.cos(b), math.sin(b)
+    p["description"] = f"inclined centre crack beta = {beta_deg:g} deg, da = {da:g}"
+    p["cracks"][0]["points"] = [[-c, -s], [c, s]]
+    # Fine along the expected path of each tip: the first kink θ_c from the analytic K, then
+    # normal to the load (horizontal), points every 0.1 up to an extension of 1.
+    ki, kii = math.cos(b) ** 2, math.sin(b) * math.cos(b)
+    kink = b + math.radians(theta_c(ki, kii))
+    # (Off the path by 0.013 but at the initial tip: mesh vertices, which a later tip should not hit.)
+    band, x, y = [], c, s
+    for k in range(11):
+        o = 0.0 if k == 0 else 0.013
+        band += [{"point": [x, y + o], "size": 0.02, "radius": 2.0}, {"point": [-x, -y - o], "size": 0.02, "radius": 2.0}]
+        step = (math.cos(kink), math.sin(kink)) if k < 2 else (1.0, 0.0)
+        x, y = x + 0.1 * step[0], y + 0.1 * step[1]
+    p["pu"]["mesh"]["refine_near"] = band
+    p["growth"]["da"] = da
+    p["growth"]["steps"] = steps
+    return p
+
+
+def theta_c(ki, kii):
+    return math.degrees(2 * math.atan((ki - math.sqrt(ki * ki + 8 * kii * kii)) / (4 * kii)))
+
+
+def path_of(rows, end="end"):
+    pts = [(r["x"], r["y"]) for r in rows if r["end"] == end]
+    return np.array(pts)
+
+
+def at_arc(path, s):
+    seg = np.linalg.norm(np.diff(path, axis=0), axis=1)
+    arc = np.concatenate([[0], np.cumsum(seg)])
+    s = min(s, arc[-1])
+    k = min(np.searchsorted(arc, s, side="right") - 1, len(seg) - 1)
+    t = (s - arc[k]) / seg[k] if seg[k] > 0 else 0.0
+    return path[k] + t * (path[k + 1] - path[k])
+
+
+def path_distance(coarse, fine):
+    """Largest distance between the paths at the coarse path's vertices' arc lengths."""
+    seg = np.linalg.norm(np.diff(coarse, axis=0), axis=1)
+    arc = np.concatenate([[0], np.cumsum(seg)])
+    return max(np.linalg.norm(coarse[i] - at_arc(fine, arc[i])) for i in range(len(coarse)))
+
+
+def main():
+    args = [a for a in sys.argv[1:] if not a.startswith("--only")]
+    only = None
+    for a in sys.argv[1:]:
+        if a.startswith("--only"):
+            only = set(a.split("=", 1)[1].split(","))
+    pum = args[0]
+    work = args[1] if len(args) > 1 else "/tmp/growth_benchmarks"
+    want = lambda k: only is None or k in only  # noqa: E731
+
+    if want("1"):
+        d, rows, _ = grow(pum, load("growth_edge_crack.json"), work, "mode_i")
+        keep_plots(d, "mode_i")
+        print("\n## 1. mode-I edge crack (problems/growth_edge_crack.json)\n")
+        print("| step | a | K_I | Tada | error | K_II | θ (°) | DOFs | s |")
+        print("|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+        for r in rows:
+            ref = tada(r["a"]) * math.sqrt(math.pi * r["a"])
+            print(f"| {int(r['step'])} | {r['a']:.4f} | {r['K_I']:.5f} | {ref:.5f} | {r['K_I'] / ref - 1:+.2e} | "
+                  f"{r['K_II']:+.2e} | {r['theta_deg']:+.4f} | {int(r['dofs'])} | {r['seconds']:.2f} |")
+        print(f"\nmax |θ| = {max(abs(r['theta_deg']) for r in rows):.4f}°, max |y| = {max(abs(r['y']) for r in rows):.2e}")
+
+    if want("2"):
+        print("\n## 2. inclined centre crack: the first kink\n")
+        print("| β | tip | K_I | K_I exact | K_II | K_II exact | θ (°) | θ_c exact (°) | difference (°) | DOFs |")
+        print("|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+        for beta in (20, 30, 45, 60):
+            b = math.radians(beta)
+            ki, kii = math.sqrt(math.pi) * math.cos(b) ** 2, math.sqrt(math.pi) * math.sin(b) * math.cos(b)
+            d, rows, _ = grow(pum, inclined(beta, 0.2, 0), work, f"inclined_{beta}_first")
+            for r in rows:
+                print(f"| {beta} | {r['end']} | {r['K_I']:.5f} | {ki:.5f} | {r['K_II']:.5f} | {kii:.5f} | "
+                      f"{r['theta_deg']:.3f} | {theta_c(ki, kii):.3f} | {r['theta_deg'] - theta_c(ki, kii):+.3f} | {int(r['dofs'])} |")
+        d, rows, _ = grow(pum, inclined(30, 0.2, 5), work, "inclined_30")
+        keep_plots(d, "inclined_30")
+        print("\nβ = 30°, Δa = 0.2, 5 steps, the end tip: θ per step " +
+              ", ".join(f"{r['theta_deg']:.2f}°" for r in rows if r["end"] == "end"))
+        p = inclined(30, 0.2, 5)
+        p["growth"]["criterion"] = "max_energy_release_rate"
+        d, rows_g, _ = grow(pum, p, work, "inclined_30_g")
+        keep_plots(d, "inclined_30_energy")
+        a, b = path_of(rows), path_of(rows_g)
+        print("β = 30°, max energy release rate: θ per step " +
+              ", ".join(f"{r['theta_deg']:.2f}°" for r in rows_g if r["end"] == "end") +
+              f"; distance between the two criteria's end-tip paths {path_distance(a, b):.4f}")
+
+    if want("3"):
+        print("\n## 3. Paris fatigue of the edge crack, a/W 0.2 → 0.5 (C = 1, m = 3, σ = 1)\n")
+        x, w = np.polynomial.legendre.leggauss(64)
+
+        def reference(a0, a1, m=3.0):
+            # ∫ da / (F(a)√(πa))^m on [a0, a1], 64-point Gauss–Legendre (the integrand is smooth).
+            t = 0.5 * (a1 - a0) * x + 0.5 * (a1 + a0)
+            return 0.5 * (a1 - a0) * np.sum(w / (tada(t) * np.sqrt(np.pi * t)) ** m)
+
+        # The rule converged: 64 against 128 points.
+        x2, w2 = np.polynomial.legendre.leggauss(128)
+        t2 = 0.15 * x2 + 0.35
+        check = 0.15 * np.sum(w2 / (tada(t2) * np.sqrt(np.pi * t2)) ** 3)
+        print(f"reference N(0.5) = {reference(0.2, 0.5):.10f} (128 points: {check:.10f})\n")
+        print("| Δa | steps | N(0.5) | reference | error | max error of N(a) over the steps | K_I error at a = 0.2, 0.35, 0.5 |")
+        print("|---:|---:|---:|---:|---:|---:|---|")
+        for da in (0.02, 0.01):
+            p = load("growth_edge_crack.json")
+            p["description"] = f"edge crack, Paris m = 3, da = {da:g}"
+            p["growth"].update({"da": da, "steps": 1000, "max_length": 0.5, "paris": {"C": 1.0, "m": 3.0}})
+            p["growth"]["reference_path"] = [[0.2, 0], [0.5, 0]]
+            d, rows, _ = grow(pum, p, work, f"paris_{da:g}")
+            if da == 0.01:
+                keep_plots(d, "paris")
+            errs = [abs(r["cycles"] / reference(0.2, r["a"]) - 1) for r in rows if r["a"] > 0.2 + 1e-9]
+            kerr = {}
+            for r in rows:
+                for a in (0.2, 0.35, 0.5):
+                    if abs(r["a"] - a) < 1e-9:
+                        kerr[a] = r["K_I"] / (tada(a) * math.sqrt(math.pi * a)) - 1
+            n, ref = rows[-1]["cycles"], reference(0.2, rows[-1]["a"])
+            print(f"| {da:g} | {int(rows[-1]['step'])} | {n:.6f} | {ref:.6f} | {n / ref - 1:+.2e} | {max(errs):.2e} | "
+                  + ", ".join(f"{kerr.get(a, float('nan')):+.1e}" for a in (0.2, 0.35, 0.5)) + " |")
+
+    if want("4"):
+        print("\n## 4. path convergence in Δa (inclined crack β = 45°, extension 0.8 per tip)\n")
+        paths = {}
+        for da in (0.4, 0.2, 0.1, 0.05):
+            d, rows, _ = grow(pum, inclined(45, da, int(round(0.8 / da))), work, f"conv_{da:g}")
+            paths[da] = path_of(rows)
+            if da == 0.05:
+                keep_plots(d, "inclined_45_fine")
+        print("| Δa | distance to the path of Δa/2 | ratio |")
+        print("|---:|---:|---:|")
+        prev = None
+        for da in (0.4, 0.2, 0.1):
+            dist = path_distance(paths[da], paths[da / 2])
+            print(f"| {da:g} | {dist:.4e} | {'' if prev is None else f'{prev / dist:.2f}'} |")
+            prev = dist
+
+    if want("5"):
+        print("\n## 5. cost per step (edge crack, seconds per stage)\n")
+        for reuse in (False, True):
+            p = load("growth_edge_crack.json")
+            p["growth"]["steps"] = 4
+            p["growth"]["reuse"] = reuse
+            _, _, costs = grow(pum, p, work, f"cost_{reuse}")
+            print(f"reuse = {str(reuse).lower()}:\n")
+            print("| step | DOFs | setup | pu_eval | assembly | solve | stress_intensity | total |")
+            print("|---:|---:|---:|---:|---:|---:|---:|---:|")
+            for c in costs:
+                print(f"| {int(c['step'])} | {int(c['dofs'])} | {c['setup']:.3f} | {c['pu_eval']:.3f} | {c['assembly']:.3f} | "
+                      f"{c['solve']:.3f} | {c['stress_intensity']:.3f} | {c['total']:.3f} |")
+            rest = [c["setup"] for c in costs[1:]]
+            print(f"\nsetup of steps 1.. / setup of step 0 = {np.mean(rest) / costs[0]['setup']:.3f}\n")
+
+
+if __name__ == "__main__":
+    main()

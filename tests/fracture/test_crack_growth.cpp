@@ -1,0 +1,173 @@
+// The growth loop (fracture/crack_growth.hpp) on a stand-in solver that returns prescribed K at
+// the tips of the configuration it is given: the stops (steps, length, domain, another crack,
+// threshold), the increments of several tips, and the cycle count against Paris' law integrated
+// exactly. The loop with the real solve runs in the smoke test of problems/growth_smoke.json.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <functional>
+
+#include "fracture/crack_growth.hpp"
+
+using namespace pum;
+
+namespace {
+
+/// A square [0, 1]² problem with the given cracks; the solver gives every tip K(tip point).
+ProblemSpec square_problem(const std::vector<std::vector<Vec2>>& cracks) {
+  ProblemSpec spec;
+  spec.domain.box = Box{Vec2(0.0, 0.0), Vec2(1.0, 1.0)};
+  for (const auto& c : cracks) spec.cracks.push_back(CrackSpec{c, CrackEnrichment::automatic});
+  return spec;
+}
+
+ConfigurationSolver stand_in(std::function<PlaneFactors(const Vec2&)> k) {
+  return [k](const ProblemSpec& spec) {
+    ProblemSolution s;
+    s.built.discretisation.domain = make_domain(spec.domain);
+    std::vector<std::vector<Vec2>> polylines;
+    for (const CrackSpec& c : spec.cracks) polylines.push_back(c.points);
+    s.built.cracks = place_cracks(polylines, s.built.discretisation.domain);
+    s.result.dofs = 1;
+    for (std::size_t j = 0; j < s.built.cracks.size(); ++j)
+      for (const CrackEnd end : s.built.cracks[j].tip_ends()) {
+        const CrackTip f = s.built.cracks[j].frame(end);
+        CrackTipIntensity t;
+        t.crack = static_cast<Index>(j);
+        t.end = end;
+        t.mode = IntensityMode::plane;
+        t.plane.tip = {f.point, f.direction};
+        const PlaneFactors kk = k(f.point);
+        t.plane.k_i = kk.k_i;
+        t.plane.k_ii = kk.k_ii;
+        s.stress_intensity.push_back(t);
+      }
+    return s;
+  };
+}
+
+struct Run {
+  GrowthOutcome outcome;
+  std::vector<GrowthTipRecord> rows;
+};
+
+Run run(const ProblemSpec& spec, const GrowthSpec& g, const ConfigurationSolver& solve) {
+  Run r;
+  // Nothing of the stand-in's spec depends on the tips but the cracks themselves.
+  const ConfigurationSpec configuration = [spec](const std::vector<std::vector<Vec2>>& cracks) {
+    ProblemSpec s = spec;
+    for (std::size_t k = 0; k < cracks.size(); ++k) s.cracks[k].points = cracks[k];
+    return s;
+  };
+  r.outcome = grow_cracks(configuration, g, initial_growth_state(spec),
+                          [&](const GrowthStepReport& s) { r.rows.insert(r.rows.end(), s.tips.begin(), s.tips.end()); },
+                          solve);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("growth: mode I goes straight, stops at the step count", "[fracture]") {
+  const ProblemSpec spec = square_problem({{{0.0, 0.5}, {0.2, 0.5}}});
+  GrowthSpec g;
+  g.da = 0.05;
+  g.max_steps = 4;
+  const Run r = run(spec, g, stand_in([](const Vec2&) { return PlaneFactors{1.0, 0.0}; }));
+  CHECK(r.outcome.stop == GrowthStop::steps);
+  REQUIRE(r.rows.size() == 5);
+  for (std::size_t k = 0; k < r.rows.size(); ++k) {
+    CHECK(r.rows[k].step == Index(k));
+    CHECK(r.rows[k].theta == 0.0);
+    CHECK(r.rows[k].point.y() == 0.5);
+    CHECK(r.rows[k].length == Approx(0.2 + 0.05 * double(k)).epsilon(1e-14));
+  }
+  CHECK(r.rows.back().increment == 0.0);
+  CHECK(r.outcome.last.cracks[0].size() == 2);  // θ = 0: the tip moves, no new vertex
+}
+
+TEST_CASE("growth: the last increment lands on max_length", "[fracture]") {
+  const ProblemSpec spec = square_problem({{{0.0, 0.5}, {0.2, 0.5}}});
+  GrowthSpec g;
+  g.da = 0.07;
+  g.max_steps = 100;
+  g.max_length = 0.5;
+  const Run r = run(spec, g, stand_in([](const Vec2&) { return PlaneFactors{1.0, 0.0}; }));
+  CHECK(r.outcome.stop == GrowthStop::length);
+  CHECK(r.rows.back().length == Approx(0.5).epsilon(1e-14));
+  CHECK(r.rows.size() == 6);  // 0.2, 0.27, 0.34, 0.41, 0.48, 0.5
+}
+
+TEST_CASE("growth: a tip about to leave the domain is a typed stop", "[fracture]") {
+  const ProblemSpec spec = square_problem({{{0.0, 0.5}, {0.9, 0.5}}});
+  GrowthSpec g;
+  g.da = 0.05;
+  g.max_steps = 50;
+  const Run r = run(spec, g, stand_in([](const Vec2&) { return PlaneFactors{1.0, 0.0}; }));
+  CHECK(r.outcome.stop == GrowthStop::left_domain);
+  CHECK(r.rows.size() >= 2);
+  CHECK(r.rows.back().point.x() < 1.0);
+  CHECK(r.rows.back().increment == 0.0);
+}
+
+TEST_CASE("growth: a tip about to cross another crack is a typed stop", "[fracture]") {
+  const ProblemSpec spec = square_problem({{{0.0, 0.5}, {0.3, 0.5}}, {{0.5, 0.2}, {0.5, 0.8}}});
+  GrowthSpec g;
+  g.da = 0.08;
+  g.max_steps = 50;
+  // Only crack 0's tip is driven (K_I = 1 at y = 0.5), crack 1's tips see K = 0.
+  const Run r = run(spec, g, stand_in([](const Vec2& x) { return PlaneFactors{x.y() == 0.5 ? 1.0 : 0.0, 0.0}; }));
+  CHECK(r.outcome.stop == GrowthStop::crossed_crack);
+  CHECK(r.outcome.last.cracks[0].back().x() < 0.5);
+  CHECK(r.outcome.last.cracks[1].size() == 2);
+}
+
+TEST_CASE("growth: K_eq below the threshold stops", "[fracture]") {
+  const ProblemSpec spec = square_problem({{{0.0, 0.5}, {0.2, 0.5}}});
+  GrowthSpec g;
+  g.da = 0.05;
+  g.max_steps = 50;
+  g.k_threshold = 0.75;
+  // K falls with the length: 1.2 − 2(x − 0.2); below 0.75 from x = 0.425 on.
+  const Run r = run(spec, g, stand_in([](const Vec2& x) { return PlaneFactors{1.2 - 2.0 * (x.x() - 0.2), 0.0}; }));
+  CHECK(r.outcome.stop == GrowthStop::below_threshold);
+  CHECK(r.rows.back().point.x() == Approx(0.45).epsilon(1e-14));
+}
+
+TEST_CASE("growth: Paris cycles of one tip against the exact integral", "[fracture]") {
+  // K = √x along the crack: da/dN = C·a^{m/2}, m = 4: N = ∫ da / (C a²) = (1/a0 − 1/a1)/C.
+  const ProblemSpec spec = square_problem({{{0.0, 0.5}, {0.2, 0.5}}});
+  GrowthSpec g;
+  g.paris = ParisLaw{2.0, 4.0};
+  g.max_steps = 1000;
+  g.max_length = 0.6;
+  const double exact = (1.0 / 0.2 - 1.0 / 0.6) / 2.0;
+  double previous = 0.0;
+  for (const double da : {0.04, 0.02, 0.01}) {
+    g.da = da;
+    const Run r = run(spec, g, stand_in([](const Vec2& x) { return PlaneFactors{std::sqrt(x.x()), 0.0}; }));
+    CHECK(r.outcome.stop == GrowthStop::length);
+    const double error = std::abs(r.rows.back().cycles - exact) / exact;
+    // The trapezoidal rule in a: second order.
+    if (previous > 0.0) CHECK(previous / error == Approx(4.0).epsilon(0.05));
+    previous = error;
+  }
+  CHECK(previous < 1e-3);
+}
+
+TEST_CASE("growth: two tips grow by Δa scaled by their rates", "[fracture]") {
+  // A centre crack whose right tip sees twice the K of the left: with m = 2 its rate is 4×.
+  const ProblemSpec spec = square_problem({{{0.4, 0.5}, {0.6, 0.5}}});
+  GrowthSpec g;
+  g.paris = ParisLaw{1.0, 2.0};
+  g.da = 0.04;
+  g.max_steps = 1;
+  const Run r = run(spec, g, stand_in([](const Vec2& x) { return PlaneFactors{x.x() > 0.5 ? 2.0 : 1.0, 0.0}; }));
+  REQUIRE(r.rows.size() == 4);
+  CHECK(r.rows[0].end == CrackEnd::start);
+  CHECK(r.rows[0].increment == Approx(0.01).epsilon(1e-14));
+  CHECK(r.rows[1].increment == Approx(0.04).epsilon(1e-14));
+  CHECK(r.rows[2].point.x() == Approx(0.39).epsilon(1e-14));
+  CHECK(r.rows[3].point.x() == Approx(0.64).epsilon(1e-14));
+  // N after the step: the lead tip's Δa over its rate (4 before and ~4.5 after, trapezoid).
+  CHECK(r.rows[3].cycles == Approx(0.04 * 0.5 * (1.0 / 4.0 + 1.0 / 4.0)).epsilon(1e-12));
+}
