@@ -184,10 +184,9 @@ def main():
                 keep_plots(d, "paris")
             errs = [abs(r["cycles"] / reference(0.2, r["a"]) - 1) for r in rows if r["a"] > 0.2 + 1e-9]
             kerr = {}
-            for r in rows:
-                for a in (0.2, 0.35, 0.5):
-                    if abs(r["a"] - a) < 1e-9:
-                        kerr[a] = r["K_I"] / (tada(a) * math.sqrt(math.pi * a)) - 1
+            for a in (0.2, 0.35, 0.5):
+                r = min(rows, key=lambda r: abs(r["a"] - a))
+                kerr[a] = r["K_I"] / (tada(r["a"]) * math.sqrt(math.pi * r["a"])) - 1
             n, ref = rows[-1]["cycles"], reference(0.2, rows[-1]["a"])
             print(f"| {da:g} | {int(rows[-1]['step'])} | {n:.6f} | {ref:.6f} | {n / ref - 1:+.2e} | {max(errs):.2e} | "
                   + ", ".join(f"{kerr.get(a, float('nan')):+.1e}" for a in (0.2, 0.35, 0.5)) + " |")
@@ -212,6 +211,9 @@ def main():
         print("\n## 5. cost per step (edge crack, seconds per stage)\n")
         for reuse in (False, True):
             p = load("growth_edge_crack.json")
+            # About 10⁴ DOFs: the band graded to 0.007 instead of 0.01.
+            for r in p["pu"]["mesh"]["refine_near"]:
+                r["size"] = 0.007
             p["growth"]["steps"] = 4
             p["growth"]["reuse"] = reuse
             _, _, costs = grow(pum, p, work, f"cost_{reuse}")

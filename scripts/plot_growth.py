@@ -44,13 +44,27 @@ def main(out):
     if "reference_path" in meta:
         ref = meta["reference_path"]
         ax.plot([p[0] for p in ref], [p[1] for p in ref], "k--", lw=1.0, label="reference")
+    # A path small against the domain (a centre crack in a large plate): zoom to the cracks.
+    pts = [p for c in meta["initial_cracks"] for p in c] + [(r["x"], r["y"]) for rows in tips.values() for r in rows]
+    outer = meta["rings"][0]
+    span = max(max(p[0] for p in outer) - min(p[0] for p in outer), max(p[1] for p in outer) - min(p[1] for p in outer))
+    x0, x1 = min(p[0] for p in pts), max(p[0] for p in pts)
+    y0, y1 = min(p[1] for p in pts), max(p[1] for p in pts)
+    size = max(x1 - x0, y1 - y0)
+    zoomed = size < 0.3 * span
+    if zoomed:
+        pad = 0.2 * size
+        cx, cy = 0.5 * (x0 + x1), 0.5 * (y0 + y1)
+        ax.set_xlim(cx - 0.5 * size - pad, cx + 0.5 * size + pad)
+        ax.set_ylim(cy - 0.5 * size - pad, cy + 0.5 * size + pad)
     ax.set_aspect("equal")
     ax.set_xlabel("x")
     ax.set_ylabel("y")
     handles, labels = ax.get_legend_handles_labels()
     unique = dict(zip(labels, handles))
     ax.legend(unique.values(), unique.keys(), fontsize=8)
-    ax.set_title(f"{meta['description']}\n{meta['criterion']}, stop: {meta['stop']}", fontsize=9)
+    ax.set_title(f"{meta['description']}\n{meta['criterion']}, stop: {meta['stop']}" + (" (zoomed to the cracks)" if zoomed else ""),
+                 fontsize=9)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "path.png"), dpi=120)
     plt.close(fig)
