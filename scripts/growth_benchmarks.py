@@ -7,7 +7,8 @@ problems/growth_edge_crack.json and problems/growth_inclined.json and prints the
   3. Paris fatigue of the edge crack, a/W 0.2 → 0.5: N(a) against the Gauss–Legendre integral of
      da/dN = C(F(a/W)σ√(πa))^m (Tada's F), for Δa = 0.02 and 0.01.
   4. path convergence: the inclined crack β = 45° grown by 0.8 with Δa = 0.4, 0.2, 0.1, 0.05: the
-     distance between the paths of Δa and Δa/2.
+     distance between the paths of Δa and Δa/2 (closest point); 4h: Δa and the tip size halved
+     together (0.4/0.04, 0.2/0.02, 0.1/0.01).
   5. cost per step: setup (build) of the first configuration against the rebuilds, with and without
      the reuse of the PU and the uncut rules (growth.reuse).
 
@@ -64,7 +65,7 @@ def keep_plots(d, prefix):
             shutil.copy(os.path.join(d, png), os.path.join(DOCS, f"{prefix}_{png}"))
 
 
-def inclined(beta_deg, da, steps):
+def inclined(beta_deg, da, steps, tip_size=0.02):
     p = load("growth_inclined.json")
     b = math.radians(beta_deg)
     c, s = math.cos(b), math.sin(b)
@@ -78,7 +79,8 @@ def inclined(beta_deg, da, steps):
     band, x, y = [], c, s
     for k in range(11):
         o = 0.0 if k == 0 else 0.013
-        band += [{"point": [x, y + o], "size": 0.02, "radius": 2.0}, {"point": [-x, -y - o], "size": 0.02, "radius": 2.0}]
+        band += [{"point": [x, y + o], "size": tip_size, "radius": 2.0},
+                 {"point": [-x, -y - o], "size": tip_size, "radius": 2.0}]
         step = (math.cos(kink), math.sin(kink)) if k < 2 else (1.0, 0.0)
         x, y = x + 0.1 * step[0], y + 0.1 * step[1]
     p["pu"]["mesh"]["refine_near"] = band
@@ -106,10 +108,14 @@ def at_arc(path, s):
 
 
 def path_distance(coarse, fine):
-    """Largest distance between the paths at the coarse path's vertices' arc lengths."""
-    seg = np.linalg.norm(np.diff(coarse, axis=0), axis=1)
-    arc = np.concatenate([[0], np.cumsum(seg)])
-    return max(np.linalg.norm(coarse[i] - at_arc(fine, arc[i])) for i in range(len(coarse)))
+    """Largest distance from a vertex of the coarse path to the fine path (closest point)."""
+    def to_path(p):
+        best = math.inf
+        for a, b in zip(fine[:-1], fine[1:]):
+            t = np.clip(np.dot(p - a, b - a) / np.dot(b - a, b - a), 0.0, 1.0)
+            best = min(best, np.linalg.norm(p - (a + t * (b - a))))
+        return best
+    return max(to_path(p) for p in coarse)
 
 
 def main():
@@ -207,22 +213,34 @@ def main():
             print(f"| {da:g} | {dist:.4e} | {'' if prev is None else f'{prev / dist:.2f}'} |")
             prev = dist
 
+    if want("4h"):
+        print("\n## 4h. path convergence in Δa and h together (β = 45°, extension 0.8, tip size = Δa/10)\n")
+        paths = {}
+        for da in (0.4, 0.2, 0.1):
+            d, rows, _ = grow(pum, inclined(45, da, int(round(0.8 / da)), tip_size=da / 10), work, f"conv_h_{da:g}")
+            paths[da] = path_of(rows)
+            print(f"Δa = {da:g}: DOFs {int(rows[0]['dofs'])}, θ per step " +
+                  ", ".join(f"{r['theta_deg']:.2f}°" for r in rows if r["end"] == "end"))
+        print("\n| Δa | distance to the path of Δa/2 |\n|---:|---:|")
+        for da in (0.4, 0.2):
+            print(f"| {da:g} | {path_distance(paths[da], paths[da / 2]):.4e} |")
+
     if want("5"):
         print("\n## 5. cost per step (edge crack, seconds per stage)\n")
         for reuse in (False, True):
             p = load("growth_edge_crack.json")
-            # About 10⁴ DOFs: the band graded to 0.007 instead of 0.01.
+            # About 10⁴ DOFs: the band graded to 0.005 instead of 0.01.
             for r in p["pu"]["mesh"]["refine_near"]:
-                r["size"] = 0.007
+                r["size"] = 0.005
             p["growth"]["steps"] = 4
             p["growth"]["reuse"] = reuse
             _, _, costs = grow(pum, p, work, f"cost_{reuse}")
             print(f"reuse = {str(reuse).lower()}:\n")
-            print("| step | DOFs | setup | pu_eval | assembly | solve | stress_intensity | total |")
-            print("|---:|---:|---:|---:|---:|---:|---:|---:|")
+            print("| step | DOFs | setup | pu_eval | assembly | dependencies | solve | post | stress_intensity | total |")
+            print("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
             for c in costs:
                 print(f"| {int(c['step'])} | {int(c['dofs'])} | {c['setup']:.3f} | {c['pu_eval']:.3f} | {c['assembly']:.3f} | "
-                      f"{c['solve']:.3f} | {c['stress_intensity']:.3f} | {c['total']:.3f} |")
+                      f"{c['dependencies']:.3f} | {c['solve']:.3f} | {c['post']:.3f} | {c['stress_intensity']:.3f} | {c['total']:.3f} |")
             rest = [c["setup"] for c in costs[1:]]
             print(f"\nsetup of steps 1.. / setup of step 0 = {np.mean(rest) / costs[0]['setup']:.3f}\n")
 

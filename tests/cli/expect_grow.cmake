@@ -3,6 +3,7 @@
 # a restart of another problem (Δa changed) in the same directory and a problem without a growth
 # section exit with 2 and a message naming the path. Called by CTest:
 #   cmake -DPUM=... -DSOURCE=... -DWORK=... -P expect_grow.cmake
+cmake_policy(SET CMP0007 NEW)
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 set(problem ${SOURCE}/problems/growth_smoke.json)
