@@ -68,7 +68,8 @@ GrowthState parse_state(const json& j, const std::string& path) {
 
 /// The problem document without the keys a restart may change.
 json comparable(json doc) {
-  for (const char* key : stop_keys) doc["growth"].erase(key);
+  if (doc.is_object() && doc.contains("growth") && doc["growth"].is_object())
+    for (const char* key : stop_keys) doc["growth"].erase(key);
   return doc;
 }
 
@@ -78,8 +79,17 @@ std::vector<std::string> rows_before(const std::string& file, Index step) {
   std::ifstream in(file);
   std::string line;
   std::getline(in, line);  // header
-  while (std::getline(in, line))
-    if (!line.empty() && std::stoll(line.substr(0, line.find(','))) < step) rows.push_back(line);
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    long long at = 0;
+    try {
+      at = std::stoll(line.substr(0, line.find(',')));
+    } catch (const std::exception&) {
+      throw InputError("--restart", "\"" + file + "\" is not a file of pum grow (a row starts with \"" +
+                                        line.substr(0, 20) + "\", not a step)");
+    }
+    if (at < step) rows.push_back(line);
+  }
   return rows;
 }
 
