@@ -138,11 +138,12 @@ Arguments parse_arguments(int argc, char** argv) {
 
 int run(const Arguments& a) {
   const std::string file = a.file.empty() ? std::string(PUM_SOURCE_DIR) + "/problems/default.json" : a.file;
-  const pum::ProblemSpec spec = pum::parse_problem(pum::load_json_file(file));
+  const nlohmann::json input = pum::load_json_file(file);
   if (a.print_problem) {
-    std::cout << pum::to_json(spec).dump(2) << "\n";
+    std::cout << pum::resolved_problem_json(input).dump(2) << "\n";
     return 0;
   }
+  const pum::ProblemSpec spec = pum::parse_problem(input);
   if (!a.out.empty()) pum::check_output_directory(a.out, {"result.json", "solution.vtu"});
   const nlohmann::json result = pum::run_problem(spec, a.out);
   std::cout << pum::summary_line(result) << "\n";

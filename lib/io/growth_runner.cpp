@@ -155,6 +155,12 @@ json growth_json(const GrowthSpec& g) {
   return j;
 }
 
+json resolved_problem_json(const json& file) {
+  json j = to_json(parse_problem(file));
+  if (file.is_object() && file.contains("growth")) j["growth"] = growth_json(parse_growth(file.at("growth")));
+  return j;
+}
+
 GrowthProblem parse_growth_problem(const json& file) {
   if (!file.is_object() || !file.contains("growth"))
     throw InputError("growth", "missing: pum grow needs a problem with a \"growth\" section (docs/problem-format.md)");

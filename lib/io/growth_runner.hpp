@@ -34,6 +34,11 @@ struct GrowthProblem {
 GrowthSpec parse_growth(const nlohmann::json& value);
 nlohmann::json growth_json(const GrowthSpec& spec);
 
+/// `pum run --print-problem`: the resolved problem (to_json(parse_problem(file))) and, when the
+/// file has one, its resolved "growth" section (growth_json, all defaults), so that the echo of a
+/// growth file is itself a valid input that echoes to the same.
+nlohmann::json resolved_problem_json(const nlohmann::json& file);
+
 /// The whole file: parse_problem without the growth key, and parse_growth of it (InputError
 /// "growth" when it is missing, or when the problem is not plane elasticity with a crack tip).
 GrowthProblem parse_growth_problem(const nlohmann::json& file);

@@ -10,6 +10,7 @@
 #include "core/errors.hpp"
 #include "enrichment/corner_singular_enrichment.hpp"
 #include "enrichment/polynomial_enrichment.hpp"
+#include "io/growth_runner.hpp"
 #include "io/json_path.hpp"
 #include "io/problem_parser.hpp"
 
@@ -563,4 +564,31 @@ TEST_CASE("integration.crack_tip_rule and crack_min_fraction: defaults, values, 
   const ProblemSpec again = parse_problem(to_json(graded));
   CHECK(again.integration.crack_tip_rule == CrackTipRule::graded);
   CHECK(again.integration.crack_min_fraction == 1e-10);
+}
+
+TEST_CASE("--print-problem echoes the growth section with its defaults, and the echo echoes to the same",
+          "[io][parser][growth]") {
+  for (const char* name : {"growth_smoke", "growth_edge_crack", "growth_inclined"}) {
+    CAPTURE(name);
+    const json file = load_json_file(source_dir + "/problems/" + name + ".json");
+    const json once = resolved_problem_json(file);
+    REQUIRE(once.contains("growth"));
+    // Every key, defaults included, and the values of the file.
+    for (const char* key : {"criterion", "da", "steps", "k_threshold", "straight_angle", "reuse"})
+      CHECK(once["growth"].contains(key));
+    CHECK(once["growth"]["da"] == file["growth"]["da"]);
+    CHECK(once["growth"]["steps"] == file["growth"]["steps"]);
+    CHECK(once["growth"]["straight_angle"].get<double>() == Approx(0.05).epsilon(1e-15));
+    // The echo is a valid input (pum run and pum grow accept it) and a fixed point.
+    CHECK(resolved_problem_json(once) == once);
+    CHECK(resolved_problem_json(json::parse(once.dump())) == once);
+    const GrowthProblem again = parse_growth_problem(once);
+    CHECK(growth_json(again.growth) == once["growth"]);
+    CHECK(to_json(again.problem) == to_json(parse_problem(file)));
+  }
+  const json smoke = resolved_problem_json(load_json_file(source_dir + "/problems/growth_smoke.json"));
+  CHECK(smoke["growth"]["paris"] == json({{"C", 1e-3}, {"m", 3}}));
+  CHECK(smoke["growth"]["reference_path"] == json::parse("[[0.3, 0], [0.45, 0]]"));
+  // A problem without growth echoes none.
+  CHECK_FALSE(resolved_problem_json(load_json_file(source_dir + "/tests/io/valid/base_problem.json")).contains("growth"));
 }
