@@ -7,10 +7,14 @@ problems/growth_edge_crack.json and problems/growth_inclined.json and prints the
   3. Paris fatigue of the edge crack, a/W 0.2 → 0.5: N(a) against the Gauss–Legendre integral of
      da/dN = C(F(a/W)σ√(πa))^m (Tada's F), for Δa = 0.02 and 0.01.
   4. path convergence: the inclined crack β = 45° grown by 0.8 with Δa = 0.4, 0.2, 0.1, 0.05: the
-     distance between the paths of Δa and Δa/2 (closest point); 4h: Δa and the tip size halved
-     together (0.4/0.04, 0.2/0.02, 0.1/0.01).
+     distance between the paths of Δa and Δa/2 (vertex to path, Hausdorff, at the same arc length,
+     Hausdorff to the finest path) and the second kink against √Δa; 4h: Δa and the tip size
+     halved together (0.4/0.04, 0.2/0.02, 0.1/0.01, 0.05/0.005).
   5. cost per step: setup (build) of the first configuration against the rebuilds, with and without
      the reuse of the PU and the uncut rules (growth.reuse).
+  6. benchmark 4, a crack drawn towards a hole (problems/growth_hole.json), extension 0.48:
+     Δa = 0.08 and 0.04 at h = 0.01 (the band's size), 0.04 and 0.02 at h = 0.005, and h and h/2
+     at Δa = 0.04; the distances between the paths.
 
 Usage: /usr/bin/python3 scripts/growth_benchmarks.py build/drivers/pum [WORK_DIR] [--only 1,2,...]
 About 15 minutes on 2 cores. Copies path.png/k_history.png of the main runs to docs/results/growth/.
@@ -118,6 +122,53 @@ def path_distance(coarse, fine):
     return max(to_path(p) for p in coarse)
 
 
+def hausdorff(a, b):
+    """Hausdorff distance between two polylines (vertex-to-polyline both ways: for polylines the
+    largest distance is attained at a vertex of one of them)."""
+    return max(path_distance(a, b), path_distance(b, a))
+
+
+def arc_distance(a, b, samples=400):
+    """Largest distance between the points of the two paths at the same arc length from the tip
+    (over the shorter path's length): compares the paths as curves, not where their kinks fall."""
+    def length(p):
+        return float(np.sum(np.linalg.norm(np.diff(p, axis=0), axis=1)))
+    return max(np.linalg.norm(at_arc(a, s) - at_arc(b, s))
+               for s in np.linspace(0.0, min(length(a), length(b)), samples))
+
+
+def plot_paths(paths, holes, file, title):
+    """The paths of several runs over each other (labels: their keys), with the holes."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for h in holes:
+        ring = np.array(h + [h[0]])
+        ax.fill(ring[:, 0], ring[:, 1], color="0.85", edgecolor="k", lw=0.8)
+    for label, p in paths.items():
+        ax.plot(p[:, 0], p[:, 1], ".-", lw=1, ms=3, label=label)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(file, dpi=110)
+    plt.close(fig)
+
+
+def convergence_table(paths, das):
+    """Rows Δa | vertex distance | Hausdorff | same arc length | Hausdorff to the finest path."""
+    finest = paths[das[-1] / 2]
+    print("| Δa | vertex → path of Δa/2 | Hausdorff to Δa/2 | same arc length, Δa/2 | Hausdorff to the finest |")
+    print("|---:|---:|---:|---:|---:|")
+    for da in das:
+        a, b = paths[da], paths[da / 2]
+        print(f"| {da:g} | {path_distance(a, b):.3e} | {hausdorff(a, b):.3e} | {arc_distance(a, b):.3e} | "
+              f"{hausdorff(a, finest):.3e} |")
+
+
 def main():
     args = [a for a in sys.argv[1:] if not a.startswith("--only")]
     only = None
@@ -199,31 +250,56 @@ def main():
 
     if want("4"):
         print("\n## 4. path convergence in Δa (inclined crack β = 45°, extension 0.8 per tip)\n")
-        paths = {}
+        paths, rows_of = {}, {}
         for da in (0.4, 0.2, 0.1, 0.05):
             d, rows, _ = grow(pum, inclined(45, da, int(round(0.8 / da))), work, f"conv_{da:g}")
             paths[da] = path_of(rows)
+            rows_of[da] = rows
             if da == 0.05:
                 keep_plots(d, "inclined_45_fine")
-        print("| Δa | distance to the path of Δa/2 | ratio |")
-        print("|---:|---:|---:|")
-        prev = None
-        for da in (0.4, 0.2, 0.1):
-            dist = path_distance(paths[da], paths[da / 2])
-            print(f"| {da:g} | {dist:.4e} | {'' if prev is None else f'{prev / dist:.2f}'} |")
-            prev = dist
+        convergence_table(paths, (0.4, 0.2, 0.1))
+        # The second kink against √Δa (the Amestoy–Leblond expansion K*(s) = F·K + √s·G·T + O(s)).
+        second = {da: [r["theta_deg"] for r in rows_of[da] if r["end"] == "end"][1] for da in rows_of}
+        x = np.sqrt(sorted(second)), [second[d] for d in sorted(second)]
+        b, a = np.polyfit(x[0], x[1], 1)
+        print("\nsecond kink θ_2 per Δa: " + ", ".join(f"{d:g}: {second[d]:.2f}°" for d in sorted(second)) +
+              f"; fit θ_2 = {a:.2f}° + {b:.2f}°·√Δa")
 
     if want("4h"):
         print("\n## 4h. path convergence in Δa and h together (β = 45°, extension 0.8, tip size = Δa/10)\n")
         paths = {}
-        for da in (0.4, 0.2, 0.1):
+        for da in (0.4, 0.2, 0.1, 0.05):
             d, rows, _ = grow(pum, inclined(45, da, int(round(0.8 / da)), tip_size=da / 10), work, f"conv_h_{da:g}")
             paths[da] = path_of(rows)
             print(f"Δa = {da:g}: DOFs {int(rows[0]['dofs'])}, θ per step " +
                   ", ".join(f"{r['theta_deg']:.2f}°" for r in rows if r["end"] == "end"))
-        print("\n| Δa | distance to the path of Δa/2 |\n|---:|---:|")
-        for da in (0.4, 0.2):
-            print(f"| {da:g} | {path_distance(paths[da], paths[da / 2]):.4e} |")
+        print()
+        convergence_table(paths, (0.4, 0.2, 0.1))
+
+    if want("6"):
+        print("\n## 6. a crack drawn towards a hole (problems/growth_hole.json): Δa and Δa/2, h and h/2\n")
+        paths = {}
+        for da, h in ((0.08, 0.01), (0.04, 0.01), (0.04, 0.005), (0.02, 0.005)):
+            p = load("growth_hole.json")
+            p["growth"]["da"] = da
+            p["growth"]["steps"] = int(round(0.48 / da))
+            for r in p["pu"]["mesh"]["refine_near"]:
+                r["size"] = h
+            d, rows, _ = grow(pum, p, work, f"hole_{da:g}_{h:g}")
+            paths[da, h] = path_of(rows)
+            if (da, h) == (0.04, 0.005):
+                keep_plots(d, "hole")
+            end = [r for r in rows if r["end"] == "end"]
+            print(f"Δa = {da:g}, h = {h:g}: {len(end) - 1} steps, DOFs {int(end[0]['dofs'])}..{int(end[-1]['dofs'])}, "
+                  f"{sum(r['seconds'] for r in end):.0f} s, tip ({end[-1]['x']:.4f}, {end[-1]['y']:.4f}), θ per step " +
+                  ", ".join(f"{r['theta_deg']:.2f}°" for r in end))
+        plot_paths({f"Δa = {da:g}, h = {h:g}": paths[da, h] for da, h in paths}, load("growth_hole.json")["domain"]["holes"],
+                   os.path.join(DOCS, "hole_paths.png"), "crack drawn towards a hole: paths for Δa and h")
+        print("\n| paths | vertex → other path | Hausdorff | same arc length | end tips |\n|---|---:|---:|---:|---:|")
+        for (a, b) in (((0.08, 0.01), (0.04, 0.01)), ((0.04, 0.005), (0.02, 0.005)), ((0.04, 0.01), (0.04, 0.005))):
+            pa, pb = paths[a], paths[b]
+            print(f"| Δa, h = {a[0]:g}, {a[1]:g} against {b[0]:g}, {b[1]:g} | {path_distance(pa, pb):.3e} | "
+                  f"{hausdorff(pa, pb):.3e} | {arc_distance(pa, pb):.3e} | {np.linalg.norm(pa[-1] - pb[-1]):.3e} |")
 
     if want("5"):
         print("\n## 5. cost per step (edge crack, seconds per stage)\n")

@@ -568,7 +568,7 @@ TEST_CASE("integration.crack_tip_rule and crack_min_fraction: defaults, values, 
 
 TEST_CASE("--print-problem echoes the growth section with its defaults, and the echo echoes to the same",
           "[io][parser][growth]") {
-  for (const char* name : {"growth_smoke", "growth_edge_crack", "growth_inclined"}) {
+  for (const char* name : {"growth_smoke", "growth_edge_crack", "growth_inclined", "growth_hole"}) {
     CAPTURE(name);
     const json file = load_json_file(source_dir + "/problems/" + name + ".json");
     const json once = resolved_problem_json(file);
