@@ -134,6 +134,25 @@ GrowthOutcome grow_cracks(const ConfigurationSpec& configuration, const GrowthSp
         }
       }
     }
+    // Local symmetry: turn each new segment about its old tip until K_II ≈ 0 at the new tip.
+    if (!stop && growth.criterion == DirectionCriterion::local_symmetry) {
+      for (Index it = 0; it < growth.symmetry_iterations && !stop; ++it) {
+        const ProblemSolution trial = solve(configuration(next));
+        for (std::size_t t = 0; t < tips.size() && !stop; ++t) {
+          if (!(increments[t] > 0.0)) continue;
+          const auto found = std::find_if(trial.stress_intensity.begin(), trial.stress_intensity.end(),
+                                          [&](const CrackTipIntensity& n) { return n.crack == tips[t].crack && n.end == tips[t].end; });
+          if (found == trial.stress_intensity.end() || !(found->plane.k_i > 0.0)) continue;
+          directions[t].theta -= 2.0 * found->plane.k_ii / found->plane.k_i;
+          const CrackTip frame = cracks.at(static_cast<std::size_t>(tips[t].crack)).frame(tips[t].end);
+          const Vec2 to = extended_tip(frame, directions[t].theta, increments[t]);
+          if (segment_leaves_domain(domain, frame.point, to)) stop = GrowthStop::left_domain;
+          else if (segment_meets_cracks(cracks, tips[t].crack, frame.point, to)) stop = GrowthStop::crossed_crack;
+          std::vector<Vec2>& p = next.at(static_cast<std::size_t>(tips[t].crack));
+          (tips[t].end == CrackEnd::end ? p.back() : p.front()) = to;
+        }
+      }
+    }
     if (stop) std::fill(increments.begin(), increments.end(), 0.0);
 
     const double seconds = watch.seconds();

@@ -42,6 +42,10 @@ struct GrowthSpec {
   /// Keep the PU (nodes, mesh, neighbour search) and the uncut rules from step to step
   /// (ReusableParts, problem/build_problem.hpp); false rebuilds everything (to measure the gain).
   bool reuse = true;
+  /// local_symmetry: solves per step after the hoop-stress guess, each turning every new tip
+  /// segment about its old tip by −2·K_II/K_I measured at the new tip (the hoop-stress angle for
+  /// small K_II/K_I), so that K_II → 0 there.
+  Index symmetry_iterations = 2;
 };
 
 enum class GrowthStop {

@@ -64,7 +64,7 @@ double max_energy_release_rate_angle(double k_i, double k_ii) {
 
 GrowthDirection growth_direction(DirectionCriterion criterion, double k_i, double k_ii) {
   GrowthDirection d;
-  if (criterion == DirectionCriterion::max_hoop_stress) {
+  if (criterion != DirectionCriterion::max_energy_release_rate) {
     d.theta = max_hoop_stress_angle(k_i, k_ii);
     // σ_θθ of the singular field at θ_c, as a mode-I factor.
     const double h = 0.5 * d.theta;

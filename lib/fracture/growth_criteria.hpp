@@ -22,13 +22,15 @@
 //    Pure mode II gives −75.23° against the hoop stress's −70.53°; the inclined centre crack
 //    β = 20°..60° kinks 2.7°..4.7° more. (The first-order factors of the singular field ahead of
 //    the kink, ½cos(θ/2)[…], would give back the hoop-stress angle exactly: Nuismer 1975.) It
-//    needs no extra solves; the local-symmetry criterion K_II = 0 would need inner iterations
-//    of solves per step.
+//    needs no extra solves. The local-symmetry criterion (K_II = 0 at the new tip) is the growth
+//    loop's: inner solves per step (fracture/crack_growth.hpp, GrowthSpec::symmetry_iterations).
 #include <vector>
 
 namespace pum {
 
-enum class DirectionCriterion { max_hoop_stress, max_energy_release_rate };
+/// local_symmetry: K_II = 0 at the new tip by inner solves (the growth loop, GrowthSpec::
+/// symmetry_iterations); its first guess and K_eq are the maximum hoop stress's.
+enum class DirectionCriterion { max_hoop_stress, max_energy_release_rate, local_symmetry };
 
 /// θ_c of the maximum hoop stress criterion (radians, in (−π, π)); exactly 0 for K_II = 0.
 /// Mode I compression (K_I ≤ 0 with K_II = 0) also gives 0.

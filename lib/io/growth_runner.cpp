@@ -23,7 +23,8 @@ namespace {
 
 inline constexpr Named<DirectionCriterion> criteria[] = {
     {"max_hoop_stress", DirectionCriterion::max_hoop_stress},
-    {"max_energy_release_rate", DirectionCriterion::max_energy_release_rate}};
+    {"max_energy_release_rate", DirectionCriterion::max_energy_release_rate},
+    {"local_symmetry", DirectionCriterion::local_symmetry}};
 
 /// Keys of the growth section that only say when to stop: a restart may change them.
 constexpr const char* stop_keys[] = {"steps", "max_length", "k_threshold", "reuse"};
@@ -115,7 +116,8 @@ GrowthSpec parse_growth(const json& value) {
   if (!value.is_object()) throw InputError("growth", "expected an object {\"da\": ..., ...}" + got(value));
   const Section s(value, "growth");
   s.check_keys({{"criterion", {}}, {"da", {}}, {"paris", {}}, {"steps", {}}, {"max_length", {}},
-                {"k_threshold", {}}, {"reference_path", {}}, {"straight_angle", {}}, {"reuse", {}}});
+                {"k_threshold", {}}, {"reference_path", {}}, {"straight_angle", {}}, {"reuse", {}},
+                {"symmetry_iterations", {}}});
   GrowthSpec g;
   g.criterion = s.kind("criterion", criteria, g.criterion);
   const json* da = s.get("da");
@@ -134,6 +136,11 @@ GrowthSpec parse_growth(const json& value) {
   if (const json* v = s.get("k_threshold"))
     g.k_threshold = read_number(*v, s.path("k_threshold"), ">= 0", [](double k) { return k >= 0.0; });
   if (const json* v = s.get("reuse")) g.reuse = read_bool(*v, s.path("reuse"));
+  if (const json* v = s.get("symmetry_iterations")) {
+    if (g.criterion != DirectionCriterion::local_symmetry)
+      throw InputError(s.path("symmetry_iterations"), "only with criterion \"local_symmetry\"");
+    g.symmetry_iterations = read_index(*v, s.path("symmetry_iterations"), 1, 10);
+  }
   if (const json* v = s.get("straight_angle"))
     g.straight_angle = read_number(*v, s.path("straight_angle"), "in [0, 10] (degrees)",
                                    [](double a) { return a >= 0.0 && a <= 10.0; }) * std::numbers::pi / 180.0;
@@ -150,6 +157,7 @@ json growth_json(const GrowthSpec& g) {
   json j = {{"criterion", name_in(criteria, g.criterion)}, {"da", g.da}, {"steps", g.max_steps},
             {"k_threshold", g.k_threshold}, {"straight_angle", g.straight_angle * 180.0 / std::numbers::pi}, {"reuse", g.reuse}};
   if (g.paris) j["paris"] = {{"C", g.paris->c}, {"m", g.paris->m}};
+  if (g.criterion == DirectionCriterion::local_symmetry) j["symmetry_iterations"] = g.symmetry_iterations;
   if (std::isfinite(g.max_length)) j["max_length"] = g.max_length;
   if (!g.reference_path.empty()) j["reference_path"] = ring_json(g.reference_path);
   return j;

@@ -171,3 +171,20 @@ TEST_CASE("growth: two tips grow by Δa scaled by their rates", "[fracture]") {
   // N after the step: the lead tip's Δa over its rate (4 before and ~4.5 after, trapezoid).
   CHECK(r.rows[3].cycles == Approx(0.04 * 0.5 * (1.0 / 4.0 + 1.0 / 4.0)).epsilon(1e-12));
 }
+
+TEST_CASE("growth: local symmetry turns the new segment until K_II = 0 at the new tip", "[fracture]") {
+  // K_II = 10·(y − 0.5) − 0.1 at a tip (x, y): zero at the new tip when sin θ = 0.1/(10·Δa) = 0.2,
+  // which the hoop-stress kink of K_II/K_I = −0.1 misses by 3·10⁻³ rad.
+  const ProblemSpec spec = square_problem({{{0.0, 0.5}, {0.2, 0.5}}});
+  GrowthSpec g;
+  g.criterion = DirectionCriterion::local_symmetry;
+  g.da = 0.05;
+  g.max_steps = 1;
+  g.symmetry_iterations = 4;
+  const Run r = run(spec, g, stand_in([](const Vec2& p) { return PlaneFactors{1.0, 10.0 * (p.y() - 0.5) - 0.1}; }));
+  REQUIRE(r.rows.size() == 2);
+  CHECK(std::abs(max_hoop_stress_angle(1.0, -0.1) - std::asin(0.2)) > 2e-3);
+  CHECK(std::sin(r.rows[0].theta) == Approx(0.2).epsilon(1e-8));  // a factor ~0.02 per iteration
+  CHECK(r.rows[1].k_ii == Approx(0.0).margin(1e-8));
+  CHECK(r.outcome.last.cracks[0].back().y() == Approx(0.5 + 0.05 * 0.2).epsilon(1e-10));
+}

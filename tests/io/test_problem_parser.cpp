@@ -41,7 +41,7 @@ const std::map<std::string, Malformed> malformed_files = {
     {"crack_face_dirichlet", {"boundary.1.kind", "crack faces take Neumann data only"}},
     {"growth_da_zero", {"growth.da", "expected a number > 0, got 0"}},
     {"growth_paris_c_negative", {"growth.paris.C", "expected a number > 0, got -0.001"}},
-    {"growth_unknown_criterion", {"growth.criterion", "expected \"max_hoop_stress\" or \"max_energy_release_rate\""}},
+    {"growth_unknown_criterion", {"growth.criterion", "expected \"max_hoop_stress\", \"max_energy_release_rate\" or \"local_symmetry\""}},
     {"elastic_nu_half", {"pde.nu", "expected a Poisson ratio in (-1, 0.5), got 0.5"}},
     {"elastic_nu_minus_one", {"pde.nu", "expected a Poisson ratio in (-1, 0.5), got -1"}},
     {"elastic_nu_half_plane_stress", {"pde.nu", "expected a Poisson ratio in (-1, 0.5), got 0.5"}},
@@ -589,6 +589,16 @@ TEST_CASE("--print-problem echoes the growth section with its defaults, and the 
   const json smoke = resolved_problem_json(load_json_file(source_dir + "/problems/growth_smoke.json"));
   CHECK(smoke["growth"]["paris"] == json({{"C", 1e-3}, {"m", 3}}));
   CHECK(smoke["growth"]["reference_path"] == json::parse("[[0.3, 0], [0.45, 0]]"));
+  // local_symmetry echoes its inner solves; they are bad input with another criterion.
+  json file = load_json_file(source_dir + "/problems/growth_smoke.json");
+  file["growth"]["criterion"] = "local_symmetry";
+  const json symmetric = resolved_problem_json(file);
+  CHECK(symmetric["growth"]["symmetry_iterations"] == 2);
+  CHECK(resolved_problem_json(symmetric) == symmetric);
+  file["growth"]["criterion"] = "max_hoop_stress";
+  file["growth"]["symmetry_iterations"] = 2;
+  CHECK_THROWS_WITH(resolved_problem_json(file), Catch::Contains("growth.symmetry_iterations") &&
+                                                    Catch::Contains("only with criterion \"local_symmetry\""));
   // A problem without growth echoes none.
   CHECK_FALSE(resolved_problem_json(load_json_file(source_dir + "/tests/io/valid/base_problem.json")).contains("growth"));
 }
