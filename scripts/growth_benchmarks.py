@@ -9,7 +9,8 @@ problems/growth_edge_crack.json and problems/growth_inclined.json and prints the
   4. path convergence: the inclined crack β = 45° grown by 0.8 with Δa = 0.4, 0.2, 0.1, 0.05: the
      distance between the paths of Δa and Δa/2 (vertex to path, Hausdorff, at the same arc length,
      Hausdorff to the finest path) and the second kink against √Δa; 4h: Δa and the tip size
-     halved together (0.4/0.04, 0.2/0.02, 0.1/0.01, 0.05/0.005).
+     halved together (0.4/0.04, 0.2/0.02, 0.1/0.01, 0.05/0.005); 4s: the same with the
+     local-symmetry criterion (K_II = 0 by two inner solves per step).
   5. cost per step: setup (build) of the first configuration against the rebuilds, with and without
      the reuse of the PU and the uncut rules (growth.reuse).
   6. benchmark 4, a crack drawn towards a hole (problems/growth_hole.json), extension 0.48:
@@ -273,6 +274,20 @@ def main():
             paths[da] = path_of(rows)
             print(f"Δa = {da:g}: DOFs {int(rows[0]['dofs'])}, θ per step " +
                   ", ".join(f"{r['theta_deg']:.2f}°" for r in rows if r["end"] == "end"))
+        print()
+        convergence_table(paths, (0.4, 0.2, 0.1))
+
+    if want("4s"):
+        print("\n## 4s. path convergence with the local-symmetry criterion (β = 45°, extension 0.8, tip size Δa/10)\n")
+        paths = {}
+        for da in (0.4, 0.2, 0.1, 0.05):
+            p = inclined(45, da, int(round(0.8 / da)), tip_size=da / 10)
+            p["growth"]["criterion"] = "local_symmetry"
+            d, rows, _ = grow(pum, p, work, f"conv_ls_{da:g}")
+            paths[da] = path_of(rows)
+            end = [r for r in rows if r["end"] == "end"]
+            print(f"Δa = {da:g}: DOFs {int(end[0]['dofs'])}, θ (K_II at the tip) per step " +
+                  ", ".join(f"{r['theta_deg']:.2f}° ({r['K_II']:+.4f})" for r in end))
         print()
         convergence_table(paths, (0.4, 0.2, 0.1))
 
