@@ -76,8 +76,8 @@ TEST_CASE("nitsche parameter: coercive, ∝ 1/h, invariant under scaling the dom
 }
 
 TEST_CASE("nitsche parameter: elasticity's traction, linear in the material", "[physics][nitsche][elasticity]") {
-  const ElasticityForm soft(ElasticMaterial{1.0, 0.3, PlaneModel::plane_strain});
-  const ElasticityForm stiff(ElasticMaterial{1000.0, 0.3, PlaneModel::plane_strain});
+  const ElasticityForm soft(ElasticMaterial{1.0, 0.3, PlaneCondition::strain});
+  const ElasticityForm stiff(ElasticMaterial{1000.0, 0.3, PlaneCondition::strain});
   const Estimated a = estimate_on(soft, Box{}, 4), b = estimate_on(stiff, Box{}, 4);
   CHECK(a.smallest_eigenvalue > 1e-4);
   // β is reported per unit of the material scale 2(λ + μ): the same for E = 1 and E = 1000.
@@ -85,6 +85,6 @@ TEST_CASE("nitsche parameter: elasticity's traction, linear in the material", "[
   CHECK(std::abs((*b.estimate.node_gamma)[0] - 1000.0 * (*a.estimate.node_gamma)[0]) <=
         1e-10 * (*b.estimate.node_gamma)[0]);
   // Nearly incompressible plane strain: still coercive (a table scaled by E alone was not).
-  const ElasticityForm rubber(ElasticMaterial{1.0, 0.499, PlaneModel::plane_strain});
+  const ElasticityForm rubber(ElasticMaterial{1.0, 0.499, PlaneCondition::strain});
   CHECK(estimate_on(rubber, Box{}, 4).smallest_eigenvalue > 0.0);
 }
