@@ -11,6 +11,7 @@
 #include <numbers>
 
 #include "io/problem_parser.hpp"
+#include "parse_error.hpp"
 #include "problem/build_problem.hpp"
 
 using namespace pum;
@@ -73,14 +74,7 @@ TEST_CASE("pressurised crack faces: input errors and the echo", "[io][crack][fac
   const ProblemSpec spec = parse_problem(problem);
   CHECK(to_json(spec)["boundary"][1]["pressure"] == 0.7);
   CHECK(to_json(parse_problem(to_json(spec)))["boundary"] == to_json(spec)["boundary"]);
-  const auto error_of = [](const json& p) -> std::string {
-    try {
-      parse_problem(p);
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "";
-  };
+  const auto error_of = testing::parse_error_message;
   problem["boundary"][1]["value"] = 1;
   CHECK_THAT(error_of(problem), Catch::StartsWith("boundary.1.value: give either"));
   problem = hydrostatic(true);

@@ -10,6 +10,7 @@
 
 #include "io/problem_parser.hpp"
 #include "io/runner.hpp"
+#include "parse_error.hpp"
 #include "problem/build_problem.hpp"
 #include "space_fit.hpp"
 
@@ -79,14 +80,7 @@ TEST_CASE("a williams exact field gives both components of a two-component probl
   uy["component"] = 1;
   problem["exact"] = {ux, uy};
   CHECK(parse_problem(problem).exact[1].component == 1);
-  const auto error_of = [](const json& p) -> std::string {
-    try {
-      parse_problem(p);
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "";
-  };
+  const auto error_of = testing::parse_error_message;
   problem["exact"] = ux;
   CHECK_THAT(error_of(problem), Catch::StartsWith("exact.component: a single \"williams\" object gives both"));
   problem["exact"] = williams_exact(1.0, 0.0, 0.0);
