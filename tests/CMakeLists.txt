@@ -51,7 +51,9 @@ if(TARGET pum)
              COMMAND ${PUM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/regression.py check $<TARGET_FILE:pum>
                      ${CMAKE_CURRENT_SOURCE_DIR}/data/regression.json ${f})
     if(content MATCHES "\"series\"|\"refine\"")
-      set_tests_properties(smoke.${name} PROPERTIES LABELS "smoke;slow")
+      # COST: studies are the longest tests (up to ~90 s); CTest starts the costliest first, so
+      # they overlap the quick ones instead of running alone at the end of a clean run.
+      set_tests_properties(smoke.${name} PROPERTIES LABELS "smoke;slow" COST 60)
     else()
       set_tests_properties(smoke.${name} PROPERTIES LABELS "smoke;quick")
     endif()
@@ -86,11 +88,11 @@ if(TARGET pum)
   add_test(NAME fuzz.quick
            COMMAND ${PUM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz.py $<TARGET_FILE:pum> --cases ${PUM_FUZZ_CASES}
                    --seed 1 --jobs 2 --timeout 20)
-  set_tests_properties(fuzz.quick PROPERTIES LABELS quick TIMEOUT 600)
+  set_tests_properties(fuzz.quick PROPERTIES LABELS quick TIMEOUT 600 COST 30)
   # The extremes matrix (tests/extremes.py, docs/extremes.md): every cell a correct result or a
   # typed error. About a minute on two cores, so in the Release run only.
   add_test(NAME extremes.matrix COMMAND ${PUM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/extremes.py $<TARGET_FILE:pum>)
-  set_tests_properties(extremes.matrix PROPERTIES LABELS slow TIMEOUT 900)
+  set_tests_properties(extremes.matrix PROPERTIES LABELS slow TIMEOUT 900 COST 40)
   # Thread counts: --threads and PUM_THREADS must be integers >= 1 (exit 2, nothing written).
   foreach(case "zero;--threads;0;" "negative;--threads;-1;" "text;--threads;x;" "env_zero;PUM_THREADS;;PUM_THREADS=0"
                "env_text;PUM_THREADS;;PUM_THREADS=two")

@@ -65,6 +65,26 @@ Domain Domain::polygon(std::vector<Vec2> outer, std::vector<std::vector<Vec2>> h
   d.rings_.push_back(checked_ring(std::move(outer), 0));
   for (size_t k = 0; k < holes.size(); ++k) d.rings_.push_back(checked_ring(std::move(holes[k]), k + 1));
 
+  // A hole vertex outside the outer ring's box makes the polygon invalid anyway; rejecting it
+  // here keeps it from Boost.Geometry's integer-rescaled validity test, whose determinants
+  // overflow (signed, undefined behaviour: found by the sanitized fuzzer) when a hole lies
+  // ~1e7 ring sizes away.
+  Box outer_box{d.rings_[0][0], d.rings_[0][0]};
+  for (const Vec2& p : d.rings_[0]) {
+    outer_box.lo = outer_box.lo.cwiseMin(p);
+    outer_box.hi = outer_box.hi.cwiseMax(p);
+  }
+  for (size_t r = 1; r < d.rings_.size(); ++r)
+    for (const Vec2& p : d.rings_[r])
+      if (!(p.x() >= outer_box.lo.x() && p.x() <= outer_box.hi.x() && p.y() >= outer_box.lo.y() &&
+            p.y() <= outer_box.hi.y())) {
+        std::ostringstream msg;
+        msg.precision(12);
+        msg << "invalid polygon: " << ring_name(r) << " has the vertex (" << p.x() << ", " << p.y()
+            << ") outside the outer ring";
+        throw InputError("domain", msg.str());
+      }
+
   auto geometry = std::make_shared<DomainGeometry>();
   BgPolygon& poly = geometry->polygon;
   for (const Vec2& p : d.rings_[0]) bg::append(poly.outer(), to_bg(p));
@@ -93,11 +113,7 @@ Domain Domain::polygon(std::vector<Vec2> outer, std::vector<std::vector<Vec2>> h
     const double a = signed_area(d.rings_[r]);
     d.reversed_[r] = (r == 0) ? (a < 0.0) : (a > 0.0);
   }
-  d.bbox_ = Box{d.rings_[0][0], d.rings_[0][0]};
-  for (const Vec2& p : d.rings_[0]) {
-    d.bbox_.lo = d.bbox_.lo.cwiseMin(p);
-    d.bbox_.hi = d.bbox_.hi.cwiseMax(p);
-  }
+  d.bbox_ = outer_box;
   d.geometry_ = std::move(geometry);
   d.build_segments();
   return d;

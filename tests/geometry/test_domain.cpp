@@ -183,6 +183,10 @@ TEST_CASE("invalid domains are rejected with the reason", "[domain]") {
        {{{1, 1}, {2.5, 1}, {2.5, 2.5}, {1, 2.5}}, {{2, 2}, {3, 2}, {3, 3}, {2, 3}}},
        "invalid polygon"},
       {"hole of two points", square, {{{1, 1}, {2, 2}}}, "hole 0: expected at least 3"},
+      // Found by the sanitized fuzzer: a hole vertex 1e7 away overflowed Boost.Geometry's
+      // integer-rescaled validity test (signed overflow) before it could say "invalid".
+      {"hole vertex far outside", square, {{{1, 1}, {2, 1}, {1.5, 1.0e7}}},
+       "hole 0 has the vertex (1.5, 10000000) outside the outer ring"},
   };
   for (const auto& c : cases) {
     INFO(c.what);
