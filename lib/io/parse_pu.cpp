@@ -28,7 +28,11 @@ DilatationSpec parse_dilatation(const json& value, const std::string& path, PuKi
   d.kind = s.kind("kind", dilatation_kinds, d.kind);
   s.check_keys({{"kind", {}}, {"factor", {}}, {"m", {"neighbour"}}}, name_in(dilatation_kinds, d.kind));
   d.factor = default_dilatation_factor(pu, order);
-  if (const json* v = s.get("factor")) d.factor = read_positive(*v, s.path("factor"));
+  // Bounded: past ~1000 spacings every support covers the domain, every Shepard/MLS function is
+  // nearly the same and the weights' derivatives underflow (the fuzzer's factor 1e308 crashed
+  // the solver).
+  if (const json* v = s.get("factor"))
+    d.factor = read_number(*v, s.path("factor"), "in (0, 1000]", [](double f) { return f > 0.0 && f <= 1000.0; });
   if (const json* v = s.get("m")) d.m = read_index(*v, s.path("m"), 1, 100);
   return d;
 }
