@@ -5,6 +5,9 @@
                                           bench/helmholtz/speed_k60.json (the files are committed)
   helmholtz_studies.py run PUM OUT [K..]  runs `PUM study` on them into OUT/tau_k{K}, OUT/speed_k60
   helmholtz_studies.py report OUT         tables (markdown, stdout) and PNGs in docs/results/helmholtz/
+  helmholtz_studies.py large PUM OUT      writes bench/helmholtz/tau_large_k{K}.json (larger cells, Q in
+                                          steps of 2), runs them into OUT/tau_large_k{K}, prints the
+                                          table and writes docs/results/helmholtz/tau_large.png
 
 Every study: −Δu − k²u = 0 in the unit square, impedance data from the plane wave e^{i k d·x} at
 angle 0.714 rad, which is at least 9 % of a direction spacing away from every basis direction of
@@ -95,8 +98,71 @@ def speed_study(k=60):
     study["description"] = f"Helmholtz k = {k}: error against wall time (speed-accuracy front)"
     study["x"] = "seconds"
     study["series"] = [wave_series(k, 10, [8, 12, 16, 20, 24], "pw10"), wave_series(k, 7.5, [8, 12, 16, 20], "pw7"),
+                       wave_series(k, 20, [20, 24, 28, 32], "pw20"),
                        poly_series(k, 4, [2, 3, 4, 5, 6], "poly4"), poly_series(k, 6, [3, 4, 5, 6, 7], "poly6")]
     return study
+
+
+def midway_series(k, kh, qs, tag):
+    """Plane waves with the basis turned so that the exact wave's angle lies half-way between two
+    neighbouring directions, θ₀ = ANGLE + π/Q: the worst case for every Q (with θ₀ = 0 the distance
+    to the nearest direction varies with Q, from 4.5 % of the spacing at Q = 18 and 26 to 50 % at
+    Q = 22, and the error with it)."""
+    n = cells(k, kh)
+    return {"label": f"[{tag}] k={k} plane waves, Q1 {n}x{n} (kh={k / n:.3g}), Q-ref, wave midway",
+            "set": {"nodes.n": grid(n)},
+            "refine": {"enrichment.functions.0": [
+                {"kind": "plane_wave", "directions": q, "k": k, "theta0": round(ANGLE + math.pi / q, 12)} for q in qs]}}
+
+
+def tau_large_study(k):
+    """τ ≤ 3 needs few nodes per wavelength *and* few directions per node: k·h ≈ 10, 13.3 and 20 with
+    Q in steps of 2 (the steps of 4 of tau_study set where 1 % falls), the wave midway between two
+    basis directions."""
+    return {"description": f"Helmholtz k = {k}: plane waves on larger cells, Q in steps of 2, wave midway",
+            "base": base(k), "norms": ["l2"],
+            "series": [midway_series(k, 10, [14, 16, 18, 20, 22, 24], "pw10s"),
+                       midway_series(k, 13.3, [16, 18, 20, 22, 24, 26, 28, 30, 32], "pw13"),
+                       midway_series(k, 20, [20, 22, 24, 26, 28, 30, 32, 36, 40], "pw20")]}
+
+
+def large(pum, out):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    os.makedirs(BENCH, exist_ok=True)
+    for k in KS[1:]:
+        name = f"tau_large_k{k}"
+        with open(os.path.join(BENCH, name + ".json"), "w") as f:
+            json.dump(tau_large_study(k), f, indent=1)
+            f.write("\n")
+        if not rows(out, name):
+            run(pum, out, [name])
+    tags = [("[pw10s]", "k·h ≈ 10"), ("[pw13]", "k·h ≈ 13.3"), ("[pw20]", "k·h ≈ 20")]
+    fig, axes = plt.subplots(1, len(KS) - 1, figsize=(4.2 * (len(KS) - 1), 4), sharey=True)
+    print("| k | cells | smallest τ with L2 ≤ 1 % (Q, DOFs, L2, κ, ‖c‖/‖u_h‖, seconds) | largest L2 over Q with τ ≤ 3 |\n|---:|---|---|---:|")
+    for ax, k in zip(axes, KS[1:]):
+        data = rows(out, f"tau_large_k{k}")
+        for tag, title in tags:
+            sel = sorted((tau_of(k, r["dofs"]), r) for r in data if r["label"].startswith(tag))
+            if not sel:
+                continue
+            ax.semilogy([t for t, _ in sel], [float(r["l2"]) for _, r in sel], "o-", ms=3, label=title)
+            hit = next(((t, r) for t, r in sel if float(r["l2"]) <= 1e-2), None)
+            below = [float(r["l2"]) for t, r in sel if t <= 3.0]
+            cell = (f"{hit[0]:.2f} (Q = {round(int(hit[1]['dofs']) / int(hit[1]['nodes'])) - 1}, {hit[1]['dofs']}, "
+                    f"{float(hit[1]['l2']):.1e}, {float(hit[1]['condition'] or 'inf'):.1e}, "
+                    f"{float(hit[1]['coefficient_ratio']):.2g}, {float(hit[1]['total']):.1f} s)") if hit else "not reached"
+            print(f"| {k} | {title} | {cell} | " + (f"{max(below):.1e}" if below else "—") + " |")
+        ax.axhline(1e-2, color="grey", lw=0.5)
+        ax.axvline(3.0, color="grey", lw=0.5)
+        ax.set_title(f"k = {k}", fontsize=9)
+        ax.set_xlabel("τ = λ √(DOFs/area)")
+        ax.grid(True, which="both", lw=0.2)
+        ax.legend(fontsize=7)
+    axes[0].set_ylabel("relative L2 error")
+    fig.tight_layout()
+    fig.savefig(os.path.join(ROOT, "docs", "results", "helmholtz", "tau_large.png"), dpi=110)
 
 
 def write():
@@ -213,3 +279,5 @@ if __name__ == "__main__":
         run(sys.argv[2], sys.argv[3], names)
     elif sys.argv[1] == "report":
         report(sys.argv[2])
+    elif sys.argv[1] == "large":
+        large(sys.argv[2], sys.argv[3])
