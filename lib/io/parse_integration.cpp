@@ -50,7 +50,8 @@ IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const 
   // Each cell split into k × k: the circles of meshfree supports cut every cell, and the rational
   // shape functions' kinks then cap the rate (MLS n = 2: docs/results.md). Applied here, so the
   // echo's cells are the cells used (and the echo has no subdivision). Without either key the
-  // default is derived (default_cell_subdivision: order + 1 for MLS n ≥ 2 with a cut-off crack_tip entry)
+  // default is derived (default_cell_subdivision: order + 1 for MLS n ≥ 2 with a cut-off crack_tip entry,
+  // 2 for Shepard and MLS with plane waves)
   // and obeys the same limits.
   const json* given = s.get("subdivision");
   const Index k = given ? read_index(*given, s.path("subdivision"), 1, 16)
@@ -64,12 +65,18 @@ IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const 
       throw InputError(s.path("subdivision"),
                        "[" + std::to_string(o.cells_x) + ", " + std::to_string(o.cells_y) + "] cells split " +
                            std::to_string(k) + " × " + std::to_string(k) +
-                           (given ? "" : " (the default for MLS order " + std::to_string(pu.order) + " with a cut-off crack tip)") +
+                           (given ? ""
+                            : needs.crack_cutoff && pu.kind == PuKind::mls && pu.order >= 2
+                                ? " (the default for MLS order " + std::to_string(pu.order) + " with a cut-off crack tip)"
+                                : " (the default for a meshfree PU with plane waves)") +
                            " exceed the limits of integration.cells (" + integer_range(1, max_cells_per_direction) +
                            " each, at most " + std::to_string(max_cells) + " in all)" +
                            (given ? "" : ": give integration.subdivision or integration.cells"));
     o.cells_x *= k;
     o.cells_y *= k;
+    // The degree stays the one sized for the unsplit cells, also for waves: with the degree of
+    // the split cells (fewer points per wavelength) Shepard × 16 waves on the cylinder field stalls
+    // at 2.4e-5, 4.8e-5 on 9², 17² nodes instead of 1.9e-6, 1.4e-6 (docs/results-helmholtz.md).
   }
   if (const json* v = s.get("degree")) o.degree = read_int(*v, s.path("degree"), 1, 30);
   o.boundary_degree = o.degree;

@@ -127,7 +127,9 @@ EnrichmentNeeds enrichment_needs(const EnrichmentSectionSpec& enrichment) {
 }
 
 Index default_cell_subdivision(const PuSpec& pu, const EnrichmentNeeds& needs) {
-  return needs.crack_cutoff && pu.kind == PuKind::mls && pu.order >= 2 ? static_cast<Index>(pu.order) + 1 : 1;
+  if (needs.crack_cutoff && pu.kind == PuKind::mls && pu.order >= 2) return static_cast<Index>(pu.order) + 1;
+  const bool meshfree = pu.kind == PuKind::shepard || pu.kind == PuKind::mls;
+  return meshfree && needs.integration.wave_number > 0.0 ? 2 : 1;
 }
 
 Domain make_domain(const DomainSpec& spec) {

@@ -302,6 +302,13 @@ EnrichmentNeeds enrichment_needs(const EnrichmentSectionSpec& enrichment);
 /// within r1, and the rational MLS functions kink on their support circles, which cells one node
 /// interval wide do not follow. Untreated geometric enrichment is not limited by the cells (20²:
 /// 4.0799e-3 on the default cells, 4.0805e-3 split 3 × 3): no split there.
+/// 2 for Shepard and MLS with an oscillating enrichment (plane waves): a smooth PU times waves
+/// converges exponentially in Q only if the rule does not cut across the support edges, and a
+/// split of 2 puts cell edges on the support edges of rectangle supports of factor 1.5 (and of
+/// any half-integer factor) on grid nodes. Measured (docs/results-helmholtz.md, "Shepard × plane
+/// waves: cells aligned with the supports"): the cylinder field on the unit square, Shepard × 16
+/// waves on 5², 9², 17² nodes: 7.8e-3, 3.0e-1, singular on one cell per node interval;
+/// 4.3e-5, 1.9e-6, 1.4e-6 split 2 × 2.
 Index default_cell_subdivision(const PuSpec& pu, const EnrichmentNeeds& needs);
 
 /// Default integration, sized to the PU: cells = node intervals per direction; degree

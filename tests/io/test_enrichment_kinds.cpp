@@ -101,9 +101,10 @@ TEST_CASE("enrichment kinds: to_json writes any kind from its parameters", "[io]
 
 TEST_CASE("enrichment kinds: plane_wave reads Q, k, θ₀ and sizes the rule by points per wavelength",
           "[io][enrichment][plane_wave]") {
-  // MLS n = 1 on 11 × 11 nodes of the unit square: 10 cells of h = 0.1; k = 40 is 0.64
-  // wavelengths per cell, so ⌈10 · 0.64⌉ = 7 Gauss points per direction are added to the PU's
-  // degree-4 rule (3 points): degree 4 + 14.
+  // MLS n = 1 on 11 × 11 nodes of the unit square: 10 node intervals of h = 0.1; k = 40 is 0.64
+  // wavelengths per interval, so ⌈10 · 0.64⌉ = 7 Gauss points per direction are added to the PU's
+  // degree-4 rule (3 points): degree 4 + 14. Each cell is then split 2 × 2 (the default for
+  // meshfree PUs with waves, default_cell_subdivision), keeping the degree: 20 cells.
   const ProblemSpec spec = parse_problem(
       {{"pde", {{"kind", "helmholtz"}, {"k", 40}}},
        {"exact", {{"kind", "plane_wave"}, {"k", 40}}},
@@ -112,7 +113,7 @@ TEST_CASE("enrichment kinds: plane_wave reads Q, k, θ₀ and sizes the rule by 
   CHECK(needs.integration.wave_number == 40.0);
   CHECK(needs.polynomial_degree == 0);
   CHECK(spec.integration.degree == 4 + 2 * 7);
-  CHECK(spec.integration.cells_x == 10);
+  CHECK(spec.integration.cells_x == 20);
   const json echo = to_json(spec)["enrichment"]["functions"][0];
   CHECK(echo["kind"] == "plane_wave");
   CHECK(echo["directions"] == 16);
