@@ -80,7 +80,8 @@ std::vector<SmoothingCell> voronoi_smoothing_cells(const PartitionOfUnity& pu, c
     for (const Vec2& p : merged(voronoi[i], tolerance)) polygon.outer().push_back(to_bg(p));
     bg::correct(polygon);  // closes the ring (orientation is already counter-clockwise)
     intersect(polygon, domain.geometry().polygon, pieces);
-    // Voronoi cells are convex and NN domains are convex: the intersection is one convex piece.
+    // Voronoi cells are convex and the Delaunay PU's domains are convex: the intersection is one
+    // convex piece. The constrained PU's median-dual cells lie in Ω already (one star-shaped piece).
     if (pieces.size() != 1)
       throw NumericalError("voronoi_smoothing_cells: the Voronoi cell of node " + std::to_string(i) +
                            " meets the domain in " + std::to_string(pieces.size()) + " pieces (expected 1)");

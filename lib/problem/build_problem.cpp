@@ -117,12 +117,15 @@ std::shared_ptr<const PartitionOfUnity> make_pu(const ProblemSpec& spec, const D
     return std::make_shared<FiniteElementHats>(box, spec.nodes.n[0] - 1, spec.nodes.n[1] - 1, pu.element);
   }
   if (pu.kind == PuKind::sibson || pu.kind == PuKind::laplace) {
-    require_convex_domain_for_natural_neighbours(domain.outer());
-    if (domain.hole_count() > 0)
-      throw InputError("pu.kind", "natural-neighbour PUs need a convex domain without holes");
-    return std::make_shared<NaturalNeighbour>(std::move(nodes), pu.kind == PuKind::sibson
-                                                                    ? NaturalNeighbourKind::sibson
-                                                                    : NaturalNeighbourKind::laplace);
+    const NaturalNeighbourKind kind = pu.kind == PuKind::sibson ? NaturalNeighbourKind::sibson : NaturalNeighbourKind::laplace;
+    if (domain.is_convex()) return std::make_shared<NaturalNeighbour>(std::move(nodes), kind);
+    // Non-convex or with holes: the constrained variant (CNEM) on the boundary segments.
+    if (domain.has_circles())
+      throw InputError("pu.kind",
+                       "natural-neighbour PUs on a domain with a circle hole: the slivers between the arc and its "
+                       "polygon lie outside the constrained triangulation of the nodes; give the hole as a polygon "
+                       "(domain.holes) or use Shepard, MLS or FE hats");
+    return std::make_shared<ConstrainedNaturalNeighbour>(std::move(nodes), kind, domain.rings());
   }
   return make_weighted_pu(spec.pu, make_supports(spec.pu, box, std::move(nodes), intervals), {}, nullptr);
 }

@@ -1,9 +1,12 @@
 #include "pu/natural_neighbour.hpp"
 
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Constrained_triangulation_face_base_2.h>
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Spatial_sort_traits_adapter_2.h>
 #include <CGAL/Triangulation_hierarchy_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/natural_neighbor_coordinates_2.h>
 #include <CGAL/property_map.h>
@@ -101,6 +104,163 @@ void write(std::vector<Entry>& entries, Derivatives what, PuEvaluation& out) {
   }
 }
 
+// The bounding box of the nodes; InputError("nodes") for fewer than 3 or a non-finite one.
+Box checked_bounds(const NodeCloud& nodes) {
+  const Index n = nodes.size();
+  if (n < 3)
+    throw InputError("nodes",
+                     "natural-neighbour PUs need at least 3 nodes, got " + std::to_string(n));
+  Box bounds{nodes.points[0], nodes.points[0]};
+  for (Index i = 0; i < n; ++i) {
+    const Vec2& p = nodes.points[static_cast<size_t>(i)];
+    if (!p.allFinite()) throw InputError("nodes", "node " + std::to_string(i) + " is not finite");
+    bounds.lo = bounds.lo.cwiseMin(p);
+    bounds.hi = bounds.hi.cwiseMax(p);
+  }
+  return bounds;
+}
+
+// Inserts the nodes into tr (info: node index), vertex[i] the vertex of node i; InputError("nodes")
+// for coinciding nodes. Spatially sorted insertion with the previous vertex as hint: O(N log N).
+template <class Tr>
+void insert_nodes(Tr& tr, const NodeCloud& nodes, std::vector<typename Tr::Vertex_handle>& vertex) {
+  const Index n = nodes.size();
+  const std::vector<Point> points = [&] {
+    std::vector<Point> v;
+    v.reserve(static_cast<size_t>(n));
+    for (const Vec2& q : nodes.points) v.emplace_back(q.x(), q.y());
+    return v;
+  }();
+  std::vector<std::size_t> order(static_cast<size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  using SortTraits =
+      CGAL::Spatial_sort_traits_adapter_2<Kernel, CGAL::Pointer_property_map<Point>::const_type>;
+  CGAL::spatial_sort(order.begin(), order.end(), SortTraits(CGAL::make_property_map(points)));
+
+  vertex.assign(static_cast<size_t>(n), typename Tr::Vertex_handle());
+  typename Tr::Face_handle hint;
+  for (std::size_t i : order) {
+    const auto before = tr.number_of_vertices();
+    const typename Tr::Vertex_handle v = tr.insert(points[i], hint);
+    if (tr.number_of_vertices() == before) {
+      const Index j = v->info(), k = static_cast<Index>(i);
+      throw InputError("nodes", "nodes " + std::to_string(std::min(j, k)) + " and " +
+                                    std::to_string(std::max(j, k)) + " coincide at " +
+                                    format_point(nodes.points[i]));
+    }
+    v->info() = static_cast<Index>(i);
+    vertex[i] = v;
+    hint = v->face();
+  }
+}
+
+// 1D linear interpolation between nodes a and b at a + t (b − a), with its tangential gradient.
+void segment_result(Index a, Index b, const Vec2& pa, const Vec2& pb, double t, std::vector<Entry>& entries,
+                    Derivatives what, PuEvaluation& out) {
+  const Vec2 g = (pb - pa) / (pb - pa).squaredNorm();
+  entries.clear();
+  entries.push_back({a, 1.0 - t, -g});
+  entries.push_back({b, t, g});
+  write(entries, what, out);
+}
+
+// δ_ij at the vertex v of the finite face f, with the gradients of the linear interpolant on f.
+template <class FaceHandleT, class VertexHandleT>
+void linear_interpolant_result(FaceHandleT f, VertexHandleT v, std::vector<Entry>& entries, Derivatives what,
+                               PuEvaluation& out) {
+  const int iv = f->index(v);
+  const Vec2 p0 = to_vec(f->vertex(0)->point()), p1 = to_vec(f->vertex(1)->point()),
+             p2 = to_vec(f->vertex(2)->point());
+  const double area2 = cross(p1 - p0, p2 - p0);
+  const Vec2 g[3] = {perp(p1 - p2) / area2, perp(p2 - p0) / area2, perp(p0 - p1) / area2};
+  entries.clear();
+  for (int k = 0; k < 3; ++k) entries.push_back({f->vertex(k)->info(), k == iv ? 1.0 : 0.0, -g[k]});
+  write(entries, what, out);
+}
+
+// The triangles T_k = (x, v_k, v_{k+1}) of the ring v_0 .. v_{m−1} (counter-clockwise about x,
+// work.u[k] = v_k − x): cotangents, circumcentres (work.centre, relative to x) and the Laplace
+// weights w_k = s_k/h_k with their gradients (work.w, work.grad_w), their sums in w_sum and
+// grad_w_sum. False if a T_k is not counter-clockwise (x not strictly inside the star).
+bool ring_weights(Scratch& work, size_t m, double& w_sum, Vec2& grad_w_sum) {
+  const std::vector<Vec2>& u = work.u;
+  // Per triangle T_k: twice its area C_k = u_k × u_{k+1}, and the cotangents of its angles at v_k
+  // and at v_{k+1} with their gradients in x (∂u/∂x = −I, so ∇N and ∇C follow from d = u_{k+1} −
+  // u_k).
+  std::vector<double>& cot_this = work.cot_this;
+  std::vector<double>& cot_next = work.cot_next;
+  std::vector<Vec2>& grad_cot_this = work.grad_cot_this;
+  std::vector<Vec2>& grad_cot_next = work.grad_cot_next;
+  std::vector<Vec2>& centre = work.centre;
+  for (size_t k = 0; k < m; ++k) {
+    const Vec2& a = u[k];
+    const Vec2& b = u[(k + 1) % m];
+    const Vec2 d = b - a;
+    const double c = cross(a, b);
+    if (!(c > 0.0)) return false;
+    const Vec2 grad_c = perp(d);
+    cot_this[k] = -a.dot(d) / c;  // angle at v_k, opposite the edge x–v_{k+1}
+    cot_next[k] = b.dot(d) / c;   // angle at v_{k+1}, opposite the edge x–v_k
+    grad_cot_this[k] = (d - cot_this[k] * grad_c) / c;
+    grad_cot_next[k] = (-d - cot_next[k] * grad_c) / c;
+    centre[k] = (a.squaredNorm() * perp(b) - b.squaredNorm() * perp(a)) / (-2.0 * c);
+  }
+  // Laplace weight of v_k: s_k/h_k with h_k = |x − v_k|/2 and s_k = |c_k − c_{k−1}|. The distance
+  // of a circumcentre from the midpoint of x–v_k is (|x − v_k|/2)·cot(opposite angle), so
+  // s_k/h_k = cot β_k + cot γ_k (the cotangent form; Hiyoshi & Sugihara 1999, Sukumar et al. 2001),
+  // which is ≥ 0 by the Delaunay property and stays accurate where circumcentres do not. On a
+  // constrained triangulation T_k need not be Delaunay: s_k is then signed (the circumcentres
+  // c_{k−1}, c_k in the reverse order along the bisector of x and v_k), and Σ_k s_k n_k = 0 still
+  // holds for the closed polygon c_0 .. c_{m−1}, hence Σ w_k (v_k − x) = 0: linear precision.
+  std::vector<double>& w = work.w;
+  std::vector<Vec2>& grad_w = work.grad_w;
+  w_sum = 0.0;
+  grad_w_sum = Vec2::Zero();
+  for (size_t k = 0; k < m; ++k) {
+    const size_t prev = (k + m - 1) % m;
+    w[k] = cot_next[k] + cot_this[prev];
+    grad_w[k] = grad_cot_next[k] + grad_cot_this[prev];
+    w_sum += w[k];
+    grad_w_sum += grad_w[k];
+  }
+  return true;
+}
+
+// Fries & Matthies 2004, §5.9 / Sukumar et al. 2001: φ_k = (s_k/h_k) / Σ_j (s_j/h_j), from the
+// weights of ring_weights().
+void laplace_result(Scratch& work, size_t m, double w_sum, const Vec2& grad_w_sum, const std::string& name,
+                    const Vec2& x, Derivatives what, PuEvaluation& out) {
+  if (!(w_sum > 0.0) || !std::isfinite(w_sum))
+    throw PartitionOfUnityError(name + ": Laplace weights do not sum to a positive number", x,
+                                static_cast<Index>(m), 1, nan, nan);
+  for (size_t k = 0; k < m; ++k) {
+    const double phi = work.w[k] / w_sum;
+    work.entries[k] = {work.ring[k], phi, (work.grad_w[k] - phi * grad_w_sum) / w_sum};
+  }
+  write(work.entries, what, out);
+}
+
+// Sibson from the stolen areas work.area (sum area_sum) and the ring_weights() of the same ring.
+// Piper 1993, Sukumar, Moran & Belytschko 1998: only the bisector of x and v_k moves with x,
+// so ∇A_k = s_k (m_k − x) / |x − v_k|, m_k the midpoint of that Voronoi edge. With
+// s_k / |x − v_k| = w_k / 2 and m_k − x = (c_{k−1} + c_k)/2 in local coordinates. (The other
+// edges of the stolen region lie on fixed bisectors of v_k and its old neighbours, so the formula
+// also holds for signed areas and signed s_k on a constrained triangulation.)
+void sibson_result(Scratch& work, size_t m, double area_sum, Derivatives what, PuEvaluation& out) {
+  std::vector<Vec2>& grad_area = work.grad_area;
+  const std::vector<Vec2>& centre = work.centre;
+  Vec2 grad_area_sum = Vec2::Zero();
+  for (size_t k = 0; k < m; ++k) {
+    grad_area[k] = 0.25 * work.w[k] * (centre[(k + m - 1) % m] + centre[k]);
+    grad_area_sum += grad_area[k];
+  }
+  for (size_t k = 0; k < m; ++k) {
+    const double phi = work.area[k] / area_sum;
+    work.entries[k] = {work.ring[k], phi, (grad_area[k] - phi * grad_area_sum) / area_sum};
+  }
+  write(work.entries, what, out);
+}
+
 }  // namespace
 
 struct NaturalNeighbour::Triangulation {
@@ -114,47 +274,10 @@ struct NaturalNeighbour::Triangulation {
 NaturalNeighbour::NaturalNeighbour(NodeCloud nodes, NaturalNeighbourKind kind)
     : nodes_(std::move(nodes)), kind_(kind), dt_(std::make_unique<Triangulation>()) {
   const Index n = nodes_.size();
-  if (n < 3)
-    throw InputError("nodes",
-                     "natural-neighbour PUs need at least 3 nodes, got " + std::to_string(n));
-  Box bounds{nodes_.points[0], nodes_.points[0]};
-  for (Index i = 0; i < n; ++i) {
-    const Vec2& p = nodes_.points[static_cast<size_t>(i)];
-    if (!p.allFinite()) throw InputError("nodes", "node " + std::to_string(i) + " is not finite");
-    bounds.lo = bounds.lo.cwiseMin(p);
-    bounds.hi = bounds.hi.cwiseMax(p);
-  }
+  const Box bounds = checked_bounds(nodes_);
   hull_tolerance_ = 1e-12 * (bounds.hi - bounds.lo).norm();
-
-  // Spatially sorted insertion with the previous vertex as hint: O(N log N) overall.
-  const std::vector<Point> points = [&] {
-    std::vector<Point> v;
-    v.reserve(static_cast<size_t>(n));
-    for (const Vec2& q : nodes_.points) v.emplace_back(q.x(), q.y());
-    return v;
-  }();
-  std::vector<std::size_t> order(static_cast<size_t>(n));
-  std::iota(order.begin(), order.end(), 0);
-  using SortTraits =
-      CGAL::Spatial_sort_traits_adapter_2<Kernel, CGAL::Pointer_property_map<Point>::const_type>;
-  CGAL::spatial_sort(order.begin(), order.end(), SortTraits(CGAL::make_property_map(points)));
-
   Delaunay& dt = dt_->dt;
-  dt_->vertex.assign(static_cast<size_t>(n), VertexHandle());
-  FaceHandle hint;
-  for (std::size_t i : order) {
-    const auto before = dt.number_of_vertices();
-    const VertexHandle v = dt.insert(points[i], hint);
-    if (dt.number_of_vertices() == before) {
-      const Index j = v->info(), k = static_cast<Index>(i);
-      throw InputError("nodes", "nodes " + std::to_string(std::min(j, k)) + " and " +
-                                    std::to_string(std::max(j, k)) + " coincide at " +
-                                    format_point(nodes_.points[i]));
-    }
-    v->info() = static_cast<Index>(i);
-    dt_->vertex[i] = v;
-    hint = v->face();
-  }
+  insert_nodes(dt, nodes_, dt_->vertex);
   if (dt.dimension() < 2) throw InputError("nodes", "all nodes are collinear: no triangulation");
 
   // Hull edges: an infinite face (∞, a, b) is counter-clockwise, so the hull runs b -> a.
@@ -280,15 +403,7 @@ void NaturalNeighbour::evaluate(const Vec2& x, Derivatives what, PuEvaluation& o
   auto node_result = [&](VertexHandle v) {
     Delaunay::Face_circulator fc = dt.incident_faces(v);
     while (dt.is_infinite(fc)) ++fc;
-    const int iv = fc->index(v);
-    const Vec2 p0 = to_vec(fc->vertex(0)->point()), p1 = to_vec(fc->vertex(1)->point()),
-               p2 = to_vec(fc->vertex(2)->point());
-    const double area2 = cross(p1 - p0, p2 - p0);
-    const Vec2 g[3] = {perp(p1 - p2) / area2, perp(p2 - p0) / area2, perp(p0 - p1) / area2};
-    entries.clear();
-    for (int k = 0; k < 3; ++k)
-      entries.push_back({fc->vertex(k)->info(), k == iv ? 1.0 : 0.0, -g[k]});
-    write(entries, what, out);
+    linear_interpolant_result(FaceHandle(fc), v, entries, what, out);
   };
   if (lt == Delaunay::VERTEX) {
     node_result(fh->vertex(li));
@@ -330,10 +445,7 @@ void NaturalNeighbour::evaluate(const Vec2& x, Derivatives what, PuEvaluation& o
     }
     const Index best_b = best_a >= 0 ? dt_->hull_next[static_cast<size_t>(best_a)] : -1;
     if (best <= hull_tolerance_) {
-      const Vec2 g = (node(best_b) - node(best_a)) / (node(best_b) - node(best_a)).squaredNorm();
-      entries.push_back({best_a, 1.0 - best_t, -g});
-      entries.push_back({best_b, best_t, g});
-      write(entries, what, out);
+      segment_result(best_a, best_b, node(best_a), node(best_b), best_t, entries, what, out);
       return;
     }
     if (lt == Delaunay::OUTSIDE_CONVEX_HULL || lt == Delaunay::OUTSIDE_AFFINE_HULL ||
@@ -373,55 +485,13 @@ void NaturalNeighbour::evaluate(const Vec2& x, Derivatives what, PuEvaluation& o
       return;
     }
 
-  // Per triangle T_k: twice its area C_k = u_k × u_{k+1}, and the cotangents of its angles at v_k
-  // and at v_{k+1} with their gradients in x (∂u/∂x = −I, so ∇N and ∇C follow from d = u_{k+1} −
-  // u_k).
-  std::vector<double>& cot_this = work.cot_this;
-  std::vector<double>& cot_next = work.cot_next;
-  std::vector<Vec2>& grad_cot_this = work.grad_cot_this;
-  std::vector<Vec2>& grad_cot_next = work.grad_cot_next;
-  std::vector<Vec2>& centre = work.centre;
-  for (size_t k = 0; k < m; ++k) {
-    const Vec2& a = u[k];
-    const Vec2& b = u[(k + 1) % m];
-    const Vec2 d = b - a;
-    const double c = cross(a, b);
-    if (!(c > 0.0))
-      throw PartitionOfUnityError(name() + ": degenerate triangle in the conflict zone", x,
-                                  static_cast<Index>(m), 1, nan, nan);
-    const Vec2 grad_c = perp(d);
-    cot_this[k] = -a.dot(d) / c;  // angle at v_k, opposite the edge x–v_{k+1}
-    cot_next[k] = b.dot(d) / c;   // angle at v_{k+1}, opposite the edge x–v_k
-    grad_cot_this[k] = (d - cot_this[k] * grad_c) / c;
-    grad_cot_next[k] = (-d - cot_next[k] * grad_c) / c;
-    centre[k] = (a.squaredNorm() * perp(b) - b.squaredNorm() * perp(a)) / (-2.0 * c);
-  }
-  // Laplace weight of v_k: s_k/h_k with h_k = |x − v_k|/2 and s_k = |c_k − c_{k−1}|. The distance
-  // of a circumcentre from the midpoint of x–v_k is (|x − v_k|/2)·cot(opposite angle), so
-  // s_k/h_k = cot β_k + cot γ_k (the cotangent form; Hiyoshi & Sugihara 1999, Sukumar et al. 2001),
-  // which is ≥ 0 by the Delaunay property and stays accurate where circumcentres do not.
-  std::vector<double>& w = work.w;
-  std::vector<Vec2>& grad_w = work.grad_w;
   double w_sum = 0.0;
   Vec2 grad_w_sum = Vec2::Zero();
-  for (size_t k = 0; k < m; ++k) {
-    const size_t prev = (k + m - 1) % m;
-    w[k] = cot_next[k] + cot_this[prev];
-    grad_w[k] = grad_cot_next[k] + grad_cot_this[prev];
-    w_sum += w[k];
-    grad_w_sum += grad_w[k];
-  }
-
+  if (!ring_weights(work, m, w_sum, grad_w_sum))
+    throw PartitionOfUnityError(name() + ": degenerate triangle in the conflict zone", x,
+                                static_cast<Index>(m), 1, nan, nan);
   if (kind_ == NaturalNeighbourKind::laplace) {
-    // Fries & Matthies 2004, §5.9 / Sukumar et al. 2001: φ_k = (s_k/h_k) / Σ_j (s_j/h_j).
-    if (!(w_sum > 0.0) || !std::isfinite(w_sum))
-      throw PartitionOfUnityError(name() + ": Laplace weights do not sum to a positive number", x,
-                                  static_cast<Index>(m), 1, nan, nan);
-    for (size_t k = 0; k < m; ++k) {
-      const double phi = w[k] / w_sum;
-      entries[k] = {ring[k], phi, (grad_w[k] - phi * grad_w_sum) / w_sum};
-    }
-    write(entries, what, out);
+    laplace_result(work, m, w_sum, grad_w_sum, name(), x, what, out);
     return;
   }
 
@@ -442,63 +512,364 @@ void NaturalNeighbour::evaluate(const Vec2& x, Derivatives what, PuEvaluation& o
   if (next >= m || !(area_sum > 0.0) || !std::isfinite(area_sum))
     throw PartitionOfUnityError(name() + ": Voronoi cell of the point has no positive area", x,
                                 static_cast<Index>(m), 1, nan, nan);
-  // Piper 1993, Sukumar, Moran & Belytschko 1998: only the bisector of x and v_k moves with x,
-  // so ∇A_k = s_k (m_k − x) / |x − v_k|, m_k the midpoint of that Voronoi edge. With
-  // s_k / |x − v_k| = w_k / 2 and m_k − x = (c_{k−1} + c_k)/2 in local coordinates:
-  std::vector<Vec2>& grad_area = work.grad_area;
-  Vec2 grad_area_sum = Vec2::Zero();
-  for (size_t k = 0; k < m; ++k) {
-    grad_area[k] = 0.25 * w[k] * (centre[(k + m - 1) % m] + centre[k]);
-    grad_area_sum += grad_area[k];
-  }
-  for (size_t k = 0; k < m; ++k) {
-    const double phi = area[k] / area_sum;
-    entries[k] = {ring[k], phi, (grad_area[k] - phi * grad_area_sum) / area_sum};
-  }
-  write(entries, what, out);
+  sibson_result(work, m, area_sum, what, out);
 }
 
-void require_convex_domain_for_natural_neighbours(const std::vector<Vec2>& outer_ring) {
-  std::vector<Vec2> p;
-  std::vector<size_t> original;  // index in outer_ring, for the message
-  for (size_t i = 0; i < outer_ring.size(); ++i) {
-    if (!outer_ring[i].allFinite())
-      throw InputError("domain", "outer ring vertex " + std::to_string(i) + " is not finite");
-    if (p.empty() || outer_ring[i] != p.back()) {
-      p.push_back(outer_ring[i]);
-      original.push_back(i);
+// ---------------------------------------------------------------------------------------------
+// ConstrainedNaturalNeighbour (CNEM, Yvonnet et al. 2004): see the header.
+
+namespace {
+
+// Face info: the nesting level of the face (0 outside the outer ring, 1 inside it, 2 in a hole,
+// ...); −1 before marking. A face is in Ω iff its level is odd.
+using CdtVertexBase = CGAL::Triangulation_vertex_base_with_info_2<Index, Kernel>;
+using CdtFaceBase =
+    CGAL::Constrained_triangulation_face_base_2<Kernel, CGAL::Triangulation_face_base_with_info_2<int, Kernel>>;
+using CdtTds = CGAL::Triangulation_data_structure_2<CdtVertexBase, CdtFaceBase>;
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, CdtTds,
+                                                       CGAL::No_constraint_intersection_requiring_constructions_tag>;
+using CdtVertex = Cdt::Vertex_handle;
+using CdtFace = Cdt::Face_handle;
+using CdtEdge = Cdt::Edge;
+
+bool in_domain(const Cdt& cdt, CdtFace f) { return !cdt.is_infinite(f) && f->info() % 2 == 1; }
+
+// Circumcentre of the finite face f relative to x (local coordinates, as the ring's centres).
+Vec2 circumcentre_from(CdtFace f, const Vec2& x) {
+  const Vec2 p0 = to_vec(f->vertex(0)->point()) - x;
+  const Vec2 u = to_vec(f->vertex(1)->point()) - x - p0, w = to_vec(f->vertex(2)->point()) - x - p0;
+  return p0 + (u.squaredNorm() * perp(w) - w.squaredNorm() * perp(u)) / (-2.0 * cross(u, w));
+}
+
+struct CdtScratch {
+  std::vector<CdtFace> faces, inner;
+  std::vector<CdtEdge> hole;
+  std::vector<CdtVertex> vertex;
+};
+
+CdtScratch& cdt_scratch() {
+  thread_local CdtScratch s;
+  return s;
+}
+
+}  // namespace
+
+struct ConstrainedNaturalNeighbour::Triangulation {
+  Cdt cdt;
+  std::vector<CdtVertex> vertex;  // by node index
+  // Point-location hints: a face near the centre of each cell of a grid over the nodes' box.
+  Box bounds;
+  Index grid_x = 1, grid_y = 1;
+  std::vector<CdtFace> hints;
+  CdtFace hint(const Vec2& x) const {
+    const Vec2 s = (x - bounds.lo).cwiseQuotient(bounds.hi - bounds.lo);
+    const Index i = std::clamp(static_cast<Index>(s.x() * double(grid_x)), Index{0}, grid_x - 1);
+    const Index j = std::clamp(static_cast<Index>(s.y() * double(grid_y)), Index{0}, grid_y - 1);
+    return std::isfinite(s.x()) && std::isfinite(s.y()) ? hints[static_cast<size_t>(j * grid_x + i)] : CdtFace();
+  }
+};
+
+ConstrainedNaturalNeighbour::ConstrainedNaturalNeighbour(NodeCloud nodes, NaturalNeighbourKind kind,
+                                                         const std::vector<std::vector<Vec2>>& rings)
+    : nodes_(std::move(nodes)), kind_(kind), cdt_(std::make_unique<Triangulation>()) {
+  const Index n = nodes_.size();
+  const Box bounds = checked_bounds(nodes_);
+  tolerance_ = 1e-12 * (bounds.hi - bounds.lo).norm();
+  Cdt& cdt = cdt_->cdt;
+  insert_nodes(cdt, nodes_, cdt_->vertex);
+  if (cdt.dimension() < 2) throw InputError("nodes", "all nodes are collinear: no triangulation");
+
+  // The boundary segments as constraints between the nodes at the rings' vertices.
+  if (rings.empty()) throw InputError("domain", "no boundary rings for the constrained natural-neighbour PU");
+  for (size_t r = 0; r < rings.size(); ++r) {
+    std::vector<CdtVertex> ring;
+    for (size_t k = 0; k < rings[r].size(); ++k) {
+      const Vec2& q = rings[r][k];
+      Cdt::Locate_type lt;
+      int li = 0;
+      const CdtFace f = cdt.locate(Point(q.x(), q.y()), lt, li);
+      if (lt != Cdt::VERTEX)
+        throw InputError("nodes", "vertex " + std::to_string(k) + " of boundary ring " + std::to_string(r) + " at " +
+                                      format_point(q) +
+                                      " is not a node: the constrained natural-neighbour PU needs every vertex "
+                                      "of the domain's boundary as a node (choose the nodes to include them)");
+      if (ring.empty() || ring.back() != f->vertex(li)) ring.push_back(f->vertex(li));
+    }
+    while (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
+    if (ring.size() < 3)
+      throw InputError("domain", "boundary ring " + std::to_string(r) + " has fewer than 3 distinct vertices");
+    try {
+      for (size_t k = 0; k < ring.size(); ++k) cdt.insert_constraint(ring[k], ring[(k + 1) % ring.size()]);
+    } catch (const std::exception&) {  // Cdt::Intersection_of_constraints_exception
+      throw InputError("domain", "boundary ring " + std::to_string(r) + " crosses another boundary segment");
     }
   }
-  while (p.size() > 1 && p.front() == p.back()) {
-    p.pop_back();
-    original.pop_back();
-  }
-  const size_t m = p.size();
-  if (m < 3) throw InputError("domain", "outer ring has fewer than 3 distinct vertices");
-  double area2 = 0.0, scale = 0.0;
-  for (size_t k = 0; k < m; ++k) {
-    area2 += cross(p[k], p[(k + 1) % m]);
-    scale = std::max(scale, (p[(k + 1) % m] - p[k]).norm());
-  }
-  if (!(std::abs(area2) > 1e-14 * scale * scale))
-    throw InputError("domain", "outer ring has zero area");
-  const double orientation = area2 > 0.0 ? 1.0 : -1.0;
-  double turning = 0.0;
-  for (size_t k = 0; k < m; ++k) {
-    const Vec2 e1 = p[k] - p[(k + m - 1) % m], e2 = p[(k + 1) % m] - p[k];
-    const double c = orientation * cross(e1, e2);
-    if (c < -1e-12 * e1.norm() * e2.norm()) {
-      throw InputError(
-          "pu.kind",
-          "natural-neighbour PUs are defined on the convex hull of the nodes, but the domain is "
-          "not convex: re-entrant vertex " +
-              std::to_string(original[k]) + " at " + format_point(p[k]) +
-              " (use Shepard, MLS or FE hats on non-convex domains)");
+
+  // Nesting levels by flood fill from the infinite faces, one level up across each constraint
+  // (the CGAL manual's mark_domains).
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -1;
+  std::vector<CdtEdge> border;
+  auto fill = [&](CdtFace start, int level) {
+    std::vector<CdtFace> stack{start};
+    while (!stack.empty()) {
+      const CdtFace f = stack.back();
+      stack.pop_back();
+      if (f->info() != -1) continue;
+      f->info() = level;
+      for (int i = 0; i < 3; ++i) {
+        const CdtFace g = f->neighbor(i);
+        if (g->info() != -1) continue;
+        if (f->is_constrained(i)) border.emplace_back(f, i);
+        else stack.push_back(g);
+      }
     }
-    turning += std::atan2(c, e1.dot(e2));
+  };
+  fill(cdt.infinite_face(), 0);
+  while (!border.empty()) {
+    const CdtEdge e = border.back();
+    border.pop_back();
+    const CdtFace g = e.first->neighbor(e.second);
+    if (g->info() == -1) fill(g, e.first->info() + 1);
   }
-  if (std::abs(turning - 2.0 * std::numbers::pi) > 1e-6)
-    throw InputError("domain", "outer ring winds more than once (self-intersecting)");
+  for (Index i = 0; i < n; ++i) {
+    Cdt::Face_circulator fc = cdt.incident_faces(cdt_->vertex[static_cast<size_t>(i)]), done(fc);
+    bool inside = false;
+    do inside = inside || in_domain(cdt, fc); while (++fc != done);
+    if (!inside)
+      throw InputError("nodes", "node " + std::to_string(i) + " at " + format_point(node(i)) +
+                                    " lies outside the domain");
+  }
+
+  support_boxes_.assign(static_cast<size_t>(n), Box{bounds.hi, bounds.lo});
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (!in_domain(cdt, f)) continue;
+    const Vec2 p0 = to_vec(f->vertex(0)->point());
+    const Vec2 c = circumcentre_from(f, p0);
+    const double r = c.norm() * (1.0 + 1e-14);
+    for (int k = 0; k < 3; ++k) {
+      Box& b = support_boxes_[static_cast<size_t>(f->vertex(k)->info())];
+      b.lo = b.lo.cwiseMin(p0 + c - Vec2(r, r));
+      b.hi = b.hi.cwiseMax(p0 + c + Vec2(r, r));
+    }
+  }
+  for (Box& b : support_boxes_) {
+    b.lo = b.lo.cwiseMax(bounds.lo);
+    b.hi = b.hi.cwiseMin(bounds.hi);
+  }
+
+  // About one node per hint cell.
+  Triangulation& t = *cdt_;
+  t.bounds = bounds;
+  const double side = std::sqrt(std::max(1.0, double(n)));
+  const double aspect = std::max(bounds.width(), 1e-300) / std::max(bounds.height(), 1e-300);
+  t.grid_x = std::clamp(static_cast<Index>(std::lround(side * std::sqrt(aspect))), Index{1}, Index{1024});
+  t.grid_y = std::clamp(static_cast<Index>(std::lround(side / std::sqrt(aspect))), Index{1}, Index{1024});
+  t.hints.resize(static_cast<size_t>(t.grid_x * t.grid_y));
+  CdtFace hint;
+  for (Index j = 0; j < t.grid_y; ++j)
+    for (Index i = 0; i < t.grid_x; ++i) {
+      const Vec2 centre = bounds.lo + Vec2((double(i) + 0.5) / double(t.grid_x) * bounds.width(),
+                                           (double(j) + 0.5) / double(t.grid_y) * bounds.height());
+      hint = cdt.locate(Point(centre.x(), centre.y()), hint);
+      t.hints[static_cast<size_t>(j * t.grid_x + i)] = hint;
+    }
+}
+
+ConstrainedNaturalNeighbour::~ConstrainedNaturalNeighbour() = default;
+ConstrainedNaturalNeighbour::ConstrainedNaturalNeighbour(ConstrainedNaturalNeighbour&&) noexcept = default;
+ConstrainedNaturalNeighbour& ConstrainedNaturalNeighbour::operator=(ConstrainedNaturalNeighbour&&) noexcept = default;
+
+std::string ConstrainedNaturalNeighbour::name() const {
+  return kind_ == NaturalNeighbourKind::sibson ? "constrained_natural_neighbour(kind=sibson)"
+                                               : "constrained_natural_neighbour(kind=laplace)";
+}
+
+std::vector<std::array<Index, 3>> ConstrainedNaturalNeighbour::triangles() const {
+  std::vector<std::array<Index, 3>> out;
+  const Cdt& cdt = cdt_->cdt;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+    if (in_domain(cdt, f)) out.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+  return out;
+}
+
+std::vector<std::vector<Vec2>> ConstrainedNaturalNeighbour::voronoi_cells() const {
+  const Cdt& cdt = cdt_->cdt;
+  std::vector<std::vector<Vec2>> cells(static_cast<size_t>(nodes_.size()));
+  std::vector<CdtFace> faces;
+  for (Index i = 0; i < nodes_.size(); ++i) {
+    const CdtVertex v = cdt_->vertex[static_cast<size_t>(i)];
+    faces.clear();
+    Cdt::Face_circulator fc = cdt.incident_faces(v), done(fc);
+    do faces.push_back(fc); while (++fc != done);
+    // A boundary node: start at the first face in Ω after one outside (counter-clockwise).
+    const size_t m = faces.size();
+    size_t start = 0;
+    bool boundary = false;
+    for (size_t k = 0; k < m; ++k)
+      if (in_domain(cdt, faces[k]) && !in_domain(cdt, faces[(k + m - 1) % m])) {
+        start = k;
+        boundary = true;
+        break;
+      }
+    std::rotate(faces.begin(), faces.begin() + static_cast<std::ptrdiff_t>(start), faces.end());
+    std::vector<Vec2>& cell = cells[static_cast<size_t>(i)];
+    const Vec2 x = node(i);
+    if (boundary) cell.push_back(x);
+    for (const CdtFace f : faces) {
+      if (!in_domain(cdt, f)) break;  // the end of a boundary node's fan
+      const int iv = f->index(v);
+      const Vec2 a = to_vec(f->vertex(Cdt::ccw(iv))->point()), b = to_vec(f->vertex(Cdt::cw(iv))->point());
+      cell.push_back(0.5 * (x + a));
+      cell.push_back((to_vec(f->vertex(0)->point()) + to_vec(f->vertex(1)->point()) + to_vec(f->vertex(2)->point())) / 3.0);
+      if (boundary && !in_domain(cdt, f->neighbor(Cdt::ccw(iv)))) cell.push_back(0.5 * (x + b));
+    }
+  }
+  return cells;
+}
+
+void ConstrainedNaturalNeighbour::evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const {
+  if (wants(what, Derivatives::hessians))
+    throw InputError("what", name() +
+                                 " has no Hessians: it is only C0 at the nodes "
+                                 "(smoothness() == gradients)");
+  if (!x.allFinite()) throw PartitionOfUnityError("non-finite evaluation point", x, 0, 1, nan, nan);
+  const Cdt& cdt = cdt_->cdt;
+  const Point p(x.x(), x.y());
+  Cdt::Locate_type lt;
+  int li = 0;
+  const CdtFace fh = cdt.locate(p, lt, li, cdt_->hint(x));
+  Scratch& work = scratch();
+  CdtScratch& cwork = cdt_scratch();
+  std::vector<Entry>& entries = work.entries;
+  entries.clear();
+
+  // At a node: the linear interpolant on an incident triangle in Ω (one exists: constructor).
+  auto node_result = [&](CdtVertex v) {
+    Cdt::Face_circulator fc = cdt.incident_faces(v);
+    while (!in_domain(cdt, fc)) ++fc;
+    linear_interpolant_result(CdtFace(fc), v, entries, what, out);
+  };
+  if (lt == Cdt::VERTEX) {
+    node_result(fh->vertex(li));
+    return;
+  }
+
+  // Within tolerance_ of a node or of a boundary segment: among the located face and, if that is
+  // not in Ω, the faces around its vertices (the point may lie just outside Ω).
+  {
+    std::vector<CdtFace>& near = cwork.faces;
+    near.assign(1, fh);
+    if (!in_domain(cdt, fh))
+      for (int k = 0; k < 3; ++k) {
+        if (cdt.is_infinite(fh->vertex(k))) continue;
+        Cdt::Face_circulator fc = cdt.incident_faces(fh->vertex(k)), done(fc);
+        do near.push_back(fc); while (++fc != done);
+      }
+    double best_node = std::numeric_limits<double>::infinity(), best_edge = best_node, best_t = 0.0;
+    CdtVertex node_v, edge_a, edge_b;
+    for (const CdtFace f : near)
+      for (int k = 0; k < 3; ++k) {
+        const CdtVertex v = f->vertex(k);
+        if (!cdt.is_infinite(v) && (to_vec(v->point()) - x).norm() < best_node) {
+          best_node = (to_vec(v->point()) - x).norm();
+          node_v = v;
+        }
+        if (!f->is_constrained(k)) continue;
+        const CdtVertex a = f->vertex(Cdt::ccw(k)), b = f->vertex(Cdt::cw(k));
+        const Vec2 pa = to_vec(a->point()), e = to_vec(b->point()) - pa;
+        const double t = std::clamp((x - pa).dot(e) / e.squaredNorm(), 0.0, 1.0);
+        const double d = (x - pa - t * e).norm();
+        if (d < best_edge) best_edge = d, best_t = t, edge_a = a, edge_b = b;
+      }
+    if (best_node <= tolerance_) {
+      node_result(node_v);
+      return;
+    }
+    if (best_edge <= tolerance_) {
+      segment_result(edge_a->info(), edge_b->info(), to_vec(edge_a->point()), to_vec(edge_b->point()), best_t,
+                     entries, what, out);
+      return;
+    }
+    if (!in_domain(cdt, fh))
+      throw PartitionOfUnityError(name() + ": point outside the domain (distance to the nearest boundary segment " +
+                                      format_double(best_edge) + " or more)",
+                                  x, 0, 1, nan, nan);
+  }
+
+  // The conflict zone restricted by visibility and its boundary ring, counter-clockwise (see the
+  // NaturalNeighbour evaluation for the notation).
+  std::vector<CdtFace>& zone = cwork.faces;
+  std::vector<CdtEdge>& hole = cwork.hole;
+  zone.clear();
+  hole.clear();
+  cdt.get_conflicts_and_boundary(p, std::back_inserter(zone), std::back_inserter(hole), fh);
+  const size_t m = hole.size();
+  work.resize(m);
+  cwork.vertex.resize(m);
+  std::vector<Vec2>& u = work.u;
+  std::vector<Index>& ring = work.ring;
+  for (size_t k = 0; k < m; ++k) {
+    const CdtVertex a = hole[k].first->vertex(Cdt::cw(hole[k].second));
+    const CdtVertex b = hole[(k + 1) % m].first->vertex(Cdt::cw(hole[(k + 1) % m].second));
+    if (m < 3 || hole[k].first->vertex(Cdt::ccw(hole[k].second)) != b || cdt.is_infinite(a))
+      throw PartitionOfUnityError(name() + ": conflict-zone boundary is not a closed ring", x,
+                                  static_cast<Index>(m), 1, nan, nan);
+    ring[k] = a->info();
+    cwork.vertex[k] = a;
+    u[k] = to_vec(a->point()) - x;
+  }
+  // A triangulated m-gon without inner vertices has m − 2 triangles.
+  if (zone.size() + 2 != m)
+    throw PartitionOfUnityError(name() + ": the conflict zone has a node inside it (" + std::to_string(zone.size()) +
+                                    " triangles, ring of " + std::to_string(m) + ")",
+                                x, static_cast<Index>(m), 1, nan, nan);
+  for (size_t k = 0; k < m; ++k)
+    if (u[k].norm() <= tolerance_) {
+      node_result(cwork.vertex[k]);
+      return;
+    }
+  double w_sum = 0.0;
+  Vec2 grad_w_sum = Vec2::Zero();
+  if (!ring_weights(work, m, w_sum, grad_w_sum))
+    throw PartitionOfUnityError(name() + ": the conflict zone is not a star about the point", x,
+                                static_cast<Index>(m), 1, nan, nan);
+  if (kind_ == NaturalNeighbourKind::laplace) {
+    laplace_result(work, m, w_sum, grad_w_sum, name(), x, what, out);
+    return;
+  }
+
+  // Sibson: the region stolen from v_k, polygon c_{k−1}, c_k, then the circumcentres of the zone's
+  // triangles around v_k counter-clockwise from the one on edge k (v_k v_{k+1}) to the one on edge
+  // k − 1; shoelace area in local coordinates.
+  std::vector<CdtFace>& inner = cwork.inner;
+  inner.resize(m);
+  for (size_t k = 0; k < m; ++k) inner[k] = hole[k].first->neighbor(hole[k].second);
+  std::vector<double>& area = work.area;
+  double area_sum = 0.0;
+  for (size_t k = 0; k < m; ++k) {
+    const CdtVertex v = cwork.vertex[k];
+    const CdtFace last = inner[(k + m - 1) % m];
+    Vec2 previous = work.centre[k];
+    double twice = cross(work.centre[(k + m - 1) % m], previous);
+    CdtFace f = inner[k];
+    for (size_t steps = 0;; ++steps) {
+      if (steps > zone.size())
+        throw PartitionOfUnityError(name() + ": the conflict zone's triangles around a neighbour do not close", x,
+                                    static_cast<Index>(m), 1, nan, nan);
+      const Vec2 c = circumcentre_from(f, x);
+      twice += cross(previous, c);
+      previous = c;
+      if (f == last) break;
+      f = f->neighbor(Cdt::ccw(f->index(v)));
+    }
+    twice += cross(previous, work.centre[(k + m - 1) % m]);
+    area[k] = 0.5 * twice;
+    area_sum += area[k];
+  }
+  if (!(area_sum > 0.0) || !std::isfinite(area_sum))
+    throw PartitionOfUnityError(name() + ": Voronoi cell of the point has no positive area", x,
+                                static_cast<Index>(m), 1, nan, nan);
+  sibson_result(work, m, area_sum, what, out);
 }
 
 }  // namespace pum

@@ -38,10 +38,9 @@
 // Evaluation cost: one O(log N) hierarchy locate plus O(k) work for k natural neighbours.
 //
 // Non-convex domains: the natural neighbours of a point near a re-entrant corner can lie across
-// the corner (§5.9), and the hull fills in the notch. pum's decision: natural-neighbour PUs are
-// defined on the convex hull of the nodes only; a non-convex domain with them is an input error,
-// checked by require_convex_domain_for_natural_neighbours() (a constrained or α-shape variant
-// would be a new PU, not an option of this one).
+// the corner (§5.9), and the hull fills in the notch. NaturalNeighbour is defined on the convex
+// hull of the nodes only; on a non-convex domain or one with holes use ConstrainedNaturalNeighbour
+// below (pu.kind sibson/laplace builds it where Domain::is_convex() is false).
 #include <array>
 #include <memory>
 #include <string>
@@ -112,11 +111,78 @@ class NaturalNeighbour final : public PartitionOfUnity {
   std::unique_ptr<Triangulation> dt_;
 };
 
-/// outer_ring: the domain's outer boundary, M ≥ 3 vertices in either orientation (a closing copy
-/// of the first vertex is allowed). Throws InputError("pu.kind", ...) naming the first re-entrant
-/// vertex (index and coordinates) if the polygon is not convex: natural-neighbour PUs in pum live
-/// on the convex hull of the nodes (see the file comment). Collinear vertices are allowed.
-/// Throws InputError("domain", ...) for fewer than 3 distinct vertices or zero area.
-void require_convex_domain_for_natural_neighbours(const std::vector<Vec2>& outer_ring);
+/// The constrained natural element method (CNEM; Yvonnet, Ryckelynck, Lorong & Chinesta 2004,
+/// IJNME 60, 1451–1474): Sibson and Laplace coordinates on a constrained Delaunay triangulation
+/// (CDT, CGAL 5.5) of the nodes whose constraints are the domain's boundary segments, so that
+/// natural neighbours are restricted by visibility and never reach across a notch or a hole.
+/// - Conflict zone of x: the CDT triangles whose circumcircle contains x AND that are reachable
+///   from the triangle containing x without crossing a constrained edge (CGAL's
+///   get_conflicts_and_boundary on the CDT). Its boundary ring v_0 .. v_{m−1} (counter-clockwise)
+///   holds the natural neighbours; it is checked to be a star about x (every T_k = (x, v_k, v_{k+1})
+///   counter-clockwise) with no vertex inside (m − 2 triangles), else PartitionOfUnityError.
+/// - Laplace: w_k = s_k/h_k in the cotangent form of NaturalNeighbour; T_k need not be Delaunay
+///   here, so s_k is signed (w_k may be < 0 near the boundary), and Σ s_k n_k = 0 over the closed
+///   polygon of the circumcentres c_k of T_k keeps Σφ = 1 and Σφ_k v_k = x exactly.
+/// - Sibson: the area-stealing formula on the restricted zone. The region stolen from v_k is the
+///   polygon c_{k−1}, c_k, then the circumcentres of the zone's triangles around v_k (from the one
+///   on edge v_k v_{k+1} to the one on v_{k−1} v_k), its area by the shoelace formula (signed). The
+///   zone's triangles are not Delaunay for x's full neighbourhood, so this is not CGAL's
+///   natural_neighbor_coordinates_2; linear precision still holds exactly: by Green's theorem
+///   ∫_{R_k} (v_k − x) = ∮ (|y − x|² − |y − v_k|²)/2 · n, which is 0 on the bisector edge c_{k−1} c_k
+///   and cancels between R_k and R_j on their shared edge (on the bisector of v_k and v_j), for
+///   signed (even folded) polygons too. Gradients: the same ∇A_k as NaturalNeighbour (only the
+///   bisector edge moves; the others lie on fixed lines). On an unconstrained zone this equals the
+///   Delaunay Sibson coordinate (tested against NaturalNeighbour to 1e-13).
+/// - At a node: δ_ij with the gradient of the linear interpolant on an incident triangle in the
+///   domain. On a boundary segment (within tolerance() = 1e-12 · the node diameter): 1D linear
+///   interpolation between the nodes at the ends of the CDT edge, tangential gradient, as on the
+///   hull of NaturalNeighbour. Outside the domain (in a triangle outside Ω): PartitionOfUnityError.
+/// - Support of φ_i: within the union of the circumcircles of the in-domain triangles incident to i.
+/// - Smoothing cells (voronoi_cells(), for SCNI): not Voronoi cells but the median-dual cells of
+///   the in-domain CDT triangles (node, edge midpoints, triangle centroids): they tile Ω exactly, are
+///   star-shaped about their node and lie in Ω, which is what the SCNI patch test needs
+///   (assembly/smoothed_integration.hpp); the constrained Voronoi cells of the CNEM papers are not
+///   built.
+/// Cracks (open polylines as constraints) are not supported: a zone may wrap around a crack tip.
+class ConstrainedNaturalNeighbour final : public PartitionOfUnity {
+ public:
+  /// nodes: as NaturalNeighbour, all in the closed domain. rings: the domain's boundary as closed
+  /// polygons (outer ring and holes; open, the first vertex not repeated), every vertex a node (else
+  /// InputError "nodes" naming the vertex). Nodes on a ring's edge split it. Crossing rings:
+  /// InputError "domain"; a node outside the domain: InputError "nodes".
+  ConstrainedNaturalNeighbour(NodeCloud nodes, NaturalNeighbourKind kind, const std::vector<std::vector<Vec2>>& rings);
+  ~ConstrainedNaturalNeighbour() override;
+  ConstrainedNaturalNeighbour(ConstrainedNaturalNeighbour&&) noexcept;
+  ConstrainedNaturalNeighbour& operator=(ConstrainedNaturalNeighbour&&) noexcept;
+
+  void evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const override;
+  using PartitionOfUnity::evaluate;
+
+  Index node_count() const override { return nodes_.size(); }
+  const Vec2& node(Index i) const override { return nodes_.points[static_cast<size_t>(i)]; }
+  Box support_box(Index i) const override { return support_boxes_[static_cast<size_t>(i)]; }
+  bool is_interpolating() const override { return true; }
+  Derivatives smoothness() const override { return Derivatives::gradients; }
+  int consistency_order() const override { return 1; }
+  /// As NaturalNeighbour: 1e4 tolerances (the gradient on ∂Ω has no normal component).
+  double boundary_flux_inset() const override { return 1e4 * tolerance_; }
+  std::string name() const override;
+
+  NaturalNeighbourKind kind() const { return kind_; }
+  double tolerance() const { return tolerance_; }
+  /// The CDT's triangles inside the domain, counter-clockwise node-index triples.
+  std::vector<std::array<Index, 3>> triangles() const;
+  /// The median-dual cells (see the class comment), counter-clockwise, open; a boundary node is a
+  /// vertex of its own cell.
+  std::vector<std::vector<Vec2>> voronoi_cells() const override;
+
+ private:
+  struct Triangulation;
+  NodeCloud nodes_;
+  NaturalNeighbourKind kind_;
+  double tolerance_ = 0.0;
+  std::vector<Box> support_boxes_;
+  std::unique_ptr<Triangulation> cdt_;
+};
 
 }  // namespace pum

@@ -138,6 +138,27 @@ TEST_CASE("patch test: natural-neighbour PUs with SCNI on perturbed and Halton n
   CHECK(r["errors"]["h1"].get<double>() < 1e-10);
 }
 
+// Non-convex domains and holes: the constrained natural-neighbour PU (CNEM) with SCNI on the
+// median-dual cells of its constrained triangulation. Grid nodes: the rings' vertices must be
+// nodes (a perturbed grid moves the re-entrant corner's node: InputError "nodes").
+TEST_CASE("patch test: natural-neighbour PUs on the L-shape and a square with a hole", "[convergence]") {
+  const std::string kind = GENERATE("sibson", "laplace");
+  const json domain = GENERATE(
+      json{{"kind", "polygon"}, {"outer", {{-1, -1}, {0, -1}, {0, 0}, {1, 0}, {1, 1}, {-1, 1}}}},
+      json{{"kind", "polygon"}, {"outer", {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}},
+           {"holes", {{{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}}}}});
+  const json nodes = GENERATE(json{{"kind", "grid"}, {"n", {9, 9}}}, json{{"kind", "grid"}, {"n", {13, 13}}});
+  json problem = {{"domain", domain},
+                  {"nodes", nodes},
+                  {"pu", {{"kind", kind}}},
+                  {"exact", linear_exact},
+                  {"essential", {{"method", "direct"}}}};
+  const json r = solve(problem);
+  INFO(kind << ", " << domain.dump() << ", " << nodes.dump() << ": " << r["errors"].dump());
+  CHECK(r["errors"]["l2"].get<double>() < 1e-10);
+  CHECK(r["errors"]["h1"].get<double>() < 1e-10);
+}
+
 // Mixed conditions: the Neumann load is integrated on the smoothing cells' own edge points, so
 // the divergence identity closes on Γ_N too (background-grid boundary pieces would straddle the
 // kinks of ψ at the boundary nodes).

@@ -381,36 +381,6 @@ TEST_CASE("natural neighbours: contract and input errors", "[pu][natural_neighbo
                   InputError);
 }
 
-TEST_CASE("natural neighbours: convex domains only", "[pu][natural_neighbour]") {
-  using Ring = std::vector<Vec2>;
-  // Convex, either orientation, with a closing vertex and a collinear vertex: accepted.
-  CHECK_NOTHROW(require_convex_domain_for_natural_neighbours(
-      Ring{Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1), Vec2(0, 0)}));
-  CHECK_NOTHROW(require_convex_domain_for_natural_neighbours(
-      Ring{Vec2(0, 0), Vec2(0, 1), Vec2(1, 1), Vec2(1, 0.5), Vec2(1, 0)}));
-  // L-shape: the re-entrant corner (1, 1) is vertex 3.
-  try {
-    require_convex_domain_for_natural_neighbours(
-        Ring{Vec2(0, 0), Vec2(2, 0), Vec2(2, 1), Vec2(1, 1), Vec2(1, 2), Vec2(0, 2)});
-    FAIL("L-shape accepted");
-  } catch (const InputError& error) {
-    CHECK(error.path() == "pu.kind");
-    CHECK(std::string(error.what()).find("re-entrant vertex 3 at (1, 1)") != std::string::npos);
-  }
-  // Degenerate rings and a pentagram (every turn convex, but it winds twice).
-  CHECK_THROWS_AS(require_convex_domain_for_natural_neighbours(Ring{Vec2(0, 0), Vec2(1, 0)}),
-                  InputError);
-  CHECK_THROWS_AS(
-      require_convex_domain_for_natural_neighbours(Ring{Vec2(0, 0), Vec2(1, 0), Vec2(2, 0)}),
-      InputError);
-  Ring star;
-  for (int k = 0; k < 5; ++k) {
-    const double angle = 2.0 * std::numbers::pi * (2 * k) / 5.0;
-    star.emplace_back(std::cos(angle), std::sin(angle));
-  }
-  CHECK_THROWS_AS(require_convex_domain_for_natural_neighbours(star), InputError);
-}
-
 TEST_CASE("natural neighbours: accuracy close to a node", "[pu][natural_neighbour]") {
   // Like the hull: values accurate, gradient residuals ∝ 1/r (measured nullity ≈ 2e-17/r,
   // Σx⊗∇φ − I ≈ 2e-16/r for h = 0.1); within hull_tolerance() of a node its result is returned.
