@@ -52,6 +52,22 @@ NodeCloud nodes_in_domain(NodeCloud nodes, const Domain& domain) {
   return kept;
 }
 
+/// The constrained natural-neighbour PU (a non-convex domain or one with holes) needs every vertex
+/// of the domain's rings as a node: a node within 1e-12 · (domain diameter) of a vertex is moved
+/// onto it, the other vertices are appended (in ring order).
+NodeCloud with_ring_vertices(NodeCloud nodes, const Domain& domain) {
+  const Box box = domain.bounding_box();
+  const double tolerance = 1e-12 * std::hypot(box.width(), box.height());
+  for (const std::vector<Vec2>& ring : domain.rings())
+    for (const Vec2& v : ring) {
+      auto near = std::find_if(nodes.points.begin(), nodes.points.end(),
+                               [&](const Vec2& x) { return (x - v).norm() <= tolerance; });
+      if (near != nodes.points.end()) *near = v;
+      else nodes.points.push_back(v);
+    }
+  return nodes;
+}
+
 /// The mesh of an unstructured fe_hats PU, checked against the domain: a Gmsh file may mesh
 /// another shape than the domain the boundary conditions refer to.
 std::shared_ptr<const TriangleMeshHats> make_mesh_pu(const FeMeshSpec& spec, const Domain& domain) {
@@ -417,6 +433,8 @@ BuiltProblem build_problem(const ProblemSpec& spec, ReusableParts* reuse) {
     built.nodes = pu->node_count();
   } else {
     nodes = nodes_in_domain(make_nodes(spec.nodes, box), d.domain);
+    const bool natural_neighbours = spec.pu.kind == PuKind::sibson || spec.pu.kind == PuKind::laplace;
+    if (natural_neighbours && !d.domain.is_convex()) nodes = with_ring_vertices(std::move(nodes), d.domain);
     built.nodes = nodes.size();
   }
   const std::array<Index, 2> intervals = node_intervals(sizing_nodes(spec.nodes, spec.pu, box), box, built.nodes);

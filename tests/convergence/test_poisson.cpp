@@ -139,15 +139,19 @@ TEST_CASE("patch test: natural-neighbour PUs with SCNI on perturbed and Halton n
 }
 
 // Non-convex domains and holes: the constrained natural-neighbour PU (CNEM) with SCNI on the
-// median-dual cells of its constrained triangulation. Grid nodes: the rings' vertices must be
-// nodes (a perturbed grid moves the re-entrant corner's node: InputError "nodes").
+// median-dual cells of its constrained triangulation. The rings' vertices become nodes where the
+// cloud misses them (even grids, perturbed and Halton nodes). Measured: L2 ≤ 5e-16, H1 ≤ 5e-15.
 TEST_CASE("patch test: natural-neighbour PUs on the L-shape and a square with a hole", "[convergence]") {
   const std::string kind = GENERATE("sibson", "laplace");
   const json domain = GENERATE(
       json{{"kind", "polygon"}, {"outer", {{-1, -1}, {0, -1}, {0, 0}, {1, 0}, {1, 1}, {-1, 1}}}},
       json{{"kind", "polygon"}, {"outer", {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}},
-           {"holes", {{{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}}}}});
-  const json nodes = GENERATE(json{{"kind", "grid"}, {"n", {9, 9}}}, json{{"kind", "grid"}, {"n", {13, 13}}});
+           {"holes", {{{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}}}}},
+      json{{"kind", "polygon"}, {"outer", {{-1, -1}, {0, -1}, {0, 0}, {1, 0}, {1, 1}, {-1, 1}}},
+           {"holes", {{{-0.7, 0.2}, {-0.3, 0.2}, {-0.3, 0.6}, {-0.7, 0.6}}}}});
+  const json nodes = GENERATE(json{{"kind", "grid"}, {"n", {9, 9}}}, json{{"kind", "grid"}, {"n", {8, 8}}},
+                              json{{"kind", "perturbed"}, {"n", {12, 12}}, {"fraction", 0.3}, {"seed", 4}},
+                              json{{"kind", "halton"}, {"count", 200}, {"boundary_per_edge", 10}});
   json problem = {{"domain", domain},
                   {"nodes", nodes},
                   {"pu", {{"kind", kind}}},
