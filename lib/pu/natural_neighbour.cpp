@@ -178,6 +178,35 @@ void linear_interpolant_result(FaceHandleT f, VertexHandleT v, std::vector<Entry
   write(entries, what, out);
 }
 
+// The ring v_0 .. v_{m−1} of the conflict-zone boundary `hole` (edges counter-clockwise, each
+// given by the face outside the zone) into work.ring (nodes) and work.u (v_k − x: local
+// coordinates keep the small triangles accurate); returns the vertex handles (per-thread storage).
+template <class Tr>
+const std::vector<typename Tr::Vertex_handle>& read_ring(const Tr& tr, const std::vector<typename Tr::Edge>& hole,
+                                                         const Vec2& x, const std::string& name, Scratch& work) {
+  thread_local std::vector<typename Tr::Vertex_handle> vertices;
+  const size_t m = hole.size();
+  vertices.resize(m);
+  for (size_t k = 0; k < m; ++k) {
+    const typename Tr::Vertex_handle a = hole[k].first->vertex(Tr::cw(hole[k].second));
+    const typename Tr::Vertex_handle b = hole[(k + 1) % m].first->vertex(Tr::cw(hole[(k + 1) % m].second));
+    if (m < 3 || hole[k].first->vertex(Tr::ccw(hole[k].second)) != b || tr.is_infinite(a))
+      throw PartitionOfUnityError(name + ": conflict-zone boundary is not a closed ring", x,
+                                  static_cast<Index>(m), 1, nan, nan);
+    work.ring[k] = a->info();
+    vertices[k] = a;
+    work.u[k] = to_vec(a->point()) - x;
+  }
+  return vertices;
+}
+
+// The first ring vertex within `tolerance` of x (work.u), or m.
+size_t near_vertex(const Scratch& work, size_t m, double tolerance) {
+  for (size_t k = 0; k < m; ++k)
+    if (work.u[k].norm() <= tolerance) return k;
+  return m;
+}
+
 // The triangles T_k = (x, v_k, v_{k+1}) of the ring v_0 .. v_{m−1} (counter-clockwise about x,
 // work.u[k] = v_k − x): cotangents, circumcentres (work.centre, relative to x) and the Laplace
 // weights w_k = s_k/h_k with their gradients (work.w, work.grad_w), their sums in w_sum and
@@ -238,6 +267,19 @@ void laplace_result(Scratch& work, size_t m, double w_sum, const Vec2& grad_w_su
     work.entries[k] = {work.ring[k], phi, (work.grad_w[k] - phi * grad_w_sum) / w_sum};
   }
   write(work.entries, what, out);
+}
+
+// ring_weights() of the ring in work (PartitionOfUnityError `degenerate` if it is not a star about
+// x), and for Laplace the result (true: out is written); false for Sibson, which goes on from work.
+bool weights_or_laplace(Scratch& work, size_t m, NaturalNeighbourKind kind, const std::string& degenerate,
+                        const std::string& name, const Vec2& x, Derivatives what, PuEvaluation& out) {
+  double w_sum = 0.0;
+  Vec2 grad_w_sum = Vec2::Zero();
+  if (!ring_weights(work, m, w_sum, grad_w_sum))
+    throw PartitionOfUnityError(degenerate, x, static_cast<Index>(m), 1, nan, nan);
+  if (kind != NaturalNeighbourKind::laplace) return false;
+  laplace_result(work, m, w_sum, grad_w_sum, name, x, what, out);
+  return true;
 }
 
 // Sibson from the stolen areas work.area (sum area_sum) and the ring_weights() of the same ring.
@@ -466,34 +508,16 @@ void NaturalNeighbour::evaluate(const Vec2& x, Derivatives what, PuEvaluation& o
   dt.get_boundary_of_conflicts(p, std::back_inserter(hole), fh);
   const size_t m = hole.size();
   work.resize(m);
-  std::vector<Vec2>& u = work.u;  // v_k − x: local coordinates keep the small triangles accurate
-  std::vector<Index>& ring = work.ring;
-  for (size_t k = 0; k < m; ++k) {
-    const VertexHandle a = hole[k].first->vertex(Delaunay::cw(hole[k].second));
-    const VertexHandle b = hole[(k + 1) % m].first->vertex(Delaunay::cw(hole[(k + 1) % m].second));
-    if (m < 3 || hole[k].first->vertex(Delaunay::ccw(hole[k].second)) != b || dt.is_infinite(a))
-      throw PartitionOfUnityError(name() + ": conflict-zone boundary is not a closed ring", x,
-                                  static_cast<Index>(m), 1, nan, nan);
-    ring[k] = a->info();
-    u[k] = to_vec(a->point()) - x;
-  }
   // Within hull_tolerance_ of a node: the node's result (the cotangents below would reach
   // ~h/r and their gradients ~h/r², overflowing for r → 0 near an origin-centred node).
-  for (size_t k = 0; k < m; ++k)
-    if (u[k].norm() <= hull_tolerance_) {
-      node_result(hole[k].first->vertex(Delaunay::cw(hole[k].second)));
-      return;
-    }
-
-  double w_sum = 0.0;
-  Vec2 grad_w_sum = Vec2::Zero();
-  if (!ring_weights(work, m, w_sum, grad_w_sum))
-    throw PartitionOfUnityError(name() + ": degenerate triangle in the conflict zone", x,
-                                static_cast<Index>(m), 1, nan, nan);
-  if (kind_ == NaturalNeighbourKind::laplace) {
-    laplace_result(work, m, w_sum, grad_w_sum, name(), x, what, out);
+  const std::vector<VertexHandle>& vertices = read_ring(dt, hole, x, name(), work);
+  if (const size_t near = near_vertex(work, m, hull_tolerance_); near < m) {
+    node_result(vertices[near]);
     return;
   }
+  if (weights_or_laplace(work, m, kind_, name() + ": degenerate triangle in the conflict zone", name(), x, what, out))
+    return;
+  const std::vector<Index>& ring = work.ring;
 
   // Sibson: stolen areas A_k from CGAL (same conflict zone, so the same ring and order; it omits
   // zero areas, i.e. x exactly on a Delaunay circle).
@@ -544,7 +568,6 @@ Vec2 circumcentre_from(CdtFace f, const Vec2& x) {
 struct CdtScratch {
   std::vector<CdtFace> faces, inner;
   std::vector<CdtEdge> hole;
-  std::vector<CdtVertex> vertex;
 };
 
 CdtScratch& cdt_scratch() {
@@ -805,38 +828,19 @@ void ConstrainedNaturalNeighbour::evaluate(const Vec2& x, Derivatives what, PuEv
   cdt.get_conflicts_and_boundary(p, std::back_inserter(zone), std::back_inserter(hole), fh);
   const size_t m = hole.size();
   work.resize(m);
-  cwork.vertex.resize(m);
-  std::vector<Vec2>& u = work.u;
-  std::vector<Index>& ring = work.ring;
-  for (size_t k = 0; k < m; ++k) {
-    const CdtVertex a = hole[k].first->vertex(Cdt::cw(hole[k].second));
-    const CdtVertex b = hole[(k + 1) % m].first->vertex(Cdt::cw(hole[(k + 1) % m].second));
-    if (m < 3 || hole[k].first->vertex(Cdt::ccw(hole[k].second)) != b || cdt.is_infinite(a))
-      throw PartitionOfUnityError(name() + ": conflict-zone boundary is not a closed ring", x,
-                                  static_cast<Index>(m), 1, nan, nan);
-    ring[k] = a->info();
-    cwork.vertex[k] = a;
-    u[k] = to_vec(a->point()) - x;
-  }
+  const std::vector<CdtVertex>& vertices = read_ring(cdt, hole, x, name(), work);
   // A triangulated m-gon without inner vertices has m − 2 triangles.
   if (zone.size() + 2 != m)
     throw PartitionOfUnityError(name() + ": the conflict zone has a node inside it (" + std::to_string(zone.size()) +
                                     " triangles, ring of " + std::to_string(m) + ")",
                                 x, static_cast<Index>(m), 1, nan, nan);
-  for (size_t k = 0; k < m; ++k)
-    if (u[k].norm() <= tolerance_) {
-      node_result(cwork.vertex[k]);
-      return;
-    }
-  double w_sum = 0.0;
-  Vec2 grad_w_sum = Vec2::Zero();
-  if (!ring_weights(work, m, w_sum, grad_w_sum))
-    throw PartitionOfUnityError(name() + ": the conflict zone is not a star about the point", x,
-                                static_cast<Index>(m), 1, nan, nan);
-  if (kind_ == NaturalNeighbourKind::laplace) {
-    laplace_result(work, m, w_sum, grad_w_sum, name(), x, what, out);
+  if (const size_t near = near_vertex(work, m, tolerance_); near < m) {
+    node_result(vertices[near]);
     return;
   }
+  if (weights_or_laplace(work, m, kind_, name() + ": the conflict zone is not a star about the point", name(), x,
+                         what, out))
+    return;
 
   // Sibson: the region stolen from v_k, polygon c_{k−1}, c_k, then the circumcentres of the zone's
   // triangles around v_k counter-clockwise from the one on edge k (v_k v_{k+1}) to the one on edge
@@ -847,7 +851,7 @@ void ConstrainedNaturalNeighbour::evaluate(const Vec2& x, Derivatives what, PuEv
   std::vector<double>& area = work.area;
   double area_sum = 0.0;
   for (size_t k = 0; k < m; ++k) {
-    const CdtVertex v = cwork.vertex[k];
+    const CdtVertex v = vertices[k];
     const CdtFace last = inner[(k + m - 1) % m];
     Vec2 previous = work.centre[k];
     double twice = cross(work.centre[(k + m - 1) % m], previous);
