@@ -154,6 +154,40 @@ void insert_nodes(Tr& tr, const NodeCloud& nodes, std::vector<typename Tr::Verte
   }
 }
 
+// InputError for Hessians (only C0 at the nodes), PartitionOfUnityError for a non-finite point.
+void check_request(const std::string& name, const Vec2& x, Derivatives what) {
+  if (wants(what, Derivatives::hessians))
+    throw InputError("what", name +
+                                 " has no Hessians: it is only C0 at the nodes "
+                                 "(smoothness() == gradients)");
+  if (!x.allFinite()) throw PartitionOfUnityError("non-finite evaluation point", x, 0, 1, nan, nan);
+}
+
+// Support of φ_i: the union of the circumcircles of the triangles incident to i (a point is a
+// natural neighbour of i iff it lies in the circumcircle of such a triangle); bounding boxes over
+// the finite faces that `use` accepts, clipped to `bounds`.
+template <class Tr, class Use>
+std::vector<Box> support_boxes(const Tr& tr, Index n, const Box& bounds, Use use) {
+  std::vector<Box> boxes(static_cast<size_t>(n), Box{bounds.hi, bounds.lo});
+  for (auto f = tr.finite_faces_begin(); f != tr.finite_faces_end(); ++f) {
+    if (!use(f)) continue;
+    const Vec2 p0 = to_vec(f->vertex(0)->point());
+    const Vec2 u = to_vec(f->vertex(1)->point()) - p0, w = to_vec(f->vertex(2)->point()) - p0;
+    const Vec2 c = (u.squaredNorm() * perp(w) - w.squaredNorm() * perp(u)) / (-2.0 * cross(u, w));
+    const double r = c.norm() * (1.0 + 1e-14);
+    for (int k = 0; k < 3; ++k) {
+      Box& b = boxes[static_cast<size_t>(f->vertex(k)->info())];
+      b.lo = b.lo.cwiseMin(p0 + c - Vec2(r, r));
+      b.hi = b.hi.cwiseMax(p0 + c + Vec2(r, r));
+    }
+  }
+  for (Box& b : boxes) {
+    b.lo = b.lo.cwiseMax(bounds.lo);
+    b.hi = b.hi.cwiseMin(bounds.hi);
+  }
+  return boxes;
+}
+
 // 1D linear interpolation between nodes a and b at a + t (b − a), with its tangential gradient.
 void segment_result(Index a, Index b, const Vec2& pa, const Vec2& pb, double t, std::vector<Entry>& entries,
                     Derivatives what, PuEvaluation& out) {
@@ -337,22 +371,7 @@ NaturalNeighbour::NaturalNeighbour(NodeCloud nodes, NaturalNeighbourKind kind)
 
   // Support of φ_i: the union of the circumcircles of the triangles incident to i (a point is a
   // natural neighbour of i iff it lies in the circumcircle of such a triangle), within the hull.
-  support_boxes_.assign(static_cast<size_t>(n), Box{bounds.hi, bounds.lo});
-  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
-    const Vec2 p0 = to_vec(f->vertex(0)->point());
-    const Vec2 u = to_vec(f->vertex(1)->point()) - p0, w = to_vec(f->vertex(2)->point()) - p0;
-    const Vec2 c = (u.squaredNorm() * perp(w) - w.squaredNorm() * perp(u)) / (-2.0 * cross(u, w));
-    const double r = c.norm() * (1.0 + 1e-14);
-    for (int k = 0; k < 3; ++k) {
-      Box& b = support_boxes_[static_cast<size_t>(f->vertex(k)->info())];
-      b.lo = b.lo.cwiseMin(p0 + c - Vec2(r, r));
-      b.hi = b.hi.cwiseMax(p0 + c + Vec2(r, r));
-    }
-  }
-  for (Box& b : support_boxes_) {
-    b.lo = b.lo.cwiseMax(bounds.lo);
-    b.hi = b.hi.cwiseMin(bounds.hi);
-  }
+  support_boxes_ = support_boxes(dt, n, bounds, [](FaceHandle) { return true; });
 }
 
 NaturalNeighbour::~NaturalNeighbour() = default;
@@ -426,11 +445,7 @@ std::vector<std::vector<Vec2>> NaturalNeighbour::voronoi_cells() const {
 }
 
 void NaturalNeighbour::evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const {
-  if (wants(what, Derivatives::hessians))
-    throw InputError("what", name() +
-                                 " has no Hessians: it is only C0 at the nodes "
-                                 "(smoothness() == gradients)");
-  if (!x.allFinite()) throw PartitionOfUnityError("non-finite evaluation point", x, 0, 1, nan, nan);
+  check_request(name(), x, what);
   const Delaunay& dt = dt_->dt;
   const Point p(x.x(), x.y());
   Delaunay::Locate_type lt;
@@ -663,22 +678,7 @@ ConstrainedNaturalNeighbour::ConstrainedNaturalNeighbour(NodeCloud nodes, Natura
                                     " lies outside the domain");
   }
 
-  support_boxes_.assign(static_cast<size_t>(n), Box{bounds.hi, bounds.lo});
-  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-    if (!in_domain(cdt, f)) continue;
-    const Vec2 p0 = to_vec(f->vertex(0)->point());
-    const Vec2 c = circumcentre_from(f, p0);
-    const double r = c.norm() * (1.0 + 1e-14);
-    for (int k = 0; k < 3; ++k) {
-      Box& b = support_boxes_[static_cast<size_t>(f->vertex(k)->info())];
-      b.lo = b.lo.cwiseMin(p0 + c - Vec2(r, r));
-      b.hi = b.hi.cwiseMax(p0 + c + Vec2(r, r));
-    }
-  }
-  for (Box& b : support_boxes_) {
-    b.lo = b.lo.cwiseMax(bounds.lo);
-    b.hi = b.hi.cwiseMin(bounds.hi);
-  }
+  support_boxes_ = support_boxes(cdt, n, bounds, [&](CdtFace f) { return in_domain(cdt, f); });
 
   // About one node per hint cell.
   Triangulation& t = *cdt_;
@@ -751,11 +751,7 @@ std::vector<std::vector<Vec2>> ConstrainedNaturalNeighbour::voronoi_cells() cons
 }
 
 void ConstrainedNaturalNeighbour::evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const {
-  if (wants(what, Derivatives::hessians))
-    throw InputError("what", name() +
-                                 " has no Hessians: it is only C0 at the nodes "
-                                 "(smoothness() == gradients)");
-  if (!x.allFinite()) throw PartitionOfUnityError("non-finite evaluation point", x, 0, 1, nan, nan);
+  check_request(name(), x, what);
   const Cdt& cdt = cdt_->cdt;
   const Point p(x.x(), x.y());
   Cdt::Locate_type lt;
