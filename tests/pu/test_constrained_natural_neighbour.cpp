@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <thread>
 
 #include "core/errors.hpp"
 #include "geometry/domain.hpp"
@@ -290,4 +291,30 @@ TEST_CASE("constrained natural neighbours: input errors", "[pu][natural_neighbou
                                                {{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}},
                                                {{0.25, 0.25}, {0.75, 0.5}, {0.25, 0.5}}}),
                   InputError);
+}
+
+TEST_CASE("constrained natural neighbours: concurrent evaluation equals serial", "[pu][natural_neighbour][cnem]") {
+  const auto kind = GENERATE(NaturalNeighbourKind::sibson, NaturalNeighbourKind::laplace);
+  const Domain domain = square_with_hole();
+  const ConstrainedNaturalNeighbour pu(nodes_in(domain, 25, true), kind, domain.rings());
+  std::vector<Vec2> points;
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  while (points.size() < 3000) {
+    const Vec2 x(u(rng), u(rng));
+    if (domain.contains(x)) points.push_back(x);
+  }
+  std::vector<PuEvaluation> serial(points.size()), parallel(points.size());
+  for (size_t n = 0; n < points.size(); ++n) pu.evaluate(points[n], Derivatives::gradients, serial[n]);
+  std::vector<std::thread> threads;
+  for (size_t t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (size_t n = t; n < points.size(); n += 4) pu.evaluate(points[n], Derivatives::gradients, parallel[n]);
+    });
+  for (auto& t : threads) t.join();
+  for (size_t n = 0; n < points.size(); ++n) {
+    REQUIRE(serial[n].nodes == parallel[n].nodes);
+    REQUIRE(serial[n].values == parallel[n].values);
+    REQUIRE(serial[n].gradients == parallel[n].gradients);
+  }
 }
