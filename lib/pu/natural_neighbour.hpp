@@ -120,14 +120,18 @@ class NaturalNeighbour final : public PartitionOfUnity {
 ///   get_conflicts_and_boundary on the CDT). Its boundary ring v_0 .. v_{m−1} (counter-clockwise)
 ///   holds the natural neighbours; it is checked to be a star about x (every T_k = (x, v_k, v_{k+1})
 ///   counter-clockwise) with no vertex inside (m − 2 triangles), else PartitionOfUnityError.
-/// - Laplace: w_k = s_k/h_k in the cotangent form of NaturalNeighbour; T_k need not be Delaunay
-///   here, so s_k is signed (w_k may be < 0 near the boundary), and Σ s_k n_k = 0 over the closed
-///   polygon of the circumcentres c_k of T_k keeps Σφ = 1 and Σφ_k v_k = x exactly.
+/// - Laplace: w_k = s_k/h_k in the cotangent form of NaturalNeighbour. The circumcircle of a T_k
+///   may hold nodes hidden behind a constraint, so the circumcentres c_k are those of the
+///   constrained diagram; s_k is taken signed (the cotangent form is), and Σ s_k n_k = 0 over the
+///   closed polygon c_0 .. c_{m−1} keeps Σφ = 1 and Σφ_k v_k = x exactly whatever the signs.
+///   Inserting x into the CDT would give exactly the T_k, whose edges x–v_k are then locally
+///   Delaunay, so w_k ≥ 0 (asserted: φ ≥ 0 in the tests).
 /// - Sibson: the area-stealing formula on the restricted zone. The region stolen from v_k is the
 ///   polygon c_{k−1}, c_k, then the circumcentres of the zone's triangles around v_k (from the one
-///   on edge v_k v_{k+1} to the one on v_{k−1} v_k), its area by the shoelace formula (signed). The
-///   zone's triangles are not Delaunay for x's full neighbourhood, so this is not CGAL's
-///   natural_neighbor_coordinates_2; linear precision still holds exactly: by Green's theorem
+///   on edge v_k v_{k+1} to the one on v_{k−1} v_k), its area by the shoelace formula (signed).
+///   CGAL's natural_neighbor_coordinates_2 assumes an unconstrained Delaunay zone (it finds the
+///   old circumcentres by conflict tests alone), hence pum's own areas; linear precision holds
+///   exactly: by Green's theorem
 ///   ∫_{R_k} (v_k − x) = ∮ (|y − x|² − |y − v_k|²)/2 · n, which is 0 on the bisector edge c_{k−1} c_k
 ///   and cancels between R_k and R_j on their shared edge (on the bisector of v_k and v_j), for
 ///   signed (even folded) polygons too. Gradients: the same ∇A_k as NaturalNeighbour (only the
@@ -143,7 +147,9 @@ class NaturalNeighbour final : public PartitionOfUnity {
 ///   star-shaped about their node and lie in Ω, which is what the SCNI patch test needs
 ///   (assembly/smoothed_integration.hpp); the constrained Voronoi cells of the CNEM papers are not
 ///   built.
-/// Cracks (open polylines as constraints) are not supported: a zone may wrap around a crack tip.
+/// Cracks (open polylines as constraints) are not supported: a zone may wrap around a crack tip
+/// (not a star), and the nodes on a crack face would have to be doubled (one per face) for the
+/// functions to jump across it, which one triangulation of distinct points cannot hold.
 class ConstrainedNaturalNeighbour final : public PartitionOfUnity {
  public:
   /// nodes: as NaturalNeighbour, all in the closed domain. rings: the domain's boundary as closed

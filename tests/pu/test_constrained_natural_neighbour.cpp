@@ -75,7 +75,7 @@ std::vector<Case> cases() {
 }
 
 struct Worst {
-  double unity = 0, linear = 0, nullity = 0, gradient_linear = 0, fd = 0;
+  double unity = 0, linear = 0, nullity = 0, gradient_linear = 0, fd = 0, min_value = 1;
   int fd_checked = 0, points = 0;
 };
 
@@ -94,6 +94,7 @@ void check_point(const ConstrainedNaturalNeighbour& pu, const Domain& domain, co
   }
   const double g_scale = e.gradients.cwiseAbs().maxCoeff();
   w.unity = std::max(w.unity, std::abs(e.values.sum() - 1.0));
+  w.min_value = std::min(w.min_value, e.values.minCoeff());
   w.linear = std::max(w.linear, sum_x.norm());
   w.nullity = std::max(w.nullity, sum_g.norm() / g_scale);
   w.gradient_linear = std::max(w.gradient_linear, (sum_gx - Eigen::Matrix2d::Identity()).cwiseAbs().maxCoeff());
@@ -146,6 +147,7 @@ TEST_CASE("constrained natural neighbours: PU, linear precision and gradients ne
       CHECK(r->nullity < 1e-9);
       CHECK(r->gradient_linear < 1e-9);
       CHECK(r->fd < 1e-6);
+      CHECK(r->min_value >= 0.0);
     }
     CHECK(w.fd_checked > w.points / 2);
     CHECK(near.fd_checked > near.points / 3);
