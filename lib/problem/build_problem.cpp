@@ -52,6 +52,22 @@ NodeCloud nodes_in_domain(NodeCloud nodes, const Domain& domain) {
   return kept;
 }
 
+/// The constrained natural-neighbour PU (a non-convex domain or one with holes) needs every vertex
+/// of the domain's rings as a node: a node within 1e-12 · (domain diameter) of a vertex is moved
+/// onto it, the other vertices are appended (in ring order).
+NodeCloud with_ring_vertices(NodeCloud nodes, const Domain& domain) {
+  const Box box = domain.bounding_box();
+  const double tolerance = 1e-12 * std::hypot(box.width(), box.height());
+  for (const std::vector<Vec2>& ring : domain.rings())
+    for (const Vec2& v : ring) {
+      auto near = std::find_if(nodes.points.begin(), nodes.points.end(),
+                               [&](const Vec2& x) { return (x - v).norm() <= tolerance; });
+      if (near != nodes.points.end()) *near = v;
+      else nodes.points.push_back(v);
+    }
+  return nodes;
+}
+
 /// The mesh of an unstructured fe_hats PU, checked against the domain: a Gmsh file may mesh
 /// another shape than the domain the boundary conditions refer to.
 std::shared_ptr<const TriangleMeshHats> make_mesh_pu(const FeMeshSpec& spec, const Domain& domain) {
@@ -117,12 +133,15 @@ std::shared_ptr<const PartitionOfUnity> make_pu(const ProblemSpec& spec, const D
     return std::make_shared<FiniteElementHats>(box, spec.nodes.n[0] - 1, spec.nodes.n[1] - 1, pu.element);
   }
   if (pu.kind == PuKind::sibson || pu.kind == PuKind::laplace) {
-    require_convex_domain_for_natural_neighbours(domain.outer());
-    if (domain.hole_count() > 0)
-      throw InputError("pu.kind", "natural-neighbour PUs need a convex domain without holes");
-    return std::make_shared<NaturalNeighbour>(std::move(nodes), pu.kind == PuKind::sibson
-                                                                    ? NaturalNeighbourKind::sibson
-                                                                    : NaturalNeighbourKind::laplace);
+    const NaturalNeighbourKind kind = pu.kind == PuKind::sibson ? NaturalNeighbourKind::sibson : NaturalNeighbourKind::laplace;
+    if (domain.is_convex()) return std::make_shared<NaturalNeighbour>(std::move(nodes), kind);
+    // Non-convex or with holes: the constrained variant (CNEM) on the boundary segments.
+    if (domain.has_circles())
+      throw InputError("pu.kind",
+                       "natural-neighbour PUs on a domain with a circle hole: the slivers between the arc and its "
+                       "polygon lie outside the constrained triangulation of the nodes; give the hole as a polygon "
+                       "(domain.holes) or use Shepard, MLS or FE hats");
+    return std::make_shared<ConstrainedNaturalNeighbour>(std::move(nodes), kind, domain.rings());
   }
   return make_weighted_pu(spec.pu, make_supports(spec.pu, box, std::move(nodes), intervals), {}, nullptr);
 }
@@ -414,6 +433,8 @@ BuiltProblem build_problem(const ProblemSpec& spec, ReusableParts* reuse) {
     built.nodes = pu->node_count();
   } else {
     nodes = nodes_in_domain(make_nodes(spec.nodes, box), d.domain);
+    const bool natural_neighbours = spec.pu.kind == PuKind::sibson || spec.pu.kind == PuKind::laplace;
+    if (natural_neighbours && !d.domain.is_convex()) nodes = with_ring_vertices(std::move(nodes), d.domain);
     built.nodes = nodes.size();
   }
   const std::array<Index, 2> intervals = node_intervals(sizing_nodes(spec.nodes, spec.pu, box), box, built.nodes);
