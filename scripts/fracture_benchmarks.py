@@ -30,6 +30,17 @@ unknowns, seconds, κ, ‖c‖/‖u_h‖, the energy error and the K errors (abo
 
 A pressurised centre crack (half-length 1, pressure 1 on both faces, 40 × 40 plate, free sides):
 K_I against p√(πa)·√sec(πa/W) (Feddersen's width correction, 0.15 %).
+
+  fracture_benchmarks.py PUM --stages [--bench DIR]
+
+Benchmarks 3 and 4 with every stage's seconds, κ and ‖c‖/‖u_h‖ per run, one row per tip: the
+edge cracks and inclined cracks of the main table, then benchmark 4 on the meshes with a uniform
+fine disc about each tip (`refine_near` with `inner_radius`, the problem files
+bench/fracture/inclined_*.json; --bench DIR reads them from DIR instead).
+
+  fracture_benchmarks.py --write-bench DIR
+
+Writes those benchmark-4 problem files into DIR (how bench/fracture/ was made).
 """
 import argparse
 import json
@@ -79,6 +90,33 @@ def inclined_crack(beta_deg, size, tip_size, tip_radius):
                  [[-20, -20], [20, -20], [20, -e], [20, e], [20, 20], [-20, 20]],
                  {"size": size, "refine_near": [{"point": t, "size": tip_size, "radius": 3.0} for t in tips]},
                  [{"points": tips, "tip_radius": tip_radius}])
+
+
+def inclined_disc_crack(beta_deg, size, disc_size, disc_radius, growth, tip_radius, tip_size=None, radii=None):
+    """Benchmark 4 on a mesh of size `disc_size` within `disc_radius` of each tip, growing by
+    `growth` per unit length outside (refine_near's inner_radius) to the global `size`; optionally
+    `tip_size` within 0.3 of each tip, and explicit SIF ring radii."""
+    p = inclined_crack(beta_deg, size, disc_size, tip_radius)
+    tips = p["cracks"][0]["points"]
+    outer = disc_radius + (size - disc_size) / growth
+    refine = [{"point": t, "size": disc_size, "radius": round(outer, 6), "inner_radius": disc_radius} for t in tips]
+    if tip_size:
+        refine += [{"point": t, "size": tip_size, "radius": 0.3} for t in tips]
+    p["pu"]["mesh"]["refine_near"] = refine
+    p["description"] += (f", FE P1 mesh {disc_size:g} within {disc_radius:g} of the tips, growing {growth:g}/length to "
+                         f"{size:g}, geometric r = {tip_radius:g}")
+    if radii:
+        p["output"]["stress_intensity"] = {"radii": radii}
+    return p
+
+
+# Benchmark 4 on the disc meshes: (file stem, β, global size, disc size, disc radius, growth, tip zone, tip size, radii).
+# "disc": the ≤ 2·10⁴-unknown configuration of docs/results-fracture.md; "disc_fast": the same with
+# faster growth outside the discs; "reference": ~10⁵ unknowns, the finite plate's converged K.
+DISC_CASES = [(f"{beta}_{stem}", beta, *rest) for beta in (20, 45) for stem, *rest in (
+    ("disc", 2.0, 0.1, 1.6, 0.2, 0.25, None, None),
+    ("disc_fast", 2.0, 0.1, 1.6, 0.5, 0.25, None, None),
+    ("reference", 0.5, 0.04, 1.6, 0.1, 0.25, None, None))]
 
 
 def study_cases(path, sizes):
@@ -165,6 +203,45 @@ def pressurised(pum, work):
                          r["unknowns"], r["timings"]["total"], tip["k_i"], k, tip["k_ii"], 0.0, tip["ring_spread"]))
 
 
+def stage_table(pum, work, bench):
+    """Benchmarks 3 and 4, a row per tip: unknowns, seconds per stage, κ, ‖c‖/‖u_h‖, K errors, ring spread."""
+    stages = ("setup", "assembly", "dependencies", "solve", "condition", "stress_intensity", "total")
+    print("| case | tip | unknowns | s: " + " / ".join(stages) + " | κ | ‖c‖/‖u_h‖ | K_I error | K_II error | ring spread |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|", flush=True)
+
+    def rows(label, r, k_i, k_ii):
+        t = r["timings"]
+        for tip in r["stress_intensity"]:
+            e2 = (tip["k_ii"] - k_ii) / k_ii if k_ii else tip["k_ii"] / k_i
+            print(f"| {label} | {tip['end']} | {r['unknowns']} | " + " / ".join(f"{t.get(k, 0.0):.2f}" for k in stages) +
+                  f" | {r.get('condition') or float('nan'):.1e} | {r.get('coefficient_ratio', float('nan')):.2f} | "
+                  f"{(tip['k_i'] - k_i) / k_i:+.2e} | {e2:+.2e} | {tip['ring_spread']:.1e} |", flush=True)
+
+    for ratio in (0.2, 0.3, 0.4, 0.5, 0.6):
+        for size, tip_size in ((0.05, 0.01), (0.025, 0.005)):
+            r = run(pum, edge_crack(ratio, size, tip_size, 0.1), work)
+            rows(f"edge crack a/W = {ratio:g}, mesh {size:g}, {tip_size:g} at the tip", r,
+                 math.sqrt(math.pi * ratio) * tada(ratio), 0.0)
+    cases = [(f"inclined β = {beta}°, mesh 1, {tip_size:g} at the tips (radius 3)", beta,
+              inclined_crack(beta, 1.0, tip_size, 0.25)) for beta in (20, 45) for tip_size in (0.02, 0.01)]
+    for name in sorted(os.listdir(bench)):
+        if name.startswith("inclined_") and name.endswith(".json"):
+            with open(os.path.join(bench, name)) as f:
+                p = json.load(f)
+            cases.append((name, int(p["description"].split("β = ")[1].split("°")[0]), p))
+    for label, beta, p in cases:
+        b = math.radians(beta)
+        rows(label, run(pum, p, work), math.sqrt(math.pi) * math.cos(b)**2, math.sqrt(math.pi) * math.sin(b) * math.cos(b))
+
+
+def write_bench(directory):
+    os.makedirs(directory, exist_ok=True)
+    for stem, beta, size, disc_size, disc_radius, growth, tip_radius, tip_size, radii in DISC_CASES:
+        with open(os.path.join(directory, f"inclined_{stem}.json"), "w") as f:
+            json.dump(inclined_disc_crack(beta, size, disc_size, disc_radius, growth, tip_radius, tip_size, radii), f, indent=1)
+            f.write("\n")
+
+
 def run(pum, problem, work):
     path = os.path.join(work, "case.json")
     with open(path, "w") as f:
@@ -196,17 +273,28 @@ class Rows(list):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("pum")
+    ap.add_argument("pum", nargs="?")
     ap.add_argument("--energy", action="store_true", help="benchmark 1's energy table only")
     ap.add_argument("--pressure", action="store_true", help="the pressurised centre crack only")
+    ap.add_argument("--stages", action="store_true", help="benchmarks 3 and 4 with seconds per stage, κ, ‖c‖/‖u_h‖")
+    source = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    ap.add_argument("--bench", default=os.path.join(source, "bench", "fracture"), help="with --stages: the disc meshes' problem files")
+    ap.add_argument("--write-bench", metavar="DIR", help="write the benchmark-4 disc-mesh problem files into DIR")
     a = ap.parse_args()
+    if a.write_bench:
+        write_bench(a.write_bench)
+        return 0
+    if not a.pum:
+        ap.error("PUM (the pum driver) is required")
     pum = os.path.abspath(a.pum)
-    if a.energy or a.pressure:
+    if a.energy or a.pressure or a.stages:
         with tempfile.TemporaryDirectory() as work:
-            energy_table(pum, work) if a.energy else pressurised(pum, work)
+            if a.stages:
+                stage_table(pum, work, a.bench)
+            else:
+                energy_table(pum, work) if a.energy else pressurised(pum, work)
         return 0
     rows = Rows()
-    source = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     with tempfile.TemporaryDirectory() as work:
         for study in ("elastic_mode_i_study.json", "elastic_mixed_mode_study.json"):
             cases = list(study_cases(os.path.join(source, "problems", study), (20, 40, 80)))

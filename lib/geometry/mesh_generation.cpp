@@ -60,7 +60,7 @@ class GradedSizeCriteria : public SizeCriteria {
       double h = options_->size;
       for (const LocalRefinement& r : options_->refine_near) {
         const double d = distance_to_triangle(r.point, v[0], v[1], v[2]);
-        h = std::min(h, r.size + (options_->size - r.size) * d / r.radius);
+        h = std::min(h, refinement_size(r, options_->size, d));
       }
       double sq[3] = {(v[1] - v[2]).squaredNorm(), (v[2] - v[0]).squaredNorm(), (v[0] - v[1]).squaredNorm()};
       std::sort(sq, sq + 3);
@@ -86,10 +86,13 @@ class GradedSizeCriteria : public SizeCriteria {
 
 }  // namespace
 
+double refinement_size(const LocalRefinement& r, double global_size, double distance) {
+  return r.size + (global_size - r.size) * std::max(0.0, distance - r.inner_radius) / (r.radius - r.inner_radius);
+}
+
 double local_mesh_size(const MeshGenerationOptions& options, const Vec2& x) {
   double h = options.size;
-  for (const LocalRefinement& r : options.refine_near)
-    h = std::min(h, r.size + (options.size - r.size) * (x - r.point).norm() / r.radius);
+  for (const LocalRefinement& r : options.refine_near) h = std::min(h, refinement_size(r, options.size, (x - r.point).norm()));
   return h;
 }
 
@@ -99,11 +102,18 @@ double estimated_triangle_count(const MeshGenerationOptions& options, double dom
   constexpr double per_triangle = 0.18;
   double count = domain_area / (per_triangle * options.size * options.size);
   for (const LocalRefinement& r : options.refine_near) {
-    // ∫ 1/h(ρ)² over the disc ρ < ρ_max = min(R, diameter), h = s + cρ, c = (S − s)/R:
-    // 2π/c² · (ln((s + cρ_max)/s) + s/(s + cρ_max) − 1).
-    const double s = r.size, c = (options.size - s) / r.radius, rho = std::min(r.radius, domain_diameter);
-    if (c > 0.0)
-      count += 2.0 * std::numbers::pi / (c * c) * (std::log1p(c * rho / s) + s / (s + c * rho) - 1.0) / per_triangle;
+    // ∫ 1/h(ρ)² over the disc ρ < ρ_max = min(R, diameter): the uniform disc ρ < r0 (h = s) gives
+    // π min(r0, ρ_max)²/s²; the graded annulus h = s + ct, t = ρ − r0 < T = ρ_max − r0,
+    // c = (S − s)/(R − r0), gives ∫ 2π(t + r0)/(s + ct)² dt =
+    // 2π/c² · (ln((s + cT)/s) + s/(s + cT) − 1) + 2π r0/c · (1/s − 1/(s + cT)).
+    const double s = r.size, r0 = r.inner_radius, c = (options.size - s) / (r.radius - r0);
+    const double rho = std::min(r.radius, domain_diameter), disc = std::min(r0, rho), t = rho - disc;
+    if (!(c > 0.0)) continue;
+    count += std::numbers::pi * disc * disc / (s * s * per_triangle);
+    if (t > 0.0)
+      count += (2.0 * std::numbers::pi / (c * c) * (std::log1p(c * t / s) + s / (s + c * t) - 1.0) +
+                2.0 * std::numbers::pi * r0 / c * (1.0 / s - 1.0 / (s + c * t))) /
+               per_triangle;
   }
   return count;
 }
@@ -124,6 +134,9 @@ void validate_mesh_options(const MeshGenerationOptions& o, const Domain& domain)
                                         std::to_string(r.size));
     if (!(r.radius > 0.0) || !std::isfinite(r.radius))
       throw InputError(at + "radius", "expected a positive finite radius, got " + std::to_string(r.radius));
+    if (!(r.inner_radius >= 0.0 && r.inner_radius < r.radius))
+      throw InputError(at + "inner_radius", "expected 0 <= inner_radius < radius = " + std::to_string(r.radius) +
+                                                ", got " + std::to_string(r.inner_radius));
   }
   const Box box = domain.bounding_box();
   const double n = estimated_triangle_count(o, domain.area(), std::hypot(box.width(), box.height()));

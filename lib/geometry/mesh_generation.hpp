@@ -12,12 +12,16 @@
 
 namespace pum {
 
-/// A smaller element size near `point`: the size bound is `size` at the point and grows linearly
-/// with the distance to the global size at distance `radius` (lengths in the domain's unit).
+/// A smaller element size near `point`: the size bound is `size` within distance `inner_radius`
+/// of the point and grows linearly with the distance to the global size at distance `radius`
+/// (lengths in the domain's unit; 0 ≤ inner_radius < radius). inner_radius = 0 grades from the
+/// point itself; inner_radius > 0 keeps a disc of uniform fine elements (e.g. under the rings of
+/// an interaction integral) that is left quickly outside it.
 struct LocalRefinement {
   Vec2 point{0.0, 0.0};
   double size = 0.0;
   double radius = 0.0;
+  double inner_radius = 0.0;
 };
 
 /// The largest angle bound for which CGAL's mesher terminates in practice (its documentation:
@@ -36,19 +40,23 @@ struct MeshGenerationOptions {
   std::vector<LocalRefinement> refine_near;
 };
 
-/// The size bound at x: min(size, min_k (refine_near[k].size + (size − refine_near[k].size) ·
-/// |x − point_k| / radius_k)).
+/// The size bound at distance d from a refinement's point: s + (S − s)·max(0, d − r0)/(R − r0)
+/// (s, r0, R its size, inner_radius and radius, S the global size).
+double refinement_size(const LocalRefinement& refinement, double global_size, double distance);
+
+/// The size bound at x: min(size, min_k refinement_size(refine_near[k], size, |x − point_k|)).
 double local_mesh_size(const MeshGenerationOptions& options, const Vec2& x);
 
 /// The number of triangles a mesh of `options` will have, roughly: area / (0.18 h²) with the
 /// global size h (CGAL's average, measured), plus ∫ 1/(0.18 h(x)²) over the disc about each
-/// refinement point where its grading is below h (radius clipped to the domain's diameter; an
+/// refinement point where its size is below h (radius clipped to the domain's diameter; an
 /// overestimate where discs overlap or leave the domain).
 double estimated_triangle_count(const MeshGenerationOptions& options, double domain_area, double domain_diameter);
 
 /// Checks options against a domain; InputError with a path relative to the options object:
 /// "size" (> 0, finite), "min_angle" (in (0, 33.8]), "refine_near.K.point" (in the closed
 /// domain), "refine_near.K.size" (0 < size ≤ options.size), "refine_near.K.radius" (> 0, finite),
+/// "refine_near.K.inner_radius" (0 ≤ inner_radius < radius),
 /// "size" again when estimated_triangle_count() exceeds max_mesh_triangles (the message gives it).
 void validate_mesh_options(const MeshGenerationOptions& options, const Domain& domain);
 

@@ -73,15 +73,19 @@ SupportCriterionParams parse_support_criterion(const json& value, const std::str
 }
 
 LocalRefinement parse_refinement(const json& value, const std::string& path) {
-  if (!value.is_object()) throw InputError(path, "expected {\"point\": [x, y], \"size\": s, \"radius\": r}" + got(value));
+  if (!value.is_object())
+    throw InputError(path, "expected {\"point\": [x, y], \"size\": s, \"radius\": r[, \"inner_radius\": r0]}" + got(value));
   const Section s(value, path);
-  s.check_keys({{"point", {}}, {"size", {}}, {"radius", {}}});
+  s.check_keys({{"point", {}}, {"size", {}}, {"radius", {}}, {"inner_radius", {}}});
   LocalRefinement r;
   for (const char* key : {"point", "size", "radius"})
     if (!s.get(key)) throw InputError(s.path(key), "required for a refinement");
   r.point = read_point(*s.get("point"), s.path("point"));
   r.size = read_positive(*s.get("size"), s.path("size"));
   r.radius = read_positive(*s.get("radius"), s.path("radius"));
+  if (const json* v = s.get("inner_radius"))
+    r.inner_radius = read_number(*v, s.path("inner_radius"), "in [0, radius) = [0, " + std::to_string(r.radius) + ")",
+                                 [&](double r0) { return r0 >= 0.0 && r0 < r.radius; });
   return r;
 }
 
@@ -126,7 +130,7 @@ json mesh_json(const FeMeshSpec& m) {
     j["min_angle"] = m.generated.min_angle_degrees;
     json refine = json::array();
     for (const LocalRefinement& r : m.generated.refine_near)
-      refine.push_back({{"point", point_json(r.point)}, {"size", r.size}, {"radius", r.radius}});
+      refine.push_back({{"point", point_json(r.point)}, {"size", r.size}, {"radius", r.radius}, {"inner_radius", r.inner_radius}});
     j["refine_near"] = refine;
   } else if (m.kind == FeMeshKind::gmsh) {
     j["file"] = m.file;

@@ -135,6 +135,41 @@ TEST_CASE("generate_mesh: graded towards a point, deterministic", "[geometry][me
   CHECK(again.triangles() == m.triangles());
 }
 
+TEST_CASE("generate_mesh: a uniform fine disc (inner_radius), graded outside it", "[geometry][mesh]") {
+  const Domain domain = l_shape();
+  MeshGenerationOptions o;
+  o.size = 0.2;
+  LocalRefinement r{Vec2(-0.5, 0.5), 0.025, 0.45, 0.2};  // size 0.025 for d ≤ 0.2, 0.2 at d = 0.45
+  o.refine_near = {r};
+  CHECK(refinement_size(r, o.size, 0.0) == 0.025);
+  CHECK(refinement_size(r, o.size, 0.2) == 0.025);
+  CHECK(refinement_size(r, o.size, 0.325) == Approx(0.1125).epsilon(1e-14));  // half way: (0.025 + 0.2)/2
+  CHECK(local_mesh_size(o, Vec2(-0.5, 0.5) + Vec2(0.45, 0.0)) == Approx(0.2).epsilon(1e-14));
+  r.inner_radius = 0.0;  // the plain linear grading of before
+  CHECK(refinement_size(r, o.size, 0.225) == Approx(0.025 + 0.175 * 0.5).epsilon(1e-14));
+  const TriangleMesh m = generate_mesh(domain, o);
+  // Every triangle with a vertex in the disc d < 0.2 − 0.025 lies in it: longest edge ≤ 0.025.
+  Index inside = 0;
+  for (Index e = 0; e < m.triangle_count(); ++e) {
+    const auto v = m.vertices(e);
+    const double d = std::min({(v[0] - r.point).norm(), (v[1] - r.point).norm(), (v[2] - r.point).norm()});
+    if (d < 0.175) {
+      ++inside;
+      CHECK(m.longest_edge(e) <= 0.025 * (1 + 1e-12));
+    }
+  }
+  // π·0.175²/(0.18·0.025²) ≈ 850 triangles in that disc by the estimate's density.
+  CHECK(inside > 500);
+  CHECK(min_angle(m) >= o.min_angle_degrees - 1e-9);
+  const double estimate = estimated_triangle_count(o, domain.area(), std::sqrt(8.0));
+  INFO(m.triangle_count() << " triangles, estimated " << estimate);
+  CHECK(double(m.triangle_count()) < 1.5 * estimate);
+  CHECK(double(m.triangle_count()) > 0.5 * estimate);
+  // Without the plateau the disc of 0.025 is only the centre: far fewer triangles.
+  o.refine_near[0].inner_radius = 0.0;
+  CHECK(double(generate_mesh(domain, o).triangle_count()) < 0.5 * double(m.triangle_count()));
+}
+
 TEST_CASE("generate_mesh: option errors name the key", "[geometry][mesh]") {
   const Domain domain = l_shape();
   const auto path_of = [&](MeshGenerationOptions o) {
@@ -163,6 +198,10 @@ TEST_CASE("generate_mesh: option errors name the key", "[geometry][mesh]") {
   CHECK(path_of(o) == "refine_near.0.size");
   o.refine_near = {{Vec2(0.0, 0.0), 0.01, 0.0}};
   CHECK(path_of(o) == "refine_near.0.radius");
+  o.refine_near = {{Vec2(0.0, 0.0), 0.01, 0.1, 0.1}};  // the uniform disc must end before the radius
+  CHECK(path_of(o) == "refine_near.0.inner_radius");
+  o.refine_near = {{Vec2(0.0, 0.0), 0.01, 0.1, -0.01}};
+  CHECK(path_of(o) == "refine_near.0.inner_radius");
   o.size = 0.01;  // 1.7e5 triangles, and 1e-4 within a radius 2 adds 4.8e6
   o.refine_near = {{Vec2(0.0, 0.0), 1e-4, 2.0}};
   CHECK(path_of(o) == "size");

@@ -98,6 +98,7 @@ const std::map<std::string, Malformed> malformed_files = {
     {"fe_mesh_too_many", {"pu.mesh.size", "more than the limit of 10^6"}},
     {"fe_mesh_refine_outside", {"pu.mesh.refine_near.0.point", "expected a point of the closed domain"}},
     {"fe_mesh_refine_without_radius", {"pu.mesh.refine_near.0.radius", "required"}},
+    {"fe_mesh_refine_inner_radius", {"pu.mesh.refine_near.0.inner_radius", "in [0, radius)"}},
     {"fe_mesh_gmsh_missing", {"pu.mesh.file", "cannot open \"data/no-such-mesh.msh\""}},
     {"fe_mesh_q1", {"pu.element", "P1 triangles only"}},
     {"fe_mesh_for_mls", {"pu.mesh", "only meaningful for kind fe_hats"}},
@@ -392,7 +393,7 @@ TEST_CASE("fe_hats on unstructured meshes: defaults, echo without nodes, round t
   const json once = to_json(g);
   CHECK_FALSE(once.contains("nodes"));  // the mesh brings them; a nodes section would be an error
   CHECK(once["pu"]["mesh"] == json::parse(R"({"kind": "generated", "size": 0.125, "min_angle": 25.0,
-      "refine_near": [{"point": [0.0, 0.0], "size": 0.01, "radius": 0.3}]})"));
+      "refine_near": [{"point": [0.0, 0.0], "size": 0.01, "radius": 0.3, "inner_radius": 0.0}]})"));
   CHECK(to_json(parse_problem(once)) == once);
   CHECK(to_json(parse_problem(json::parse(once.dump()))) == once);
 
