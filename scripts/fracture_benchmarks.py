@@ -228,7 +228,7 @@ def stage_table(pum, work, bench):
         if name.startswith("inclined_") and name.endswith(".json"):
             with open(os.path.join(bench, name)) as f:
                 p = json.load(f)
-            cases.append((name, int(p["description"].split("β = ")[1].split("°")[0]), p))
+            cases.append((name, int(name.split("_")[1]), p))  # inclined_<β>_<variant>.json
     for label, beta, p in cases:
         b = math.radians(beta)
         rows(label, run(pum, p, work), math.sqrt(math.pi) * math.cos(b)**2, math.sqrt(math.pi) * math.sin(b) * math.cos(b))
@@ -238,7 +238,8 @@ def write_bench(directory):
     os.makedirs(directory, exist_ok=True)
     for stem, beta, size, disc_size, disc_radius, growth, tip_radius, tip_size, radii in DISC_CASES:
         with open(os.path.join(directory, f"inclined_{stem}.json"), "w") as f:
-            json.dump(inclined_disc_crack(beta, size, disc_size, disc_radius, growth, tip_radius, tip_size, radii), f, indent=1)
+            json.dump(inclined_disc_crack(beta, size, disc_size, disc_radius, growth, tip_radius, tip_size, radii), f,
+                      indent=1, ensure_ascii=False)
             f.write("\n")
 
 
