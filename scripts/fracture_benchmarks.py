@@ -31,6 +31,12 @@ unknowns, seconds, κ, ‖c‖/‖u_h‖, the energy error and the K errors (abo
 A pressurised centre crack (half-length 1, pressure 1 on both faces, 40 × 40 plate, free sides):
 K_I against p√(πa)·√sec(πa/W) (Feddersen's width correction, 0.15 %).
 
+  fracture_benchmarks.py PUM --p-enrichment
+
+Benchmark 1's energy table (as --energy) for FE P1 hats × linear Legendre polynomials (p-enrichment)
+with the Heaviside jump and the elastic tip functions: geometric tip zone r = 0.1, and the cut-off
+[0, 0.4] (about 1 min).
+
   fracture_benchmarks.py PUM --stages [--bench DIR]
 
 Benchmarks 3 and 4 with every stage's seconds, κ and ‖c‖/‖u_h‖ per run, one row per tip: the
@@ -40,7 +46,8 @@ bench/fracture/inclined_*.json; --bench DIR reads them from DIR instead).
 
   fracture_benchmarks.py --write-bench DIR
 
-Writes those benchmark-4 problem files into DIR (how bench/fracture/ was made).
+Writes those benchmark-4 problem files into DIR, and benchmark 1's FE P1 × linear cut-off run at
+30² (mode_i_p1_linear_cutoff.json): how bench/fracture/ was made.
 """
 import argparse
 import json
@@ -165,9 +172,36 @@ def mode_i(n, pu=None, radius=0.1, cutoff=None, mesh=None, local_dependencies=Fa
     return p
 
 
-def energy_table(pum, work):
+def with_linear(problem):
+    """p-enrichment: every node's PU function also times the linear Legendre polynomials (FE P1 hats ×
+    {1, ξ, η}), on top of the problem's crack functions (written out as enrichment entries)."""
+    p = json.loads(json.dumps(problem))
+    if "enrichment" not in p or "functions" not in p["enrichment"]:
+        crack = p["cracks"][0]
+        p["cracks"] = [{"points": crack["points"], "enrichment": "none"}]
+        p.setdefault("enrichment", {})["functions"] = [
+            {"kind": "heaviside", "crack": 0}, {"kind": "crack_tip", "crack": 0, "radius": crack["tip_radius"]}]
+    for f in p["enrichment"]["functions"]:
+        if f["kind"] == "crack_tip":
+            f["functions"] = "elastic"
+    p["enrichment"]["functions"].insert(0, {"kind": "polynomial", "degree": 1})
+    return p
+
+
+def p_enrichment_cases():
+    """Benchmark 1 with FE P1 × linear polynomials: geometric tip r = 0.1, and the cut-off [0, 0.4]."""
+    cases = [(f"FE P1 × linear, geometric r = 0.1, {n}²", with_linear(mode_i(n))) for n in (20, 30, 40)]
+    cases += [(f"FE P1 × linear, cut-off [0, 0.4], {n}²", with_linear(mode_i(n, cutoff=[0.0, 0.4])))
+              for n in (20, 26, 30, 40)]
+    return cases
+
+
+def energy_table(pum, work, cases=None):
     print("| case | unknowns | s | κ | ‖c‖/‖u_h‖ | energy error | K_I error | K_II/K_I | ring spread |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|", flush=True)
+    if cases is not None:
+        table_rows(pum, work, cases)
+        return
     mls1, mls2 = {"kind": "mls", "order": 1}, {"kind": "mls", "order": 2}
     graded = {"kind": "generated", "size": 0.025, "refine_near": [{"point": [0, 0], "size": 0.004, "radius": 0.3}]}
     cases = [(f"FE P1, geometric r = {r:g}, 40²", mode_i(40, radius=r)) for r in (0.1, 0.2, 0.3)]
@@ -181,6 +215,10 @@ def energy_table(pum, work):
     cases += [(f"MLS 2, geometric r = 0.1, {n}²", mode_i(n, mls2)) for n in (10, 20, 30)]
     cases += [("MLS 2, geometric r = 0.2, 20²", mode_i(20, mls2, radius=0.2)),
               ("MLS 2, cut-off [0.05, 0.3], 20²", mode_i(20, mls2, cutoff=[0.05, 0.3], local_dependencies=True))]
+    table_rows(pum, work, cases)
+
+
+def table_rows(pum, work, cases):
     for label, problem in cases:
         r = run(pum, problem, work)
         tip = r["stress_intensity"][0]
@@ -205,15 +243,17 @@ def pressurised(pum, work):
 
 def stage_table(pum, work, bench):
     """Benchmarks 3 and 4, a row per tip: unknowns, seconds per stage, κ, ‖c‖/‖u_h‖, K errors, ring spread."""
-    stages = ("setup", "assembly", "dependencies", "solve", "condition", "stress_intensity", "total")
-    print("| case | tip | unknowns | s: " + " / ".join(stages) + " | κ | ‖c‖/‖u_h‖ | K_I error | K_II error | ring spread |")
+    stages = ("setup", "assembly", "dependencies", "solve", "condition", "stress_intensity")
+    print("| case | tip | unknowns | s: " + " / ".join(stages) + " / rest / total | κ | ‖c‖/‖u_h‖ | K_I error | K_II error | ring spread |")
     print("|---|---|---:|---:|---:|---:|---:|---:|---:|", flush=True)
 
     def rows(label, r, k_i, k_ii):
         t = r["timings"]
+        seconds = [t.get(k, 0.0) for k in stages]
+        seconds += [t["total"] - sum(seconds), t["total"]]  # rest: the Nitsche β, post-processing, output
         for tip in r["stress_intensity"]:
             e2 = (tip["k_ii"] - k_ii) / k_ii if k_ii else tip["k_ii"] / k_i
-            print(f"| {label} | {tip['end']} | {r['unknowns']} | " + " / ".join(f"{t.get(k, 0.0):.2f}" for k in stages) +
+            print(f"| {label} | {tip['end']} | {r['unknowns']} | " + " / ".join(f"{x:.2f}" for x in seconds) +
                   f" | {r.get('condition') or float('nan'):.1e} | {r.get('coefficient_ratio', float('nan')):.2f} | "
                   f"{(tip['k_i'] - k_i) / k_i:+.2e} | {e2:+.2e} | {tip['ring_spread']:.1e} |", flush=True)
 
@@ -241,6 +281,11 @@ def write_bench(directory):
             json.dump(inclined_disc_crack(beta, size, disc_size, disc_radius, growth, tip_radius, tip_size, radii), f,
                       indent=1, ensure_ascii=False)
             f.write("\n")
+    p = with_linear(mode_i(30, cutoff=[0.0, 0.4]))
+    p["description"] = "mode-I near-tip field, FE P1 × linear polynomials, cut-off [0, 0.4], 30²"
+    with open(os.path.join(directory, "mode_i_p1_linear_cutoff.json"), "w") as f:
+        json.dump(p, f, indent=1, ensure_ascii=False)
+        f.write("\n")
 
 
 def run(pum, problem, work):
@@ -277,6 +322,7 @@ def main():
     ap.add_argument("pum", nargs="?")
     ap.add_argument("--energy", action="store_true", help="benchmark 1's energy table only")
     ap.add_argument("--pressure", action="store_true", help="the pressurised centre crack only")
+    ap.add_argument("--p-enrichment", action="store_true", help="benchmark 1's energy table for FE P1 × linear polynomials")
     ap.add_argument("--stages", action="store_true", help="benchmarks 3 and 4 with seconds per stage, κ, ‖c‖/‖u_h‖")
     source = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     ap.add_argument("--bench", default=os.path.join(source, "bench", "fracture"), help="with --stages: the disc meshes' problem files")
@@ -288,10 +334,12 @@ def main():
     if not a.pum:
         ap.error("PUM (the pum driver) is required")
     pum = os.path.abspath(a.pum)
-    if a.energy or a.pressure or a.stages:
+    if a.energy or a.pressure or a.stages or a.p_enrichment:
         with tempfile.TemporaryDirectory() as work:
             if a.stages:
                 stage_table(pum, work, a.bench)
+            elif a.p_enrichment:
+                energy_table(pum, work, p_enrichment_cases())
             else:
                 energy_table(pum, work) if a.energy else pressurised(pum, work)
         return 0
