@@ -40,13 +40,13 @@ with the Heaviside jump and the elastic tip functions: geometric tip zone r = 0.
   fracture_benchmarks.py PUM --stages [--bench DIR]
 
 Benchmarks 3 and 4 with every stage's seconds, κ and ‖c‖/‖u_h‖ per run, one row per tip: the
-edge cracks and inclined cracks of the main table, then benchmark 4 on the meshes with a uniform
-fine disc about each tip (`refine_near` with `inner_radius`, the problem files
-bench/fracture/inclined_*.json; --bench DIR reads them from DIR instead).
+edge cracks and inclined cracks of the main table, then both on the meshes with a uniform fine
+disc about each tip (`refine_near` with `inner_radius`, the problem files
+bench/fracture/edge_*.json and inclined_*.json; --bench DIR reads them from DIR instead).
 
   fracture_benchmarks.py --write-bench DIR
 
-Writes those benchmark-4 problem files into DIR, and benchmark 1's FE P1 × linear cut-off run at
+Writes those disc-mesh problem files into DIR, and benchmark 1's FE P1 × linear cut-off run at
 30² (mode_i_p1_linear_cutoff.json): how bench/fracture/ was made.
 """
 import argparse
@@ -97,6 +97,17 @@ def inclined_crack(beta_deg, size, tip_size, tip_radius):
                  [[-20, -20], [20, -20], [20, -e], [20, e], [20, 20], [-20, 20]],
                  {"size": size, "refine_near": [{"point": t, "size": tip_size, "radius": 3.0} for t in tips]},
                  [{"points": tips, "tip_radius": tip_radius}])
+
+
+def edge_disc_crack(a, size=0.05, disc_size=0.01, disc_radius=0.16, growth=0.3, tip_radius=0.1):
+    """Benchmark 3 on a mesh of `disc_size` within `disc_radius` of the tip (refine_near's
+    inner_radius), growing by `growth` per unit length to `size`."""
+    p = edge_crack(a, size, disc_size, tip_radius)
+    p["pu"]["mesh"]["refine_near"] = [{"point": [a, 0], "size": disc_size, "inner_radius": disc_radius,
+                                       "radius": round(disc_radius + (size - disc_size) / growth, 6)}]
+    p["description"] += (f", FE P1 mesh {disc_size:g} within {disc_radius:g} of the tip, growing {growth:g}/length to "
+                         f"{size:g}, geometric r = {tip_radius:g}")
+    return p
 
 
 def inclined_disc_crack(beta_deg, size, disc_size, disc_radius, growth, tip_radius, tip_size=None, radii=None):
@@ -265,6 +276,12 @@ def stage_table(pum, work, bench):
     cases = [(f"inclined β = {beta}°, mesh 1, {tip_size:g} at the tips (radius 3)", beta,
               inclined_crack(beta, 1.0, tip_size, 0.25)) for beta in (20, 45) for tip_size in (0.02, 0.01)]
     for name in sorted(os.listdir(bench)):
+        if name.startswith("edge_") and name.endswith(".json"):  # edge_<a/W>_disc.json
+            with open(os.path.join(bench, name)) as f:
+                p = json.load(f)
+            ratio = p["cracks"][0]["points"][1][0]
+            rows(name, run(pum, p, work), math.sqrt(math.pi * ratio) * tada(ratio), 0.0)
+    for name in sorted(os.listdir(bench)):
         if name.startswith("inclined_") and name.endswith(".json"):
             with open(os.path.join(bench, name)) as f:
                 p = json.load(f)
@@ -280,6 +297,10 @@ def write_bench(directory):
         with open(os.path.join(directory, f"inclined_{stem}.json"), "w") as f:
             json.dump(inclined_disc_crack(beta, size, disc_size, disc_radius, growth, tip_radius, tip_size, radii), f,
                       indent=1, ensure_ascii=False)
+            f.write("\n")
+    for ratio in (0.2, 0.3, 0.4, 0.5, 0.6):
+        with open(os.path.join(directory, f"edge_{ratio:g}_disc.json"), "w") as f:
+            json.dump(edge_disc_crack(ratio), f, indent=1, ensure_ascii=False)
             f.write("\n")
     p = with_linear(mode_i(30, cutoff=[0.0, 0.4]))
     p["description"] = "mode-I near-tip field, FE P1 × linear polynomials, cut-off [0, 0.4], 30²"
