@@ -35,7 +35,7 @@ K_I against p√(πa)·√sec(πa/W) (Feddersen's width correction, 0.15 %).
 
 Benchmark 1's energy table (as --energy) for FE P1 hats × linear Legendre polynomials (p-enrichment)
 with the Heaviside jump and the elastic tip functions: geometric tip zone r = 0.1, and the cut-off
-[0, 0.4] (about 1 min).
+[0, 0.4]; then benchmark 2's two FE P1 fields with the cut-off at 30² (about 40 s).
 
   fracture_benchmarks.py PUM --stages [--bench DIR]
 
@@ -204,6 +204,11 @@ def p_enrichment_cases():
     cases = [(f"FE P1 × linear, geometric r = 0.1, {n}²", with_linear(mode_i(n))) for n in (20, 30, 40)]
     cases += [(f"FE P1 × linear, cut-off [0, 0.4], {n}²", with_linear(mode_i(n, cutoff=[0.0, 0.4])))
               for n in (20, 26, 30, 40)]
+    source = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    for label, p in study_cases(os.path.join(source, "problems", "elastic_mixed_mode_study.json"), (30,)):
+        if "FE P1" in label:  # benchmark 2, K_I = K_II = 1: the K_II column is K_II − 1
+            cases.append((label.replace("FE P1, geometric r = 0.1", "FE P1 × linear, cut-off [0, 0.4]"),
+                          with_linear(with_cutoff(p, [0.0, 0.4]))))
     return cases
 
 
@@ -233,9 +238,10 @@ def table_rows(pum, work, cases):
     for label, problem in cases:
         r = run(pum, problem, work)
         tip = r["stress_intensity"][0]
+        k_ii = tip.get("reference", {}).get("k_ii", 0.0)  # K_I = 1 in benchmarks 1 and 2: K_II − reference
         print(f"| {label} | {r['unknowns']} | {r['timings']['total']:.1f} | {r.get('condition', float('nan')):.1e} | "
               f"{r.get('coefficient_ratio', float('nan')):.1f} | {r['errors']['energy']:.2e} | {tip['k_i'] - 1:+.1e} | "
-              f"{tip['k_ii']:+.1e} | {tip['ring_spread']:.1e} |", flush=True)
+              f"{tip['k_ii'] - k_ii:+.1e} | {tip['ring_spread']:.1e} |", flush=True)
 
 
 def pressurised(pum, work):
