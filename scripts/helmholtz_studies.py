@@ -98,7 +98,6 @@ def speed_study(k=60):
     study["description"] = f"Helmholtz k = {k}: error against wall time (speed-accuracy front)"
     study["x"] = "seconds"
     study["series"] = [wave_series(k, 10, [8, 12, 16, 20, 24], "pw10"), wave_series(k, 7.5, [8, 12, 16, 20], "pw7"),
-                       wave_series(k, 20, [20, 24, 28, 32], "pw20"),
                        poly_series(k, 4, [2, 3, 4, 5, 6], "poly4"), poly_series(k, 6, [3, 4, 5, 6, 7], "poly6")]
     return study
 
