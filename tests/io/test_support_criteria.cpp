@@ -3,15 +3,18 @@
 // round-trips; the linear patch test across an edge crack (diffraction and transparency pass to
 // the plain MLS's level, visibility does not: its shadow-line jumps are non-conforming); the
 // antiplane edge crack converges; the support enlargement of §6.4.1 where the modified supports
-// leave the MLS moment matrix singular, bounded, reported, and a typed error where it cannot help.
+// leave the MLS moment matrix singular, bounded, reported, and a typed error where it cannot help;
+// the mode-I crack in plane elasticity (two components, K_I by the interaction integral).
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "core/errors.hpp"
 #include "io/problem_parser.hpp"
 #include "problem/build_problem.hpp"
+#include "space/approximation_space.hpp"
 
 using namespace pum;
 using nlohmann::json;
@@ -150,4 +153,52 @@ TEST_CASE("support criterion: against the re-entrant corner of the L-shape", "[i
   CHECK(h1({{"kind", "diffraction"}, {"domain_boundary", true}}) < 0.9 * plain);
   CHECK(h1({{"kind", "transparency"}, {"domain_boundary", true}}) < 0.85 * plain);
   CHECK(std::abs(h1({{"kind", "visibility"}, {"domain_boundary", true}}) / plain - 1.0) < 0.06);
+}
+
+TEST_CASE("support criterion: the mode-I crack in plane elasticity with diffraction", "[io][criteria][elasticity]") {
+  // Benchmark 2 of docs/results-support-criteria.md (scripts/support_criteria_mode_i.py): plane
+  // strain, E = 1, ν = 0.3, [−0.5, 0.5]², edge crack y = 0, x ≤ 0, the Williams field with K_I = 1
+  // as Nitsche data, MLS 1 on 20², ρ = 2h, diffraction γ = 2 and no enrichment (800 unknowns).
+  // Measured: energy error 0.2132, K_I 1.0196 (ring spread 3.0e-3), K_II −1.1e-6.
+  json problem = {{"domain", {{"kind", "rectangle"}, {"box", {{-0.5, -0.5}, {0.5, 0.5}}}}},
+                  {"nodes", {{"n", {20, 20}}}},
+                  {"pu", {{"kind", "mls"}, {"order", 1}, {"support_criterion", {{"kind", "diffraction"}}}}},
+                  {"cracks", {{{"points", {{-0.5, 0.0}, {0.0, 0.0}}}}}},
+                  {"pde", {{"kind", "elasticity"}, {"E", 1.0}, {"nu", 0.3}, {"plane", "strain"}}},
+                  {"exact",
+                   {{"kind", "williams"}, {"tip", {0, 0}}, {"direction", 0}, {"k_i", 1}, {"k_ii", 0}, {"E", 1.0},
+                    {"nu", 0.3}, {"plane", "strain"}}},
+                  {"boundary", {{{"part", "all"}, {"kind", "dirichlet"}, {"value", "exact"}}}},
+                  {"essential", {{"method", "nitsche"}}},
+                  {"output", {{"vtu", false}, {"condition", "none"}}}};
+  const ProblemSpec spec = parse_problem(problem);
+  const ProblemSolution s = solve_problem(spec);
+  REQUIRE(s.result.errors);
+  REQUIRE(s.result.coefficients.cols() == 2);
+  CHECK(s.built.discretisation.space->dof_count() == 400);  // no extra unknowns
+  CHECK(s.result.errors->energy == Approx(0.2132).epsilon(5e-3));
+  REQUIRE(s.stress_intensity.size() == 1);
+  const PlaneTipIntensity& k = s.stress_intensity[0].plane;
+  CHECK(k.k_i == Approx(1.0196).epsilon(1e-3));
+  CHECK(std::abs(k.k_ii) < 1e-4);
+  CHECK(k.spread < 5e-3);
+
+  // The opening u_y jumps across the crack (exact jump (κ + 1)/μ·K_I·√(r/2π), κ = 3 − 4ν), and
+  // is continuous ahead of the tip. Measured at r = 0.1, 0.25, 0.4 behind the tip: 4.1 %, 0.9 %, 0.12 % low.
+  const ApproximationSpace& space = *s.built.discretisation.space;
+  ShapeEvaluation e;
+  auto u_y = [&](const Vec2& x) {
+    space.evaluate(x, Derivatives::values, e);
+    double u = 0.0;
+    for (Index j = 0; j < e.size(); ++j) u += e.values(j) * s.result.coefficients(e.dofs[std::size_t(j)], 1);
+    return u;
+  };
+  const double kappa = 3.0 - 4.0 * 0.3, mu = 1.0 / (2.0 * 1.3), offset = 1e-9;
+  for (const double r : {0.1, 0.25, 0.4}) {
+    const double jump = u_y(Vec2(-r, offset)) - u_y(Vec2(-r, -offset));
+    const double exact = (kappa + 1.0) / mu * std::sqrt(r / (2.0 * std::numbers::pi));
+    INFO("r = " << r << ": u_h jump " << jump << ", exact " << exact);
+    CHECK(std::abs(jump / exact - 1.0) < 0.05);
+    CHECK(std::abs(u_y(Vec2(r, offset)) - u_y(Vec2(r, -offset))) < 1e-6);
+  }
 }
