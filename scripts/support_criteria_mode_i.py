@@ -11,14 +11,12 @@ Usage: /usr/bin/python3 scripts/support_criteria_mode_i.py build/drivers/pum [--
            [--n 10 20 40 80] [--factor 2] [--cases all|criteria]
 """
 import argparse
-import json
 import os
-import subprocess
 import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from support_criteria_table import fit  # noqa: E402
+from support_criteria_table import fit, print_rates, run_problem  # noqa: E402
 
 TIP = {"kind": "crack_tip", "crack": 0, "functions": "elastic"}
 # label, support criterion (None: none), enrichment functions (None: the cracks section's default),
@@ -67,15 +65,10 @@ def main():
                 continue
             hs, errors = [], []
             for n in args.n:
-                with open(f"{tmp}/p.json", "w") as f:
-                    json.dump(problem(n, args.order, args.factor, criterion, functions, crack), f)
-                run = subprocess.run([args.pum, "run", f"{tmp}/p.json", "--out", f"{tmp}/out"], capture_output=True,
-                                     text=True)
-                if run.returncode != 0:
-                    print(f"| {label} | {n}² | — | exit {run.returncode}: {run.stderr.strip()[:120]} | | | | | | |")
+                r, failure = run_problem(args.pum, problem(n, args.order, args.factor, criterion, functions, crack), tmp)
+                if r is None:
+                    print(f"| {label} | {n}² | — | {failure} | | | | | | |")
                     continue
-                with open(f"{tmp}/out/result.json") as f:
-                    r = json.load(f)
                 k = r["stress_intensity"][0]
                 e = r["errors"]["energy"]
                 hs.append(1 / (n - 1))
@@ -85,9 +78,7 @@ def main():
                       f"{e:.3e} | {k['k_i'] - 1:+.1e} | {k['k_ii']:+.1e} | {k['ring_spread']:.1e} |", flush=True)
             if len(errors) >= 2:
                 rates.append((label, fit(hs, errors), fit(hs[-2:], errors[-2:])))
-    print("\n| case | energy rate in h (all) | (last two) |\n|---|---:|---:|")
-    for label, all_steps, last in rates:
-        print(f"| {label} | {all_steps:.2f} | {last:.2f} |")
+    print_rates("case", rates)
 
 
 if __name__ == "__main__":

@@ -30,6 +30,25 @@ def fit(hs, errors):
     return sum((a - mx) * (b - my) for a, b in zip(x, y)) / sum((a - mx) ** 2 for a in x)
 
 
+def run_problem(pum, problem, tmp):
+    """`pum run` on the problem in the folder tmp: (result.json as a dict, None), or (None, the
+    first 120 characters of stderr with the exit code) when it fails."""
+    with open(f"{tmp}/p.json", "w") as f:
+        json.dump(problem, f)
+    run = subprocess.run([pum, "run", f"{tmp}/p.json", "--out", f"{tmp}/out"], capture_output=True, text=True)
+    if run.returncode != 0:
+        return None, f"exit {run.returncode}: {run.stderr.strip()[:120]}"
+    with open(f"{tmp}/out/result.json") as f:
+        return json.load(f), None
+
+
+def print_rates(first_column, rates):
+    """The rate table: (label, rate over all steps, rate over the last two) per row."""
+    print(f"\n| {first_column} | energy rate in h (all) | (last two) |\n|---|---:|---:|")
+    for label, all_steps, last in rates:
+        print(f"| {label} | {all_steps:.2f} | {last:.2f} |")
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("pum")
@@ -56,15 +75,10 @@ def main():
                                "pu": pu, "cracks": [{"points": [[-1, 0], [0, 0]]}],
                                "exact": {"kind": "crack_antiplane", "tip": [0, 0], "direction": 0, "k_iii": 1, "mu": 1},
                                "output": {"vtu": False}}
-                    with open(f"{tmp}/p.json", "w") as f:
-                        json.dump(problem, f)
-                    run = subprocess.run([args.pum, "run", f"{tmp}/p.json", "--out", f"{tmp}/out"], capture_output=True,
-                                         text=True)
-                    if run.returncode != 0:
-                        print(f"| {label} | {n}² | — | exit {run.returncode}: {run.stderr.strip()[:120]} | | | | |")
+                    r, failure = run_problem(args.pum, problem, tmp)
+                    if r is None:
+                        print(f"| {label} | {n}² | — | {failure} | | | | |")
                         continue
-                    with open(f"{tmp}/out/result.json") as f:
-                        r = json.load(f)
                     k = r["stress_intensity"][0]
                     enlarged = r.get("support_criterion", {}).get("enlarged_nodes", "—")
                     e = r["errors"]["energy"]
@@ -74,9 +88,7 @@ def main():
                           f"{k['ring_spread']:.1e} | {enlarged} |")
                 if len(errors) >= 2:
                     rates.append((label, fit(hs, errors), fit(hs[-2:], errors[-2:])))
-            print("\n| criterion | energy rate in h (all) | (last two) |\n|---|---:|---:|")
-            for label, all_steps, last in rates:
-                print(f"| {label} | {all_steps:.2f} | {last:.2f} |")
+            print_rates("criterion", rates)
 
 
 if __name__ == "__main__":
