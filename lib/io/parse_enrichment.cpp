@@ -347,8 +347,9 @@ DependencyHandling parse_dependencies(const json& value, const std::string& path
     d.options.tolerance = read_number(*v, s.path("tolerance"), "in (0, 1)", [](double t) { return t > 0.0 && t < 1.0; });
   if (const json* v = s.get("greedy_limit")) d.options.greedy_limit = read_index(*v, s.path("greedy_limit"), 0, max_nodes);
   if (const json* v = s.get("screen")) {
-    if (!v->is_boolean()) throw InputError(s.path("screen"), "expected true or false" + got(*v));
-    d.options.screen = v->get<bool>();
+    if (v->is_boolean()) d.options.screen = v->get<bool>();
+    else if (!(v->is_string() && v->get<std::string>() == "auto"))
+      throw InputError(s.path("screen"), "expected true, false or \"auto\"" + got(*v));
   }
   if (const json* v = s.get("dense_limit")) d.options.dense_limit = read_index(*v, s.path("dense_limit"), 0, 10'000);
   if (const json* v = s.get("epsilon"))
@@ -413,7 +414,7 @@ json enrichment_json(const EnrichmentSectionSpec& spec) {
                                                                                                : DependencyDetection::none);
   dependencies["tolerance"] = d.options.tolerance;
   dependencies["greedy_limit"] = d.options.greedy_limit;
-  dependencies["screen"] = d.options.screen;
+  dependencies["screen"] = d.options.screen ? json(*d.options.screen) : json("auto");
   dependencies["dense_limit"] = d.options.dense_limit;
   dependencies["treatment"] = name_in(dependency_treatments, d.treatment);
   if (d.orthonormalise) {

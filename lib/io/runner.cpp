@@ -92,6 +92,7 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir, 
                          {"global", s.dependencies.global_count()},
                          {"removed", s.removed_dofs},
                          {"tolerance", s.dependencies.tolerance},
+                         {"screen", screen_outcome_name(s.dependencies.screen)},
                          {"functions", functions}};
   }
   if (const auto& o = built.orthonormalisation)

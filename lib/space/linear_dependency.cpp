@@ -4,11 +4,16 @@
 #include <Eigen/SPQRSupport>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
 #include "core/timer.hpp"
+#include "enrichment/composite_basis.hpp"
+#include "enrichment/harmonic_basis.hpp"
+#include "enrichment/polynomial_basis.hpp"
+#include "enrichment/transformed_basis.hpp"
 #include "solvers/condition_estimate.hpp"
 
 namespace pum {
@@ -109,13 +114,16 @@ void scale_columns(SparseMatrix& b, const Eigen::VectorXd& norms) {
 /// Classical Gram–Schmidt applied twice (CGS2) against the kept columns only: orthogonal to
 /// working precision, and, unlike Householder QR without pivoting, the dependent columns never
 /// become pivots, so their round-off residuals cannot contaminate the later columns.
-void local_check(const SparseMatrix& b, const ApproximationSpace& space, Index node, double tol,
-                 std::vector<Index>& row_slot, std::vector<DependentFunction>& out) {
+/// Returns the smallest residual of a kept column (∞ when none is kept): the norm of ‖Bx‖ for an x
+/// with x_j = 1, an upper bound on √λ_min of any Gram matrix that holds these columns.
+double local_check(const SparseMatrix& b, const ApproximationSpace& space, Index node, double tol,
+                   std::vector<Index>& row_slot, std::vector<DependentFunction>& out) {
   const Index first = space.first_dof(node), k = space.node_dof_count(node);
   const Eigen::MatrixXd a = dense_columns(b, first, k, row_slot);
   const Index m = a.rows();
   Eigen::MatrixXd q(m, k);  // the kept columns, orthonormal: q.leftCols(kept)
   Index kept = 0;
+  double smallest_kept = std::numeric_limits<double>::infinity();
   for (Index c = 0; c < k; ++c) {
     Eigen::VectorXd v = a.col(c);
     const double norm = v.norm();  // 1, or 0 for a function that vanishes at every point
@@ -127,9 +135,11 @@ void local_check(const SparseMatrix& b, const ApproximationSpace& space, Index n
     if (residual < tol) {
       out.push_back({node, static_cast<int>(c), first + c, DependencyCheck::local, residual});
     } else {
+      smallest_kept = std::min(smallest_kept, v.norm());
       q.col(kept++) = v / v.norm();
     }
   }
+  return smallest_kept;
 }
 
 
@@ -451,11 +461,12 @@ void sparse_greedy(const SparseMatrix& g, double tol, Index greedy_limit, std::v
 
 /// The global check on b's columns `columns` (in the greedy order); see DependencyOptions for the
 /// three stages (screen, dense, sparse).
-void global_check(const SparseMatrix& b, const ApproximationSpace& space, const std::vector<Index>& owner,
-                  const std::vector<Index>& columns, const DependencyOptions& options,
-                  std::vector<DependentFunction>& out) {
+/// `screen`: run the Gram screen first. Returns what the screen did.
+ScreenOutcome global_check(const SparseMatrix& b, const ApproximationSpace& space, const std::vector<Index>& owner,
+                           const std::vector<Index>& columns, const DependencyOptions& options, bool screen,
+                           std::vector<DependentFunction>& out) {
   const Index n = static_cast<Index>(columns.size());
-  if (n == 0 || b.rows() == 0) return;
+  if (n == 0 || b.rows() == 0) return ScreenOutcome::none;
   const SparseMatrix g = select_columns(b, columns);
   const double tol = options.tolerance;
   // Dense where SPQR's fronts would be nearly dense anyway: rows touching ≥ 5 % of the columns
@@ -463,9 +474,7 @@ void global_check(const SparseMatrix& b, const ApproximationSpace& space, const 
   // SPQR at any n: FE P1 × P2 at 1,734 functions takes 0.11 s there and 3.8 s dense.
   const bool dense = n <= options.dense_limit &&
                      static_cast<double>(g.nonZeros()) >= 0.05 * static_cast<double>(n) * static_cast<double>(g.rows());
-  if (options.screen && gram_certainly_regular(g, options.screen_margin * tol * tol, dense)) {
-    return;
-  }
+  if (screen && gram_certainly_regular(g, options.screen_margin * tol * tol, dense)) return ScreenOutcome::passed;
   std::vector<DeadColumn> dead;
   if (dense) {
     Eigen::MatrixXd r = triangular_factor(g);
@@ -483,6 +492,28 @@ void global_check(const SparseMatrix& b, const ApproximationSpace& space, const 
     const Index node = owner[static_cast<std::size_t>(dof)];
     out.push_back({node, static_cast<int>(dof - space.first_dof(node)), dof, DependencyCheck::global, d.residual});
   }
+  return screen ? ScreenOutcome::failed : ScreenOutcome::skipped;
+}
+
+/// Whether `basis` spans ξ and η (the degree-1 polynomials in node coordinates): a polynomial or
+/// harmonic part holding degree 1, or an orthonormalised basis that kept its inner basis' span.
+bool spans_linears(const LocalBasis& basis) {
+  if (const auto* p = dynamic_cast<const PolynomialBasis*>(&basis)) return p->lowest_degree() <= 1 && p->degree() >= 1;
+  if (const auto* h = dynamic_cast<const HarmonicBasis*>(&basis)) return h->lowest_degree() <= 1 && h->degree() >= 1;
+  if (const auto* c = dynamic_cast<const CompositeBasis*>(&basis))
+    return std::any_of(c->parts().begin(), c->parts().end(), [](const auto& part) { return spans_linears(*part); });
+  if (const auto* t = dynamic_cast<const TransformedBasis*>(&basis))
+    return t->transform().cols() == t->inner().size() && spans_linears(t->inner());
+  return false;
+}
+
+/// Case (a) of the header: a PU reproducing linears times ξ, η on every node, so that
+/// Σ_i ρ_i φ_i ξ_i = 0 and G is singular.
+bool linears_reproduced_twice(const ApproximationSpace& space) {
+  if (space.pu().consistency_order() < 1) return false;
+  for (Index i = 0; i < space.node_count(); ++i)
+    if (!spans_linears(*space.node_basis(i))) return false;
+  return space.node_count() > 0;
 }
 
 }  // namespace
@@ -513,11 +544,12 @@ DependencyReport detect_linear_dependencies(const ApproximationSpace& space, con
 
   std::vector<DependentFunction> found;
   std::vector<char> removed(static_cast<std::size_t>(space.dof_count()), 0);
+  double smallest_local = std::numeric_limits<double>::infinity();
   if (options.local) {
     std::vector<Index> row_slot(static_cast<std::size_t>(b.rows()), -1);
     for (Index i = 0; i < space.node_count(); ++i) {
       if (space.node_dof_count(i) > 1) {
-        local_check(b, space, i, options.tolerance, row_slot, found);
+        smallest_local = std::min(smallest_local, local_check(b, space, i, options.tolerance, row_slot, found));
       } else if (space.node_dof_count(i) == 1 && b.col(space.first_dof(i)).nonZeros() == 0) {
         found.push_back({i, 0, space.first_dof(i), DependencyCheck::local, 0.0});
       }
@@ -562,7 +594,11 @@ DependencyReport detect_linear_dependencies(const ApproximationSpace& space, con
         }
         columns.push_back(dof);
       }
-    global_check(b, space, owner, columns, options, found);
+    // The screen unless it must fail (the header's cases (a) and (b)); only the time depends on it.
+    const bool screen = options.screen.value_or(
+        !(linears_reproduced_twice(space) ||
+          smallest_local < std::sqrt(options.screen_margin) * options.tolerance));
+    report.screen = global_check(b, space, owner, columns, options, screen, found);
   }
   std::sort(found.begin(), found.end(),
             [](const DependentFunction& l, const DependentFunction& r) { return l.dof < r.dof; });

@@ -45,6 +45,23 @@
 //     a Ritz residual bound of 1e-3 and subtracts the bound; the 1/θ it reports is an upper bound
 //     on λ_min by construction, so the margin is what covers an unconverged run). Most enriched
 //     spaces have no dependency at all (cracks, plane waves): their check costs one Cholesky.
+//     Which spaces are screened (DependencyOptions::screen unset, the default): all, except those
+//     where the screen must fail, because there its Cholesky and Lanczos run are pure overhead
+//     (1.3× the check with OpenBLAS on the high-degree spaces, docs/benchmarks.md):
+//      (a) the PU reproduces linear polynomials (consistency_order() ≥ 1: FE hats, MLS n ≥ 1,
+//          Sibson/Laplace) and every node's basis spans ξ and η (a polynomial or harmonic basis
+//          of degree ≥ 1 from degree ≤ 1 on: PUM form). Then Σ_i φ_i (x − x_i) = x − x = 0, i.e.
+//          Σ_i ρ_i φ_i ξ_i = 0 (and the same in y): G is singular in exact arithmetic, its λ_min
+//          at round-off, far below screen_margin · tolerance²;
+//      (b) the local check kept a function whose residual against its node's kept functions is
+//          below √screen_margin · tolerance: that residual r is ‖Bx‖ for an x with x_j = 1, so
+//          λ_min(G) ≤ ‖Bx‖²/‖x‖² ≤ r² < screen_margin · tolerance² (G_SS is a principal
+//          submatrix of G: the node's kept functions are all among the global columns).
+//     Either way the QR runs, as it would after the failed screen; and where a screen would pass,
+//     the QR finds nothing (every residual ≥ √λ_min(G) > tolerance). So the choice moves the
+//     time, never the dependent set. Q1 × hp-cloud (degrees ≥ 2 added, Σ φ_i (x−x_i)(y−y_i) = 0
+//     since Q1 reproduces xy) and Shepard × high degree are not recognised by (a) and stay
+//     screened unless (b) fires.
 //  2. Up to dense_limit columns, when the rows of B touch ≥ 5 % of them on average (SPQR's fronts
 //     would be dense anyway): the greedy pass on an exact row compression of B. ‖Bx‖ is all the
 //     greedy test sees, so B may be replaced by any C with CᵀC = BᵀB: consecutive rows (points of
@@ -64,6 +81,7 @@
 // not change. Old variant: screen = false, dense_limit = 0, compress_rows = false.
 // Measured in docs/benchmarks.md, "Dependency detection".
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "quadrature/quadrature_point.hpp"
@@ -74,6 +92,25 @@ namespace pum {
 
 /// Which check found a dependent function.
 enum class DependencyCheck { local, global };
+
+/// What the Gram screen of the global check did.
+enum class ScreenOutcome {
+  none,     ///< no global check (a plain PU, detect "local"/"none", nothing to check)
+  skipped,  ///< not run: DependencyOptions::screen false, or unset and the space shows it must fail
+  passed,   ///< G certainly regular: no QR, nothing dependent
+  failed,   ///< G not certified: the QR ran
+};
+
+/// "none", "skipped", "passed", "failed" (result.json's dependencies.screen).
+constexpr const char* screen_outcome_name(ScreenOutcome o) {
+  switch (o) {
+    case ScreenOutcome::skipped: return "skipped";
+    case ScreenOutcome::passed: return "passed";
+    case ScreenOutcome::failed: return "failed";
+    case ScreenOutcome::none: break;
+  }
+  return "none";
+}
 
 struct DependencyOptions {
   /// ψ_j is dependent when the part of it outside the span of the functions kept before it has a
@@ -98,8 +135,12 @@ struct DependencyOptions {
   Index greedy_limit = 1200;
   /// Global check, first stage: when the Gram matrix G = BᵀB of the checked columns is certainly
   /// regular (CHOLMOD factorises it and Lanczos puts λ_min(G) ≥ screen_margin · tolerance²), no
-  /// function can be dependent and the QR is skipped. false: always the QR.
-  bool screen = true;
+  /// function can be dependent and the QR is skipped. false: always the QR; true: always the
+  /// screen first; unset (the default): the screen unless the space shows that it must fail
+  /// (screen_must_fail below: a PU reproducing linears times polynomials of degree ≥ 1 on every
+  /// node, or a local residual below √screen_margin · tolerance). The choice decides only the
+  /// time, never the dependent set: a screen that passes certifies that the QR finds nothing.
+  std::optional<bool> screen;
   double screen_margin = 100.0;
   /// Up to this many checked columns, and when B's rows touch on average ≥ 5 % of them, the greedy
   /// QR is dense, on the exact row compression of B (always the greedy (k, node) order:
@@ -126,6 +167,7 @@ struct DependencyReport {
   Index global_count() const;
   double tolerance = 0.0;
   double seconds = 0.0;
+  ScreenOutcome screen = ScreenOutcome::none;
   /// The DOFs that are kept, ascending (functions − dependent.size() entries).
   std::vector<Index> kept_dofs() const;
 };

@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "core/errors.hpp"
+#include "enrichment/composite_basis.hpp"
 #include "enrichment/node_selection.hpp"
 #include "enrichment/polynomial_basis.hpp"
 #include "geometry/domain.hpp"
@@ -521,5 +522,85 @@ TEST_CASE("issue 15: the fast global check finds what SPQR on B finds", "[space]
     const DependencyReport r = check_against_spqr(space, cells, sparse);
     CHECK(dofs_of(r) == dofs_of(detect_linear_dependencies(space, cells)));
     CHECK(r.dependent.size() > 3);
+  }
+}
+
+namespace {
+
+/// The default screen choice against the screen forced on and off: the same dependent DOFs;
+/// returns the default's outcome.
+ScreenOutcome default_screen(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
+                             DependencyOptions o = {}) {
+  REQUIRE(!o.screen);
+  const DependencyReport chosen = detect_linear_dependencies(space, cells, o);
+  o.screen = true;
+  const DependencyReport screened = detect_linear_dependencies(space, cells, o);
+  o.screen = false;
+  const DependencyReport unscreened = detect_linear_dependencies(space, cells, o);
+  CHECK(unscreened.screen == ScreenOutcome::skipped);
+  CHECK(dofs_of(chosen) == dofs_of(screened));
+  CHECK(dofs_of(chosen) == dofs_of(unscreened));
+  // Where the default skips the screen, the screen would have failed.
+  if (chosen.screen == ScreenOutcome::skipped) CHECK(screened.screen == ScreenOutcome::failed);
+  return chosen.screen;
+}
+
+}  // namespace
+
+TEST_CASE("issue 15: the Gram screen is skipped where the space shows it must fail", "[space][dependency]") {
+  const Box unit{Vec2(0, 0), Vec2(1, 1)};
+  const NodeCloud nodes = regular_grid(unit, 6, 6);
+  Supports supports{nodes, dilatation_from_spacing(nodes, 2.5, 0.2), SupportShape::circle};
+  const auto mesh_cells = background_cell_quadrature(Domain::rectangle(unit), background(5, 10));
+  SECTION("(a) a PU reproducing linears × {1, ξ, η} on every node: skipped") {
+    const auto p1 = std::make_shared<const FiniteElementHats>(unit, 8, 8, FeElement::p1_triangle);
+    CHECK(default_screen(uniform_space(p1, linear), element_quadrature(*p1, exact_degree(FeElement::p1_triangle, 1))) ==
+          ScreenOutcome::skipped);
+    const auto mls = std::make_shared<const MovingLeastSquares>(supports, WeightParams{}, 1);
+    CHECK(default_screen(uniform_space(mls, linear), mesh_cells) == ScreenOutcome::skipped);
+  }
+  SECTION("not (a): Shepard (order 0), a node without ξ, Q1 × degrees 2..3 only: screened") {
+    const auto shepard = std::make_shared<const Shepard>(supports, WeightParams{});
+    CHECK(default_screen(uniform_space(shepard, linear), mesh_cells) == ScreenOutcome::passed);
+    const auto p1 = std::make_shared<const FiniteElementHats>(unit, 8, 8, FeElement::p1_triangle);
+    std::vector<std::shared_ptr<const LocalBasis>> bases(static_cast<std::size_t>(p1->node_count()), linear);
+    bases[40] = nullptr;  // one node with {1} only: Σ φ_i (x − x_i) = 0 is not in the space
+    const auto p1_cells = element_quadrature(*p1, exact_degree(FeElement::p1_triangle, 1));
+    CHECK(default_screen(ApproximationSpace(p1, bases), p1_cells) != ScreenOutcome::skipped);
+    // The hp-cloud form on Q1 adds degrees 2..3: no ξ in the basis, so (a) does not apply (Q1
+    // reproduces xy, so the space has dependencies and the screen fails: the rule misses it).
+    const auto q1 = std::make_shared<const FiniteElementHats>(unit, 4, 4, FeElement::q1_quadrilateral);
+    const auto hp = std::make_shared<const CompositeBasis>(std::vector<std::shared_ptr<const LocalBasis>>{
+        std::make_shared<const ConstantBasis>(),
+        std::make_shared<const PolynomialBasis>(PolynomialBasis::with_degrees(2, 3, PolynomialFamily::legendre))});
+    CHECK(default_screen(uniform_space(q1, hp), element_quadrature(*q1, exact_degree(FeElement::q1_quadrilateral, 3))) ==
+          ScreenOutcome::failed);
+  }
+  SECTION("(b) a kept local residual below 10·tolerance: skipped") {
+    // Shepard (order 0, so not (a)) × monomials of degree 5: the smallest residual r of a node's
+    // function against the node's functions before it (|R_cc| of the node block's QR). At
+    // tolerance r/3 nothing is removed locally, and λ_min(G) ≤ r² < 100·tolerance²: the screen
+    // cannot pass, so it is skipped.
+    const auto shepard = std::make_shared<const Shepard>(supports, WeightParams{});
+    const ApproximationSpace space =
+        uniform_space(shepard, std::make_shared<const PolynomialBasis>(5, PolynomialFamily::monomial, true));
+    const SparseMatrix b = scaled_evaluation_matrix(space, mesh_cells);
+    std::vector<Index> slot(static_cast<std::size_t>(b.rows()), -1);
+    double smallest = 1.0;
+    for (Index i = 0; i < space.node_count(); ++i) {
+      const Eigen::HouseholderQR<Eigen::MatrixXd> qr(dense_columns(b, space.first_dof(i), space.node_dof_count(i), slot));
+      smallest = std::min(smallest, qr.matrixQR().diagonal().cwiseAbs().minCoeff());
+    }
+    INFO("smallest local residual " << smallest);
+    REQUIRE(smallest > 1e-9);
+    REQUIRE(smallest < 0.3);  // tolerance < 0.1, 100·tolerance² < 1: a screen that could pass in principle
+    DependencyOptions o;
+    o.tolerance = smallest / 3.0;
+    CHECK(default_screen(space, mesh_cells, o) == ScreenOutcome::skipped);
+    CHECK(detect_linear_dependencies(space, mesh_cells, o).local_count() == 0);
+  }
+  SECTION("a plain PU runs no check") {
+    const auto shepard = std::make_shared<const Shepard>(supports, WeightParams{});
+    CHECK(detect_linear_dependencies(ApproximationSpace(shepard), mesh_cells).screen == ScreenOutcome::none);
   }
 }
