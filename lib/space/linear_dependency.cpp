@@ -14,6 +14,7 @@
 #include "enrichment/harmonic_basis.hpp"
 #include "enrichment/polynomial_basis.hpp"
 #include "enrichment/transformed_basis.hpp"
+#include "pu/fe_hats.hpp"
 #include "solvers/condition_estimate.hpp"
 
 namespace pum {
@@ -495,25 +496,36 @@ ScreenOutcome global_check(const SparseMatrix& b, const ApproximationSpace& spac
   return screen ? ScreenOutcome::failed : ScreenOutcome::skipped;
 }
 
-/// Whether `basis` spans ξ and η (the degree-1 polynomials in node coordinates): a polynomial or
-/// harmonic part holding degree 1, or an orthonormalised basis that kept its inner basis' span.
-bool spans_linears(const LocalBasis& basis) {
-  if (const auto* p = dynamic_cast<const PolynomialBasis*>(&basis)) return p->lowest_degree() <= 1 && p->degree() >= 1;
-  if (const auto* h = dynamic_cast<const HarmonicBasis*>(&basis)) return h->lowest_degree() <= 1 && h->degree() >= 1;
+/// Whether `basis` has ξ^a η^b (a, b ∈ {0, 1}, a + b ≥ 1, node coordinates) in its span: a
+/// polynomial part holding total degree a + b (P_1(ξ) = ξ in the Legendre family too), a harmonic
+/// part holding Re w = ξ, Im w = η (a + b = 1) or Im w² = 2ξη (a + b = 2), or an orthonormalised
+/// basis that kept its inner basis' span.
+bool spans_monomial(const LocalBasis& basis, int a, int b) {
+  const int d = a + b;
+  if (const auto* p = dynamic_cast<const PolynomialBasis*>(&basis)) return p->lowest_degree() <= d && d <= p->degree();
+  if (const auto* h = dynamic_cast<const HarmonicBasis*>(&basis))
+    return std::max(h->lowest_degree(), 1) <= d && d <= h->degree();
   if (const auto* c = dynamic_cast<const CompositeBasis*>(&basis))
-    return std::any_of(c->parts().begin(), c->parts().end(), [](const auto& part) { return spans_linears(*part); });
+    return std::any_of(c->parts().begin(), c->parts().end(),
+                       [&](const auto& part) { return spans_monomial(*part, a, b); });
   if (const auto* t = dynamic_cast<const TransformedBasis*>(&basis))
-    return t->transform().cols() == t->inner().size() && spans_linears(t->inner());
+    return t->transform().cols() == t->inner().size() && spans_monomial(t->inner(), a, b);
   return false;
 }
 
-/// Case (a) of the header: a PU reproducing linears times ξ, η on every node, so that
-/// Σ_i ρ_i φ_i ξ_i = 0 and G is singular.
-bool linears_reproduced_twice(const ApproximationSpace& space) {
-  if (space.pu().consistency_order() < 1) return false;
+bool every_node_spans(const ApproximationSpace& space, int a, int b) {
   for (Index i = 0; i < space.node_count(); ++i)
-    if (!spans_linears(*space.node_basis(i))) return false;
+    if (!spans_monomial(*space.node_basis(i), a, b)) return false;
   return space.node_count() > 0;
+}
+
+/// Case (a) of the header: a PU reproducing a monomial m = x^a y^b (and the ones it is built
+/// from) times m's node-centred copy on every node, so that Σ_i φ_i m(x − x_i) = m(x − x) = 0 and
+/// G is singular: linears for consistency ≥ 1, and xy for Q1 hats (bilinear on rectangles).
+bool pu_reproduced_twice(const ApproximationSpace& space) {
+  if (space.pu().consistency_order() >= 1 && every_node_spans(space, 1, 0) && every_node_spans(space, 0, 1)) return true;
+  const auto* hats = dynamic_cast<const FiniteElementHats*>(&space.pu());
+  return hats && hats->element() == FeElement::q1_quadrilateral && every_node_spans(space, 1, 1);
 }
 
 }  // namespace
@@ -596,7 +608,7 @@ DependencyReport detect_linear_dependencies(const ApproximationSpace& space, con
       }
     // The screen unless it must fail (the header's cases (a) and (b)); only the time depends on it.
     const bool screen = options.screen.value_or(
-        !(linears_reproduced_twice(space) ||
+        !(pu_reproduced_twice(space) ||
           smallest_local < std::sqrt(options.screen_margin) * options.tolerance));
     report.screen = global_check(b, space, owner, columns, options, screen, found);
   }

@@ -59,9 +59,10 @@
 //          submatrix of G: the node's kept functions are all among the global columns).
 //     Either way the QR runs, as it would after the failed screen; and where a screen would pass,
 //     the QR finds nothing (every residual ≥ √λ_min(G) > tolerance). So the choice moves the
-//     time, never the dependent set. Q1 × hp-cloud (degrees ≥ 2 added, Σ φ_i (x−x_i)(y−y_i) = 0
-//     since Q1 reproduces xy) and Shepard × high degree are not recognised by (a) and stay
-//     screened unless (b) fires.
+//     time, never the dependent set. (a) also covers Q1 hats (which reproduce xy on their
+//     rectangles) with ξη on every node, e.g. the hp-cloud form adding degrees 2..p:
+//     Σ_i φ_i (x − x_i)(y − y_i) = xy − 2xy + xy = 0. Not recognised, so screened unless (b)
+//     fires: Shepard × high degree (near-dependencies only, the screen fails from p ≈ 6 on).
 //  2. Up to dense_limit columns, when the rows of B touch ≥ 5 % of them on average (SPQR's fronts
 //     would be dense anyway): the greedy pass on an exact row compression of B. ‖Bx‖ is all the
 //     greedy test sees, so B may be replaced by any C with CᵀC = BᵀB: consecutive rows (points of
@@ -137,7 +138,7 @@ struct DependencyOptions {
   /// regular (CHOLMOD factorises it and Lanczos puts λ_min(G) ≥ screen_margin · tolerance²), no
   /// function can be dependent and the QR is skipped. false: always the QR; true: always the
   /// screen first; unset (the default): the screen unless the space shows that it must fail
-  /// (screen_must_fail below: a PU reproducing linears times polynomials of degree ≥ 1 on every
+  /// (stage 1 of the header, cases (a), (b): a PU reproducing linears times ξ, η on every
   /// node, or a local residual below √screen_margin · tolerance). The choice decides only the
   /// time, never the dependent set: a screen that passes certifies that the QR finds nothing.
   std::optional<bool> screen;

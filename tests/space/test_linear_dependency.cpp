@@ -559,7 +559,7 @@ TEST_CASE("issue 15: the Gram screen is skipped where the space shows it must fa
     const auto mls = std::make_shared<const MovingLeastSquares>(supports, WeightParams{}, 1);
     CHECK(default_screen(uniform_space(mls, linear), mesh_cells) == ScreenOutcome::skipped);
   }
-  SECTION("not (a): Shepard (order 0), a node without ξ, Q1 × degrees 2..3 only: screened") {
+  SECTION("not (a): Shepard (order 0), a node without ξ, P1 × degrees 2..3 only: screened") {
     const auto shepard = std::make_shared<const Shepard>(supports, WeightParams{});
     CHECK(default_screen(uniform_space(shepard, linear), mesh_cells) == ScreenOutcome::passed);
     const auto p1 = std::make_shared<const FiniteElementHats>(unit, 8, 8, FeElement::p1_triangle);
@@ -567,14 +567,21 @@ TEST_CASE("issue 15: the Gram screen is skipped where the space shows it must fa
     bases[40] = nullptr;  // one node with {1} only: Σ φ_i (x − x_i) = 0 is not in the space
     const auto p1_cells = element_quadrature(*p1, exact_degree(FeElement::p1_triangle, 1));
     CHECK(default_screen(ApproximationSpace(p1, bases), p1_cells) != ScreenOutcome::skipped);
-    // The hp-cloud form on Q1 adds degrees 2..3: no ξ in the basis, so (a) does not apply (Q1
-    // reproduces xy, so the space has dependencies and the screen fails: the rule misses it).
+    // The hp-cloud form adds degrees 2..3: no ξ in the basis. On P1 hats (which do not reproduce
+    // xy) (a) does not apply; the screen runs.
+    const auto hp = std::make_shared<const CompositeBasis>(std::vector<std::shared_ptr<const LocalBasis>>{
+        std::make_shared<const ConstantBasis>(),
+        std::make_shared<const PolynomialBasis>(PolynomialBasis::with_degrees(2, 3, PolynomialFamily::legendre))});
+    CHECK(default_screen(uniform_space(p1, hp), element_quadrature(*p1, exact_degree(FeElement::p1_triangle, 3))) !=
+          ScreenOutcome::skipped);
+  }
+  SECTION("(a) for Q1 hats: xy is reproduced, ξη on every node (hp-cloud degrees 2..3): skipped") {
     const auto q1 = std::make_shared<const FiniteElementHats>(unit, 4, 4, FeElement::q1_quadrilateral);
     const auto hp = std::make_shared<const CompositeBasis>(std::vector<std::shared_ptr<const LocalBasis>>{
         std::make_shared<const ConstantBasis>(),
         std::make_shared<const PolynomialBasis>(PolynomialBasis::with_degrees(2, 3, PolynomialFamily::legendre))});
     CHECK(default_screen(uniform_space(q1, hp), element_quadrature(*q1, exact_degree(FeElement::q1_quadrilateral, 3))) ==
-          ScreenOutcome::failed);
+          ScreenOutcome::skipped);
   }
   SECTION("(b) a kept local residual below 10·tolerance: skipped") {
     // Shepard (order 0, so not (a)) × monomials of degree 5: the smallest residual r of a node's
