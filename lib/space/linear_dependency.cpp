@@ -4,11 +4,17 @@
 #include <Eigen/SPQRSupport>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
 #include "core/timer.hpp"
+#include "enrichment/composite_basis.hpp"
+#include "enrichment/harmonic_basis.hpp"
+#include "enrichment/polynomial_basis.hpp"
+#include "enrichment/transformed_basis.hpp"
+#include "pu/fe_hats.hpp"
 #include "solvers/condition_estimate.hpp"
 
 namespace pum {
@@ -109,13 +115,16 @@ void scale_columns(SparseMatrix& b, const Eigen::VectorXd& norms) {
 /// Classical Gram–Schmidt applied twice (CGS2) against the kept columns only: orthogonal to
 /// working precision, and, unlike Householder QR without pivoting, the dependent columns never
 /// become pivots, so their round-off residuals cannot contaminate the later columns.
-void local_check(const SparseMatrix& b, const ApproximationSpace& space, Index node, double tol,
-                 std::vector<Index>& row_slot, std::vector<DependentFunction>& out) {
+/// Returns the smallest residual of a kept column (∞ when none is kept): the norm of ‖Bx‖ for an x
+/// with x_j = 1, an upper bound on √λ_min of any Gram matrix that holds these columns.
+double local_check(const SparseMatrix& b, const ApproximationSpace& space, Index node, double tol,
+                   std::vector<Index>& row_slot, std::vector<DependentFunction>& out) {
   const Index first = space.first_dof(node), k = space.node_dof_count(node);
   const Eigen::MatrixXd a = dense_columns(b, first, k, row_slot);
   const Index m = a.rows();
   Eigen::MatrixXd q(m, k);  // the kept columns, orthonormal: q.leftCols(kept)
   Index kept = 0;
+  double smallest_kept = std::numeric_limits<double>::infinity();
   for (Index c = 0; c < k; ++c) {
     Eigen::VectorXd v = a.col(c);
     const double norm = v.norm();  // 1, or 0 for a function that vanishes at every point
@@ -127,9 +136,11 @@ void local_check(const SparseMatrix& b, const ApproximationSpace& space, Index n
     if (residual < tol) {
       out.push_back({node, static_cast<int>(c), first + c, DependencyCheck::local, residual});
     } else {
+      smallest_kept = std::min(smallest_kept, v.norm());
       q.col(kept++) = v / v.norm();
     }
   }
+  return smallest_kept;
 }
 
 
@@ -451,11 +462,12 @@ void sparse_greedy(const SparseMatrix& g, double tol, Index greedy_limit, std::v
 
 /// The global check on b's columns `columns` (in the greedy order); see DependencyOptions for the
 /// three stages (screen, dense, sparse).
-void global_check(const SparseMatrix& b, const ApproximationSpace& space, const std::vector<Index>& owner,
-                  const std::vector<Index>& columns, const DependencyOptions& options,
-                  std::vector<DependentFunction>& out) {
+/// `screen`: run the Gram screen first. Returns what the screen did.
+ScreenOutcome global_check(const SparseMatrix& b, const ApproximationSpace& space, const std::vector<Index>& owner,
+                           const std::vector<Index>& columns, const DependencyOptions& options, bool screen,
+                           std::vector<DependentFunction>& out) {
   const Index n = static_cast<Index>(columns.size());
-  if (n == 0 || b.rows() == 0) return;
+  if (n == 0 || b.rows() == 0) return ScreenOutcome::none;
   const SparseMatrix g = select_columns(b, columns);
   const double tol = options.tolerance;
   // Dense where SPQR's fronts would be nearly dense anyway: rows touching ≥ 5 % of the columns
@@ -463,9 +475,7 @@ void global_check(const SparseMatrix& b, const ApproximationSpace& space, const 
   // SPQR at any n: FE P1 × P2 at 1,734 functions takes 0.11 s there and 3.8 s dense.
   const bool dense = n <= options.dense_limit &&
                      static_cast<double>(g.nonZeros()) >= 0.05 * static_cast<double>(n) * static_cast<double>(g.rows());
-  if (options.screen && gram_certainly_regular(g, options.screen_margin * tol * tol, dense)) {
-    return;
-  }
+  if (screen && gram_certainly_regular(g, options.screen_margin * tol * tol, dense)) return ScreenOutcome::passed;
   std::vector<DeadColumn> dead;
   if (dense) {
     Eigen::MatrixXd r = triangular_factor(g);
@@ -483,6 +493,39 @@ void global_check(const SparseMatrix& b, const ApproximationSpace& space, const 
     const Index node = owner[static_cast<std::size_t>(dof)];
     out.push_back({node, static_cast<int>(dof - space.first_dof(node)), dof, DependencyCheck::global, d.residual});
   }
+  return screen ? ScreenOutcome::failed : ScreenOutcome::skipped;
+}
+
+/// Whether `basis` has ξ^a η^b (a, b ∈ {0, 1}, a + b ≥ 1, node coordinates) in its span: a
+/// polynomial part holding total degree a + b (P_1(ξ) = ξ in the Legendre family too), a harmonic
+/// part holding Re w = ξ, Im w = η (a + b = 1) or Im w² = 2ξη (a + b = 2), or an orthonormalised
+/// basis that kept its inner basis' span.
+bool spans_monomial(const LocalBasis& basis, int a, int b) {
+  const int d = a + b;
+  if (const auto* p = dynamic_cast<const PolynomialBasis*>(&basis)) return p->lowest_degree() <= d && d <= p->degree();
+  if (const auto* h = dynamic_cast<const HarmonicBasis*>(&basis))
+    return std::max(h->lowest_degree(), 1) <= d && d <= h->degree();
+  if (const auto* c = dynamic_cast<const CompositeBasis*>(&basis))
+    return std::any_of(c->parts().begin(), c->parts().end(),
+                       [&](const auto& part) { return spans_monomial(*part, a, b); });
+  if (const auto* t = dynamic_cast<const TransformedBasis*>(&basis))
+    return t->transform().cols() == t->inner().size() && spans_monomial(t->inner(), a, b);
+  return false;
+}
+
+bool every_node_spans(const ApproximationSpace& space, int a, int b) {
+  for (Index i = 0; i < space.node_count(); ++i)
+    if (!spans_monomial(*space.node_basis(i), a, b)) return false;
+  return space.node_count() > 0;
+}
+
+/// Case (a) of the header: a PU reproducing a monomial m = x^a y^b (and the ones it is built
+/// from) times m's node-centred copy on every node, so that Σ_i φ_i m(x − x_i) = m(x − x) = 0 and
+/// G is singular: linears for consistency ≥ 1, and xy for Q1 hats (bilinear on rectangles).
+bool pu_reproduced_twice(const ApproximationSpace& space) {
+  if (space.pu().consistency_order() >= 1 && every_node_spans(space, 1, 0) && every_node_spans(space, 0, 1)) return true;
+  const auto* hats = dynamic_cast<const FiniteElementHats*>(&space.pu());
+  return hats && hats->element() == FeElement::q1_quadrilateral && every_node_spans(space, 1, 1);
 }
 
 }  // namespace
@@ -513,11 +556,12 @@ DependencyReport detect_linear_dependencies(const ApproximationSpace& space, con
 
   std::vector<DependentFunction> found;
   std::vector<char> removed(static_cast<std::size_t>(space.dof_count()), 0);
+  double smallest_local = std::numeric_limits<double>::infinity();
   if (options.local) {
     std::vector<Index> row_slot(static_cast<std::size_t>(b.rows()), -1);
     for (Index i = 0; i < space.node_count(); ++i) {
       if (space.node_dof_count(i) > 1) {
-        local_check(b, space, i, options.tolerance, row_slot, found);
+        smallest_local = std::min(smallest_local, local_check(b, space, i, options.tolerance, row_slot, found));
       } else if (space.node_dof_count(i) == 1 && b.col(space.first_dof(i)).nonZeros() == 0) {
         found.push_back({i, 0, space.first_dof(i), DependencyCheck::local, 0.0});
       }
@@ -562,7 +606,11 @@ DependencyReport detect_linear_dependencies(const ApproximationSpace& space, con
         }
         columns.push_back(dof);
       }
-    global_check(b, space, owner, columns, options, found);
+    // The screen unless it must fail (the header's cases (a) and (b)); only the time depends on it.
+    const bool screen = options.screen.value_or(
+        !(pu_reproduced_twice(space) ||
+          smallest_local < std::sqrt(options.screen_margin) * options.tolerance));
+    report.screen = global_check(b, space, owner, columns, options, screen, found);
   }
   std::sort(found.begin(), found.end(),
             [](const DependentFunction& l, const DependentFunction& r) { return l.dof < r.dof; });
