@@ -100,6 +100,33 @@ def inclined(beta_deg, da, steps, tip_size=0.02):
     return p
 
 
+def extended(path, length=0.1):
+    """The polyline `path` (an array of points) continued straight by `length` past its end."""
+    t = path[-1] - path[-2]
+    return np.vstack([path, path[-1] + length * t / np.linalg.norm(t)])
+
+
+def band_problem(p, tips, paths, tip_size, radius=2.0):
+    """p with its refine_near replaced by a point at each initial tip and a polyline band along
+    each of `paths` (the expected path of each tip, e.g. a coarser run's), all of size tip_size."""
+    p["pu"]["mesh"]["refine_near"] = (
+        [{"point": list(t), "size": tip_size, "radius": radius} for t in tips] +
+        [{"polyline": extended(q).tolist(), "size": tip_size, "radius": radius} for q in paths])
+    return p
+
+
+def size_bound(p, x):
+    """The mesh's size bound at x (local_mesh_size in lib/geometry/mesh_generation.cpp)."""
+    m = p["pu"]["mesh"]
+    h = m["size"]
+    for r in m["refine_near"]:
+        line = np.array(r["polyline"] if "polyline" in r else [r["point"], r["point"]], dtype=float)
+        d = min(np.linalg.norm(x - (a + np.clip(np.dot(x - a, b - a) / max(np.dot(b - a, b - a), 1e-300), 0, 1) * (b - a)))
+                for a, b in zip(line[:-1], line[1:]))
+        h = min(h, r["size"] + (m["size"] - r["size"]) * d / r["radius"])
+    return h
+
+
 def theta_c(ki, kii):
     return math.degrees(2 * math.atan((ki - math.sqrt(ki * ki + 8 * kii * kii)) / (4 * kii)))
 
@@ -315,6 +342,45 @@ def main():
                   ", ".join(f"{r['theta_deg']:.2f}° ({r['K_II']:+.4f})" for r in end))
         print()
         convergence_table(paths, (0.4, 0.2, 0.1, 0.05))
+
+    if want("4b"):
+        # The path-following band (2026-12-22): refine_near polylines along the paths of the run
+        # before (Δa·2; for the first, a Δa = 0.1 run on the point mesh), so that the size at the
+        # path is Δa/10 up to 0.5·(the distance between the two runs' paths).
+        das = (0.4, 0.2, 0.1, 0.05, 0.025) if want("4b_fine") else (0.4, 0.2, 0.1, 0.05)
+        for criterion in ("local_symmetry", "max_hoop_stress"):
+            print(f"\n## 4b. path convergence on a band along the path ({criterion}, β = 45°, extension 0.8, size Δa/10)\n")
+            p = inclined(45, 0.1, 8)
+            p["growth"]["criterion"] = criterion
+            _, rows, _ = grow(pum, p, work, f"band_ref_{criterion}")
+            tips = [p["cracks"][0]["points"][0], p["cracks"][0]["points"][-1]]
+            expected = [path_of(rows, "start"), path_of(rows, "end")]
+            paths = {}
+            print("| Δa | size | DOFs | size bound at the tips (steps ≥ 1) | first kink | later kinks | K_II at the tips | s (sum) |")
+            print("|---:|---:|---:|---|---:|---|---|---:|")
+            for da in das:
+                q = inclined(45, da, int(round(0.8 / da)))
+                q["growth"]["criterion"] = criterion
+                band_problem(q, tips, expected, da / 10)
+                d, rows, _ = grow(pum, q, work, f"band_{criterion}_{da:g}")
+                paths[da] = path_of(rows)
+                expected = [path_of(rows, "start"), path_of(rows, "end")]
+                end = [r for r in rows if r["end"] == "end"]
+                sizes = [size_bound(q, np.array([r["x"], r["y"]])) for r in end[1:]]
+                kii = [abs(r["K_II"]) for r in end[1:]]
+                print(f"| {da:g} | {da / 10:g} | {int(end[0]['dofs'])}–{int(end[-1]['dofs'])} | {min(sizes):.4f}–{max(sizes):.4f} | "
+                      f"{end[0]['theta_deg']:.2f}° | " + ", ".join(f"{r['theta_deg']:.2f}°" for r in end[1:-1]) +
+                      f" | ≤ {max(kii):.4f} | {sum(r['seconds'] for r in end):.0f} |", flush=True)
+            print()
+            convergence_table(paths, das[:-1])
+            print("\n| Δa | Hausdorff to Δa/2 | ratio | at s = 0.2 | at s = 0.4 | at s = 0.6 | at s = 0.8 |\n|---:|---:|---:|---:|---:|---:|---:|")
+            last = None
+            for da in das[:-1]:
+                a, b = paths[da], paths[da / 2]
+                h = hausdorff(a, b)
+                at = [np.linalg.norm(at_arc(a, s) - at_arc(b, s)) for s in (0.2, 0.4, 0.6, 0.8)]
+                print(f"| {da:g} | {h:.3e} | {'' if last is None else f'{last / h:.2f}'} | " + " | ".join(f"{v:.2e}" for v in at) + " |")
+                last = h
 
     if want("6"):
         print("\n## 6. a crack drawn towards a hole (problems/growth_hole.json): Δa and Δa/2, h and h/2\n")

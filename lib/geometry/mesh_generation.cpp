@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 
@@ -38,6 +39,38 @@ double distance_to_triangle(const Vec2& x, const Vec2& a, const Vec2& b, const V
                    project_to_segment(x, c, a).distance});
 }
 
+/// Twice the signed area of pqr (> 0 counter-clockwise).
+double cross(const Vec2& p, const Vec2& q, const Vec2& r) {
+  return (q.x() - p.x()) * (r.y() - p.y()) - (q.y() - p.y()) * (r.x() - p.x());
+}
+
+/// True when the closed segments pq and ab share a point (collinear overlaps included).
+bool segments_meet(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b) {
+  const double d1 = cross(a, b, p), d2 = cross(a, b, q), d3 = cross(p, q, a), d4 = cross(p, q, b);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  return project_to_segment(p, a, b).distance == 0.0 || project_to_segment(q, a, b).distance == 0.0 ||
+         project_to_segment(a, p, q).distance == 0.0 || project_to_segment(b, p, q).distance == 0.0;
+}
+
+/// Distance from the segment pq to the closed triangle abc: 0 where they meet, else the least
+/// vertex-to-segment distance (two disjoint convex polygons are closest at a vertex of one).
+double segment_triangle_distance(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b, const Vec2& c) {
+  const double dp = distance_to_triangle(p, a, b, c);
+  if (dp == 0.0) return 0.0;
+  if (segments_meet(p, q, a, b) || segments_meet(p, q, b, c) || segments_meet(p, q, c, a)) return 0.0;
+  return std::min({dp, distance_to_triangle(q, a, b, c), project_to_segment(a, p, q).distance,
+                   project_to_segment(b, p, q).distance, project_to_segment(c, p, q).distance});
+}
+
+/// Distance from refinement r (point or polyline) to the closed triangle v.
+double refinement_triangle_distance(const LocalRefinement& r, const Vec2* v) {
+  if (r.polyline.empty()) return distance_to_triangle(r.point, v[0], v[1], v[2]);
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k + 1 < r.polyline.size() && d > 0.0; ++k)
+    d = std::min(d, segment_triangle_distance(r.polyline[k], r.polyline[k + 1], v[0], v[1], v[2]));
+  return d;
+}
+
 /// CGAL's size criteria with the size bound of each face from the local size field: the mesher
 /// only asks Is_bad for a face's quality, so the field enters there (Quality::size() is the
 /// squared longest edge over the squared local bound, > 1: imperatively bad).
@@ -59,7 +92,7 @@ class GradedSizeCriteria : public SizeCriteria {
       for (int k = 0; k < 3; ++k) v[k] = Vec2(fh->vertex(k)->point().x(), fh->vertex(k)->point().y());
       double h = options_->size;
       for (const LocalRefinement& r : options_->refine_near) {
-        const double d = distance_to_triangle(r.point, v[0], v[1], v[2]);
+        const double d = refinement_triangle_distance(r, v);
         h = std::min(h, r.size + (options_->size - r.size) * d / r.radius);
       }
       double sq[3] = {(v[1] - v[2]).squaredNorm(), (v[2] - v[0]).squaredNorm(), (v[0] - v[1]).squaredNorm()};
@@ -86,24 +119,57 @@ class GradedSizeCriteria : public SizeCriteria {
 
 }  // namespace
 
+double refinement_distance(const LocalRefinement& r, const Vec2& x) {
+  if (r.polyline.empty()) return (x - r.point).norm();
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k + 1 < r.polyline.size(); ++k)
+    d = std::min(d, project_to_segment(x, r.polyline[k], r.polyline[k + 1]).distance);
+  return d;
+}
+
 double local_mesh_size(const MeshGenerationOptions& options, const Vec2& x) {
   double h = options.size;
   for (const LocalRefinement& r : options.refine_near)
-    h = std::min(h, r.size + (options.size - r.size) * (x - r.point).norm() / r.radius);
+    h = std::min(h, r.size + (options.size - r.size) * refinement_distance(r, x) / r.radius);
   return h;
 }
 
-double estimated_triangle_count(const MeshGenerationOptions& options, double domain_area, double domain_diameter) {
+double estimated_triangle_count(const MeshGenerationOptions& options, const Domain& domain) {
   // CGAL's meshes average ≈ 0.18 h² per triangle for a size bound h (measured on the L-shape,
   // h = 0.2 .. 0.025, angle bounds 20° .. 33.8°: 0.17 .. 0.20): its edges stay below the bound.
   constexpr double per_triangle = 0.18;
-  double count = domain_area / (per_triangle * options.size * options.size);
+  const double big = options.size;
+  double count = domain.area() / (per_triangle * big * big);
+  double slope = 0.0, smallest = big;
   for (const LocalRefinement& r : options.refine_near) {
-    // ∫ 1/h(ρ)² over the disc ρ < ρ_max = min(R, diameter), h = s + cρ, c = (S − s)/R:
-    // 2π/c² · (ln((s + cρ_max)/s) + s/(s + cρ_max) − 1).
-    const double s = r.size, c = (options.size - s) / r.radius, rho = std::min(r.radius, domain_diameter);
-    if (c > 0.0)
-      count += 2.0 * std::numbers::pi / (c * c) * (std::log1p(c * rho / s) + s / (s + c * rho) - 1.0) / per_triangle;
+    slope = std::max(slope, (big - r.size) / r.radius);
+    smallest = std::min(smallest, r.size);
+  }
+  if (!(slope > 0.0)) return count;
+  // Quadtree over the bounding box (cells as centre and half side); what a refined cell adds over
+  // the global size's 1/big² is (1/h_low² − 1/big²)·area.
+  const Box box = domain.bounding_box();
+  const double half = 0.5 * std::max(box.width(), box.height());
+  std::vector<std::pair<Vec2, double>> cells{{Vec2(box.lo.x() + half, box.lo.y() + half), half}};
+  while (!cells.empty()) {
+    const auto [centre, a] = cells.back();
+    cells.pop_back();
+    const double rho = a * std::numbers::sqrt2, h = local_mesh_size(options, centre);
+    if (h - slope * rho >= big) continue;  // no refinement reaches into the cell
+    if (!domain.contains(centre)) {
+      double to_boundary = std::numeric_limits<double>::infinity();
+      for (const BoundarySegment& g : domain.segments())
+        to_boundary = std::min(to_boundary, project_to_segment(centre, g.a, g.b).distance);
+      if (to_boundary > rho) continue;  // the cell lies outside the domain
+    }
+    if (slope * rho <= 0.125 * h || a <= 0.125 * smallest) {
+      const double low = std::max(h - slope * rho, smallest);
+      count += 4.0 * a * a * (1.0 / (low * low) - 1.0 / (big * big)) / per_triangle;
+      if (count > 10.0 * max_mesh_triangles) return count;
+      continue;
+    }
+    for (const double dx : {-0.5, 0.5})
+      for (const double dy : {-0.5, 0.5}) cells.emplace_back(centre + Vec2(dx * a, dy * a), 0.5 * a);
   }
   return count;
 }
@@ -117,16 +183,22 @@ void validate_mesh_options(const MeshGenerationOptions& o, const Domain& domain)
   for (std::size_t k = 0; k < o.refine_near.size(); ++k) {
     const LocalRefinement& r = o.refine_near[k];
     const std::string at = "refine_near." + std::to_string(k) + ".";
-    if (!std::isfinite(r.point.x()) || !std::isfinite(r.point.y()) || !domain.contains(r.point))
-      throw InputError(at + "point", "expected a point of the closed domain");
+    const auto in_domain = [&](const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()) && domain.contains(p); };
+    if (r.polyline.empty() && !in_domain(r.point)) throw InputError(at + "point", "expected a point of the closed domain");
+    if (r.polyline.size() == 1)
+      throw InputError(at + "polyline", "expected >= 2 points [[x, y], ...], got 1");
+    for (std::size_t j = 0; j < r.polyline.size(); ++j) {
+      const std::string vertex = at + "polyline." + std::to_string(j);
+      if (!in_domain(r.polyline[j])) throw InputError(vertex, "expected a point of the closed domain");
+      if (j > 0 && r.polyline[j] == r.polyline[j - 1]) throw InputError(vertex, "repeats the previous point (a zero-length segment)");
+    }
     if (!(r.size > 0.0 && r.size <= o.size))
       throw InputError(at + "size", "expected 0 < size <= the global size " + std::to_string(o.size) + ", got " +
                                         std::to_string(r.size));
     if (!(r.radius > 0.0) || !std::isfinite(r.radius))
       throw InputError(at + "radius", "expected a positive finite radius, got " + std::to_string(r.radius));
   }
-  const Box box = domain.bounding_box();
-  const double n = estimated_triangle_count(o, domain.area(), std::hypot(box.width(), box.height()));
+  const double n = estimated_triangle_count(o, domain);
   if (!(n <= max_mesh_triangles))
     throw InputError("size", "the mesh would have about " + std::to_string(static_cast<long long>(n)) +
                                  " triangles, more than the limit of 10^6: choose larger sizes");
@@ -173,7 +245,8 @@ TriangleMesh generate_mesh(const Domain& domain, const MeshGenerationOptions& op
     if ((turn == CGAL::LEFT_TURN) != ccw) f = f->neighbor(i);
     seeds.push_back(CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()));
   }
-  for (const LocalRefinement& r : options.refine_near) cdt.insert(Point(r.point.x(), r.point.y()));
+  for (const LocalRefinement& r : options.refine_near)
+    if (r.polyline.empty()) cdt.insert(Point(r.point.x(), r.point.y()));
   const double sine = std::sin(options.min_angle_degrees * std::numbers::pi / 180.0);
   // mark = false: the seeds' components (the holes) are not meshed; neither is the unbounded one.
   CGAL::refine_Delaunay_mesh_2(cdt, seeds.begin(), seeds.end(), GradedSizeCriteria(sine * sine, options), false);

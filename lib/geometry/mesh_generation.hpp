@@ -12,13 +12,21 @@
 
 namespace pum {
 
-/// A smaller element size near `point`: the size bound is `size` at the point and grows linearly
-/// with the distance to the global size at distance `radius` (lengths in the domain's unit).
+/// A smaller element size near `point`, or near `polyline` when that is not empty: the size bound
+/// is `size` at the point (on the polyline) and grows linearly with the distance to it, to the
+/// global size at distance `radius` (lengths in the domain's unit). A polyline gives a band of
+/// size `size` along a whole crack path (growth: the expected path), which points a spacing apart
+/// give only at the points.
 struct LocalRefinement {
   Vec2 point{0.0, 0.0};
   double size = 0.0;
   double radius = 0.0;
+  /// ≥ 2 vertices, consecutive ones distinct; empty: refine about `point`.
+  std::vector<Vec2> polyline{};
 };
+
+/// Distance from x to the refinement's point or polyline.
+double refinement_distance(const LocalRefinement& r, const Vec2& x);
 
 /// The largest angle bound for which CGAL's mesher terminates in practice (its documentation:
 /// 20.7° is guaranteed, up to 33.8° is observed to work).
@@ -32,23 +40,32 @@ struct MeshGenerationOptions {
   /// Bound on the smallest angle of every triangle, degrees, in (0, max_mesh_angle_degrees].
   /// Constrained boundary corners sharper than it keep their angle.
   double min_angle_degrees = 25.0;
-  /// Each point is also inserted as a mesh vertex (a crack tip becomes a node).
+  /// Each point (not a polyline's vertices) is also inserted as a mesh vertex (a crack tip
+  /// becomes a node).
   std::vector<LocalRefinement> refine_near;
 };
 
 /// The size bound at x: min(size, min_k (refine_near[k].size + (size − refine_near[k].size) ·
-/// |x − point_k| / radius_k)).
+/// d_k(x) / radius_k)), d_k the distance to refinement k's point or polyline.
 double local_mesh_size(const MeshGenerationOptions& options, const Vec2& x);
 
-/// The number of triangles a mesh of `options` will have, roughly: area / (0.18 h²) with the
-/// global size h (CGAL's average, measured), plus ∫ 1/(0.18 h(x)²) over the disc about each
-/// refinement point where its grading is below h (radius clipped to the domain's diameter; an
-/// overestimate where discs overlap or leave the domain).
-double estimated_triangle_count(const MeshGenerationOptions& options, double domain_area, double domain_diameter);
+/// The number of triangles a mesh of `options` will have, roughly: ∫ 1/(0.18 h(x)²) over the
+/// domain with h = local_mesh_size() (0.18 h² is CGAL's average triangle area, measured). The
+/// refined part is integrated over the union of the refinements (overlapping discs and bands
+/// count once) on a quadtree of the bounding box: a cell of half-diagonal ρ is split until
+/// L·ρ ≤ h(centre)/8 (L = the largest grading slope (size − s_k)/r_k, so h varies by at most
+/// ±1/8 over the cell) or its side is below a quarter of the smallest refinement size, and then
+/// counts its area with 1/h² at the lower bound max(h(centre) − L·ρ, smallest size). An upper
+/// bound on the integral, by at most (9/7)² ≈ 1.65 in the accepted cells, more in the smallest
+/// ones and in cells that stick out of the domain (only cells farther than ρ from it are dropped).
+/// Returns early once the count passes 10·max_mesh_triangles.
+double estimated_triangle_count(const MeshGenerationOptions& options, const Domain& domain);
 
 /// Checks options against a domain; InputError with a path relative to the options object:
 /// "size" (> 0, finite), "min_angle" (in (0, 33.8]), "refine_near.K.point" (in the closed
-/// domain), "refine_near.K.size" (0 < size ≤ options.size), "refine_near.K.radius" (> 0, finite),
+/// domain), "refine_near.K.polyline" (≥ 2 vertices when given), "refine_near.K.polyline.J" (in
+/// the closed domain, not a repeat of vertex J − 1), "refine_near.K.size" (0 < size ≤
+/// options.size), "refine_near.K.radius" (> 0, finite),
 /// "size" again when estimated_triangle_count() exceeds max_mesh_triangles (the message gives it).
 void validate_mesh_options(const MeshGenerationOptions& options, const Domain& domain);
 

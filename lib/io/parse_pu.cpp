@@ -73,13 +73,24 @@ SupportCriterionParams parse_support_criterion(const json& value, const std::str
 }
 
 LocalRefinement parse_refinement(const json& value, const std::string& path) {
-  if (!value.is_object()) throw InputError(path, "expected {\"point\": [x, y], \"size\": s, \"radius\": r}" + got(value));
+  if (!value.is_object())
+    throw InputError(path, "expected {\"point\": [x, y] or \"polyline\": [[x, y], ...], \"size\": s, \"radius\": r}" + got(value));
   const Section s(value, path);
-  s.check_keys({{"point", {}}, {"size", {}}, {"radius", {}}});
+  s.check_keys({{"point", {}}, {"polyline", {}}, {"size", {}}, {"radius", {}}});
   LocalRefinement r;
-  for (const char* key : {"point", "size", "radius"})
+  const json* point = s.get("point");
+  const json* polyline = s.get("polyline");
+  if (point && polyline) throw InputError(s.path("polyline"), "give \"point\" or \"polyline\", not both");
+  if (!point && !polyline) throw InputError(s.path("point"), "required for a refinement (or \"polyline\")");
+  for (const char* key : {"size", "radius"})
     if (!s.get(key)) throw InputError(s.path(key), "required for a refinement");
-  r.point = read_point(*s.get("point"), s.path("point"));
+  if (point) r.point = read_point(*point, s.path("point"));
+  if (polyline) {
+    if (!polyline->is_array() || polyline->size() < 2)
+      throw InputError(s.path("polyline"), "expected a list of >= 2 points [[x, y], ...]" + got(*polyline));
+    for (std::size_t j = 0; j < polyline->size(); ++j)
+      r.polyline.push_back(read_point((*polyline)[j], s.path("polyline") + "." + std::to_string(j)));
+  }
   r.size = read_positive(*s.get("size"), s.path("size"));
   r.radius = read_positive(*s.get("radius"), s.path("radius"));
   return r;
@@ -104,7 +115,7 @@ FeMeshSpec parse_mesh(const json& value, const std::string& path) {
           read_number(*v, s.path("min_angle"), "in (0, 33.8] (degrees; CGAL's mesher may not terminate above)",
                       [](double a) { return a > 0.0 && a <= max_mesh_angle_degrees; });
     if (const json* v = s.get("refine_near")) {
-      if (!v->is_array()) throw InputError(s.path("refine_near"), "expected a list of {point, size, radius}" + got(*v));
+      if (!v->is_array()) throw InputError(s.path("refine_near"), "expected a list of {point or polyline, size, radius}" + got(*v));
       for (std::size_t k = 0; k < v->size(); ++k)
         m.generated.refine_near.push_back(parse_refinement((*v)[k], s.path("refine_near") + "." + std::to_string(k)));
     }
@@ -126,7 +137,13 @@ json mesh_json(const FeMeshSpec& m) {
     j["min_angle"] = m.generated.min_angle_degrees;
     json refine = json::array();
     for (const LocalRefinement& r : m.generated.refine_near)
-      refine.push_back({{"point", point_json(r.point)}, {"size", r.size}, {"radius", r.radius}});
+      if (r.polyline.empty()) {
+        refine.push_back({{"point", point_json(r.point)}, {"size", r.size}, {"radius", r.radius}});
+      } else {
+        json vertices = json::array();
+        for (const Vec2& p : r.polyline) vertices.push_back(point_json(p));
+        refine.push_back({{"polyline", vertices}, {"size", r.size}, {"radius", r.radius}});
+      }
     j["refine_near"] = refine;
   } else if (m.kind == FeMeshKind::gmsh) {
     j["file"] = m.file;

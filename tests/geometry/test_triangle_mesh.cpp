@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
+#include <numbers>
 
 #include "geometry/gmsh_reader.hpp"
 #include "geometry/mesh_generation.hpp"
@@ -126,13 +127,76 @@ TEST_CASE("generate_mesh: graded towards a point, deterministic", "[geometry][me
   CHECK(near >= 6);
   CHECK(min_angle(m) >= o.min_angle_degrees - 1e-9);
   // The estimate bounds the count it guards, within a factor of a few.
-  const double estimate = estimated_triangle_count(o, domain.area(), std::sqrt(8.0));
+  const double estimate = estimated_triangle_count(o, domain);
   INFO(m.triangle_count() << " triangles, estimated " << estimate);
   CHECK(double(m.triangle_count()) < 1.5 * estimate);
   CHECK(double(m.triangle_count()) > 0.5 * estimate);
   const TriangleMesh again = generate_mesh(domain, o);
   CHECK(again.nodes() == m.nodes());
   CHECK(again.triangles() == m.triangles());
+}
+
+TEST_CASE("generate_mesh: graded towards a polyline, the size bound along the whole band", "[geometry][mesh]") {
+  const Domain domain = l_shape();
+  MeshGenerationOptions o;
+  o.size = 0.2;
+  LocalRefinement band;
+  band.polyline = {Vec2(-0.8, 0.5), Vec2(-0.1, 0.2), Vec2(0.6, 0.5)};
+  band.size = 0.01;
+  band.radius = 0.4;
+  o.refine_near = {band};
+  CHECK(refinement_distance(band, Vec2(-0.1, 0.3)) == Approx(0.1 * 0.7 / std::hypot(0.7, 0.3)));
+  CHECK(refinement_distance(band, Vec2(0.25, 0.35)) == Approx(0.0).margin(1e-15));  // on the second segment
+  const TriangleMesh m = generate_mesh(domain, o);
+  CHECK(std::abs(m.total_area() - domain.area()) <= 1e-12 * domain.area());
+  // Each triangle's longest edge is within the size at its nearest point to the band, and that
+  // is at most the size at any of its vertices; triangles the band crosses are ≤ 0.01.
+  Index crossed = 0;
+  for (Index e = 0; e < m.triangle_count(); ++e) {
+    const auto v = m.vertices(e);
+    const double at_vertex = std::min({local_mesh_size(o, v[0]), local_mesh_size(o, v[1]), local_mesh_size(o, v[2])});
+    CHECK(m.longest_edge(e) <= at_vertex * (1 + 1e-12));
+    if (refinement_distance(band, (v[0] + v[1] + v[2]) / 3.0) < 0.002) {
+      ++crossed;
+      CHECK(m.longest_edge(e) <= 0.01 + 0.19 * (0.002 + 0.01) / 0.4 + 1e-12);
+    }
+  }
+  CHECK(crossed >= 100);  // the band is 1.5 long, ~0.01 per element
+  CHECK(min_angle(m) >= o.min_angle_degrees - 1e-9);
+  const double estimate = estimated_triangle_count(o, domain);
+  INFO(m.triangle_count() << " triangles, estimated " << estimate);
+  CHECK(double(m.triangle_count()) < 1.5 * estimate);  // 4966 against 4660 (0.18 h² is an average)
+  CHECK(double(m.triangle_count()) > 0.5 * estimate);
+}
+
+TEST_CASE("estimated_triangle_count: overlapping refinements count once", "[geometry][mesh]") {
+  const Domain domain = l_shape();
+  MeshGenerationOptions one;
+  one.size = 0.1;
+  const double base = estimated_triangle_count(one, domain);
+  CHECK(base == Approx(3.0 / (0.18 * 0.01)));
+  // 201 points 0.005 apart along y = 0.5 (size 1e-3, radius 1), and the band along the segment.
+  MeshGenerationOptions points = one, band = one;
+  for (int k = 0; k <= 200; ++k) points.refine_near.push_back({Vec2(-0.5 + 0.005 * k, 0.5), 1e-3, 1.0});
+  band.refine_near.push_back({Vec2(0, 0), 1e-3, 1.0, {Vec2(-0.5, 0.5), Vec2(0.5, 0.5)}});
+  one.refine_near = {points.refine_near[100]};
+  const double disc = estimated_triangle_count(one, domain) - base;
+  // One disc: 2π/c²·(ln(1 + cR/s) + s/(s + cR) − 1)/0.18, c = 0.099, R = 1, s = 1e-3 (clipped
+  // by the domain, rasterised: above the closed form by less than the cells' bound 1.65).
+  const double c = 0.099, closed = 2 * std::numbers::pi / (c * c) * (std::log1p(c / 1e-3) + 1e-3 / (1e-3 + c) - 1) / 0.18;
+  CHECK(disc > 0.8 * closed);
+  CHECK(disc < 1.65 * closed);
+  // The band: 2/(0.18·c·s) per unit length (both sides), 1.12e5, plus the two half-discs at
+  // its ends, 1.25e4; the points between them are coarser (1.25e-3 midway), so fewer.
+  const double along = estimated_triangle_count(band, domain) - base, dense = estimated_triangle_count(points, domain) - base;
+  INFO("disc " << disc << ", band " << along << ", points " << dense);
+  CHECK(along > 1.2e5);
+  CHECK(along < 1.65 * (1.12e5 + 1.25e4));
+  CHECK(dense < along);
+  CHECK(dense > 0.5 * along);
+  // Summing the discs (the estimate before 2026-12-22) gave 201 · 1.3e4 = 2.6e6 and refused.
+  CHECK(201 * disc > 2.0 * max_mesh_triangles);
+  CHECK_NOTHROW(validate_mesh_options(points, domain));
 }
 
 TEST_CASE("generate_mesh: option errors name the key", "[geometry][mesh]") {
@@ -163,6 +227,14 @@ TEST_CASE("generate_mesh: option errors name the key", "[geometry][mesh]") {
   CHECK(path_of(o) == "refine_near.0.size");
   o.refine_near = {{Vec2(0.0, 0.0), 0.01, 0.0}};
   CHECK(path_of(o) == "refine_near.0.radius");
+  o.refine_near = {{Vec2(0.0, 0.0), 0.01, 0.1, {Vec2(-0.5, 0.5)}}};
+  CHECK(path_of(o) == "refine_near.0.polyline");
+  o.refine_near = {{Vec2(0.5, -0.5), 0.01, 0.1, {Vec2(-0.5, 0.5), Vec2(0.5, 0.5)}}};  // point unused
+  CHECK(path_of(o) == "none");
+  o.refine_near = {{Vec2(0.0, 0.0), 0.01, 0.1, {Vec2(-0.5, 0.5), Vec2(0.5, -0.5)}}};
+  CHECK(path_of(o) == "refine_near.0.polyline.1");
+  o.refine_near = {{Vec2(0.0, 0.0), 0.01, 0.1, {Vec2(-0.5, 0.5), Vec2(0.5, 0.5), Vec2(0.5, 0.5)}}};
+  CHECK(path_of(o) == "refine_near.0.polyline.2");
   o.size = 0.01;  // 1.7e5 triangles, and 1e-4 within a radius 2 adds 4.8e6
   o.refine_near = {{Vec2(0.0, 0.0), 1e-4, 2.0}};
   CHECK(path_of(o) == "size");

@@ -98,6 +98,11 @@ const std::map<std::string, Malformed> malformed_files = {
     {"fe_mesh_too_many", {"pu.mesh.size", "more than the limit of 10^6"}},
     {"fe_mesh_refine_outside", {"pu.mesh.refine_near.0.point", "expected a point of the closed domain"}},
     {"fe_mesh_refine_without_radius", {"pu.mesh.refine_near.0.radius", "required"}},
+    {"fe_mesh_refine_polyline_short", {"pu.mesh.refine_near.0.polyline", "expected a list of >= 2 points"}},
+    {"fe_mesh_refine_polyline_and_point", {"pu.mesh.refine_near.0.polyline", "not both"}},
+    {"fe_mesh_refine_polyline_outside", {"pu.mesh.refine_near.0.polyline.1", "expected a point of the closed domain"}},
+    {"fe_mesh_refine_polyline_repeat", {"pu.mesh.refine_near.0.polyline.2", "repeats the previous point"}},
+    {"fe_mesh_refine_polyline_string", {"pu.mesh.refine_near.0.polyline.0", ""}},
     {"fe_mesh_gmsh_missing", {"pu.mesh.file", "cannot open \"data/no-such-mesh.msh\""}},
     {"fe_mesh_q1", {"pu.element", "P1 triangles only"}},
     {"fe_mesh_for_mls", {"pu.mesh", "only meaningful for kind fe_hats"}},
@@ -378,13 +383,16 @@ TEST_CASE("fe_hats on unstructured meshes: defaults, echo without nodes, round t
       {"domain", l_shape},
       {"pu", {{"kind", "fe_hats"},
               {"mesh", {{"kind", "generated"}, {"size", 0.125},
-                        {"refine_near", {{{"point", {0, 0}}, {"size", 0.01}, {"radius", 0.3}}}}}}}}};
+                        {"refine_near", {{{"point", {0, 0}}, {"size", 0.01}, {"radius", 0.3}},
+                                         {{"polyline", {{-0.5, 0.5}, {0.5, 0.5}}}, {"size", 0.02}, {"radius", 0.2}}}}}}}}};
   const ProblemSpec g = parse_problem(generated);
   CHECK(g.pu.mesh.kind == FeMeshKind::generated);
   CHECK(g.pu.mesh.generated.size == 0.125);
   CHECK(g.pu.mesh.generated.min_angle_degrees == 25.0);  // the default
-  REQUIRE(g.pu.mesh.generated.refine_near.size() == 1);
+  REQUIRE(g.pu.mesh.generated.refine_near.size() == 2);
   CHECK(g.pu.mesh.generated.refine_near[0].radius == 0.3);
+  CHECK(g.pu.mesh.generated.refine_near[0].polyline.empty());
+  CHECK(g.pu.mesh.generated.refine_near[1].polyline == std::vector<Vec2>{Vec2(-0.5, 0.5), Vec2(0.5, 0.5)});
   CHECK(g.essential.method == EssentialMethod::direct);  // interpolating: nodal values
   // Background cells (boundary pieces, error norms) at the mesh size: 2/0.125 = 16 per direction.
   CHECK(g.integration.cells_x == 16);
@@ -392,7 +400,8 @@ TEST_CASE("fe_hats on unstructured meshes: defaults, echo without nodes, round t
   const json once = to_json(g);
   CHECK_FALSE(once.contains("nodes"));  // the mesh brings them; a nodes section would be an error
   CHECK(once["pu"]["mesh"] == json::parse(R"({"kind": "generated", "size": 0.125, "min_angle": 25.0,
-      "refine_near": [{"point": [0.0, 0.0], "size": 0.01, "radius": 0.3}]})"));
+      "refine_near": [{"point": [0.0, 0.0], "size": 0.01, "radius": 0.3},
+                      {"polyline": [[-0.5, 0.5], [0.5, 0.5]], "size": 0.02, "radius": 0.2}]})"));
   CHECK(to_json(parse_problem(once)) == once);
   CHECK(to_json(parse_problem(json::parse(once.dump()))) == once);
 
