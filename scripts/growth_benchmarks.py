@@ -421,6 +421,41 @@ def main():
         print(f"\nΔa = 0.21, 8 steps: tip {paths[0.21, 0.025][-1]}, MOOSE's 2D test (30 × 11 Q4, Δa = 0.21) {moose}, "
               f"distance {np.linalg.norm(paths[0.21, 0.025][-1] - moose):.3f}")
 
+    if want("7b"):
+        # The DCB on a band along each run's own path (2026-12-22): a first run on the grid of the
+        # problem file (h = 0.025) gives the path, the second runs on a band of size h along it.
+        h = 0.0125
+        for criterion, extra in (("local_symmetry", {"symmetry_iterations": 4}), ("max_hoop_stress", {})):
+            print(f"\n## 7b. the double cantilever beam on a band of {h:g} along the path ({criterion})\n")
+            print("| Δa | DOFs | size bound at the tips | first kinks | y at x = 4.8, 5.0, 5.2 | end tip | grid run's end tip | s (sum) |")
+            print("|---:|---:|---|---|---|---|---|---:|")
+            paths = {}
+            for da in (0.3, 0.15, 0.075):
+                steps = int(round(1.8 / da))
+                _, rows, _ = grow(pum, variant("growth_dcb.json", da, steps, criterion=criterion, **extra), work,
+                                  f"dcb_grid_{criterion}_{da:g}")
+                grid_end = path_of(rows)[-1]
+                p = variant("growth_dcb.json", da, steps, criterion=criterion, **extra)
+                band_problem(p, [p["cracks"][0]["points"][-1]], [path_of(rows)], h, radius=3.0)
+                d, rows, _ = grow(pum, p, work, f"dcb_band_{criterion}_{da:g}")
+                paths[da] = path_of(rows)
+                end = [r for r in rows if r["end"] == "end"]
+                sizes = [size_bound(p, np.array([r["x"], r["y"]])) for r in end[1:]]
+                y_at = [float(np.interp(x, paths[da][:, 0], paths[da][:, 1])) for x in (4.8, 5.0, 5.2)]
+                print(f"| {da:g} | {int(end[0]['dofs'])}–{int(end[-1]['dofs'])} | {min(sizes):.4f}–{max(sizes):.4f} | " +
+                      ", ".join(f"{r['theta_deg']:.2f}°" for r in end[:4]) + " | " + ", ".join(f"{y:.3f}" for y in y_at) +
+                      f" | ({end[-1]['x']:.3f}, {end[-1]['y']:.3f}) | ({grid_end[0]:.3f}, {grid_end[1]:.3f}) | "
+                      f"{sum(r['seconds'] for r in end):.0f} |", flush=True)
+            print("\n| Δa | Hausdorff to Δa/2 | ratio | at s = 0.3 | 0.6 | 0.9 | 1.2 | 1.5 |\n|---:|---:|---:|---:|---:|---:|---:|---:|")
+            last = None
+            for da in (0.3, 0.15):
+                a, b = paths[da], paths[da / 2]
+                dist = hausdorff(a, b)
+                at = [np.linalg.norm(at_arc(a, s) - at_arc(b, s)) for s in (0.3, 0.6, 0.9, 1.2, 1.5)]
+                print(f"| {da:g} | {dist:.3e} | {'' if last is None else f'{last / dist:.2f}'} | " +
+                      " | ".join(f"{v:.4f}" for v in at) + " |")
+                last = dist
+
     if want("7s"):
         print("\n## 7s. the double cantilever beam with the local-symmetry criterion (h = 0.025)\n")
         for iterations in (2, 4):
