@@ -93,7 +93,7 @@ class GradedSizeCriteria : public SizeCriteria {
       double h = options_->size;
       for (const LocalRefinement& r : options_->refine_near) {
         const double d = refinement_triangle_distance(r, v);
-        h = std::min(h, r.size + (options_->size - r.size) * d / r.radius);
+        h = std::min(h, refinement_size(r, options_->size, d));
       }
       double sq[3] = {(v[1] - v[2]).squaredNorm(), (v[2] - v[0]).squaredNorm(), (v[0] - v[1]).squaredNorm()};
       std::sort(sq, sq + 3);
@@ -119,6 +119,10 @@ class GradedSizeCriteria : public SizeCriteria {
 
 }  // namespace
 
+double refinement_size(const LocalRefinement& r, double global_size, double distance) {
+  return r.size + (global_size - r.size) * std::max(0.0, distance - r.inner_radius) / (r.radius - r.inner_radius);
+}
+
 double refinement_distance(const LocalRefinement& r, const Vec2& x) {
   if (r.polyline.empty()) return (x - r.point).norm();
   double d = std::numeric_limits<double>::infinity();
@@ -129,8 +133,7 @@ double refinement_distance(const LocalRefinement& r, const Vec2& x) {
 
 double local_mesh_size(const MeshGenerationOptions& options, const Vec2& x) {
   double h = options.size;
-  for (const LocalRefinement& r : options.refine_near)
-    h = std::min(h, r.size + (options.size - r.size) * refinement_distance(r, x) / r.radius);
+  for (const LocalRefinement& r : options.refine_near) h = std::min(h, refinement_size(r, options.size, refinement_distance(r, x)));
   return h;
 }
 
@@ -142,7 +145,7 @@ double estimated_triangle_count(const MeshGenerationOptions& options, const Doma
   double count = domain.area() / (per_triangle * big * big);
   double slope = 0.0, smallest = big;
   for (const LocalRefinement& r : options.refine_near) {
-    slope = std::max(slope, (big - r.size) / r.radius);
+    slope = std::max(slope, (big - r.size) / (r.radius - r.inner_radius));
     smallest = std::min(smallest, r.size);
   }
   if (!(slope > 0.0)) return count;
@@ -197,6 +200,9 @@ void validate_mesh_options(const MeshGenerationOptions& o, const Domain& domain)
                                         std::to_string(r.size));
     if (!(r.radius > 0.0) || !std::isfinite(r.radius))
       throw InputError(at + "radius", "expected a positive finite radius, got " + std::to_string(r.radius));
+    if (!(r.inner_radius >= 0.0 && r.inner_radius < r.radius))
+      throw InputError(at + "inner_radius", "expected 0 <= inner_radius < radius = " + std::to_string(r.radius) +
+                                                ", got " + std::to_string(r.inner_radius));
   }
   const double n = estimated_triangle_count(o, domain);
   if (!(n <= max_mesh_triangles))

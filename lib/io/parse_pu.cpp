@@ -74,9 +74,9 @@ SupportCriterionParams parse_support_criterion(const json& value, const std::str
 
 LocalRefinement parse_refinement(const json& value, const std::string& path) {
   if (!value.is_object())
-    throw InputError(path, "expected {\"point\": [x, y] or \"polyline\": [[x, y], ...], \"size\": s, \"radius\": r}" + got(value));
+    throw InputError(path, "expected {\"point\": [x, y] or \"polyline\": [[x, y], ...], \"size\": s, \"radius\": r[, \"inner_radius\": r0]}" + got(value));
   const Section s(value, path);
-  s.check_keys({{"point", {}}, {"polyline", {}}, {"size", {}}, {"radius", {}}});
+  s.check_keys({{"point", {}}, {"polyline", {}}, {"size", {}}, {"radius", {}}, {"inner_radius", {}}});
   LocalRefinement r;
   const json* point = s.get("point");
   const json* polyline = s.get("polyline");
@@ -93,6 +93,9 @@ LocalRefinement parse_refinement(const json& value, const std::string& path) {
   }
   r.size = read_positive(*s.get("size"), s.path("size"));
   r.radius = read_positive(*s.get("radius"), s.path("radius"));
+  if (const json* v = s.get("inner_radius"))
+    r.inner_radius = read_number(*v, s.path("inner_radius"), "in [0, radius) = [0, " + std::to_string(r.radius) + ")",
+                                 [&](double r0) { return r0 >= 0.0 && r0 < r.radius; });
   return r;
 }
 
@@ -138,11 +141,11 @@ json mesh_json(const FeMeshSpec& m) {
     json refine = json::array();
     for (const LocalRefinement& r : m.generated.refine_near)
       if (r.polyline.empty()) {
-        refine.push_back({{"point", point_json(r.point)}, {"size", r.size}, {"radius", r.radius}});
+        refine.push_back({{"point", point_json(r.point)}, {"size", r.size}, {"radius", r.radius}, {"inner_radius", r.inner_radius}});
       } else {
         json vertices = json::array();
         for (const Vec2& p : r.polyline) vertices.push_back(point_json(p));
-        refine.push_back({{"polyline", vertices}, {"size", r.size}, {"radius", r.radius}});
+        refine.push_back({{"polyline", vertices}, {"size", r.size}, {"radius", r.radius}, {"inner_radius", r.inner_radius}});
       }
     j["refine_near"] = refine;
   } else if (m.kind == FeMeshKind::gmsh) {

@@ -178,7 +178,7 @@ TEST_CASE("estimated_triangle_count: overlapping refinements count once", "[geom
   // 201 points 0.005 apart along y = 0.5 (size 1e-3, radius 1), and the band along the segment.
   MeshGenerationOptions points = one, band = one;
   for (int k = 0; k <= 200; ++k) points.refine_near.push_back({Vec2(-0.5 + 0.005 * k, 0.5), 1e-3, 1.0});
-  band.refine_near.push_back({Vec2(0, 0), 1e-3, 1.0, {Vec2(-0.5, 0.5), Vec2(0.5, 0.5)}});
+  band.refine_near.push_back({Vec2(0, 0), 1e-3, 1.0, 0.0, {Vec2(-0.5, 0.5), Vec2(0.5, 0.5)}});
   one.refine_near = {points.refine_near[100]};
   const double disc = estimated_triangle_count(one, domain) - base;
   // One disc: 2π/c²·(ln(1 + cR/s) + s/(s + cR) − 1)/0.18, c = 0.099, R = 1, s = 1e-3 (clipped
@@ -197,6 +197,41 @@ TEST_CASE("estimated_triangle_count: overlapping refinements count once", "[geom
   // Summing the discs (the estimate before 2026-12-22) gave 201 · 1.3e4 = 2.6e6 and refused.
   CHECK(201 * disc > 2.0 * max_mesh_triangles);
   CHECK_NOTHROW(validate_mesh_options(points, domain));
+}
+
+TEST_CASE("generate_mesh: a uniform fine disc (inner_radius), graded outside it", "[geometry][mesh]") {
+  const Domain domain = l_shape();
+  MeshGenerationOptions o;
+  o.size = 0.2;
+  LocalRefinement r{Vec2(-0.5, 0.5), 0.025, 0.45, 0.2};  // size 0.025 for d ≤ 0.2, 0.2 at d = 0.45
+  o.refine_near = {r};
+  CHECK(refinement_size(r, o.size, 0.0) == 0.025);
+  CHECK(refinement_size(r, o.size, 0.2) == 0.025);
+  CHECK(refinement_size(r, o.size, 0.325) == Approx(0.1125).epsilon(1e-14));  // half way: (0.025 + 0.2)/2
+  CHECK(local_mesh_size(o, Vec2(-0.5, 0.5) + Vec2(0.45, 0.0)) == Approx(0.2).epsilon(1e-14));
+  r.inner_radius = 0.0;  // the plain linear grading of before
+  CHECK(refinement_size(r, o.size, 0.225) == Approx(0.025 + 0.175 * 0.5).epsilon(1e-14));
+  const TriangleMesh m = generate_mesh(domain, o);
+  // Every triangle with a vertex in the disc d < 0.2 − 0.025 lies in it: longest edge ≤ 0.025.
+  Index inside = 0;
+  for (Index e = 0; e < m.triangle_count(); ++e) {
+    const auto v = m.vertices(e);
+    const double d = std::min({(v[0] - r.point).norm(), (v[1] - r.point).norm(), (v[2] - r.point).norm()});
+    if (d < 0.175) {
+      ++inside;
+      CHECK(m.longest_edge(e) <= 0.025 * (1 + 1e-12));
+    }
+  }
+  // π·0.175²/(0.18·0.025²) ≈ 850 triangles in that disc by the estimate's density.
+  CHECK(inside > 500);
+  CHECK(min_angle(m) >= o.min_angle_degrees - 1e-9);
+  const double estimate = estimated_triangle_count(o, domain);
+  INFO(m.triangle_count() << " triangles, estimated " << estimate);
+  CHECK(double(m.triangle_count()) < 1.5 * estimate);
+  CHECK(double(m.triangle_count()) > 0.5 * estimate);
+  // Without the plateau the disc of 0.025 is only the centre: far fewer triangles.
+  o.refine_near[0].inner_radius = 0.0;
+  CHECK(double(generate_mesh(domain, o).triangle_count()) < 0.5 * double(m.triangle_count()));
 }
 
 TEST_CASE("generate_mesh: option errors name the key", "[geometry][mesh]") {
@@ -227,14 +262,18 @@ TEST_CASE("generate_mesh: option errors name the key", "[geometry][mesh]") {
   CHECK(path_of(o) == "refine_near.0.size");
   o.refine_near = {{Vec2(0.0, 0.0), 0.01, 0.0}};
   CHECK(path_of(o) == "refine_near.0.radius");
-  o.refine_near = {{Vec2(0.0, 0.0), 0.01, 0.1, {Vec2(-0.5, 0.5)}}};
+  o.refine_near = {{Vec2(0.0, 0.0), 0.01, 0.1, 0.0, {Vec2(-0.5, 0.5)}}};
   CHECK(path_of(o) == "refine_near.0.polyline");
-  o.refine_near = {{Vec2(0.5, -0.5), 0.01, 0.1, {Vec2(-0.5, 0.5), Vec2(0.5, 0.5)}}};  // point unused
+  o.refine_near = {{Vec2(0.5, -0.5), 0.01, 0.1, 0.0, {Vec2(-0.5, 0.5), Vec2(0.5, 0.5)}}};  // point unused
   CHECK(path_of(o) == "none");
-  o.refine_near = {{Vec2(0.0, 0.0), 0.01, 0.1, {Vec2(-0.5, 0.5), Vec2(0.5, -0.5)}}};
+  o.refine_near = {{Vec2(0.0, 0.0), 0.01, 0.1, 0.0, {Vec2(-0.5, 0.5), Vec2(0.5, -0.5)}}};
   CHECK(path_of(o) == "refine_near.0.polyline.1");
-  o.refine_near = {{Vec2(0.0, 0.0), 0.01, 0.1, {Vec2(-0.5, 0.5), Vec2(0.5, 0.5), Vec2(0.5, 0.5)}}};
+  o.refine_near = {{Vec2(0.0, 0.0), 0.01, 0.1, 0.0, {Vec2(-0.5, 0.5), Vec2(0.5, 0.5), Vec2(0.5, 0.5)}}};
   CHECK(path_of(o) == "refine_near.0.polyline.2");
+  o.refine_near = {{Vec2(0.0, 0.0), 0.01, 0.1, 0.1}};  // the uniform disc must end before the radius
+  CHECK(path_of(o) == "refine_near.0.inner_radius");
+  o.refine_near = {{Vec2(0.0, 0.0), 0.01, 0.1, -0.01}};
+  CHECK(path_of(o) == "refine_near.0.inner_radius");
   o.size = 0.01;  // 1.7e5 triangles, and 1e-4 within a radius 2 adds 4.8e6
   o.refine_near = {{Vec2(0.0, 0.0), 1e-4, 2.0}};
   CHECK(path_of(o) == "size");
