@@ -192,6 +192,25 @@ def plot_paths(paths, holes, file, title):
     plt.close(fig)
 
 
+def plot_arc_distances(paths, das, file, title):
+    """|p_Δa(s) − p_Δa/2(s)| against the arc length s from the initial tip, one curve per Δa."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 3.6))
+    s = np.linspace(0.0, 0.8, 321)
+    for da in das:
+        ax.semilogy(s, [max(np.linalg.norm(at_arc(paths[da], t) - at_arc(paths[da / 2], t)), 1e-7) for t in s],
+                    label=f"Δa = {da:g} against {da / 2:g}")
+    ax.set_xlabel("arc length s from the initial tip")
+    ax.set_ylabel("distance between the paths")
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(file, dpi=110)
+    plt.close(fig)
+
+
 def variant(name, da, steps, h=None, **growth):
     """problems/NAME with growth.da, steps (and more growth keys), every refine_near size set to h."""
     p = load(name)
@@ -373,6 +392,8 @@ def main():
                       f" | ≤ {max(kii):.4f} | {sum(r['seconds'] for r in end):.0f} |", flush=True)
             print()
             convergence_table(paths, das[:-1])
+            plot_arc_distances(paths, das[:-1], os.path.join(DOCS, f"inclined_45_band_{criterion}.png"),
+                               f"β = 45°, {criterion}, band of Δa/10 along the path")
             print("\n| Δa | Hausdorff to Δa/2 | ratio | at s = 0.2 | at s = 0.4 | at s = 0.6 | at s = 0.8 |\n|---:|---:|---:|---:|---:|---:|---:|")
             last = None
             for da in das[:-1]:
