@@ -183,8 +183,14 @@ def plot_paths(paths, holes, file, title):
     for label, p in paths.items():
         ax.plot(p[:, 0], p[:, 1], ".-", lw=1, ms=3, label=label)
     ax.set_aspect("equal")
-    ax.set_xlabel("x")
-    ax.set_ylabel("y")
+    finish_plot(fig, ax, "x", "y", title, file)
+
+
+def finish_plot(fig, ax, xlabel, ylabel, title, file):
+    """Labels, title and legend, then the PNG."""
+    import matplotlib.pyplot as plt
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=10)
     ax.legend(fontsize=8)
     fig.tight_layout()
@@ -202,13 +208,7 @@ def plot_arc_distances(paths, das, file, title):
     for da in das:
         ax.semilogy(s, [max(np.linalg.norm(at_arc(paths[da], t) - at_arc(paths[da / 2], t)), 1e-7) for t in s],
                     label=f"Δa = {da:g} against {da / 2:g}")
-    ax.set_xlabel("arc length s from the initial tip")
-    ax.set_ylabel("distance between the paths")
-    ax.set_title(title, fontsize=10)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(file, dpi=110)
-    plt.close(fig)
+    finish_plot(fig, ax, "arc length s from the initial tip", "distance between the paths", title, file)
 
 
 def variant(name, da, steps, h=None, **growth):
