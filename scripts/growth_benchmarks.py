@@ -100,6 +100,33 @@ def inclined(beta_deg, da, steps, tip_size=0.02):
     return p
 
 
+def extended(path, length=0.1):
+    """The polyline `path` (an array of points) continued straight by `length` past its end."""
+    t = path[-1] - path[-2]
+    return np.vstack([path, path[-1] + length * t / np.linalg.norm(t)])
+
+
+def band_problem(p, tips, paths, tip_size, radius=2.0):
+    """p with its refine_near replaced by a point at each initial tip and a polyline band along
+    each of `paths` (the expected path of each tip, e.g. a coarser run's), all of size tip_size."""
+    p["pu"]["mesh"]["refine_near"] = (
+        [{"point": list(t), "size": tip_size, "radius": radius} for t in tips] +
+        [{"polyline": extended(q).tolist(), "size": tip_size, "radius": radius} for q in paths])
+    return p
+
+
+def size_bound(p, x):
+    """The mesh's size bound at x (local_mesh_size in lib/geometry/mesh_generation.cpp)."""
+    m = p["pu"]["mesh"]
+    h = m["size"]
+    for r in m["refine_near"]:
+        line = np.array(r["polyline"] if "polyline" in r else [r["point"], r["point"]], dtype=float)
+        d = min(np.linalg.norm(x - (a + np.clip(np.dot(x - a, b - a) / max(np.dot(b - a, b - a), 1e-300), 0, 1) * (b - a)))
+                for a, b in zip(line[:-1], line[1:]))
+        h = min(h, r["size"] + (m["size"] - r["size"]) * d / r["radius"])
+    return h
+
+
 def theta_c(ki, kii):
     return math.degrees(2 * math.atan((ki - math.sqrt(ki * ki + 8 * kii * kii)) / (4 * kii)))
 
@@ -156,13 +183,32 @@ def plot_paths(paths, holes, file, title):
     for label, p in paths.items():
         ax.plot(p[:, 0], p[:, 1], ".-", lw=1, ms=3, label=label)
     ax.set_aspect("equal")
-    ax.set_xlabel("x")
-    ax.set_ylabel("y")
+    finish_plot(fig, ax, "x", "y", title, file)
+
+
+def finish_plot(fig, ax, xlabel, ylabel, title, file):
+    """Labels, title and legend, then the PNG."""
+    import matplotlib.pyplot as plt
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=10)
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(file, dpi=110)
     plt.close(fig)
+
+
+def plot_arc_distances(paths, das, file, title):
+    """|p_Δa(s) − p_Δa/2(s)| against the arc length s from the initial tip, one curve per Δa."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 3.6))
+    s = np.linspace(0.0, 0.8, 321)
+    for da in das:
+        ax.semilogy(s, [max(np.linalg.norm(at_arc(paths[da], t) - at_arc(paths[da / 2], t)), 1e-7) for t in s],
+                    label=f"Δa = {da:g} against {da / 2:g}")
+    finish_plot(fig, ax, "arc length s from the initial tip", "distance between the paths", title, file)
 
 
 def variant(name, da, steps, h=None, **growth):
@@ -316,6 +362,47 @@ def main():
         print()
         convergence_table(paths, (0.4, 0.2, 0.1, 0.05))
 
+    if want("4b"):
+        # The path-following band (2026-12-22): refine_near polylines along the paths of the run
+        # before (Δa·2; for the first, a Δa = 0.1 run on the point mesh), so that the size at the
+        # path is Δa/10 up to 0.5·(the distance between the two runs' paths).
+        das = (0.4, 0.2, 0.1, 0.05, 0.025) if want("4b_fine") else (0.4, 0.2, 0.1, 0.05)
+        for criterion in ("local_symmetry", "max_hoop_stress"):
+            print(f"\n## 4b. path convergence on a band along the path ({criterion}, β = 45°, extension 0.8, size Δa/10)\n")
+            p = inclined(45, 0.1, 8)
+            p["growth"]["criterion"] = criterion
+            _, rows, _ = grow(pum, p, work, f"band_ref_{criterion}")
+            tips = [p["cracks"][0]["points"][0], p["cracks"][0]["points"][-1]]
+            expected = [path_of(rows, "start"), path_of(rows, "end")]
+            paths = {}
+            print("| Δa | size | DOFs | size bound at the tips (steps ≥ 1) | first kink | later kinks | K_II at the tips | s (sum) |")
+            print("|---:|---:|---:|---|---:|---|---|---:|")
+            for da in das:
+                q = inclined(45, da, int(round(0.8 / da)))
+                q["growth"]["criterion"] = criterion
+                band_problem(q, tips, expected, da / 10)
+                d, rows, _ = grow(pum, q, work, f"band_{criterion}_{da:g}")
+                paths[da] = path_of(rows)
+                expected = [path_of(rows, "start"), path_of(rows, "end")]
+                end = [r for r in rows if r["end"] == "end"]
+                sizes = [size_bound(q, np.array([r["x"], r["y"]])) for r in end[1:]]
+                kii = [abs(r["K_II"]) for r in end[1:]]
+                print(f"| {da:g} | {da / 10:g} | {int(end[0]['dofs'])}–{int(end[-1]['dofs'])} | {min(sizes):.4f}–{max(sizes):.4f} | "
+                      f"{end[0]['theta_deg']:.2f}° | " + ", ".join(f"{r['theta_deg']:.2f}°" for r in end[1:-1]) +
+                      f" | ≤ {max(kii):.4f} | {sum(r['seconds'] for r in end):.0f} |", flush=True)
+            print()
+            convergence_table(paths, das[:-1])
+            plot_arc_distances(paths, das[:-1], os.path.join(DOCS, f"inclined_45_band_{criterion}.png"),
+                               f"β = 45°, {criterion}, band of Δa/10 along the path")
+            print("\n| Δa | Hausdorff to Δa/2 | ratio | at s = 0.2 | at s = 0.4 | at s = 0.6 | at s = 0.8 |\n|---:|---:|---:|---:|---:|---:|---:|")
+            last = None
+            for da in das[:-1]:
+                a, b = paths[da], paths[da / 2]
+                h = hausdorff(a, b)
+                at = [np.linalg.norm(at_arc(a, s) - at_arc(b, s)) for s in (0.2, 0.4, 0.6, 0.8)]
+                print(f"| {da:g} | {h:.3e} | {'' if last is None else f'{last / h:.2f}'} | " + " | ".join(f"{v:.2e}" for v in at) + " |")
+                last = h
+
     if want("6"):
         print("\n## 6. a crack drawn towards a hole (problems/growth_hole.json): Δa and Δa/2, h and h/2\n")
         paths = {}
@@ -354,6 +441,41 @@ def main():
         moose = np.array([5.4639837042566, 0.89857509928879])  # gold/double_cantilever_crack_2d_out_II_KI_1_0009.csv
         print(f"\nΔa = 0.21, 8 steps: tip {paths[0.21, 0.025][-1]}, MOOSE's 2D test (30 × 11 Q4, Δa = 0.21) {moose}, "
               f"distance {np.linalg.norm(paths[0.21, 0.025][-1] - moose):.3f}")
+
+    if want("7b"):
+        # The DCB on a band along each run's own path (2026-12-22): a first run on the grid of the
+        # problem file (h = 0.025) gives the path, the second runs on a band of size h along it.
+        h = 0.0125
+        for criterion, extra in (("local_symmetry", {"symmetry_iterations": 4}), ("max_hoop_stress", {})):
+            print(f"\n## 7b. the double cantilever beam on a band of {h:g} along the path ({criterion})\n")
+            print("| Δa | DOFs | size bound at the tips | first kinks | y at x = 4.8, 5.0, 5.2 | end tip | grid run's end tip | s (sum) |")
+            print("|---:|---:|---|---|---|---|---|---:|")
+            paths = {}
+            for da in (0.3, 0.15, 0.075):
+                steps = int(round(1.8 / da))
+                _, rows, _ = grow(pum, variant("growth_dcb.json", da, steps, criterion=criterion, **extra), work,
+                                  f"dcb_grid_{criterion}_{da:g}")
+                grid_end = path_of(rows)[-1]
+                p = variant("growth_dcb.json", da, steps, criterion=criterion, **extra)
+                band_problem(p, [p["cracks"][0]["points"][-1]], [path_of(rows)], h, radius=3.0)
+                d, rows, _ = grow(pum, p, work, f"dcb_band_{criterion}_{da:g}")
+                paths[da] = path_of(rows)
+                end = [r for r in rows if r["end"] == "end"]
+                sizes = [size_bound(p, np.array([r["x"], r["y"]])) for r in end[1:]]
+                y_at = [float(np.interp(x, paths[da][:, 0], paths[da][:, 1])) for x in (4.8, 5.0, 5.2)]
+                print(f"| {da:g} | {int(end[0]['dofs'])}–{int(end[-1]['dofs'])} | {min(sizes):.4f}–{max(sizes):.4f} | " +
+                      ", ".join(f"{r['theta_deg']:.2f}°" for r in end[:4]) + " | " + ", ".join(f"{y:.3f}" for y in y_at) +
+                      f" | ({end[-1]['x']:.3f}, {end[-1]['y']:.3f}) | ({grid_end[0]:.3f}, {grid_end[1]:.3f}) | "
+                      f"{sum(r['seconds'] for r in end):.0f} |", flush=True)
+            print("\n| Δa | Hausdorff to Δa/2 | ratio | at s = 0.3 | 0.6 | 0.9 | 1.2 | 1.5 |\n|---:|---:|---:|---:|---:|---:|---:|---:|")
+            last = None
+            for da in (0.3, 0.15):
+                a, b = paths[da], paths[da / 2]
+                dist = hausdorff(a, b)
+                at = [np.linalg.norm(at_arc(a, s) - at_arc(b, s)) for s in (0.3, 0.6, 0.9, 1.2, 1.5)]
+                print(f"| {da:g} | {dist:.3e} | {'' if last is None else f'{last / dist:.2f}'} | " +
+                      " | ".join(f"{v:.4f}" for v in at) + " |")
+                last = dist
 
     if want("7s"):
         print("\n## 7s. the double cantilever beam with the local-symmetry criterion (h = 0.025)\n")
