@@ -348,10 +348,10 @@ struct NaturalNeighbour::Triangulation {
 };
 
 NaturalNeighbour::NaturalNeighbour(NodeCloud nodes, NaturalNeighbourKind kind)
-    : nodes_(std::move(nodes)), kind_(kind), dt_(std::make_unique<Triangulation>()) {
+    : NaturalNeighbourBase(std::move(nodes), kind), dt_(std::make_unique<Triangulation>()) {
   const Index n = nodes_.size();
   const Box bounds = checked_bounds(nodes_);
-  hull_tolerance_ = 1e-12 * (bounds.hi - bounds.lo).norm();
+  tolerance_ = 1e-12 * (bounds.hi - bounds.lo).norm();
   Delaunay& dt = dt_->dt;
   insert_nodes(dt, nodes_, dt_->vertex);
   if (dt.dimension() < 2) throw InputError("nodes", "all nodes are collinear: no triangulation");
@@ -467,7 +467,7 @@ void NaturalNeighbour::evaluate(const Vec2& x, Derivatives what, PuEvaluation& o
     return;
   }
 
-  // On (or within hull_tolerance_ of) the hull both coordinates are the 1D linear interpolant
+  // On (or within tolerance_ of) the hull both coordinates are the 1D linear interpolant
   // along the nearest hull edge. Start from the hull edges at the located face's vertices and walk
   // along the hull while the distance decreases (outside, CGAL may return any visible hull edge;
   // the distance along a convex hull is unimodal).
@@ -501,7 +501,7 @@ void NaturalNeighbour::evaluate(const Vec2& x, Derivatives what, PuEvaluation& o
         if (!try_edge(prev[static_cast<size_t>(best_a)])) break;
     }
     const Index best_b = best_a >= 0 ? dt_->hull_next[static_cast<size_t>(best_a)] : -1;
-    if (best <= hull_tolerance_) {
+    if (best <= tolerance_) {
       segment_result(best_a, best_b, node(best_a), node(best_b), best_t, entries, what, out);
       return;
     }
@@ -523,10 +523,10 @@ void NaturalNeighbour::evaluate(const Vec2& x, Derivatives what, PuEvaluation& o
   dt.get_boundary_of_conflicts(p, std::back_inserter(hole), fh);
   const size_t m = hole.size();
   work.resize(m);
-  // Within hull_tolerance_ of a node: the node's result (the cotangents below would reach
+  // Within tolerance_ of a node: the node's result (the cotangents below would reach
   // ~h/r and their gradients ~h/r², overflowing for r → 0 near an origin-centred node).
   const std::vector<VertexHandle>& vertices = read_ring(dt, hole, x, name(), work);
-  if (const size_t near = near_vertex(work, m, hull_tolerance_); near < m) {
+  if (const size_t near = near_vertex(work, m, tolerance_); near < m) {
     node_result(vertices[near]);
     return;
   }
@@ -609,7 +609,7 @@ struct ConstrainedNaturalNeighbour::Triangulation {
 
 ConstrainedNaturalNeighbour::ConstrainedNaturalNeighbour(NodeCloud nodes, NaturalNeighbourKind kind,
                                                          const std::vector<std::vector<Vec2>>& rings)
-    : nodes_(std::move(nodes)), kind_(kind), cdt_(std::make_unique<Triangulation>()) {
+    : NaturalNeighbourBase(std::move(nodes), kind), cdt_(std::make_unique<Triangulation>()) {
   const Index n = nodes_.size();
   const Box bounds = checked_bounds(nodes_);
   tolerance_ = 1e-12 * (bounds.hi - bounds.lo).norm();

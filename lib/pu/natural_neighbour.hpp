@@ -44,6 +44,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "geometry/node_cloud.hpp"
@@ -56,7 +57,35 @@ enum class NaturalNeighbourKind {
   laplace,  ///< φ_i = (s_i / h_i) / Σ_j (s_j / h_j), non-Sibsonian (Belikov et al. 1997)
 };
 
-class NaturalNeighbour final : public PartitionOfUnity {
+/// What the two natural-neighbour PUs below share: the nodes, the kind, the support boxes and the
+/// properties of an interpolating PU of consistency order 1 whose gradients are C⁰ at the nodes.
+/// `tolerance_` (1e-12 · the diameter of the nodes, set by the derived constructor) is the distance
+/// within which a point is evaluated as on a node or on the boundary.
+class NaturalNeighbourBase : public PartitionOfUnity {
+ public:
+  Index node_count() const override { return nodes_.size(); }
+  const Vec2& node(Index i) const override { return nodes_.points[static_cast<size_t>(i)]; }
+  Box support_box(Index i) const override { return support_boxes_[static_cast<size_t>(i)]; }
+  bool is_interpolating() const override { return true; }
+  Derivatives smoothness() const override { return Derivatives::gradients; }
+  int consistency_order() const override { return 1; }
+  /// 1e-8 · the diameter of the nodes (10⁴ tolerances): on the hull (or on ∂Ω for the constrained
+  /// PU) the gradient has no normal component, so Nitsche's flux term would vanish and leave a
+  /// penalty, whose O(ρ/β) error failed the linear patch test (L2 6e-3 with β = 40 on a 10 × 6 grid,
+  /// 2.4e-4 with β = 1000, not changed by the quadrature). At this depth the gradient's round-off
+  /// (~1e-16 · diameter / inset) and the value's shift (~inset · |∇u|) are both ~1e-8 relative.
+  double boundary_flux_inset() const override { return 1e4 * tolerance_; }
+  NaturalNeighbourKind kind() const { return kind_; }
+
+ protected:
+  NaturalNeighbourBase(NodeCloud nodes, NaturalNeighbourKind kind) : nodes_(std::move(nodes)), kind_(kind) {}
+  NodeCloud nodes_;
+  NaturalNeighbourKind kind_;
+  double tolerance_ = 0.0;
+  std::vector<Box> support_boxes_;
+};
+
+class NaturalNeighbour final : public NaturalNeighbourBase {
  public:
   /// nodes: N ≥ 3 distinct points, not all collinear (else InputError "nodes"). Builds the
   /// Delaunay triangulation (O(N log N)); cocircular subsets are fine.
@@ -71,25 +100,12 @@ class NaturalNeighbour final : public PartitionOfUnity {
   void evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const override;
   using PartitionOfUnity::evaluate;  // the candidates overload: no cell-wise search here
 
-  Index node_count() const override { return nodes_.size(); }
-  const Vec2& node(Index i) const override { return nodes_.points[static_cast<size_t>(i)]; }
-  /// Bounding box of the union of the circumcircles of the Delaunay triangles incident to node i,
-  /// clipped to the bounding box of the nodes.
-  Box support_box(Index i) const override { return support_boxes_[static_cast<size_t>(i)]; }
-  bool is_interpolating() const override { return true; }
-  Derivatives smoothness() const override { return Derivatives::gradients; }
-  int consistency_order() const override { return 1; }
-  /// 1e-8 · the diameter of the nodes (10⁴ hull tolerances): on the hull the gradient has no normal
-  /// component, so Nitsche's flux term would vanish and leave a penalty, whose O(ρ/β) error failed
-  /// the linear patch test (L2 6e-3 with β = 40 on a 10 × 6 grid, 2.4e-4 with β = 1000, not
-  /// changed by the quadrature). At this depth the gradient's round-off (~1e-16 · diameter / inset)
-  /// and the value's shift (~inset · |∇u|) are both ~1e-8 relative.
-  double boundary_flux_inset() const override { return 1e4 * hull_tolerance_; }
+  // support_box(i): the bounding box of the union of the circumcircles of the Delaunay triangles
+  // incident to node i, clipped to the bounding box of the nodes.
   std::string name() const override;
 
-  NaturalNeighbourKind kind() const { return kind_; }
   /// Points closer than this to the hull are evaluated as on the hull (1e-12 · diameter).
-  double hull_tolerance() const { return hull_tolerance_; }
+  double hull_tolerance() const { return tolerance_; }
   /// The finite Delaunay triangles as node-index triples, counter-clockwise (for integration).
   std::vector<std::array<Index, 3>> delaunay_triangles() const;
   /// The Voronoi cell of every node (by node index), counter-clockwise, open (first vertex not
@@ -104,10 +120,6 @@ class NaturalNeighbour final : public PartitionOfUnity {
 
  private:
   struct Triangulation;
-  NodeCloud nodes_;
-  NaturalNeighbourKind kind_;
-  double hull_tolerance_ = 0.0;
-  std::vector<Box> support_boxes_;
   std::unique_ptr<Triangulation> dt_;
 };
 
@@ -150,7 +162,7 @@ class NaturalNeighbour final : public PartitionOfUnity {
 /// Cracks (open polylines as constraints) are not supported: a zone may wrap around a crack tip
 /// (not a star), and the nodes on a crack face would have to be doubled (one per face) for the
 /// functions to jump across it, which one triangulation of distinct points cannot hold.
-class ConstrainedNaturalNeighbour final : public PartitionOfUnity {
+class ConstrainedNaturalNeighbour final : public NaturalNeighbourBase {
  public:
   /// nodes: as NaturalNeighbour, all in the closed domain. rings: the domain's boundary as closed
   /// polygons (outer ring and holes; open, the first vertex not repeated), every vertex a node (else
@@ -164,17 +176,9 @@ class ConstrainedNaturalNeighbour final : public PartitionOfUnity {
   void evaluate(const Vec2& x, Derivatives what, PuEvaluation& out) const override;
   using PartitionOfUnity::evaluate;
 
-  Index node_count() const override { return nodes_.size(); }
-  const Vec2& node(Index i) const override { return nodes_.points[static_cast<size_t>(i)]; }
-  Box support_box(Index i) const override { return support_boxes_[static_cast<size_t>(i)]; }
-  bool is_interpolating() const override { return true; }
-  Derivatives smoothness() const override { return Derivatives::gradients; }
-  int consistency_order() const override { return 1; }
-  /// As NaturalNeighbour: 1e4 tolerances (the gradient on ∂Ω has no normal component).
-  double boundary_flux_inset() const override { return 1e4 * tolerance_; }
   std::string name() const override;
 
-  NaturalNeighbourKind kind() const { return kind_; }
+  /// Points closer than this to a node or a boundary segment are evaluated as on it.
   double tolerance() const { return tolerance_; }
   /// The CDT's triangles inside the domain, counter-clockwise node-index triples.
   std::vector<std::array<Index, 3>> triangles() const;
@@ -184,10 +188,6 @@ class ConstrainedNaturalNeighbour final : public PartitionOfUnity {
 
  private:
   struct Triangulation;
-  NodeCloud nodes_;
-  NaturalNeighbourKind kind_;
-  double tolerance_ = 0.0;
-  std::vector<Box> support_boxes_;
   std::unique_ptr<Triangulation> cdt_;
 };
 

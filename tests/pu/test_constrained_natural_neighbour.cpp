@@ -12,6 +12,7 @@
 #include "core/errors.hpp"
 #include "geometry/domain.hpp"
 #include "geometry/polygon.hpp"
+#include "pu/central_differences.hpp"
 #include "pu/natural_neighbour.hpp"
 
 using namespace pum;
@@ -99,20 +100,11 @@ void check_point(const ConstrainedNaturalNeighbour& pu, const Domain& domain, co
   w.nullity = std::max(w.nullity, sum_g.norm() / g_scale);
   w.gradient_linear = std::max(w.gradient_linear, (sum_gx - Eigen::Matrix2d::Identity()).cwiseAbs().maxCoeff());
   // Central differences where the stencil keeps the neighbour set (no Delaunay circle crossed).
-  const double step = 1e-7;
   if (boundary_distance(domain, x) < 1e-6) return;
-  bool smooth = e.values.minCoeff() > 1e-5;
-  Eigen::MatrixX2d fd(e.size(), 2);
-  for (int d = 0; d < 2 && smooth; ++d) {
-    const Vec2 h = step * Vec2::Unit(d);
-    pu.evaluate(x + h, Derivatives::values, ep);
-    pu.evaluate(x - h, Derivatives::values, em);
-    smooth = ep.nodes == e.nodes && em.nodes == e.nodes;
-    if (smooth) fd.col(d) = (ep.values - em.values) / (2.0 * step);
-  }
-  if (!smooth) return;
+  const auto fd = central_differences(pu, x, e, ep, em);
+  if (!fd) return;
   ++w.fd_checked;
-  w.fd = std::max(w.fd, (fd - e.gradients).cwiseAbs().maxCoeff() / g_scale);
+  w.fd = std::max(w.fd, (*fd - e.gradients).cwiseAbs().maxCoeff() / g_scale);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "core/errors.hpp"
+#include "pu/central_differences.hpp"
 #include "pu/natural_neighbour.hpp"
 
 using namespace pum;
@@ -82,22 +83,12 @@ TEST_CASE("natural neighbours: PU, linear precision, positivity, gradients at ra
       worst.nullity = std::max(worst.nullity, r.nullity / e.gradients.cwiseAbs().maxCoeff());
       worst.gradient_linear = std::max(worst.gradient_linear, r.gradient_linear);
       worst.min_value = std::min(worst.min_value, r.min_value);
-      // Central differences, step 1e-7: skip a point whose stencil crosses a Delaunay circle or
-      // comes near one (neighbour set changes, or a neighbour is about to enter or leave).
-      const double step = 1e-7;
-      bool smooth = e.values.minCoeff() > 1e-5;
-      Eigen::MatrixX2d fd(e.size(), 2);
-      for (int d = 0; d < 2 && smooth; ++d) {
-        const Vec2 h = step * Vec2::Unit(d);
-        pu.evaluate(x + h, Derivatives::values, ep);
-        pu.evaluate(x - h, Derivatives::values, em);
-        smooth = ep.nodes == e.nodes && em.nodes == e.nodes;
-        if (smooth) fd.col(d) = (ep.values - em.values) / (2.0 * step);
-      }
-      if (!smooth) continue;
+      // Central differences: skip a point whose stencil crosses a Delaunay circle or comes near one.
+      const auto fd = central_differences(pu, x, e, ep, em);
+      if (!fd) continue;
       ++fd_checked;
       worst_fd = std::max(
-          worst_fd, (fd - e.gradients).cwiseAbs().maxCoeff() / e.gradients.cwiseAbs().maxCoeff());
+          worst_fd, (*fd - e.gradients).cwiseAbs().maxCoeff() / e.gradients.cwiseAbs().maxCoeff());
     }
     // Measured (Release): unity ≤ 4e-16, linear ≤ 4e-16, nullity ≤ 3e-14, Σx⊗∇φ − I ≤ 3.3e-13,
     // FD ≤ 1.2e-8 (the FD error itself), over ≥ 387 of 400 points.
