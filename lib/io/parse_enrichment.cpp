@@ -130,7 +130,9 @@ std::shared_ptr<const EnrichmentFunctions> parse_plane_wave_enrichment(const Sec
   if (!k) throw InputError(s.path("k"), "required for kind \"plane_wave\": the waves' wave number k > 0 (1/length)");
   const double wave_number = read_positive(*k, s.path("k"));
   if (const json* v = s.get("theta0")) theta0 = read_finite(*v, s.path("theta0"));
-  return std::make_shared<PlaneWaveEnrichment>(directions, wave_number, theta0);
+  int band_degree = 0;
+  if (const json* v = s.get("band_degree")) band_degree = read_kind_integer(*v, s.path("band_degree"));
+  return std::make_shared<PlaneWaveEnrichment>(directions, wave_number, theta0, band_degree);
 }
 
 // The crack kinds select their nodes from the crack (enrichment/crack_selection.hpp), not from a
@@ -238,7 +240,7 @@ const EnrichmentKindEntry enrichment_kinds[] = {
     {"polynomial", {"degree", "family"}, parse_polynomial_enrichment},
     {"harmonic", {"degree"}, parse_harmonic_enrichment},
     {"corner_singular", {"corner", "theta0", "interior_angle"}, parse_corner_singular_enrichment},
-    {"plane_wave", {"directions", "k", "theta0"}, parse_plane_wave_enrichment},
+    {"plane_wave", {"directions", "k", "theta0", "band_degree"}, parse_plane_wave_enrichment},
     {"heaviside", {"crack"}, nullptr, parse_heaviside_enrichment},
     {"crack_tip", {"crack", "tip", "functions", "terms", "radius", "blending", "cutoff_radii"}, nullptr,
      parse_crack_tip_enrichment},

@@ -123,4 +123,19 @@ TEST_CASE("enrichment kinds: plane_wave reads Q, k, θ₀ and sizes the rule by 
         "enrichment.functions.0.theta0");
   CHECK(parse_error(with_functions({{{"kind", "plane_wave"}, {"k", 2}, {"degree", 2}}})).path() ==
         "enrichment.functions.0.degree");
+  CHECK(echo["band_degree"] == 0);
+  // band_degree B: the waves times the Legendre products of degree ≤ B; the rule grows by 2B more.
+  const ProblemSpec banded = parse_problem(
+      {{"pde", {{"kind", "helmholtz"}, {"k", 40}}},
+       {"exact", {{"kind", "plane_wave"}, {"k", 40}}},
+       {"enrichment",
+        {{"functions", {{{"kind", "plane_wave"}, {"directions", 16}, {"k", 40}, {"band_degree", 2}}}}}}});
+  CHECK(enrichment_needs(banded.enrichment).polynomial_degree == 2);
+  CHECK(banded.integration.degree == 4 + 2 * 7 + 4);
+  CHECK(to_json(banded)["enrichment"]["functions"][0]["band_degree"] == 2);
+  for (const json& bad : {json(-1), json(3), json(1.5), json("one")})
+    CHECK(parse_error(with_functions({{{"kind", "plane_wave"}, {"k", 2}, {"band_degree", bad}}})).path() ==
+          "enrichment.functions.0.band_degree");
+  CHECK(parse_error(with_functions({{{"kind", "polynomial"}, {"band_degree", 1}}})).path() ==
+        "enrichment.functions.0.band_degree");
 }

@@ -128,6 +128,7 @@ const std::map<std::string, Malformed> malformed_files = {
     {"plane_wave_too_few_directions", {"enrichment.functions.0.directions", "expected an even integer 4..64, got 2"}},
     {"plane_wave_too_many_directions", {"enrichment.functions.0.directions", "expected an even integer 4..64, got 66"}},
     {"plane_wave_without_k", {"enrichment.functions.0.k", "required for kind \"plane_wave\""}},
+    {"plane_wave_band_degree_three", {"enrichment.functions.0.band_degree", "expected an integer 0..2, got 3"}},
     {"exact_plane_wave_k_zero", {"exact.k", "expected a number > 0, got 0"}},
     {"exact_plane_wave_part_single", {"exact.part", "gives both parts"}},
     {"exact_point_source_inside", {"exact.source", "expected a point outside the domain"}},

@@ -283,10 +283,11 @@ namespace {
 /// FE Q1 on cells × cells of the square [0, side]², Q plane waves of wave number k at θ₀ = 0,
 /// exact wave at `angle`, impedance all round; local dependency detection only (the plane-wave
 /// study's settings), no condition estimate unless asked.
-ProblemSpec wave_pum(Index cells, int q, double k, double angle, double side = 1.0) {
+ProblemSpec wave_pum(Index cells, int q, double k, double angle, double side = 1.0, int band_degree = 0) {
   ProblemSpec spec = wave_problem(cells + 1, k, angle, FeElement::q1_quadrilateral);
   spec.domain.box = Box{{0.0, 0.0}, {side, side}};
-  spec.enrichment.functions.push_back({Enrichment{std::make_shared<PlaneWaveEnrichment>(q, k, 0.0), {}}, {}});
+  spec.enrichment.functions.push_back(
+      {Enrichment{std::make_shared<PlaneWaveEnrichment>(q, k, 0.0, band_degree), {}}, {}});
   spec.enrichment.dependencies.options.global = false;
   return spec;
 }
@@ -320,6 +321,42 @@ TEST_CASE("helmholtz: plane-wave PUM converges in h at fixed Q and in Q at fixed
     CHECK(s.result.errors->l2 < previous / 100.0);
     previous = s.result.errors->l2;
   }
+}
+
+TEST_CASE("helmholtz: wave-band bases (band_degree 1) reproduce a wave in the basis", "[problem][helmholtz]") {
+  // As the plain reproduction test above: FE Q1 hats (4 × 4 cells) × 8 waves at θ₀ = 0.3, now each
+  // times {1, P_1(ξ), P_1(η)}; the wave at 0.3 is still in the space (the band's constant factor).
+  const double k = 10.0, theta0 = 0.3;
+  ProblemSpec spec = wave_problem(5, k, theta0, FeElement::q1_quadrilateral);
+  spec.enrichment.functions.push_back({Enrichment{std::make_shared<PlaneWaveEnrichment>(8, k, theta0, 1), {}}, {}});
+  spec.enrichment.dependencies.options.global = false;
+  spec.integration.degree = 22;
+  spec.integration.boundary_degree = 22;
+  const ProblemSolution s = solve_problem(spec);
+  REQUIRE(s.result.errors);
+  INFO("L2 " << s.result.errors->l2 << ", H1 " << s.result.errors->h1 << ", ratio " << s.result.coefficient_ratio);
+  CHECK(s.result.dofs == 25 * (8 * 3 + 1));  // {1} first (the part holds no constant), then 3 Q products
+  CHECK(s.result.errors->l2 < 1e-10);
+  CHECK(s.result.errors->h1 < 1e-9);
+}
+
+TEST_CASE("helmholtz: band_degree 1 beats the plain waves at equal Q off the basis directions",
+          "[problem][helmholtz]") {
+  // k = 10, wave at π/7, FE Q1 on 2 × 2 cells × 8 waves, the default integration (degree 19, and
+  // 21 with the band's 2B). Measured (L2): B = 0 3.960e-3 (81 DOFs), B = 1 4.389e-6 (225 DOFs),
+  // a factor 900 at equal Q (docs/results-helmholtz.md: per DOF, Q = 24 plain does better).
+  const double k = 10.0, angle = std::numbers::pi / 7;
+  const ProblemSolution plain = solve_problem(wave_pum(2, 8, k, angle, 1.0, 0));
+  const ProblemSolution band = solve_problem(wave_pum(2, 8, k, angle, 1.0, 1));
+  REQUIRE(plain.result.errors);
+  REQUIRE(band.result.errors);
+  INFO("B = 0: L2 " << plain.result.errors->l2 << " (" << plain.result.dofs << " DOFs); B = 1: L2 "
+                    << band.result.errors->l2 << " (" << band.result.dofs << " DOFs)");
+  CHECK(plain.result.dofs == 9 * 9);
+  CHECK(band.result.dofs == 9 * 25);
+  CHECK(plain.result.errors->l2 == Approx(3.960e-3).epsilon(0.02));
+  CHECK(band.result.errors->l2 == Approx(4.389e-6).epsilon(0.1));
+  CHECK(band.result.errors->l2 < plain.result.errors->l2 / 500.0);
 }
 
 TEST_CASE("helmholtz: the per-node SVD at Q = 32, k h = 5 drops what is singular and reports it",
