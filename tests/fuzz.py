@@ -105,7 +105,9 @@ def delete_at(root, path):
 KNOWN_KEYS = ["kind", "n", "count", "order", "degree", "cells", "resolution", "box", "corner", "interior_angle",
               "penalty", "beta", "c0", "centre", "a", "radius", "factor", "m", "tolerance", "epsilon", "part",
               "value", "method", "functions", "condition", "vtu", "singular_levels", "boundary_per_edge", "fraction",
-              "outer", "holes", "k", "c", "theta0", "components", "scheme", "dilatation", "weight", "support"]
+              "outer", "holes", "k", "c", "theta0", "components", "scheme", "dilatation", "weight", "support",
+              "directions", "band_degree", "segments", "max_gap", "inner_radius", "polyline", "screen",
+              "dense_limit", "subdivision", "orthonormalise", "svd_threshold"]
 
 
 def fresh(value):
