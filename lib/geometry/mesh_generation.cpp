@@ -14,6 +14,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include "core/errors.hpp"
+#include "geometry/crack.hpp"
 #include "geometry/polygon.hpp"
 
 namespace pum {
@@ -39,25 +40,12 @@ double distance_to_triangle(const Vec2& x, const Vec2& a, const Vec2& b, const V
                    project_to_segment(x, c, a).distance});
 }
 
-/// Twice the signed area of pqr (> 0 counter-clockwise).
-double cross(const Vec2& p, const Vec2& q, const Vec2& r) {
-  return (q.x() - p.x()) * (r.y() - p.y()) - (q.y() - p.y()) * (r.x() - p.x());
-}
-
-/// True when the closed segments pq and ab share a point (collinear overlaps included).
-bool segments_meet(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b) {
-  const double d1 = cross(a, b, p), d2 = cross(a, b, q), d3 = cross(p, q, a), d4 = cross(p, q, b);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
-  return project_to_segment(p, a, b).distance == 0.0 || project_to_segment(q, a, b).distance == 0.0 ||
-         project_to_segment(a, p, q).distance == 0.0 || project_to_segment(b, p, q).distance == 0.0;
-}
-
 /// Distance from the segment pq to the closed triangle abc: 0 where they meet, else the least
 /// vertex-to-segment distance (two disjoint convex polygons are closest at a vertex of one).
 double segment_triangle_distance(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b, const Vec2& c) {
   const double dp = distance_to_triangle(p, a, b, c);
   if (dp == 0.0) return 0.0;
-  if (segments_meet(p, q, a, b) || segments_meet(p, q, b, c) || segments_meet(p, q, c, a)) return 0.0;
+  if (segments_intersect(p, q, a, b) || segments_intersect(p, q, b, c) || segments_intersect(p, q, c, a)) return 0.0;
   return std::min({dp, distance_to_triangle(q, a, b, c), project_to_segment(a, p, q).distance,
                    project_to_segment(b, p, q).distance, project_to_segment(c, p, q).distance});
 }
