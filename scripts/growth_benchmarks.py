@@ -22,6 +22,10 @@ problems/growth_edge_crack.json and problems/growth_inclined.json and prints the
      and 0.0125 at Δa = 0.15, and Δa = 0.21 (MOOSE's test increment) against MOOSE's tip; the
      distances between the paths and the height y of each path at x = 4.8, 5.0, 5.2; 7s: Δa = 0.3,
      0.15, 0.075 with the local-symmetry criterion at h = 0.025, 2 and 4 inner solves per step.
+  8. path convergence by step rule (growth.step_rule explicit against predictor_corrector): 8h the
+     hole (Δa = 0.08, 0.04, 0.02 at h = 0.005, about 8 minutes), 8d the DCB (Δa = 0.3, 0.15, 0.075
+     at h = 0.0125, about 35 minutes), 8i the inclined crack β = 45° (Δa = 0.4, 0.2, 0.1 on the mesh
+     of benchmark 2, about 5 minutes): Hausdorff distances to Δa/2, ratios, solves per step.
 
 Usage: /usr/bin/python3 scripts/growth_benchmarks.py build/drivers/pum [WORK_DIR] [--only 1,2,...]
 About 15 minutes on 2 cores. Copies path.png/k_history.png of the main runs to docs/results/growth/.
@@ -496,6 +500,46 @@ def main():
             for da in (0.3, 0.15):
                 print(f"| {da:g} | {hausdorff(paths[da], paths[da / 2]):.3e} |")
             print()
+
+    # 8: the path's convergence in Δa by step rule (explicit against Heun's predictor–corrector,
+    # growth.step_rule), each with the same mesh for every Δa: 8h the hole (h = 0.005), 8d the DCB
+    # (h = 0.0125), 8i the inclined crack β = 45° (the mesh of benchmark 2, tip size 0.02).
+    cases = {"8h": ("growth_hole.json", (0.08, 0.04, 0.02), 0.48, 0.005),
+             "8d": ("growth_dcb.json", (0.3, 0.15, 0.075, 0.0375), 1.8, 0.0125),
+             "8i": (None, (0.4, 0.2, 0.1, 0.05), 0.8, None)}
+    for key, (name, das, extension, h) in cases.items():
+        if not want(key):
+            continue
+        print(f"\n## {key}. path convergence in Δa by step rule ({name or 'inclined β = 45°'}, h = {h})\n")
+        print("| step rule | Δa | steps | DOFs | solves per step | s (sum) | end tip | Hausdorff to Δa/2 | ratio | end tips |")
+        print("|---|---:|---:|---:|---:|---:|---|---:|---:|---:|")
+        drawn = {}
+        for rule in ("explicit", "predictor_corrector"):
+            paths, info = {}, {}
+            for da in das:
+                steps = int(round(extension / da))
+                p = variant(name, da, steps, h, step_rule=rule) if name else inclined(45, da, steps)
+                if not name:
+                    p["growth"]["step_rule"] = rule
+                d, rows, costs = grow(pum, p, work, f"rule_{key}_{rule}_{da:g}")
+                paths[da] = drawn[f"{rule}, Δa = {da:g}"] = path_of(rows)
+                end = [r for r in rows if r["end"] == "end"]
+                grown = [c["solves"] for c in costs[:-1]]  # the last configuration does not grow
+                info[da] = (len(end) - 1, f"{int(end[0]['dofs'])}–{int(end[-1]['dofs'])}",
+                            sum(grown) / max(len(grown), 1), sum(c["total"] for c in costs), end[-1])
+                print(f"{rule}, Δa = {da:g}: θ per step " + ", ".join(f"{r['theta_deg']:.2f}°" for r in end), flush=True)
+            last = None
+            for da in das:
+                n, dofs, solves, seconds, tip = info[da]
+                dist = hausdorff(paths[da], paths[da / 2]) if da / 2 in paths else None
+                ends = np.linalg.norm(paths[da][-1] - paths[da / 2][-1]) if dist else None
+                ratio = f"{last / dist:.2f}" if last and dist else ""
+                print(f"| {rule} | {da:g} | {n} | {dofs} | {solves:.2f} | {seconds:.0f} | ({tip['x']:.4f}, {tip['y']:.4f}) | "
+                      f"{'' if dist is None else f'{dist:.3e}'} | {ratio} | {'' if ends is None else f'{ends:.3e}'} |", flush=True)
+                last = dist
+        holes = load(name)["domain"].get("holes", []) if name else []
+        plot_paths(drawn, holes, os.path.join(DOCS, f"step_rule_{key}_paths.png"),
+                   f"{name or 'inclined β = 45°'}: paths by step rule and Δa")
 
     if want("5"):
         print("\n## 5. cost per step (edge crack, seconds per stage)\n")

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/errors.hpp"
 #include "core/timer.hpp"
@@ -51,6 +52,47 @@ void add_stage_seconds(StageTimings& timings, const ProblemSolution& solution) {
   timings.add("setup", solution.built.setup_seconds);
   for (const auto& [stage, s] : solution.result.timings.all()) timings.add(stage, s);
 }
+
+/// The configuration's polylines `from` with every tip t of `tips` with increments[t] > 0
+/// extended by increments[t] at kink thetas[t] (a kink below `straight_angle` moves the tip
+/// without a new vertex). Sets `stop` at the first segment that leaves Ω or meets a crack.
+std::vector<std::vector<Vec2>> extended_polylines(const std::vector<std::vector<Vec2>>& from,
+                                                  const std::vector<CrackTipIntensity>& tips,
+                                                  const std::vector<Crack>& cracks, const Domain& domain,
+                                                  const std::vector<double>& thetas,
+                                                  const std::vector<double>& increments, double straight_angle,
+                                                  std::optional<GrowthStop>& stop) {
+  std::vector<std::vector<Vec2>> next = from;
+  for (std::size_t t = 0; t < tips.size() && !stop; ++t) {
+    if (!(increments[t] > 0.0)) continue;
+    const Crack& crack = cracks.at(static_cast<std::size_t>(tips[t].crack));
+    const CrackTip frame = crack.frame(tips[t].end);
+    const Vec2 to = extended_tip(frame, thetas[t], increments[t]);
+    if (segment_leaves_domain(domain, frame.point, to)) stop = GrowthStop::left_domain;
+    else if (segment_meets_cracks(cracks, tips[t].crack, frame.point, to)) stop = GrowthStop::crossed_crack;
+    std::vector<Vec2>& p = next.at(static_cast<std::size_t>(tips[t].crack));
+    const bool straight = std::abs(thetas[t]) < straight_angle;
+    if (tips[t].end == CrackEnd::end) {
+      if (straight) p.back() = to;
+      else p.push_back(to);
+    } else {
+      if (straight) p.front() = to;
+      else p.insert(p.begin(), to);
+    }
+  }
+  return next;
+}
+
+/// The tip of a trial configuration's `tips` that is `tip` (the same crack and end); null if none.
+const CrackTipIntensity* same_tip(const std::vector<CrackTipIntensity>& tips, const CrackTipIntensity& tip) {
+  const auto found = std::find_if(tips.begin(), tips.end(),
+                                  [&](const CrackTipIntensity& n) { return n.crack == tip.crack && n.end == tip.end; });
+  return found == tips.end() ? nullptr : &*found;
+}
+
+/// The angle of a direction (radians) and an angle difference wrapped to (−π, π].
+double angle_of(const Vec2& d) { return std::atan2(d.y(), d.x()); }
+double wrapped(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 }  // namespace
 
@@ -124,25 +166,32 @@ GrowthOutcome grow_cracks(const ConfigurationSpec& configuration, const GrowthSp
       }
     }
     // The new points, checked against ∂Ω and the cracks.
+    std::vector<double> thetas;
+    for (const GrowthDirection& d : directions) thetas.push_back(d.theta);
     std::vector<std::vector<Vec2>> next = state.cracks;
-    if (!stop) {
-      for (std::size_t t = 0; t < tips.size() && !stop; ++t) {
-        if (!(increments[t] > 0.0)) continue;
-        const Crack& crack = cracks.at(static_cast<std::size_t>(tips[t].crack));
-        const CrackTip frame = crack.frame(tips[t].end);
-        const Vec2 to = extended_tip(frame, directions[t].theta, increments[t]);
-        if (segment_leaves_domain(domain, frame.point, to)) stop = GrowthStop::left_domain;
-        else if (segment_meets_cracks(cracks, tips[t].crack, frame.point, to)) stop = GrowthStop::crossed_crack;
-        std::vector<Vec2>& p = next.at(static_cast<std::size_t>(tips[t].crack));
-        const bool straight = std::abs(directions[t].theta) < growth.straight_angle;
-        if (tips[t].end == CrackEnd::end) {
-          if (straight) p.back() = to;
-          else p.push_back(to);
-        } else {
-          if (straight) p.front() = to;
-          else p.insert(p.begin(), to);
+    if (!stop) next = extended_polylines(state.cracks, tips, cracks, domain, thetas, increments, growth.straight_angle, stop);
+    // Predictor–corrector (Heun, file comment): the direction at each trial tip, D* = φ* + θ*,
+    // averaged with the one at the old tip, D = φ + θ; not from the initial crack (step 0).
+    if (!stop && growth.step_rule == StepRule::predictor_corrector && state.step > 0) {
+      for (Index it = 0; it < growth.corrector_iterations && !stop; ++it) {
+        const ProblemSolution trial = solve(configuration(next));
+        add_stage_seconds(report.timings, trial);
+        ++report.solves;
+        std::vector<double> corrected = thetas;
+        for (std::size_t t = 0; t < tips.size(); ++t) {
+          if (!(increments[t] > 0.0)) continue;
+          const CrackTipIntensity* found = same_tip(trial.stress_intensity, tips[t]);
+          if (!found) continue;
+          const std::size_t k = static_cast<std::size_t>(tips[t].crack);
+          const double start = angle_of(cracks.at(k).frame(tips[t].end).direction) + directions[t].theta;
+          const double end = angle_of(trial.built.cracks.at(k).frame(tips[t].end).direction) +
+                             growth_direction(growth.criterion, found->plane.k_i, found->plane.k_ii).theta;
+          corrected[t] = directions[t].theta + 0.5 * wrapped(end - start);
         }
+        thetas = corrected;
+        next = extended_polylines(state.cracks, tips, cracks, domain, thetas, increments, growth.straight_angle, stop);
       }
+      for (std::size_t t = 0; t < tips.size(); ++t) directions[t].theta = thetas[t];
     }
     // Local symmetry: turn each new segment about its old tip until K_II ≈ 0 at the new tip.
     if (!stop && growth.criterion == DirectionCriterion::local_symmetry) {
@@ -152,9 +201,8 @@ GrowthOutcome grow_cracks(const ConfigurationSpec& configuration, const GrowthSp
         ++report.solves;
         for (std::size_t t = 0; t < tips.size() && !stop; ++t) {
           if (!(increments[t] > 0.0)) continue;
-          const auto found = std::find_if(trial.stress_intensity.begin(), trial.stress_intensity.end(),
-                                          [&](const CrackTipIntensity& n) { return n.crack == tips[t].crack && n.end == tips[t].end; });
-          if (found == trial.stress_intensity.end() || !(found->plane.k_i > 0.0)) continue;
+          const CrackTipIntensity* found = same_tip(trial.stress_intensity, tips[t]);
+          if (!found || !(found->plane.k_i > 0.0)) continue;
           directions[t].theta -= 2.0 * found->plane.k_ii / found->plane.k_i;
           const CrackTip frame = cracks.at(static_cast<std::size_t>(tips[t].crack)).frame(tips[t].end);
           const Vec2 to = extended_tip(frame, directions[t].theta, increments[t]);

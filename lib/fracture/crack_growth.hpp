@@ -8,6 +8,19 @@
 //   ΔN = Δa_lead · ½ (1/(da/dN)_lead,before + 1/(da/dN)_lead,after),
 // second-order accurate in Δa (forward Euler would leave an O(Δa) error in N(a)).
 //
+// The path. The explicit step (StepRule::explicit_step) takes each segment in the criterion's
+// direction at the tip where it starts, D_n = φ_n + θ_n (φ_n the tip's direction): forward Euler
+// along the path, first order in Δa. StepRule::predictor_corrector is Heun's method (the explicit
+// trapezoidal rule) on the same direction field: predict the segment along D_n, solve the trial
+// configuration, take the direction at the trial tip D* = φ* + θ*, and lay the segment along the
+// mean ½(D_n + D*), i.e. the kink θ_n + ½·(D* − D_n); with corrector_iterations > 1 the corrected
+// segment is the next trial (a fixed point of the implicit trapezoidal rule). Second order for a
+// smooth path (tests/fracture/test_crack_growth.cpp: a circular direction field).
+// The step from the initial crack (step 0) is the plain kink θ_c: there the trial tip's θ* is the
+// kinked crack's next kink (the √s·T term of K*(s) after a kink, docs/results-growth.md), not the
+// turn of a smooth path, and averaging it in would move the first kink off θ_c; one explicit step
+// leaves a local error O(Δa·θ*) = O(Δa²) on a smooth path, the order of Heun's global error.
+//
 // The loop is physics-neutral above the problem module: any PU and enrichment the elasticity
 // problem accepts; the mesh and the refinement near the path are the problem's (a band fine
 // along the expected path, docs/results-growth.md). A step that cannot be taken is a typed stop,
@@ -22,6 +35,10 @@
 #include "problem/build_problem.hpp"
 
 namespace pum {
+
+/// How a segment's direction is chosen (file comment): the criterion at the old tip, or Heun's
+/// predictor–corrector with one or more trial solves per step.
+enum class StepRule { explicit_step, predictor_corrector };
 
 /// The growth section of a problem (typed; io parses the "growth" JSON).
 struct GrowthSpec {
@@ -46,6 +63,10 @@ struct GrowthSpec {
   /// segment about its old tip by −2·K_II/K_I measured at the new tip (the hoop-stress angle for
   /// small K_II/K_I), so that K_II → 0 there.
   Index symmetry_iterations = 2;
+  StepRule step_rule = StepRule::explicit_step;
+  /// predictor_corrector: trial solves per step from step 1 on (1: Heun; more: iterated towards
+  /// the implicit trapezoidal rule). Not with local_symmetry (io rejects it).
+  Index corrector_iterations = 1;
 };
 
 enum class GrowthStop {
@@ -88,7 +109,7 @@ struct GrowthState {
 /// One step's report: the records of its tips, the solution of the configuration, its cost per
 /// stage (setup = build_problem; pu_eval, assembly, solve, … of the pipeline; stress_intensity)
 /// summed over the step's `solves` (the configuration's, and with local symmetry the inner solves
-/// of the turned segments), and the state of the next configuration (unset when the loop stops
+/// of the turned segments, with the predictor–corrector the trial solves), and the state of the next configuration (unset when the loop stops
 /// after this step).
 struct GrowthStepReport {
   std::vector<GrowthTipRecord> tips;

@@ -26,6 +26,9 @@ inline constexpr Named<DirectionCriterion> criteria[] = {
     {"max_energy_release_rate", DirectionCriterion::max_energy_release_rate},
     {"local_symmetry", DirectionCriterion::local_symmetry}};
 
+inline constexpr Named<StepRule> step_rules[] = {{"explicit", StepRule::explicit_step},
+                                                 {"predictor_corrector", StepRule::predictor_corrector}};
+
 /// Keys of the growth section that only say when to stop: a restart may change them.
 constexpr const char* stop_keys[] = {"steps", "max_length", "k_threshold", "reuse"};
 
@@ -117,7 +120,7 @@ GrowthSpec parse_growth(const json& value) {
   const Section s(value, "growth");
   s.check_keys({{"criterion", {}}, {"da", {}}, {"paris", {}}, {"steps", {}}, {"max_length", {}},
                 {"k_threshold", {}}, {"reference_path", {}}, {"straight_angle", {}}, {"reuse", {}},
-                {"symmetry_iterations", {}}});
+                {"symmetry_iterations", {}}, {"step_rule", {}}, {"corrector_iterations", {}}});
   GrowthSpec g;
   g.criterion = s.kind("criterion", criteria, g.criterion);
   const json* da = s.get("da");
@@ -141,6 +144,15 @@ GrowthSpec parse_growth(const json& value) {
       throw InputError(s.path("symmetry_iterations"), "only with criterion \"local_symmetry\"");
     g.symmetry_iterations = read_index(*v, s.path("symmetry_iterations"), 1, 10);
   }
+  g.step_rule = s.kind("step_rule", step_rules, g.step_rule);
+  if (g.step_rule == StepRule::predictor_corrector && g.criterion == DirectionCriterion::local_symmetry)
+    throw InputError(s.path("step_rule"), "\"predictor_corrector\" only with criterion \"max_hoop_stress\" or "
+                                          "\"max_energy_release_rate\" (local_symmetry has its own inner solves)");
+  if (const json* v = s.get("corrector_iterations")) {
+    if (g.step_rule != StepRule::predictor_corrector)
+      throw InputError(s.path("corrector_iterations"), "only with step_rule \"predictor_corrector\"");
+    g.corrector_iterations = read_index(*v, s.path("corrector_iterations"), 1, 10);
+  }
   if (const json* v = s.get("straight_angle"))
     g.straight_angle = read_number(*v, s.path("straight_angle"), "in [0, 10] (degrees)",
                                    [](double a) { return a >= 0.0 && a <= 10.0; }) * std::numbers::pi / 180.0;
@@ -158,6 +170,8 @@ json growth_json(const GrowthSpec& g) {
             {"k_threshold", g.k_threshold}, {"straight_angle", g.straight_angle * 180.0 / std::numbers::pi}, {"reuse", g.reuse}};
   if (g.paris) j["paris"] = {{"C", g.paris->c}, {"m", g.paris->m}};
   if (g.criterion == DirectionCriterion::local_symmetry) j["symmetry_iterations"] = g.symmetry_iterations;
+  j["step_rule"] = name_in(step_rules, g.step_rule);
+  if (g.step_rule == StepRule::predictor_corrector) j["corrector_iterations"] = g.corrector_iterations;
   if (std::isfinite(g.max_length)) j["max_length"] = g.max_length;
   if (!g.reference_path.empty()) j["reference_path"] = ring_json(g.reference_path);
   return j;

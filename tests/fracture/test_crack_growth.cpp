@@ -1,11 +1,12 @@
 // The growth loop (fracture/crack_growth.hpp) on a stand-in solver that returns prescribed K at
 // the tips of the configuration it is given: the stops (steps, length, domain, another crack,
-// threshold), the increments of several tips, and the cycle count against Paris' law integrated
-// exactly. The loop with the real solve runs in the smoke test of problems/growth_smoke.json.
+// threshold), the increments of several tips, the cycle count against Paris' law integrated
+// exactly, and the path of each step rule against a circle (first and second order). The loop with the real solve runs in the smoke test of problems/growth_smoke.json.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <functional>
+#include <numbers>
 
 #include "fracture/crack_growth.hpp"
 
@@ -13,7 +14,7 @@ using namespace pum;
 
 namespace {
 
-/// A square [0, 1]² problem with the given cracks; the solver gives every tip K(tip point).
+/// A square [0, 1]² problem with the given cracks.
 ProblemSpec square_problem(const std::vector<std::vector<Vec2>>& cracks) {
   ProblemSpec spec;
   spec.domain.box = Box{Vec2(0.0, 0.0), Vec2(1.0, 1.0)};
@@ -21,7 +22,8 @@ ProblemSpec square_problem(const std::vector<std::vector<Vec2>>& cracks) {
   return spec;
 }
 
-ConfigurationSolver stand_in(std::function<PlaneFactors(const Vec2&)> k) {
+/// A stand-in solver that gives every tip K(its frame: point and direction).
+ConfigurationSolver stand_in_at_frame(std::function<PlaneFactors(const CrackTip&)> k) {
   return [k](const ProblemSpec& spec) {
     ProblemSolution s;
     s.built.discretisation.domain = make_domain(spec.domain);
@@ -37,13 +39,18 @@ ConfigurationSolver stand_in(std::function<PlaneFactors(const Vec2&)> k) {
         t.end = end;
         t.mode = IntensityMode::plane;
         t.plane.tip = {f.point, f.direction};
-        const PlaneFactors kk = k(f.point);
+        const PlaneFactors kk = k(f);
         t.plane.k_i = kk.k_i;
         t.plane.k_ii = kk.k_ii;
         s.stress_intensity.push_back(t);
       }
     return s;
   };
+}
+
+/// The same with K(tip point).
+ConfigurationSolver stand_in(std::function<PlaneFactors(const Vec2&)> k) {
+  return stand_in_at_frame([k](const CrackTip& f) { return k(f.point); });
 }
 
 struct Run {
@@ -225,5 +232,90 @@ TEST_CASE("growth: a step's cost per stage sums the configuration's solve and th
     CHECK(solve[0] == 0.5 * static_cast<double>(n));
     CHECK(solves[1] == 1);
     CHECK(setup[1] == 0.25);
+  }
+}
+
+namespace {
+
+/// A stand-in whose criterion direction is a prescribed field ψ(x): at a tip of direction φ it
+/// returns K_I = 1 and the K_II whose hoop-stress kink is θ = ψ(x) − φ (K_I sinθ + K_II(3cosθ − 1) = 0).
+ConfigurationSolver direction_field(std::function<double(const Vec2&)> psi) {
+  return stand_in_at_frame([psi](const CrackTip& f) {
+    const double theta = std::remainder(psi(f.point) - std::atan2(f.direction.y(), f.direction.x()), 2.0 * std::numbers::pi);
+    return PlaneFactors{1.0, -std::sin(theta) / (3.0 * std::cos(theta) - 1.0)};
+  });
+}
+
+}  // namespace
+
+TEST_CASE("growth: the predictor–corrector follows a circular direction field to second order", "[fracture]") {
+  // ψ = the tangent of the circles about c = (0.2, 1): the exact path from the tip (0.2, 0.5),
+  // direction +x, is the circle of radius R = 0.5. Error = the largest |‖x − c‖ − R| over the
+  // vertices, after an extension of 0.4 (0.8 rad of arc).
+  const Vec2 c(0.2, 1.0);
+  const double radius = 0.5;
+  const ConfigurationSolver field = direction_field([c](const Vec2& x) {
+    return std::atan2(x.y() - c.y(), x.x() - c.x()) + 0.5 * std::numbers::pi;
+  });
+  const ProblemSpec spec = square_problem({{{0.0, 0.5}, {0.2, 0.5}}});
+  // The field as the stand-in reports it: θ = ψ − φ back from the K it gives, to 1e-12.
+  CHECK(max_hoop_stress_angle(1.0, -std::sin(0.3) / (3.0 * std::cos(0.3) - 1.0)) == Approx(0.3).epsilon(1e-12));
+  for (const StepRule rule : {StepRule::explicit_step, StepRule::predictor_corrector}) {
+    std::vector<double> errors;
+    for (const double da : {0.04, 0.02, 0.01}) {
+      GrowthSpec g;
+      g.da = da;
+      g.max_steps = static_cast<Index>(std::lround(0.4 / da));
+      g.step_rule = rule;
+      const Run r = run(spec, g, field);
+      REQUIRE(r.outcome.stop == GrowthStop::steps);
+      double error = 0.0;
+      for (const Vec2& p : r.outcome.last.cracks[0])
+        if (p.x() > 0.2) error = std::max(error, std::abs((p - c).norm() - radius));
+      errors.push_back(error);
+      // Step 0 is the plain kink (θ = 0 here: the tip starts on the tangent).
+      CHECK(r.rows[0].theta == Approx(0.0).margin(1e-14));
+    }
+    const double rate0 = std::log2(errors[0] / errors[1]), rate1 = std::log2(errors[1] / errors[2]);
+    if (rule == StepRule::explicit_step) {
+      CHECK(rate0 == Approx(1.0).margin(0.05));
+      CHECK(rate1 == Approx(1.0).margin(0.05));
+    } else {
+      CHECK(rate0 == Approx(2.0).margin(0.05));
+      CHECK(rate1 == Approx(2.0).margin(0.05));
+      CHECK(errors[2] < 1.5e-4);
+    }
+  }
+}
+
+TEST_CASE("growth: with the predictor–corrector a mode-I crack stays straight; trial solves counted", "[fracture]") {
+  const ProblemSpec spec = square_problem({{{0.0, 0.5}, {0.2, 0.5}}});
+  const ConfigurationSolver mode_one = stand_in([](const Vec2&) { return PlaneFactors{1.0, 0.0}; });
+  for (const Index iterations : {Index(1), Index(3)}) {
+    GrowthSpec g;
+    g.da = 0.05;
+    g.max_steps = 4;
+    g.step_rule = StepRule::predictor_corrector;
+    g.corrector_iterations = iterations;
+    std::vector<Index> solves;
+    std::vector<GrowthTipRecord> rows;
+    const ConfigurationSpec configuration = [spec](const std::vector<std::vector<Vec2>>& cracks) {
+      ProblemSpec s = spec;
+      s.cracks[0].points = cracks[0];
+      return s;
+    };
+    grow_cracks(configuration, g, initial_growth_state(spec), [&](const GrowthStepReport& r) {
+      solves.push_back(r.solves);
+      rows.insert(rows.end(), r.tips.begin(), r.tips.end());
+    }, mode_one);
+    REQUIRE(rows.size() == 5);
+    for (const GrowthTipRecord& r : rows) {
+      CHECK(std::abs(r.theta) <= 1e-10);
+      CHECK(std::abs(r.point.y() - 0.5) <= 1e-10);
+    }
+    CHECK(rows.back().point.x() == Approx(0.4).epsilon(1e-14));
+    // Step 0: the plain kink (1 solve); steps 1–3: 1 + iterations; step 4 stops (1).
+    const std::vector<Index> expected{1, 1 + iterations, 1 + iterations, 1 + iterations, 1};
+    CHECK(solves == expected);
   }
 }

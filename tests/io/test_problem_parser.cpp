@@ -43,6 +43,10 @@ const std::map<std::string, Malformed> malformed_files = {
     {"growth_da_zero", {"growth.da", "expected a number > 0, got 0"}},
     {"growth_paris_c_negative", {"growth.paris.C", "expected a number > 0, got -0.001"}},
     {"growth_unknown_criterion", {"growth.criterion", "expected \"max_hoop_stress\", \"max_energy_release_rate\" or \"local_symmetry\""}},
+    {"growth_unknown_step_rule", {"growth.step_rule", "expected \"explicit\" or \"predictor_corrector\", got \"heun\""}},
+    {"growth_corrector_iterations_explicit", {"growth.corrector_iterations", "only with step_rule \"predictor_corrector\""}},
+    {"growth_corrector_iterations_zero", {"growth.corrector_iterations", "expected an integer 1..10, got 0"}},
+    {"growth_predictor_corrector_local_symmetry", {"growth.step_rule", "only with criterion \"max_hoop_stress\" or"}},
     {"elastic_nu_half", {"pde.nu", "expected a Poisson ratio in (-1, 0.5), got 0.5"}},
     {"elastic_nu_minus_one", {"pde.nu", "expected a Poisson ratio in (-1, 0.5), got -1"}},
     {"elastic_nu_half_plane_stress", {"pde.nu", "expected a Poisson ratio in (-1, 0.5), got 0.5"}},
@@ -621,7 +625,7 @@ TEST_CASE("--print-problem echoes the growth section with its defaults, and the 
     const json once = resolved_problem_json(file);
     REQUIRE(once.contains("growth"));
     // Every key, defaults included, and the values of the file.
-    for (const char* key : {"criterion", "da", "steps", "k_threshold", "straight_angle", "reuse"})
+    for (const char* key : {"criterion", "da", "steps", "k_threshold", "straight_angle", "reuse", "step_rule"})
       CHECK(once["growth"].contains(key));
     CHECK(once["growth"]["da"] == file["growth"]["da"]);
     CHECK(once["growth"]["steps"] == file["growth"]["steps"]);
@@ -646,6 +650,14 @@ TEST_CASE("--print-problem echoes the growth section with its defaults, and the 
   file["growth"]["symmetry_iterations"] = 2;
   CHECK_THROWS_WITH(resolved_problem_json(file), Catch::Contains("growth.symmetry_iterations") &&
                                                     Catch::Contains("only with criterion \"local_symmetry\""));
+  // The predictor–corrector echoes its trial solves per step.
+  file.erase("growth");
+  file["growth"] = {{"da", 0.05}, {"step_rule", "predictor_corrector"}, {"corrector_iterations", 3}};
+  const json heun = resolved_problem_json(file);
+  CHECK(heun["growth"]["step_rule"] == "predictor_corrector");
+  CHECK(heun["growth"]["corrector_iterations"] == 3);
+  CHECK(parse_growth_problem(heun).growth.step_rule == StepRule::predictor_corrector);
+  CHECK(resolved_problem_json(heun) == heun);
   // A problem without growth echoes none.
   CHECK_FALSE(resolved_problem_json(load_json_file(source_dir + "/tests/io/valid/base_problem.json")).contains("growth"));
 }
