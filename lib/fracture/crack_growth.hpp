@@ -15,11 +15,12 @@
 // configuration, take the direction at the trial tip D* = φ* + θ*, and lay the segment along the
 // mean ½(D_n + D*), i.e. the kink θ_n + ½·(D* − D_n); with corrector_iterations > 1 the corrected
 // segment is the next trial (a fixed point of the implicit trapezoidal rule). Second order for a
-// smooth path (tests/fracture/test_crack_growth.cpp: a circular direction field).
+// smooth path (tests/fracture/test_crack_growth.cpp: the field ψ = κx, path y = −ln cos(κx)/κ).
 // The step from the initial crack (step 0) is the plain kink θ_c: there the trial tip's θ* is the
 // kinked crack's next kink (the √s·T term of K*(s) after a kink, docs/results-growth.md), not the
 // turn of a smooth path, and averaging it in would move the first kink off θ_c; one explicit step
-// leaves a local error O(Δa·θ*) = O(Δa²) on a smooth path, the order of Heun's global error.
+// leaves a local error O(Δa·θ*) = O(Δa²) on a smooth path, the order of Heun's global error
+// (on the test's smooth path it sets the constant: 10× Heun's own error).
 //
 // The loop is physics-neutral above the problem module: any PU and enrichment the elasticity
 // problem accepts; the mesh and the refinement near the path are the problem's (a band fine

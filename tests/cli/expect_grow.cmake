@@ -1,5 +1,6 @@
 # `pum grow` end to end on problems/growth_smoke.json (issue 14): a run writes path.csv, the plots,
 # the VTU series and the restart states; a restart from step 2 reproduces the rows of the run;
+# the predictor–corrector step rule counts its trial solves and restarts to the same rows;
 # a restart of another problem (Δa changed) in the same directory and a problem without a growth
 # section exit with 2 and a message naming the path. Called by CTest:
 #   cmake -DPUM=... -DSOURCE=... -DWORK=... -P expect_grow.cmake
@@ -57,6 +58,37 @@ endif()
 file(STRINGS ${WORK}/run/costs.csv costs LIMIT_COUNT 1)
 if(NOT costs MATCHES "^step,dofs,solves,setup,")
   message(FATAL_ERROR "unexpected costs.csv header: ${costs}")
+endif()
+# The predictor–corrector step rule (growth.step_rule): one trial solve per step from step 1 on,
+# counted in costs.csv, and a restart from step 2 (a corrected step) gives the same rows. (Mode I
+# stays straight with it to 1e-10 on a stand-in solver: tests/fracture/test_crack_growth.cpp; the
+# smoke mesh is too coarse for the benchmark's 0.1°: 1.8° explicit, 0.8° with the corrector.)
+file(READ ${problem} text)
+string(REPLACE "\"steps\": 3," "\"steps\": 3, \"step_rule\": \"predictor_corrector\"," text "${text}")
+file(WRITE ${WORK}/heun.json "${text}")
+execute_process(COMMAND ${PUM} grow ${WORK}/heun.json --out ${WORK}/heun RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "pum grow with the predictor–corrector failed (${rc}):\n${out}\n${err}")
+endif()
+file(STRINGS ${WORK}/heun/costs.csv heun_costs)
+set(solves "")
+foreach(row ${heun_costs})
+  if(row MATCHES "^[0-9]+,[0-9]+,([0-9]+),")
+    list(APPEND solves ${CMAKE_MATCH_1})
+  endif()
+endforeach()
+if(NOT "${solves}" STREQUAL "1;2;2;1")
+  message(FATAL_ERROR "expected 1, 2, 2, 1 solves per step with the predictor–corrector, got ${solves}")
+endif()
+file(READ ${WORK}/heun/path.csv first)
+execute_process(COMMAND ${PUM} grow ${WORK}/heun.json --out ${WORK}/heun --restart 2 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(STRINGS ${WORK}/heun/path.csv again)
+string(REGEX REPLACE ",[^,\n]*\n" "\n" first_rows "${first}")
+string(REGEX REPLACE ",[^,;]*(;|$)" "\\1" again_rows "${again}")
+string(REPLACE "\n" ";" first_list "${first_rows}")
+list(FILTER first_list EXCLUDE REGEX "^$")
+if(NOT rc EQUAL 0 OR NOT "${first_list}" STREQUAL "${again_rows}")
+  message(FATAL_ERROR "the restart of the predictor–corrector run changed path.csv (${rc}):\n${first_list}\n---\n${again_rows}")
 endif()
 execute_process(COMMAND ${PUM} grow ${SOURCE}/problems/elastic_mode_i.json --out ${WORK}/none RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 2 OR NOT err MATCHES "growth: missing")

@@ -1,7 +1,7 @@
 // The growth loop (fracture/crack_growth.hpp) on a stand-in solver that returns prescribed K at
 // the tips of the configuration it is given: the stops (steps, length, domain, another crack,
 // threshold), the increments of several tips, the cycle count against Paris' law integrated
-// exactly, and the path of each step rule against a circle (first and second order). The loop with the real solve runs in the smoke test of problems/growth_smoke.json.
+// exactly, and the path of each step rule against a known curve (first and second order). The loop with the real solve runs in the smoke test of problems/growth_smoke.json.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -58,7 +58,8 @@ struct Run {
   std::vector<GrowthTipRecord> rows;
 };
 
-Run run(const ProblemSpec& spec, const GrowthSpec& g, const ConfigurationSolver& solve) {
+/// The loop from the problem's cracks, numbered from `first_step` (as a restart would be).
+Run run(const ProblemSpec& spec, const GrowthSpec& g, const ConfigurationSolver& solve, Index first_step = 0) {
   Run r;
   // Nothing of the stand-in's spec depends on the tips but the cracks themselves.
   const ConfigurationSpec configuration = [spec](const std::vector<std::vector<Vec2>>& cracks) {
@@ -66,7 +67,9 @@ Run run(const ProblemSpec& spec, const GrowthSpec& g, const ConfigurationSolver&
     for (std::size_t k = 0; k < cracks.size(); ++k) s.cracks[k].points = cracks[k];
     return s;
   };
-  r.outcome = grow_cracks(configuration, g, initial_growth_state(spec),
+  GrowthState state = initial_growth_state(spec);
+  state.step = first_step;
+  r.outcome = grow_cracks(configuration, g, state,
                           [&](const GrowthStepReport& s) { r.rows.insert(r.rows.end(), s.tips.begin(), s.tips.end()); },
                           solve);
   return r;
@@ -248,33 +251,43 @@ ConfigurationSolver direction_field(std::function<double(const Vec2&)> psi) {
 
 }  // namespace
 
-TEST_CASE("growth: the predictor–corrector follows a circular direction field to second order", "[fracture]") {
-  // ψ = the tangent of the circles about c = (0.2, 1): the exact path from the tip (0.2, 0.5),
-  // direction +x, is the circle of radius R = 0.5. Error = the largest |‖x − c‖ − R| over the
-  // vertices, after an extension of 0.4 (0.8 rad of arc).
-  const Vec2 c(0.2, 1.0);
-  const double radius = 0.5;
-  const ConfigurationSolver field = direction_field([c](const Vec2& x) {
-    return std::atan2(x.y() - c.y(), x.x() - c.x()) + 0.5 * std::numbers::pi;
-  });
+TEST_CASE("growth: the predictor–corrector follows a known path to second order", "[fracture]") {
+  // ψ(x) = κ(x − 0.2): the path from the tip (0.2, 0.5), direction +x, has dy/dx = tan κ(x − 0.2),
+  // y(x) = 0.5 − ln cos(κ(x − 0.2))/κ. Error = the largest |y − y(x)| over the vertices, after an
+  // extension of 0.4 (the direction turns by 0.69 rad). (A circular field would flatter Heun: the
+  // chord of a circle is exactly the mean of its end tangents.)
+  const double kappa = 2.0;
+  const ConfigurationSolver field = direction_field([kappa](const Vec2& x) { return kappa * (x.x() - 0.2); });
+  const auto exact = [kappa](double x) { return 0.5 - std::log(std::cos(kappa * (x - 0.2))) / kappa; };
   const ProblemSpec spec = square_problem({{{0.0, 0.5}, {0.2, 0.5}}});
   // The field as the stand-in reports it: θ = ψ − φ back from the K it gives, to 1e-12.
   CHECK(max_hoop_stress_angle(1.0, -std::sin(0.3) / (3.0 * std::cos(0.3) - 1.0)) == Approx(0.3).epsilon(1e-12));
-  for (const StepRule rule : {StepRule::explicit_step, StepRule::predictor_corrector}) {
+  // (rule, corrector iterations, first step): explicit; Heun; iterated towards the implicit
+  // trapezoidal rule; Heun from the first segment on (a run numbered from step 1, as a restart).
+  struct Variant {
+    StepRule rule;
+    Index iterations;
+    Index first_step;
+  };
+  const Variant variants[] = {{StepRule::explicit_step, 1, 0}, {StepRule::predictor_corrector, 1, 0},
+                              {StepRule::predictor_corrector, 3, 0}, {StepRule::predictor_corrector, 1, 1}};
+  for (const auto& [rule, iterations, first_step] : variants) {
+    CAPTURE(iterations, first_step);
     std::vector<double> errors;
     for (const double da : {0.04, 0.02, 0.01}) {
       GrowthSpec g;
       g.da = da;
-      g.max_steps = static_cast<Index>(std::lround(0.4 / da));
+      g.max_steps = first_step + static_cast<Index>(std::lround(0.4 / da));
       g.step_rule = rule;
-      const Run r = run(spec, g, field);
+      g.corrector_iterations = iterations;
+      const Run r = run(spec, g, field, first_step);
       REQUIRE(r.outcome.stop == GrowthStop::steps);
       double error = 0.0;
       for (const Vec2& p : r.outcome.last.cracks[0])
-        if (p.x() > 0.2) error = std::max(error, std::abs((p - c).norm() - radius));
+        if (p.x() >= 0.2) error = std::max(error, std::abs(p.y() - exact(p.x())));
       errors.push_back(error);
       // Step 0 is the plain kink (θ = 0 here: the tip starts on the tangent).
-      CHECK(r.rows[0].theta == Approx(0.0).margin(1e-14));
+      if (first_step == 0) CHECK(r.rows[0].theta == Approx(0.0).margin(1e-14));
     }
     const double rate0 = std::log2(errors[0] / errors[1]), rate1 = std::log2(errors[1] / errors[2]);
     if (rule == StepRule::explicit_step) {
@@ -283,7 +296,12 @@ TEST_CASE("growth: the predictor–corrector follows a circular direction field 
     } else {
       CHECK(rate0 == Approx(2.0).margin(0.05));
       CHECK(rate1 == Approx(2.0).margin(0.05));
-      CHECK(errors[2] < 1.5e-4);
+      // From step 0 the error is the plain first step's, the chord along the tangent: κΔa²/2 =
+      // 1e-4 at Δa = 0.01 (second order too); with the corrector from the first segment on it is
+      // Heun's own, a tenth of that.
+      const double first = kappa * 0.01 * 0.01 / 2.0;
+      if (first_step == 0) CHECK(errors[2] == Approx(first).epsilon(0.06));
+      else CHECK(errors[2] < 0.15 * first);
     }
   }
 }
