@@ -110,8 +110,8 @@ struct GrowthState {
 /// One step's report: the records of its tips, the solution of the configuration, its cost per
 /// stage (setup = build_problem; pu_eval, assembly, solve, … of the pipeline; stress_intensity)
 /// summed over the step's `solves` (the configuration's, and with local symmetry the inner solves
-/// of the turned segments, with the predictor–corrector the trial solves), and the state of the next configuration (unset when the loop stops
-/// after this step).
+/// of the turned segments, with the predictor–corrector the trial solves), and the state of the
+/// next configuration (unset when the loop stops after this step).
 struct GrowthStepReport {
   std::vector<GrowthTipRecord> tips;
   const ProblemSolution* solution = nullptr;
