@@ -510,12 +510,13 @@ def main():
     for key, (name, das, extension, h) in cases.items():
         if not want(key):
             continue
-        print(f"\n## {key}. path convergence in Δa by step rule ({name or 'inclined β = 45°'}, h = {h})\n")
+        print(f"\n## {key}. path convergence in Δa by step rule ({name or 'inclined β = 45°'}, " + (f"h = {h})\n" if h else "tip size 0.02)\n"))
         print("| step rule | Δa | steps | DOFs | solves per step | s (sum) | end tip | Hausdorff to Δa/2 | ratio | end tips |")
         print("|---|---:|---:|---:|---:|---:|---|---:|---:|---:|")
-        drawn = {}
+        drawn, by_rule = {}, {}
         for rule in ("explicit", "predictor_corrector"):
             paths, info = {}, {}
+            by_rule[rule] = paths
             for da in das:
                 steps = int(round(extension / da))
                 p = variant(name, da, steps, h, step_rule=rule) if name else inclined(45, da, steps)
@@ -537,6 +538,16 @@ def main():
                 print(f"| {rule} | {da:g} | {n} | {dofs} | {solves:.2f} | {seconds:.0f} | ({tip['x']:.4f}, {tip['y']:.4f}) | "
                       f"{'' if dist is None else f'{dist:.3e}'} | {ratio} | {'' if ends is None else f'{ends:.3e}'} |", flush=True)
                 last = dist
+        # Every path against the finest predictor–corrector path, and Δa against Δa/2 at the same
+        # arc length s from the initial tip.
+        finest = by_rule["predictor_corrector"][das[-1]]
+        at = [extension * f for f in (1 / 6, 1 / 3, 2 / 3, 1.0)]
+        print("\n| step rule | Δa | Hausdorff to the finest predictor–corrector path | Δa/2 at s = " +
+              ", ".join(f"{v:g}" for v in at) + " |\n|---|---:|---:|---|")
+        for rule, paths in by_rule.items():
+            for da in das:
+                pair = [np.linalg.norm(at_arc(paths[da], v) - at_arc(paths[da / 2], v)) for v in at] if da / 2 in paths else []
+                print(f"| {rule} | {da:g} | {hausdorff(paths[da], finest):.3e} | " + ", ".join(f"{v:.2e}" for v in pair) + " |")
         holes = load(name)["domain"].get("holes", []) if name else []
         plot_paths(drawn, holes, os.path.join(DOCS, f"step_rule_{key}_paths.png"),
                    f"{name or 'inclined β = 45°'}: paths by step rule and Δa")
