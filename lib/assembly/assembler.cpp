@@ -1,6 +1,7 @@
 #include "assembly/assembler.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
@@ -23,6 +24,7 @@ struct TermFlags {
   Derivatives need = Derivatives::values;
   bool matrix = false;
   bool vector = false;
+  bool gram = false;  // Assembler::collect_gram
 };
 
 template <class Scalar>
@@ -81,6 +83,12 @@ struct Workspace {
   std::vector<Index> order;
   LocalMatrix<Scalar> chunk_matrix;
   LocalVector<Scalar> chunk_vector;
+  // Assembler::collect_gram: the run's weighted values √w ψ (one column per point, `gram_points`
+  // used), its Gram block and the chunk's (over chunk indices, real).
+  Eigen::MatrixXd gram_values;
+  Index gram_points = 0;
+  Eigen::MatrixXd point_gram;
+  Eigen::MatrixXd chunk_gram;
   // SCNI
   ShapeEvaluation point, smoothed;
   std::vector<double> values;
@@ -116,6 +124,8 @@ struct Workspace {
     const Index used = C * static_cast<Index>(chunk_dofs.size());
     chunk_matrix.topLeftCorner(used, used).setZero();
     chunk_vector.head(used).setZero();
+    const Index n = std::min<Index>(static_cast<Index>(chunk_dofs.size()), chunk_gram.rows());
+    chunk_gram.topLeftCorner(n, n).setZero();
     for (Index d : chunk_dofs) chunk_of[static_cast<std::size_t>(d)] = -1;
     chunk_dofs.clear();
   }
@@ -133,6 +143,7 @@ template <class Scalar>
 struct Assembler<Scalar>::ChunkOutput {
   std::vector<Eigen::Triplet<Scalar, int>> triplets;
   std::vector<std::pair<Index, Scalar>> rhs;
+  std::vector<Eigen::Triplet<double, int>> gram;  // Assembler::collect_gram
   Index points = 0;
   double evaluation_seconds = 0.0;
   double seconds = 0.0;
@@ -167,6 +178,22 @@ void scatter_points(int C, Index m, const TermFlags& flags, Workspace<Scalar>& w
   if (flags.vector)
     for (int c = 0; c < C; ++c)
       for (Index a = 0; a < m; ++a) w.chunk_vector[w.local[static_cast<std::size_t>(a)] * C + c] += w.point_vector[c * m + a];
+  if (flags.gram) {
+    // One product per run (BLAS 3) instead of a rank-one update per point: with high-degree
+    // enrichment m reaches 10³, and m² per point was ~20 % of the assembly.
+    w.point_gram.noalias() = w.gram_values.leftCols(w.gram_points) * w.gram_values.leftCols(w.gram_points).transpose();
+    const Index n = static_cast<Index>(w.chunk_dofs.size());
+    if (n > w.chunk_gram.rows()) {
+      const Index old = w.chunk_gram.rows(), grown = std::max<Index>(2 * old, std::max<Index>(n, 64));
+      w.chunk_gram.conservativeResize(grown, grown);
+      w.chunk_gram.rightCols(grown - old).setZero();
+      w.chunk_gram.bottomRows(grown - old).setZero();
+    }
+    for (Index b = 0; b < m; ++b) {
+      const Index col = w.local[static_cast<std::size_t>(b)];
+      for (Index a = 0; a < m; ++a) w.chunk_gram(w.local[static_cast<std::size_t>(a)], col) += w.point_gram(a, b);
+    }
+  }
 }
 
 /// Adds one group's terms (the cell's points, or a smoothed cell's one point) into the chunk's
@@ -187,12 +214,19 @@ void add_group(int C, std::span<const IntegrationPoint> group, std::span<const S
       run_dofs = &s.dofs;
       if (flags.matrix) w.point_matrix.setZero(C * m, C * m);
       if (flags.vector) w.point_vector.setZero(C * m);
+      if (flags.gram) w.gram_points = 0;
       w.local.resize(static_cast<std::size_t>(m));
       for (Index a = 0; a < m; ++a) w.local[static_cast<std::size_t>(a)] = w.chunk_index(s.dofs[static_cast<std::size_t>(a)], C);
     }
     for (const Integrand<Scalar>* t : terms) {
       if (t->has_matrix()) t->add_matrix(s, group[p], w.point_matrix);
       if (t->has_vector()) t->add_vector(s, group[p], w.point_vector);
+    }
+    // Points of weight ≤ 0 (fallback fans) are left out, as in the dependency check's own B.
+    if (flags.gram && group[p].weight > 0.0) {
+      if (w.gram_values.rows() != m || w.gram_values.cols() <= w.gram_points)
+        w.gram_values.conservativeResize(m, std::max<Index>(2 * w.gram_points, 16));
+      w.gram_values.col(w.gram_points++) = std::sqrt(group[p].weight) * s.values;
     }
   }
   if (run_dofs != nullptr) scatter_points(C, m, flags, w);
@@ -201,7 +235,7 @@ void add_group(int C, std::span<const IntegrationPoint> group, std::span<const S
 /// Emits the chunk's block as triplets sorted by column, then row (global unknown c·n + d), and
 /// its right-hand-side entries; resets the block.
 template <class Scalar, class Output>
-void emit_chunk(Index n_space, int C, Workspace<Scalar>& w, Output& out) {
+void emit_chunk(Index n_space, int C, bool gram, Workspace<Scalar>& w, Output& out) {
   const Index n = static_cast<Index>(w.chunk_dofs.size());
   std::vector<Index>& order = w.order;
   order.resize(static_cast<std::size_t>(n));
@@ -224,6 +258,14 @@ void emit_chunk(Index n_space, int C, Workspace<Scalar>& w, Output& out) {
     for (Index ka : order)
       if (w.chunk_vector[ka * C + c] != Scalar(0))
         out.rhs.emplace_back(c * n_space + w.chunk_dofs[static_cast<std::size_t>(ka)], w.chunk_vector[ka * C + c]);
+  if (gram && n <= w.chunk_gram.rows())
+    for (Index kb : order)
+      for (Index ka : order) {
+        const double v = w.chunk_gram(ka, kb);
+        if (v != 0.0)
+          out.gram.emplace_back(static_cast<int>(w.chunk_dofs[static_cast<std::size_t>(ka)]),
+                                static_cast<int>(w.chunk_dofs[static_cast<std::size_t>(kb)]), v);
+      }
   w.reset_chunk(C);
 }
 
@@ -259,7 +301,7 @@ void Assembler<Scalar>::run_chunks(Index items, Index chunk_size, Work&& work) {
       Workspace<Scalar>& w = workspace<Scalar>();
       w.prepare(space_);
       work(begin, std::min(items, begin + chunk_size), out);
-      emit_chunk(space_.dof_count(), components_, w, out);
+      emit_chunk(space_.dof_count(), components_, collect_gram_, w, out);
       out.seconds = watch.seconds();
     });
     for (ChunkOutput& out : outputs) {
@@ -278,6 +320,8 @@ void Assembler<Scalar>::merge(ChunkOutput& out) {
   for (const auto& [row, value] : out.rhs) rhs_[row] += value;
   pending_count_ += out.triplets.size();
   pending_.push_back(std::move(out.triplets));
+  gram_pending_.insert(gram_pending_.end(), out.gram.begin(), out.gram.end());
+  if (gram_pending_.size() > flush_threshold) gram();
   points_ += out.points;
   out = ChunkOutput{};
   if (pending_count_ > flush_threshold) flush();
@@ -285,8 +329,10 @@ void Assembler<Scalar>::merge(ChunkOutput& out) {
 
 template <class Scalar>
 template <class FillGroup>
-void Assembler<Scalar>::integrate_groups(Index groups, FillGroup&& fill, std::span<const Integrand<Scalar>* const> terms) {
-  const TermFlags flags = flags_of(terms);
+void Assembler<Scalar>::integrate_groups(Index groups, FillGroup&& fill, std::span<const Integrand<Scalar>* const> terms,
+                                         bool gram) {
+  TermFlags flags = flags_of(terms);
+  flags.gram = gram;
   run_chunks(groups, groups_per_chunk, [&](Index begin, Index end, ChunkOutput& out) {
     Workspace<Scalar>& w = workspace<Scalar>();
     w.prepare(space_);
@@ -313,7 +359,7 @@ void Assembler<Scalar>::integrate(const std::vector<QuadratureCell>& cells,
         const QuadratureCell& cell = cells[static_cast<std::size_t>(k)];
         for (const QuadraturePoint& q : cell.points) group.push_back({q.x, q.weight, Vec2::Zero(), -1, cell.region});
       },
-      terms);
+      terms, collect_gram_);
 }
 
 template <class Scalar>
@@ -439,6 +485,18 @@ void Assembler<Scalar>::flush() {
   const Eigen::Map<const SystemMatrix<Scalar>> built(rows_, cols, nnz, outer.data(), inner.data(), values.data());
   if (accumulated_.nonZeros() == 0) accumulated_ = built;
   else accumulated_ += built;
+}
+
+template <class Scalar>
+SparseMatrix Assembler<Scalar>::gram() {
+  if (gram_pending_.empty()) return gram_;
+  SparseMatrix part(space_.dof_count(), space_.dof_count());
+  part.setFromTriplets(gram_pending_.begin(), gram_pending_.end());
+  gram_pending_.clear();
+  gram_pending_.shrink_to_fit();
+  if (gram_.nonZeros() == 0) gram_ = std::move(part);
+  else gram_ += part;
+  return gram_;
 }
 
 template <class Scalar>

@@ -50,6 +50,14 @@ class Assembler {
   void add(Index row, Index col, Scalar value);
   void add_rhs(Index row, Scalar value) { rhs_[row] += value; }
 
+  /// While on, integrate(cells, …) also sums the Gram matrix M_ij = Σ_q w_q ψ_i(x_q) ψ_j(x_q) of
+  /// the space's functions (dof_count², real, both triangles) over the points of positive weight,
+  /// from the evaluations the terms use: what the dependency check's screen needs
+  /// (space/linear_dependency.hpp, the `gram` argument), without evaluating the space again.
+  void collect_gram(bool on) { collect_gram_ = on; }
+  /// The Gram matrix summed so far (empty, 0 × 0, if collect_gram was never on).
+  SparseMatrix gram();
+
   /// The assembled matrix (duplicates summed) and right-hand side.
   SystemMatrix<Scalar> matrix();
   const SystemVector<Scalar>& rhs() const { return rhs_; }
@@ -69,8 +77,10 @@ class Assembler {
   template <class Work>
   void run_chunks(Index items, Index chunk_size, Work&& work);
   /// The loop over groups of points sharing one local matrix: fill(g, points) lists group g's.
+  /// `gram`: also sum the Gram block (collect_gram; domain cells only).
   template <class FillGroup>
-  void integrate_groups(Index groups, FillGroup&& fill, std::span<const Integrand<Scalar>* const> terms);
+  void integrate_groups(Index groups, FillGroup&& fill, std::span<const Integrand<Scalar>* const> terms,
+                        bool gram = false);
   void merge(ChunkOutput& out);
   void flush();
 
@@ -85,6 +95,9 @@ class Assembler {
   Index points_ = 0;
   double evaluation_seconds_ = 0.0;
   double loop_seconds_ = 0.0;
+  bool collect_gram_ = false;
+  std::vector<Eigen::Triplet<double, int>> gram_pending_;  // chunk outputs in chunk order
+  SparseMatrix gram_;
 };
 
 extern template class Assembler<double>;

@@ -67,6 +67,9 @@ std::vector<const Integrand<Scalar>*> pointers(const Terms<Scalar>& terms) {
 
 struct Assembled {
   MultiplierSpace multipliers;
+  /// The Gram matrix of the space over the domain cells, when the dependency check can use it
+  /// (gram_screen_applies); else empty.
+  SparseMatrix gram;
 };
 
 /// Stage 1: the domain, Neumann and weak Dirichlet terms, and the multiplier blocks.
@@ -111,15 +114,19 @@ Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const 
   // in "assembly"; "nitsche_beta" times the estimate.)
   Matrix<Scalar> stiffness;
   const auto snapshot = [&] { stiffness = assembler.matrix(); };
+  // The dependency check's Gram matrix from the first pass over the cells' evaluations.
+  assembler.collect_gram(d.smoothing_cells.empty() && gram_screen_applies(space, d.cells, o.dependencies.options));
   if (d.smoothing_cells.empty()) {
     std::vector<const Integrand<Scalar>*> all = pointers(gradient);
     if (estimate && value_matrix) {
       assembler.integrate(d.cells, all);
+      assembler.collect_gram(false);
       snapshot();
       assembler.integrate(d.cells, pointers(value));
     } else {
       for (const auto& t : value) all.push_back(t.get());
       assembler.integrate(d.cells, all);
+      assembler.collect_gram(false);
       if (estimate) snapshot();
     }
   } else {
@@ -180,6 +187,7 @@ Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const 
   }
   k = assembler.matrix();
   f = assembler.rhs();
+  a.gram = assembler.gram();
   out.quadrature_points = assembler.points();
   out.timings.add("pu_eval", assembler.evaluation_seconds());
   out.timings.add("assembly", watch.seconds() - assembler.evaluation_seconds() - estimate_seconds);
@@ -353,7 +361,8 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
   const bool enriched = !space.is_plain_pu();
   if (enriched && (dep.options.local || dep.options.global)) {
     Stopwatch watch;
-    out.dependencies = detect_linear_dependencies(space, d.domain_rule(), dep.options);
+    out.dependencies = detect_linear_dependencies(space, d.domain_rule(), dep.options,
+                                                  assembled.gram.rows() > 0 ? &assembled.gram : nullptr);
     out.timings.add("dependencies", watch.seconds());
   }
 

@@ -379,13 +379,12 @@ void dense_greedy(Eigen::MatrixXd& a, double tol, std::vector<DeadColumn>& dead)
   }
 }
 
-/// Whether the Gram matrix gᵀg (unit diagonal) is certainly far from singular: CHOLMOD factorises it
+/// Whether the Gram matrix `gram` (unit diagonal) is certainly far from singular: CHOLMOD factorises it
 /// and Lanczos on its inverse puts λ_min ≥ `floor`. Every greedy residual r_j of column j against
 /// any set S of columns before it satisfies r_j² = 1/(G_SS⁻¹)_jj ≥ λ_min(G_SS) ≥ λ_min(G), so with
 /// floor ≥ tol² no column can be dependent, in any order.
 /// `dense`: the Gram matrix as a dense matrix and Eigen's LLT (a few thousand columns at most).
-bool gram_certainly_regular(const SparseMatrix& g, double floor, bool dense) {
-  const SparseMatrix gram = (g.transpose() * g).pruned();
+bool regular_gram(const SparseMatrix& gram, double floor, bool dense) {
   SmallestEigenvalue smallest;
   if (dense) {
     const Eigen::LLT<Eigen::MatrixXd> factor{Eigen::MatrixXd(gram)};
@@ -396,6 +395,11 @@ bool gram_certainly_regular(const SparseMatrix& g, double floor, bool dense) {
     smallest = smallest_eigenvalue(gram, 60, 1e-3);
   }
   return smallest.positive_definite && smallest.lambda_min - smallest.error_bound >= floor;
+}
+
+/// regular_gram of gᵀg.
+bool gram_certainly_regular(const SparseMatrix& g, double floor, bool dense) {
+  return regular_gram((g.transpose() * g).pruned(), floor, dense);
 }
 
 /// Residuals of g's columns `dead` against the span of its columns `kept` (ascending, g's indices):
@@ -641,6 +645,17 @@ bool spans_monomial(const LocalBasis& basis, int a, int b) {
   return false;
 }
 
+/// The highest polynomial (or harmonic) degree in `basis`; 0 for bases without one.
+int polynomial_degree(const LocalBasis& basis) {
+  if (const auto* p = dynamic_cast<const PolynomialBasis*>(&basis)) return p->degree();
+  if (const auto* h = dynamic_cast<const HarmonicBasis*>(&basis)) return h->degree();
+  int d = 0;
+  if (const auto* c = dynamic_cast<const CompositeBasis*>(&basis))
+    for (const auto& part : c->parts()) d = std::max(d, polynomial_degree(*part));
+  if (const auto* t = dynamic_cast<const TransformedBasis*>(&basis)) d = polynomial_degree(t->inner());
+  return d;
+}
+
 bool every_node_spans(const ApproximationSpace& space, int a, int b) {
   for (Index i = 0; i < space.node_count(); ++i)
     if (!spans_monomial(*space.node_basis(i), a, b)) return false;
@@ -656,7 +671,138 @@ bool pu_reproduced_twice(const ApproximationSpace& space) {
   return hats && hats->element() == FeElement::q1_quadrilateral && every_node_spans(space, 1, 1);
 }
 
+/// local_check on the Gram matrix m (unscaled, M_ij = Σ_q w_q ψ_i ψ_j; `norm` = √diag m): node's
+/// block of G = D⁻¹MD⁻¹ = BᵀB, and the greedy residual of column c against the kept columns K
+/// before it, r² = G_cc − g_cᵀ G_KK⁻¹ g_c, from a Cholesky factor of G_KK grown column by column.
+/// In exact arithmetic the same r as local_check's Gram–Schmidt on B; in floating point r² carries
+/// an error of order ε, so residuals below ~1e-8 read as ~1e-8 (still far below any tolerance the
+/// options accept in practice, 1e-6 by default: the same functions are dependent).
+double gram_local_check(const SparseMatrix& m, const Eigen::VectorXd& norm, const ApproximationSpace& space, Index node,
+                        double tol, std::vector<DependentFunction>& out) {
+  const Index first = space.first_dof(node), k = space.node_dof_count(node);
+  Eigen::MatrixXd g = Eigen::MatrixXd::Zero(k, k);
+  for (Index c = 0; c < k; ++c)
+    for (SparseMatrix::InnerIterator it(m, first + c); it; ++it) {
+      const Index r = it.index() - first;
+      if (r >= 0 && r < k && norm[first + r] > 0.0 && norm[first + c] > 0.0)
+        g(r, c) = it.value() / (norm[first + r] * norm[first + c]);
+    }
+  Eigen::MatrixXd l = Eigen::MatrixXd::Zero(k, k);  // Cholesky factor of the kept block
+  std::vector<Index> kept;
+  double smallest_kept = std::numeric_limits<double>::infinity();
+  for (Index c = 0; c < k; ++c) {
+    const Index nk = static_cast<Index>(kept.size());
+    double residual = 0.0;
+    Eigen::VectorXd w;
+    if (norm[first + c] > 0.0) {
+      Eigen::VectorXd gc(nk);
+      for (Index t = 0; t < nk; ++t) gc[t] = g(kept[static_cast<std::size_t>(t)], c);
+      w = l.topLeftCorner(nk, nk).triangularView<Eigen::Lower>().solve(gc);
+      residual = std::sqrt(std::max(g(c, c) - w.squaredNorm(), 0.0));
+    }
+    if (residual < tol) {
+      out.push_back({node, static_cast<int>(c), first + c, DependencyCheck::local, residual});
+    } else {
+      l.row(nk).head(nk) = w.transpose();
+      l(nk, nk) = residual;
+      kept.push_back(c);
+      smallest_kept = std::min(smallest_kept, residual);
+    }
+  }
+  return smallest_kept;
+}
+
+/// The checks on the Gram matrix m the assembly summed over the same points as B (so that
+/// D⁻¹MD⁻¹ = BᵀB, D = √diag m), where they decide alone: the local check, and the global check
+/// when its screen runs and passes. nullopt where the QR must run: the screen is skipped (the
+/// header's cases (a), (b), or options.screen false) or fails (`screen_failed` true); the caller
+/// then builds B and checks as without m, so that the dependent set and the residuals are those
+/// of the QR path.
+std::optional<DependencyReport> gram_check(const ApproximationSpace& space, const SparseMatrix& m,
+                                           const DependencyOptions& options, bool& screen_failed) {
+  screen_failed = false;
+  const double tol = options.tolerance;
+  const Eigen::VectorXd norm = m.diagonal().cwiseMax(0.0).cwiseSqrt();
+  std::vector<DependentFunction> found;
+  double smallest_local = std::numeric_limits<double>::infinity();
+  if (options.local)
+    for (Index i = 0; i < space.node_count(); ++i) {
+      if (space.node_dof_count(i) > 1) {
+        smallest_local = std::min(smallest_local, gram_local_check(m, norm, space, i, tol, found));
+      } else if (space.node_dof_count(i) == 1 && norm[space.first_dof(i)] == 0.0) {
+        found.push_back({i, 0, space.first_dof(i), DependencyCheck::local, 0.0});
+      }
+    }
+  DependencyReport report;
+  if (options.global) {
+    if (!options.screen.value_or(!(pu_reproduced_twice(space) || smallest_local < std::sqrt(options.screen_margin) * tol)))
+      return std::nullopt;
+    // The columns of the B path (detect_linear_dependencies): the enriched nodes' functions and
+    // the PU functions that share a point with one of them, i.e. M_ij ≠ 0 (a sum of products
+    // that are non-zero at a shared point), in the (k, node) order.
+    std::vector<char> removed(static_cast<std::size_t>(space.dof_count()), 0), meets(removed.size(), 0);
+    for (const DependentFunction& d : found) removed[static_cast<std::size_t>(d.dof)] = 1;
+    Index max_k = 0;
+    for (Index i = 0; i < space.node_count(); ++i) {
+      max_k = std::max(max_k, space.node_dof_count(i));
+      if (space.node_dof_count(i) > 1)
+        for (Index dof = space.first_dof(i); dof < space.first_dof(i) + space.node_dof_count(i); ++dof)
+          for (SparseMatrix::InnerIterator it(m, dof); it; ++it) meets[static_cast<std::size_t>(it.index())] = 1;
+    }
+    std::vector<Index> columns, position(removed.size(), -1);
+    for (Index k = 0; k < max_k; ++k)
+      for (Index i = 0; i < space.node_count(); ++i) {
+        if (k >= space.node_dof_count(i)) continue;
+        const Index dof = space.first_dof(i) + k;
+        if ((space.node_dof_count(i) == 1 && !meets[static_cast<std::size_t>(dof)]) || removed[static_cast<std::size_t>(dof)])
+          continue;
+        if (norm[dof] == 0.0) {
+          found.push_back({i, static_cast<int>(k), dof, DependencyCheck::global, 0.0});
+          continue;
+        }
+        position[static_cast<std::size_t>(dof)] = static_cast<Index>(columns.size());
+        columns.push_back(dof);
+      }
+    const Index n = static_cast<Index>(columns.size());
+    if (n > 0) {
+      std::vector<Eigen::Triplet<double>> entries;
+      for (Index j = 0; j < n; ++j) {
+        const Index dof = columns[static_cast<std::size_t>(j)];
+        for (SparseMatrix::InnerIterator it(m, dof); it; ++it)
+          if (const Index i = position[static_cast<std::size_t>(it.index())]; i >= 0)
+            entries.emplace_back(static_cast<int>(i), static_cast<int>(j), it.value() / (norm[it.index()] * norm[dof]));
+      }
+      SparseMatrix g(n, n);
+      g.setFromTriplets(entries.begin(), entries.end());
+      const bool dense = n <= options.dense_limit && static_cast<double>(g.nonZeros()) >= 0.1 * double(n) * double(n);
+      if (!regular_gram(g, options.screen_margin * tol * tol, dense)) {
+        screen_failed = true;
+        return std::nullopt;
+      }
+      report.screen = ScreenOutcome::passed;
+    }
+  }
+  std::sort(found.begin(), found.end(),
+            [](const DependentFunction& l, const DependentFunction& r) { return l.dof < r.dof; });
+  report.dependent = std::move(found);
+  return report;
+}
+
 }  // namespace
+
+bool gram_screen_applies(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
+                         const DependencyOptions& options) {
+  if (space.is_plain_pu() || !(options.local || options.global)) return false;
+  if (!options.global) return true;
+  if (options.method == DependencyMethod::automatic && closed_form_degree(space, cells)) return false;
+  if (options.screen) return *options.screen;
+  // High polynomial degrees on a PU that is not (a): near-dependencies, the screen fails (Shepard
+  // × P_p from p = 6 on, docs/benchmarks.md), and the sum would cost ~15 % of the assembly for
+  // nothing. Only the time depends on this choice.
+  for (Index i = 0; i < space.node_count(); ++i)
+    if (polynomial_degree(*space.node_basis(i)) >= 6) return false;
+  return !pu_reproduced_twice(space);
+}
 
 SparseMatrix scaled_evaluation_matrix(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells) {
   Eigen::VectorXd norms;
@@ -666,7 +812,7 @@ SparseMatrix scaled_evaluation_matrix(const ApproximationSpace& space, const std
 }
 
 DependencyReport detect_linear_dependencies(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
-                                            const DependencyOptions& options) {
+                                            const DependencyOptions& options, const SparseMatrix* gram) {
   Stopwatch watch;
   if (!(options.tolerance > 0.0 && options.tolerance < 1.0))
     throw InputError("tolerance", "the relative dependency tolerance must lie in (0, 1)");
@@ -681,6 +827,14 @@ DependencyReport detect_linear_dependencies(const ApproximationSpace& space, con
     if (std::optional<DependencyReport> closed = closed_form_dependencies(space, cells, options.tolerance)) {
       closed->seconds = watch.seconds();
       return std::move(*closed);
+    }
+  bool screen_failed = false;
+  if (gram != nullptr && gram->rows() == space.dof_count())
+    if (std::optional<DependencyReport> decided = gram_check(space, *gram, options, screen_failed)) {
+      decided->functions = report.functions;
+      decided->tolerance = report.tolerance;
+      decided->seconds = watch.seconds();
+      return std::move(*decided);
     }
   const SparseMatrix b = scaled_evaluation_matrix(space, cells);
   std::vector<Index> owner(static_cast<std::size_t>(space.dof_count()));
@@ -740,10 +894,11 @@ DependencyReport detect_linear_dependencies(const ApproximationSpace& space, con
         columns.push_back(dof);
       }
     // The screen unless it must fail (the header's cases (a) and (b)); only the time depends on it.
-    const bool screen = options.screen.value_or(
-        !(pu_reproduced_twice(space) ||
-          smallest_local < std::sqrt(options.screen_margin) * options.tolerance));
+    // A screen that failed on the assembly's Gram matrix is not repeated on B.
+    const bool screen = !screen_failed && options.screen.value_or(!(pu_reproduced_twice(space) ||
+                                                                    smallest_local < std::sqrt(options.screen_margin) * options.tolerance));
     report.screen = global_check(b, space, owner, columns, options, screen, found);
+    if (screen_failed && report.screen == ScreenOutcome::skipped) report.screen = ScreenOutcome::failed;
   }
   std::sort(found.begin(), found.end(),
             [](const DependentFunction& l, const DependentFunction& r) { return l.dof < r.dof; });

@@ -211,9 +211,23 @@ struct DependencyReport {
 /// `cells`) is dependent with residual 0. Throws InputError("tolerance") for a tolerance outside
 /// (0, 1), what the PU throws at a point where it cannot be formed (PartitionOfUnityError), and
 /// SolverError if SPQR fails.
+/// `gram` (optional): the Gram matrix M_ij = Σ_q w_q ψ_i(x_q) ψ_j(x_q) over the points of `cells`
+/// with w_q > 0 (Assembler::collect_gram sums it from the assembly's own evaluations). With it,
+/// the local check and a screen that passes need no B (the space is not evaluated again): the
+/// local greedy pass runs on each node's block of D⁻¹MD⁻¹ (a Cholesky factor grown column by
+/// column; residuals below ~1e-8 read as ~1e-8), the screen on the global columns' block. Where the
+/// QR must run (screen skipped or failed), B is built and everything runs as without `gram`.
 DependencyReport detect_linear_dependencies(const ApproximationSpace& space,
                                             const std::vector<QuadratureCell>& cells,
-                                            const DependencyOptions& options = {});
+                                            const DependencyOptions& options = {}, const SparseMatrix* gram = nullptr);
+
+/// Whether a Gram matrix from the assembly can spare detect_linear_dependencies the evaluation
+/// matrix B: the space is enriched, a check is on, and either only the local check is, or the
+/// global check's screen runs (not the closed form, not the header's case (a), options.screen not
+/// false) and, with the screen unset, is not expected to fail (no node basis of polynomial degree
+/// ≥ 6). Case (b) shows only after the local check: there the Gram matrix was summed in vain.
+bool gram_screen_applies(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
+                         const DependencyOptions& options);
 
 /// The column-scaled evaluation matrix B (total_points(cells) × dof_count): one row per quadrature
 /// point q (cells in order, points in order), B_qj = sqrt(w_q) ψ_j(x_q) / ‖ψ_j‖_L2 with
