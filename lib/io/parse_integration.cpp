@@ -20,7 +20,8 @@ IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const 
   const Box box = domain.bounding_box();
   const Section s(value, "integration");
   s.check_keys({{"scheme", {}}, {"cells", {}}, {"degree", {}}, {"boundary_degree", {}}, {"singular_points", {}},
-                {"singular_levels", {}}, {"crack_tip_rule", {}}, {"crack_min_fraction", {}}, {"subdivision", {}}});
+                {"singular_levels", {}}, {"crack_tip_rule", {}}, {"crack_min_fraction", {}}, {"crack_tip_points", {}},
+                {"crack_near_tip_distance", {}}, {"subdivision", {}}});
   Index node_count = 0;
   if (nodes.kind == NodesKind::halton) node_count = nodes.count + 4 * nodes.boundary_per_edge;
   const EnrichmentNeeds needs = enrichment_needs(enrichment);
@@ -150,6 +151,14 @@ IntegrationOptions parse_integration(const json& value, const PuSpec& pu, const 
   if (const json* v = s.get("crack_min_fraction"))
     o.crack_min_fraction = read_number(*v, s.path("crack_min_fraction"), "in [0, 1e-3]",
                                        [](double f) { return f >= 0.0 && f <= 1e-3; });
+  if (const json* v = s.get("crack_tip_points")) {
+    const auto points = read_index_pair(*v, s.path("crack_tip_points"), "[radial, angular]", 1, 64);
+    o.crack_tip_radial_points = static_cast<int>(points[0]);
+    o.crack_tip_angular_points = static_cast<int>(points[1]);
+  }
+  if (const json* v = s.get("crack_near_tip_distance"))
+    o.crack_near_tip_distance = read_number(*v, s.path("crack_near_tip_distance"), "in [0, 100]",
+                                            [](double f) { return f >= 0.0 && f <= 100.0; });
   return o;
 }
 
@@ -167,6 +176,10 @@ json integration_json(const IntegrationOptions& spec) {
   const IntegrationOptions defaults;
   if (spec.crack_tip_rule != defaults.crack_tip_rule) integration["crack_tip_rule"] = name_in(crack_tip_rules, spec.crack_tip_rule);
   if (spec.crack_min_fraction != defaults.crack_min_fraction) integration["crack_min_fraction"] = spec.crack_min_fraction;
+  if (spec.crack_tip_radial_points > 0 && spec.crack_tip_angular_points > 0)
+    integration["crack_tip_points"] = json::array({spec.crack_tip_radial_points, spec.crack_tip_angular_points});
+  if (spec.crack_near_tip_distance != defaults.crack_near_tip_distance)
+    integration["crack_near_tip_distance"] = spec.crack_near_tip_distance;
   return integration;
 }
 

@@ -69,6 +69,8 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir, 
     r["crack_quadrature"] = {{"cut_cells", c.cut_cells},           {"tip_cells", c.tip_cells},
                              {"near_tip_cells", c.near_tip_cells},
                              {"pieces", c.pieces},                 {"dropped_pieces", c.dropped_pieces},
+                             {"tip_points", c.tip_points},         {"near_tip_points", c.near_tip_points},
+                             {"cut_points", c.cut_points},
                              {"dropped_triangles", c.dropped_triangles}, {"dropped_area", c.dropped_area}};
   }
   if (const auto& c = built.support_criterion) {

@@ -304,6 +304,9 @@ void cut_rules_by_cracks(const IntegrationOptions& integration, BuiltProblem& bu
   options.degree = integration.degree;
   options.tip_rule = integration.crack_tip_rule;
   options.min_piece_fraction = integration.crack_min_fraction;
+  options.tip_radial_points = integration.crack_tip_radial_points;
+  options.tip_angular_points = integration.crack_tip_angular_points;
+  options.near_tip_distance = integration.crack_near_tip_distance;
   d.cells = cut_cells_by_cracks(std::move(d.cells), d.domain, cracks, tips, options, &built.crack_quadrature);
   options.degree = std::min(integration.degree + 2, 30);
   d.error_cells = cut_cells_by_cracks(std::move(d.error_cells), d.domain, cracks, tips, options);

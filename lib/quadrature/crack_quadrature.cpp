@@ -380,6 +380,12 @@ std::vector<QuadratureCell> cut_cells_by_cracks(std::vector<QuadratureCell> cell
   CrackQuadratureReport local;
   CrackQuadratureReport& r = report ? *report : local;
   r = {};
+  // The default counts are not lowered, nor graded by the near-tip cells' distance: at degree 6,
+  // 8 × 6, 8 × 4 or 6 × 6 points (1.7–2.7× fewer in the tip and near-tip cells, which hold only
+  // 3–15 % of a problem's points and cost no measurable assembly time) raise the MLS energy
+  // errors by 2–33 % and move K by up to 1e-4; near_tip_distance 0.5 (the limit of a grading that
+  // gives the cells beyond half a diameter the plain rule) moves the antiplane K_III error from
+  // 3.78e-3 to 4.15e-3 (docs/results-growth.md, "Where the points of a cracked problem are").
   Context c{options, triangle_rule(options.degree),
             options.tip_radial_points > 0 ? options.tip_radial_points : options.degree + 2,
             options.tip_angular_points > 0 ? options.tip_angular_points : std::max((options.degree + 2) / 2, 10), r};
@@ -456,6 +462,7 @@ std::vector<QuadratureCell> cut_cells_by_cracks(std::vector<QuadratureCell> cell
     }
     const double area = bg::area(region);
     if (!(area > 0.0)) continue;
+    const size_t first = out.size();
     if (!cell_tips.empty() && options.tip_rule == CrackTipRule::graded) {
       integrate_graded(region, box, options.graded_levels, near, cell_tips, area, cell.region, c, out);
     } else if (!cell_tips.empty()) {
@@ -464,6 +471,8 @@ std::vector<QuadratureCell> cut_cells_by_cracks(std::vector<QuadratureCell> cell
       const Mode mode = close_tips.empty() ? Mode::plain : Mode::near;
       integrate_region(region, near, {}, close_tips, area, cell.region, mode, c, out);
     }
+    Index& points = !cell_tips.empty() ? r.tip_points : !close_tips.empty() ? r.near_tip_points : r.cut_points;
+    for (size_t k = first; k < out.size(); ++k) points += static_cast<Index>(out[k].points.size());
   }
   return out;
 }

@@ -47,6 +47,12 @@ struct CrackQuadratureReport {
   Index tip_cells = 0;          ///< of these, cells holding a tip (closed cell)
   Index near_tip_cells = 0;     ///< cells near a tip re-integrated (CrackQuadratureOptions::near_tip_distance)
   Index pieces = 0;             ///< cells produced (sides of cut cells, graded leaves)
+  /// Quadrature points of the pieces of the tip cells (either tip rule), of the near-tip cells
+  /// (cut by a crack or not) and of the other cut cells: what the crack rules cost
+  /// (docs/results-growth.md, "Where the points of a cracked problem are").
+  Index tip_points = 0;
+  Index near_tip_points = 0;
+  Index cut_points = 0;
   Index dropped_pieces = 0;     ///< sides below the threshold
   Index dropped_triangles = 0;  ///< sub-triangles below the threshold inside kept pieces
   double dropped_area = 0.0;    ///< Σ area of what was dropped

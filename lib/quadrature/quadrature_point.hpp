@@ -83,6 +83,11 @@ struct IntegrationOptions {
   /// the tip cells and the cut-fraction threshold (CrackQuadratureOptions::min_piece_fraction).
   CrackTipRule crack_tip_rule = CrackTipRule::almost_polar;
   double crack_min_fraction = 1e-12;
+  /// The almost-polar rule's counts (CrackQuadratureOptions::tip_radial_points,
+  /// tip_angular_points; 0: derived from the degree) and near_tip_distance.
+  int crack_tip_radial_points = 0;
+  int crack_tip_angular_points = 0;
+  double crack_near_tip_distance = 1.0;
 };
 
 }  // namespace pum

@@ -183,6 +183,9 @@ const std::map<std::string, Malformed> malformed_files = {
     {"vtu_too_large", {"output.resolution", "[10000, 10000] is 100000000 samples, more than 4000000"}},
     {"integration_crack_tip_rule_unknown", {"integration.crack_tip_rule", "expected \"polar\" or \"graded\", got \"duffy\""}},
     {"integration_crack_min_fraction_range", {"integration.crack_min_fraction", "expected a number in [0, 1e-3]"}},
+    {"integration_crack_tip_points_range",
+     {"integration.crack_tip_points", "expected [radial, angular], each an integer 1..64, got [8,0]"}},
+    {"integration_crack_near_tip_distance_range", {"integration.crack_near_tip_distance", "expected a number in [0, 100], got -1"}},
     {"mesh_hole_touches_outer", {"domain", "hole 0 touches the outer ring at (-0.600000, 0.200000)"}},
     {"exact_interior_crack_no_centre", {"exact.centre", "required for kind \"crack_antiplane_interior\""}},
     {"syntax_error", {"", "JSON syntax error at line 4, column 9: syntax error while parsing object - unexpected string literal"}},
@@ -611,6 +614,24 @@ TEST_CASE("integration.crack_tip_rule and crack_min_fraction: defaults, values, 
   const ProblemSpec again = parse_problem(to_json(graded));
   CHECK(again.integration.crack_tip_rule == CrackTipRule::graded);
   CHECK(again.integration.crack_min_fraction == 1e-10);
+}
+
+TEST_CASE("integration.crack_tip_points and crack_near_tip_distance: defaults, values, echo", "[io][cracks]") {
+  const ProblemSpec plain = parse_problem(nlohmann::json::object());
+  CHECK(plain.integration.crack_tip_radial_points == 0);  // derived from the degree
+  CHECK(plain.integration.crack_tip_angular_points == 0);
+  CHECK(plain.integration.crack_near_tip_distance == 1.0);
+  CHECK_FALSE(to_json(plain)["integration"].contains("crack_tip_points"));
+  CHECK_FALSE(to_json(plain)["integration"].contains("crack_near_tip_distance"));
+  const ProblemSpec given =
+      parse_problem({{"integration", {{"crack_tip_points", {12, 16}}, {"crack_near_tip_distance", 0.5}}}});
+  CHECK(given.integration.crack_tip_radial_points == 12);
+  CHECK(given.integration.crack_tip_angular_points == 16);
+  CHECK(given.integration.crack_near_tip_distance == 0.5);
+  const ProblemSpec again = parse_problem(to_json(given));
+  CHECK(again.integration.crack_tip_radial_points == 12);
+  CHECK(again.integration.crack_tip_angular_points == 16);
+  CHECK(again.integration.crack_near_tip_distance == 0.5);
 }
 
 TEST_CASE("--print-problem echoes the growth section with its defaults, and the echo echoes to the same",

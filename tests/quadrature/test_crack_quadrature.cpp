@@ -309,13 +309,16 @@ double hat_times_gradient_reference(const Vec2& t) {
 struct TipResult {
   double gradient_error = 0.0, product_error = 0.0;
   Index points = 0;
+  CrackQuadratureReport report;
 };
 
 // [−1, 1]² on n × n background cells (default: one cell, the tip cell alone).
 TipResult tip_errors(const Vec2& tip, const CrackQuadratureOptions& o, Index n = 1) {
   const Domain d = Domain::rectangle(Box{Vec2(-1, -1), Vec2(1, 1)});
   const std::vector<Polyline> cracks{{Vec2(-1, tip.y()), tip}};
-  const auto cells = cut_cells_by_cracks(background_cell_quadrature(d, test::grid_options(n, n, o.degree)), d, cracks, {tip}, o);
+  CrackQuadratureReport report;
+  const auto cells =
+      cut_cells_by_cracks(background_cell_quadrature(d, test::grid_options(n, n, o.degree)), d, cracks, {tip}, o, &report);
   double g = 0.0, p = 0.0;
   for (const auto& c : cells)
     for (const auto& q : c.points) {
@@ -324,7 +327,7 @@ TipResult tip_errors(const Vec2& tip, const CrackQuadratureOptions& o, Index n =
     }
   return {std::abs(g - gradient_square_exact(tip)) / gradient_square_exact(tip),
           std::abs(p - hat_times_gradient_reference(tip)) / std::abs(hat_times_gradient_reference(tip)),
-          total_points(cells)};
+          total_points(cells), report};
 }
 
 }  // namespace
@@ -379,6 +382,50 @@ TEST_CASE("tip rule: the tip cell's neighbours get fans about their point neares
   CHECK(with.product_error < 2e-7);
   CHECK(without.gradient_error > 100.0 * with.gradient_error);
   CHECK(without.product_error > 10.0 * with.product_error);
+}
+
+TEST_CASE("tip rule: the report counts the points of the tip, near-tip and cut cells; halving the angular "
+          "points halves them and costs digits",
+          "[crack_quadrature]") {
+  // [−1, 1]² on 8 × 8 cells, degree 4 (tensor rule of the uncut cells), tip (0.3, 0.1): the
+  // almost-polar rule gives radial × angular points to every fan triangle, so tip_points and
+  // near_tip_points are multiples of 6 × 10 (the default counts at degree 4) and halve exactly with
+  // angular 5; the plain rule's cells keep their points. The halved rule is not accurate enough:
+  // the error of the PU × branch-gradient integrand grows from 1.3e-7 to 4.4e-6 (> 10×), which is
+  // why the defaults keep 10 (docs/results-growth.md: the tip and near-tip cells
+  // hold 3–9 % of a problem's points, so halving them saves at most 5 %).
+  const Vec2 tip(0.3, 0.1);
+  const Domain d = Domain::rectangle(Box{Vec2(-1, -1), Vec2(1, 1)});
+  CrackQuadratureOptions o;
+  o.degree = 4;
+  const Index per_cell = total_points(background_cell_quadrature(d, test::grid_options(8, 8, o.degree))) / 64;
+  const TipResult full = tip_errors(tip, o, 8);
+  const CrackQuadratureReport& r = full.report;
+  CAPTURE(r.tip_points, r.near_tip_points, r.cut_points, r.tip_cells, r.near_tip_cells, r.cut_cells, full.points);
+  CHECK(r.tip_cells == 1);
+  CHECK(r.near_tip_cells > 0);
+  CHECK(r.tip_points > 0);
+  CHECK(r.tip_points % 60 == 0);
+  CHECK(r.near_tip_points % 60 == 0);
+  CHECK(r.cut_points > 0);
+  // Every point is in a cell the crack rules made or in an untouched cell (which keeps its outline
+  // and its grid rule; the pieces have none).
+  const auto cells = cut_cells_by_cracks(background_cell_quadrature(d, test::grid_options(8, 8, o.degree)), d,
+                                         {{Vec2(-1, tip.y()), tip}}, {tip}, o);
+  Index untouched = 0, untouched_points = 0;
+  for (const auto& c : cells)
+    if (!c.outline.empty()) ++untouched, untouched_points += static_cast<Index>(c.points.size());
+  CHECK(untouched_points == untouched * per_cell);
+  CHECK(untouched < 64 - r.tip_cells - r.near_tip_cells);
+  CHECK(full.points == r.tip_points + r.near_tip_points + r.cut_points + untouched_points);
+  o.tip_angular_points = 5;
+  const TipResult half = tip_errors(tip, o, 8);
+  CAPTURE(full.gradient_error, full.product_error, half.gradient_error, half.product_error);
+  CHECK(2 * half.report.tip_points == r.tip_points);
+  CHECK(2 * half.report.near_tip_points == r.near_tip_points);
+  CHECK(half.report.cut_points == r.cut_points);
+  CHECK(std::max(full.gradient_error, full.product_error) < 2e-7);
+  CHECK(std::max(half.gradient_error, half.product_error) > 10.0 * std::max(full.gradient_error, full.product_error));
 }
 
 TEST_CASE("tip rule: almost-polar vs graded quadtree per point (docs/results-cracks.md)", "[.][crack_tip_study]") {
