@@ -8,7 +8,7 @@ points (all, tip cells, near-tip cells, other cut cells), pu_eval and assembly s
 of REPEAT runs), the relative energy error and K_I, K_II.
 
 Usage: /usr/bin/python3 scripts/tip_rule_study.py build/drivers/pum [WORK_DIR] [--repeat N]
-About 3 minutes on 2 cores (REPEAT 2).
+About 5 minutes on 2 cores (REPEAT 2).
 """
 import copy
 import json
