@@ -9,6 +9,7 @@
 #include <numeric>
 
 #include "core/parallel.hpp"
+#include "enrichment/composite_basis.hpp"
 #include "enrichment/polynomial_basis.hpp"
 #include "pu/fe_hats.hpp"
 #include "pu/triangle_mesh_hats.hpp"
@@ -20,6 +21,10 @@ namespace {
 /// Greedy choice: column j is dependent when ‖P_S K_j‖ > pivot_threshold · ‖K_j‖ (true zeros come
 /// out at round-off; with 1e-8 the sets equal the exact check's up to degree 7 in the tests).
 constexpr double pivot_threshold = 1e-8;
+
+/// Q1 with some W_I ≠ P_p: the rank of the equilibrated constraints is the number of pivots of
+/// their column-pivoted QR above this times the first.
+constexpr double null_threshold = 1e-10;
 
 Index dimension(int degree) { return static_cast<Index>(degree + 1) * (degree + 2) / 2; }
 
@@ -94,14 +99,15 @@ Eigen::MatrixXd dependency_polynomials(int p) {
   return svd.matrixV().rightCols(closed_form_dependency_count(p));
 }
 
-/// R (dim P_p square) with c = R d: the coefficients c in `basis` of the polynomial whose monomial
-/// coefficients (ξ^a η^b, monomial_index order) are d. From interpolation at the points (t_i, t_j),
-/// i + j ≤ p, of the Chebyshev–Lobatto nodes t_i (a lower set of a tensor grid: unisolvent for P_p).
-Eigen::MatrixXd monomial_to_basis(const LocalBasis& basis, int p) {
+/// The basis's functions (columns of `in_basis`, np × size) and the monomials ξ^a η^b of degree
+/// ≤ p (columns of `in_monomials`, np × np, monomial_index order) at the points (t_i, t_j), i + j ≤ p,
+/// of the Chebyshev–Lobatto nodes t_i (a lower set of a tensor grid: unisolvent for P_p), p ≥ 1.
+void lattice_values(const LocalBasis& basis, int p, Eigen::MatrixXd& in_basis, Eigen::MatrixXd& in_monomials) {
   const Index np = dimension(p);
   std::vector<double> t(static_cast<std::size_t>(p + 1));
   for (int i = 0; i <= p; ++i) t[static_cast<std::size_t>(i)] = -std::cos(std::numbers::pi * i / p);
-  Eigen::MatrixXd in_basis(np, np), in_monomials(np, np);
+  in_basis.resize(np, basis.size());
+  in_monomials.resize(np, np);
   BasisEvaluation e;
   Index row = 0;
   for (int i = 0; i <= p; ++i)
@@ -112,7 +118,61 @@ Eigen::MatrixXd monomial_to_basis(const LocalBasis& basis, int p) {
       for (int d = 0; d <= p; ++d)
         for (int a = d; a >= 0; --a) in_monomials(row, monomial_index(a, d - a)) = std::pow(z.x(), a) * std::pow(z.y(), d - a);
     }
+}
+
+/// R (dim P_p square) with c = R d: the coefficients c in `basis` (a basis of P_p) of the polynomial
+/// whose monomial coefficients (ξ^a η^b, monomial_index order) are d, by interpolation on the lattice.
+Eigen::MatrixXd monomial_to_basis(const LocalBasis& basis, int p) {
+  Eigen::MatrixXd in_basis, in_monomials;
+  lattice_values(basis, p, in_basis, in_monomials);
   return in_basis.fullPivLu().solve(in_monomials);
+}
+
+/// Binomial coefficients C(a, i) at a·(p+1) + i, 0 ≤ i ≤ a ≤ p.
+std::vector<double> binomials(int p) {
+  std::vector<double> binomial(static_cast<std::size_t>((p + 1) * (p + 1)), 0.0);
+  for (int a = 0; a <= p; ++a)
+    for (int i = 0; i <= a; ++i)
+      binomial[static_cast<std::size_t>(a * (p + 1) + i)] = i == 0 || i == a ? 1.0
+          : binomial[static_cast<std::size_t>((a - 1) * (p + 1) + i - 1)] + binomial[static_cast<std::size_t>((a - 1) * (p + 1) + i)];
+  return binomial;
+}
+
+/// `shift` (dim P_p square): column monomial_index(a, b) holds x̂^a ŷ^b in the node's ξ monomials for
+/// x̂ = x̂_I + s ξ (`xi` = x̂_I, `s` = ρ_I/length):
+/// x̂^a ŷ^b = Σ_{c ≤ a, d ≤ b} C(a, c) C(b, d) x̂_I^(a−c) ŷ_I^(b−d) s^(c+d) ξ^c η^d.
+void shift_matrix(const Vec2& xi, double s, int p, const std::vector<double>& binomial, Eigen::MatrixXd& shift) {
+  const Index np = dimension(p);
+  std::vector<double> px(static_cast<std::size_t>(p + 1)), py(static_cast<std::size_t>(p + 1)), ps(static_cast<std::size_t>(p + 1));
+  px[0] = py[0] = ps[0] = 1.0;
+  for (int d = 1; d <= p; ++d) {
+    px[static_cast<std::size_t>(d)] = px[static_cast<std::size_t>(d - 1)] * xi.x();
+    py[static_cast<std::size_t>(d)] = py[static_cast<std::size_t>(d - 1)] * xi.y();
+    ps[static_cast<std::size_t>(d)] = ps[static_cast<std::size_t>(d - 1)] * s;
+  }
+  shift.setZero(np, np);
+  for (int t = 0; t <= p; ++t)
+    for (int a = t; a >= 0; --a) {
+      const int b = t - a;
+      const Index col = monomial_index(a, b);
+      for (int c = 0; c <= a; ++c)
+        for (int d = 0; d <= b; ++d)
+          shift(monomial_index(c, d), col) = binomial[static_cast<std::size_t>(a * (p + 1) + c)] *
+                                             binomial[static_cast<std::size_t>(b * (p + 1) + d)] *
+                                             px[static_cast<std::size_t>(a - c)] * py[static_cast<std::size_t>(b - d)] *
+                                             ps[static_cast<std::size_t>(c + d)];
+    }
+}
+
+/// The centre and half the larger side of the nodes' bounding box: x̂ = (x − centre)/length keeps
+/// the closed forms' coefficients O(1).
+std::pair<Vec2, double> normalisation(const ApproximationSpace& space) {
+  Box box{space.pu().node(0), space.pu().node(0)};
+  for (Index i = 0; i < space.node_count(); ++i) {
+    box.lo = box.lo.cwiseMin(space.pu().node(i));
+    box.hi = box.hi.cwiseMax(space.pu().node(i));
+  }
+  return {0.5 * (box.lo + box.hi), std::max(0.5 * (box.hi - box.lo).maxCoeff(), std::numeric_limits<double>::min())};
 }
 
 /// K transposed (dof_count × m): row first_dof(I) + k holds basis function k's coefficient in
@@ -121,13 +181,7 @@ Eigen::MatrixXd monomial_to_basis(const LocalBasis& basis, int p) {
 Eigen::MatrixXd dependency_coefficients(const ApproximationSpace& space, int p) {
   const Index np = dimension(p), m = closed_form_dependency_count(p), n_nodes = space.node_count();
   const Eigen::MatrixXd z = dependency_polynomials(p);
-  Box box{space.pu().node(0), space.pu().node(0)};
-  for (Index i = 0; i < n_nodes; ++i) {
-    box.lo = box.lo.cwiseMin(space.pu().node(i));
-    box.hi = box.hi.cwiseMax(space.pu().node(i));
-  }
-  const Vec2 centre = 0.5 * (box.lo + box.hi);
-  const double length = std::max(0.5 * (box.hi - box.lo).maxCoeff(), std::numeric_limits<double>::min());
+  const auto [centre, length] = normalisation(space);
   std::map<const LocalBasis*, Eigen::MatrixXd> conversions;
   std::vector<const Eigen::MatrixXd*> conversion(static_cast<std::size_t>(n_nodes));
   for (Index i = 0; i < n_nodes; ++i) {
@@ -136,40 +190,191 @@ Eigen::MatrixXd dependency_coefficients(const ApproximationSpace& space, int p) 
     if (it == conversions.end()) it = conversions.emplace(basis, monomial_to_basis(*basis, p)).first;
     conversion[static_cast<std::size_t>(i)] = &it->second;
   }
-  std::vector<double> binomial(static_cast<std::size_t>((p + 1) * (p + 1)), 0.0);  // C(a, i) at a·(p+1) + i
-  for (int a = 0; a <= p; ++a)
-    for (int i = 0; i <= a; ++i)
-      binomial[static_cast<std::size_t>(a * (p + 1) + i)] = i == 0 || i == a ? 1.0
-          : binomial[static_cast<std::size_t>((a - 1) * (p + 1) + i - 1)] + binomial[static_cast<std::size_t>((a - 1) * (p + 1) + i)];
+  const std::vector<double> binomial = binomials(p);
   Eigen::MatrixXd kt(space.dof_count(), m);
   for_each_chunk(n_nodes, 64, [&](Index, ChunkRange range) {
     Eigen::MatrixXd shift(np, np);
-    std::vector<double> px(static_cast<std::size_t>(p + 1)), py(static_cast<std::size_t>(p + 1)), ps(static_cast<std::size_t>(p + 1));
     for (Index i = range.begin; i < range.end; ++i) {
       const Vec2 xi = (space.pu().node(i) - centre) / length;
-      const double s = space.node_scale(i) / length;
-      px[0] = py[0] = ps[0] = 1.0;
-      for (int d = 1; d <= p; ++d) {
-        px[static_cast<std::size_t>(d)] = px[static_cast<std::size_t>(d - 1)] * xi.x();
-        py[static_cast<std::size_t>(d)] = py[static_cast<std::size_t>(d - 1)] * xi.y();
-        ps[static_cast<std::size_t>(d)] = ps[static_cast<std::size_t>(d - 1)] * s;
-      }
-      // x̂^a ŷ^b = Σ_{c ≤ a, d ≤ b} C(a, c) C(b, d) x̂_I^(a−c) ŷ_I^(b−d) s^(c+d) ξ^c η^d
-      shift.setZero();
-      for (int t = 0; t <= p; ++t)
-        for (int a = t; a >= 0; --a) {
-          const int b = t - a;
-          const Index col = monomial_index(a, b);
-          for (int c = 0; c <= a; ++c)
-            for (int d = 0; d <= b; ++d)
-              shift(monomial_index(c, d), col) = binomial[static_cast<std::size_t>(a * (p + 1) + c)] *
-                                                 binomial[static_cast<std::size_t>(b * (p + 1) + d)] *
-                                                 px[static_cast<std::size_t>(a - c)] * py[static_cast<std::size_t>(b - d)] *
-                                                 ps[static_cast<std::size_t>(c + d)];
-        }
+      shift_matrix(xi, space.node_scale(i) / length, p, binomial, shift);
       // q_I = Q(·, x_I) = A + x̂_I B1 + ŷ_I B2, in x̂ monomials, then in ξ monomials, then in the basis.
       const Eigen::MatrixXd in_x = z.topRows(np) + xi.x() * z.middleRows(np, np) + xi.y() * z.bottomRows(np);
       kt.middleRows(space.first_dof(i), np).noalias() = *conversion[static_cast<std::size_t>(i)] * (shift * in_x);
+    }
+  });
+  return kt;
+}
+
+/// The polynomial degree of `basis` when its functions are polynomials in ξ = (x − x_I)/ρ_I
+/// (ConstantBasis, PolynomialBasis, a CompositeBasis of these), else nullopt.
+std::optional<int> polynomial_degree(const LocalBasis& basis) {
+  if (dynamic_cast<const ConstantBasis*>(&basis)) return 0;
+  if (const auto* polynomial = dynamic_cast<const PolynomialBasis*>(&basis)) return polynomial->degree();
+  if (const auto* composite = dynamic_cast<const CompositeBasis*>(&basis)) {
+    int degree = 0;
+    for (const auto& part : composite->parts()) {
+      const std::optional<int> d = polynomial_degree(*part);
+      if (!d) return std::nullopt;
+      degree = std::max(degree, *d);
+    }
+    return degree;
+  }
+  return std::nullopt;
+}
+
+/// A node basis as a subspace W of P_p (ξ monomials): c = to_basis · d gives the basis coefficients
+/// of the polynomial with monomial coefficients d ∈ W, and annihilator · d = 0 exactly when d ∈ W
+/// (orthonormal rows, dim P_p − size of them; none for a basis of all of P_p).
+struct NodeSubspace {
+  Eigen::MatrixXd to_basis;     ///< size × dim P_p
+  Eigen::MatrixXd annihilator;  ///< (dim P_p − size) × dim P_p
+};
+
+/// nullopt when the basis functions are not independent (a duplicated function: the local check's case).
+std::optional<NodeSubspace> node_subspace(const LocalBasis& basis, int p) {
+  Eigen::MatrixXd in_basis, in_monomials;
+  lattice_values(basis, p, in_basis, in_monomials);
+  const Eigen::MatrixXd m = in_monomials.fullPivLu().solve(in_basis);  // dim P_p × size: the functions in monomials
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(m);
+  if (qr.rank() < m.cols()) return std::nullopt;
+  NodeSubspace out;
+  out.to_basis = m.completeOrthogonalDecomposition().pseudoInverse();
+  const Eigen::MatrixXd q = qr.householderQ();
+  out.annihilator = q.rightCols(m.rows() - m.cols()).transpose();
+  return out;
+}
+
+const FiniteElementHats* q1_hats(const PartitionOfUnity& pu) {
+  const auto* hats = dynamic_cast<const FiniteElementHats*>(&pu);
+  return hats && hats->element() == FeElement::q1_quadrilateral ? hats : nullptr;
+}
+
+/// Dense work above which the Q1 closed form leaves the space to the exact check: the constraint
+/// matrix's QR (rows × parameters²) and K (dof_count × m doubles).
+constexpr double q1_flop_limit = 4e9;
+constexpr double q1_kernel_limit = 3e7;
+
+/// K transposed (dof_count × m) for Q1 hats on the (Nx × Ny)-node grid × polynomial subspaces W_I of
+/// P_p (the header's theorem): the PUM kernel's parameters z = (δ_i, ε_j) in x̂ monomials, restricted
+/// to q_I ∈ W_I by the null space of the constraints when some W_I ≠ P_p, then each q_I in node I's
+/// basis. nullopt when a basis is not a polynomial subspace or the dense work exceeds the limits.
+std::optional<Eigen::MatrixXd> q1_dependency_coefficients(const ApproximationSpace& space, const FiniteElementHats& fe,
+                                                          int p) {
+  const Index nx = fe.cells_x() + 1, ny = fe.cells_y() + 1, np = dimension(p), d = dimension(p - 1);
+  const auto [centre, length] = normalisation(space);
+  std::vector<double> xs(static_cast<std::size_t>(nx)), ys(static_cast<std::size_t>(ny));
+  for (Index i = 0; i < nx; ++i) xs[static_cast<std::size_t>(i)] = (space.pu().node(i).x() - centre.x()) / length;
+  for (Index j = 0; j < ny; ++j) ys[static_cast<std::size_t>(j)] = (space.pu().node(j * nx).y() - centre.y()) / length;
+  // Parameters: δ_i (d each), then ε_0 ∈ P_{p−1}(x̂) (p: the complement of the redundancy (ŷ − ŷ_0)P_{p−2}),
+  // then ε_j, j ≥ 1 (d each).
+  const Index parameters = nx * d + p + (ny - 1) * d;
+  const auto delta_first = [&](Index i) { return i * d; };
+  const auto eps_first = [&](Index j) { return j == 0 ? nx * d : nx * d + p + (j - 1) * d; };
+  const auto eps_count = [&](Index j) { return j == 0 ? Index{p} : d; };
+  // (ŷ − ŷ_j)·x̂^a ŷ^b and (x̂ − x̂_i)·x̂^a ŷ^b for the monomials of P_{p−1} (ε_0: b = 0 only).
+  const auto times_y = [&](Index j) {
+    Eigen::MatrixXd out = Eigen::MatrixXd::Zero(np, d);
+    for (int t = 0; t < p; ++t)
+      for (int a = t; a >= 0; --a) {
+        const Index k = monomial_index(a, t - a);
+        out(monomial_index(a, t - a + 1), k) += 1.0;
+        out(k, k) -= ys[static_cast<std::size_t>(j)];
+      }
+    return out;
+  };
+  const auto times_x = [&](Index i, Index j) {
+    Eigen::MatrixXd out = Eigen::MatrixXd::Zero(np, eps_count(j));
+    Index column = 0;
+    for (int t = 0; t < p; ++t)
+      for (int a = t; a >= 0; --a) {
+        if (j == 0 && a != t) continue;
+        const Index k = monomial_index(a, t - a);
+        out(monomial_index(a + 1, t - a), column) += 1.0;
+        out(k, column) -= xs[static_cast<std::size_t>(i)];
+        ++column;
+      }
+    return out;
+  };
+  std::map<const LocalBasis*, std::optional<NodeSubspace>> subspaces;
+  std::vector<const NodeSubspace*> subspace(static_cast<std::size_t>(space.node_count()));
+  Index constraints = 0;
+  for (Index n = 0; n < space.node_count(); ++n) {
+    const LocalBasis* basis = space.node_basis(n).get();
+    auto it = subspaces.find(basis);
+    if (it == subspaces.end()) it = subspaces.emplace(basis, node_subspace(*basis, p)).first;
+    if (!it->second) return std::nullopt;
+    subspace[static_cast<std::size_t>(n)] = &*it->second;
+    constraints += it->second->annihilator.rows();
+  }
+  if (static_cast<double>(constraints) * static_cast<double>(parameters) * static_cast<double>(parameters) > q1_flop_limit)
+    return std::nullopt;
+  // local[n] (np × (d + eps_count)): q_n in node n's ξ monomials as a function of (δ_i, ε_j).
+  const std::vector<double> binomial = binomials(p);
+  std::vector<Eigen::MatrixXd> local(static_cast<std::size_t>(space.node_count()));
+  for_each_chunk(space.node_count(), 64, [&](Index, ChunkRange range) {
+    Eigen::MatrixXd shift(np, np);
+    for (Index n = range.begin; n < range.end; ++n) {
+      const Index i = n % nx, j = n / nx;
+      shift_matrix(Vec2(xs[static_cast<std::size_t>(i)], ys[static_cast<std::size_t>(j)]), space.node_scale(n) / length, p,
+                   binomial, shift);
+      Eigen::MatrixXd g(np, d + eps_count(j));
+      g << times_y(j), times_x(i, j);
+      local[static_cast<std::size_t>(n)] = shift * g;
+    }
+  });
+  // z ∈ null(F): the rows of F are node n's annihilator applied to local[n] (columns δ_i, ε_j).
+  Eigen::MatrixXd z;  // parameters × m, when constrained (else the identity: every W_I = P_p)
+  const bool constrained = constraints > 0;
+  if (constrained) {
+    Eigen::MatrixXd f = Eigen::MatrixXd::Zero(constraints, parameters);
+    Index row = 0;
+    for (Index n = 0; n < space.node_count(); ++n) {
+      const Eigen::MatrixXd& u = subspace[static_cast<std::size_t>(n)]->annihilator;
+      if (u.rows() == 0) continue;
+      const Index i = n % nx, j = n / nx;
+      const Eigen::MatrixXd c = u * local[static_cast<std::size_t>(n)];
+      f.block(row, delta_first(i), u.rows(), d) = c.leftCols(d);
+      f.block(row, eps_first(j), u.rows(), eps_count(j)) = c.rightCols(eps_count(j));
+      row += u.rows();
+    }
+    // Equilibrated columns, then the right singular vectors of F's triangle below 1e-10 σ_max.
+    // A column at round-off (a parameter that no constraint sees, e.g. one that W_I's basis
+    // change leaves at 1e-17) is a zero column, not one to scale up.
+    Eigen::VectorXd scale = f.colwise().norm().transpose();
+    const double largest = scale.maxCoeff();
+    for (Index c = 0; c < parameters; ++c) {
+      if (scale[c] > 1e-12 * largest) {
+        scale[c] = 1.0 / scale[c];
+      } else {
+        scale[c] = 1.0;
+        f.col(c).setZero();
+      }
+    }
+    f = f * scale.asDiagonal();
+    // null(F) = the orthogonal complement of F's row space: the trailing columns of Q in a
+    // column-pivoted QR of Fᵀ, the rank where the pivots fall below null_threshold of the first.
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(f.transpose());
+    qr.setThreshold(null_threshold);
+    const Index rank = qr.rank();
+    const Eigen::MatrixXd q = qr.householderQ();
+    z = scale.asDiagonal() * q.rightCols(parameters - rank);
+    for (Index c = 0; c < z.cols(); ++c) z.col(c).normalize();
+  }
+  const Index m = constrained ? z.cols() : parameters;
+  if (static_cast<double>(space.dof_count()) * static_cast<double>(m) > q1_kernel_limit) return std::nullopt;
+  Eigen::MatrixXd kt = Eigen::MatrixXd::Zero(space.dof_count(), m);
+  for_each_chunk(space.node_count(), 64, [&](Index, ChunkRange range) {
+    for (Index n = range.begin; n < range.end; ++n) {
+      const Index i = n % nx, j = n / nx;
+      const Eigen::MatrixXd in_basis = subspace[static_cast<std::size_t>(n)]->to_basis * local[static_cast<std::size_t>(n)];
+      auto rows = kt.middleRows(space.first_dof(n), space.node_dof_count(n));
+      if (!constrained) {
+        rows.middleCols(delta_first(i), d) = in_basis.leftCols(d);
+        rows.middleCols(eps_first(j), eps_count(j)) = in_basis.rightCols(eps_count(j));
+      } else {
+        rows.noalias() = in_basis.leftCols(d) * z.middleRows(delta_first(i), d) +
+                         in_basis.rightCols(eps_count(j)) * z.middleRows(eps_first(j), eps_count(j));
+      }
     }
   });
   return kt;
@@ -184,14 +389,17 @@ struct Removed {
 /// The greedy (k, node) dependent set from the kernel (the header): columns scanned from the last.
 /// Returns fewer than m entries only when the scan ends with S ≠ {0} (then the closed form is not
 /// trusted).
-std::vector<Removed> greedy_from_kernel(const ApproximationSpace& space, const Eigen::MatrixXd& kt, int p) {
-  const Index np = dimension(p), m = kt.cols();
+std::vector<Removed> greedy_from_kernel(const ApproximationSpace& space, const Eigen::MatrixXd& kt) {
+  const Index m = kt.cols();
+  Index np = 0;
+  for (Index i = 0; i < space.node_count(); ++i) np = std::max(np, space.node_dof_count(i));
   Eigen::MatrixXd u = Eigen::MatrixXd::Identity(m, m);  // u.leftCols(s): orthonormal basis of S
   Eigen::VectorXd workspace(m);
   Index s = m;
   std::vector<Removed> out;
   for (Index k = np - 1; k >= 0 && s > 0; --k)
     for (Index i = space.node_count() - 1; i >= 0 && s > 0; --i) {
+      if (k >= space.node_dof_count(i)) continue;
       const Eigen::VectorXd column = kt.row(space.first_dof(i) + k).transpose();
       const double norm = column.norm();
       if (norm == 0.0) continue;
@@ -232,6 +440,25 @@ Eigen::VectorXd function_norms(const ApproximationSpace& space, const std::vecto
   return total.cwiseSqrt();
 }
 
+/// The removed functions `removed` (m DOFs) with the dependency that removes each: K_Jᵀ β = e_c
+/// (coefficient 1 at J_c, 0 at the other removed functions).
+std::vector<Removed> removal_dependencies(const ApproximationSpace& space, const Eigen::MatrixXd& kt,
+                                          const std::vector<Index>& removed) {
+  const Index m = kt.cols();
+  Eigen::MatrixXd block(m, m);  // kt's rows of the removed functions: K_Jᵀ (unscaled)
+  for (Index c = 0; c < m; ++c) block.row(c) = kt.row(removed[static_cast<std::size_t>(c)]);
+  const Eigen::MatrixXd beta = block.partialPivLu().solve(Eigen::MatrixXd::Identity(m, m));
+  std::vector<Index> owner(static_cast<std::size_t>(space.dof_count()));
+  for (Index i = 0; i < space.node_count(); ++i)
+    std::fill_n(owner.begin() + space.first_dof(i), space.node_dof_count(i), i);
+  std::vector<Removed> out;
+  for (Index c = 0; c < m; ++c) {
+    const Index dof = removed[static_cast<std::size_t>(c)], node = owner[static_cast<std::size_t>(dof)];
+    out.push_back({node, static_cast<int>(dof - space.first_dof(node)), beta.col(c).normalized()});
+  }
+  return out;
+}
+
 /// The m functions to remove chosen by a column-pivoted QR of the kernel in the exact check's
 /// scaled coordinates (column j times ‖ψ_j‖, rows orthonormalised), over the enrichment functions
 /// only (k ≥ 1: the PU functions stay): the removed columns' block of the orthonormal kernel is as
@@ -256,43 +483,28 @@ std::vector<Removed> pivoted_from_kernel(const ApproximationSpace& space, const 
   const Eigen::MatrixXd q = r.transpose().triangularView<Eigen::Lower>().solve(scaled.transpose());  // m × candidates
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> pivoted(q);
   if (pivoted.rank() < m) return {};
-  Eigen::MatrixXd block(m, m);  // kt's rows of the removed functions: K_Jᵀ (unscaled)
   std::vector<Index> removed(static_cast<std::size_t>(m));
-  for (Index c = 0; c < m; ++c) {
+  for (Index c = 0; c < m; ++c)
     removed[static_cast<std::size_t>(c)] = candidates[static_cast<std::size_t>(pivoted.colsPermutation().indices()[c])];
-    block.row(c) = kt.row(removed[static_cast<std::size_t>(c)]);
-  }
-  // The dependency that removes function J_c: K_Jᵀ β = e_c (coefficient 1 at J_c, 0 at the others).
-  const Eigen::MatrixXd beta = block.partialPivLu().solve(Eigen::MatrixXd::Identity(m, m));
-  std::vector<Index> owner(static_cast<std::size_t>(space.dof_count()));
-  for (Index i = 0; i < space.node_count(); ++i)
-    std::fill_n(owner.begin() + space.first_dof(i), space.node_dof_count(i), i);
-  std::vector<Removed> out;
-  for (Index c = 0; c < m; ++c) {
-    const Index dof = removed[static_cast<std::size_t>(c)], node = owner[static_cast<std::size_t>(dof)];
-    out.push_back({node, static_cast<int>(dof - space.first_dof(node)), beta.col(c).normalized()});
-  }
-  return out;
+  return removal_dependencies(space, kt, removed);
 }
 
-/// For each removed function: max |Σ_I N_I q_I| / max Σ_I N_I |q_I| over the triangles' centroids.
-std::vector<double> centroid_residuals(const ApproximationSpace& space, const Eigen::MatrixXd& kt,
-                                       const std::vector<Removed>& removed,
-                                       const std::vector<std::array<Index, 3>>& triangles) {
-  const Index d = static_cast<Index>(removed.size()), m = kt.cols();
-  Eigen::MatrixXd alpha(m, d);
-  for (Index c = 0; c < d; ++c) alpha.col(c) = removed[static_cast<std::size_t>(c)].alpha;
+/// For each dependency, max |Σ_I N_I q_I| / max Σ_I N_I |q_I| over `points` (the triangles'
+/// centroids; two points inside each Q1 element): the combinations `alpha` (m × d) of K's columns,
+/// the removed functions' dependencies, or, with alpha empty, K's columns themselves (the Q1 check:
+/// every column is a dependency, so is every combination; and m² per point is avoided).
+std::vector<double> sample_residuals(const ApproximationSpace& space, const Eigen::MatrixXd& kt,
+                                     const Eigen::MatrixXd& alpha, const std::vector<Vec2>& points) {
+  const Index m = kt.cols(), d = alpha.size() == 0 ? m : alpha.cols();
   constexpr Index per_chunk = 256;
-  const Index count = static_cast<Index>(triangles.size());
+  const Index count = static_cast<Index>(points.size());
   std::vector<Eigen::ArrayXd> sums(static_cast<std::size_t>(chunk_count(count, per_chunk))), terms(sums.size());
   for_each_chunk(count, per_chunk, [&](Index chunk, ChunkRange range) {
     Eigen::ArrayXd sum = Eigen::ArrayXd::Zero(d), term = Eigen::ArrayXd::Zero(d);
     ShapeEvaluation ev;
     Eigen::MatrixXd h;
     for (Index t = range.begin; t < range.end; ++t) {
-      const auto& tri = triangles[static_cast<std::size_t>(t)];
-      const Vec2 x = (space.pu().node(tri[0]) + space.pu().node(tri[1]) + space.pu().node(tri[2])) / 3.0;
-      space.evaluate(x, Derivatives::values, ev);
+      space.evaluate(points[static_cast<std::size_t>(t)], Derivatives::values, ev);
       const Index nodes = static_cast<Index>(ev.pu.nodes.size());
       h.setZero(nodes, m);  // row a: N_a(x) q_a(x) for each of K's rows
       Index row = 0;
@@ -301,7 +513,7 @@ std::vector<double> centroid_residuals(const ApproximationSpace& space, const Ei
         for (Index k = 0; k < space.node_dof_count(node); ++k, ++row)
           h.row(a) += ev.values[row] * kt.row(space.first_dof(node) + k);
       }
-      const Eigen::MatrixXd per_node = h * alpha;  // nodes × d
+      const Eigen::MatrixXd per_node = alpha.size() == 0 ? h : h * alpha;  // nodes × d
       sum = sum.max(per_node.colwise().sum().transpose().array().abs());
       term = term.max(per_node.cwiseAbs().colwise().sum().transpose().array());
     }
@@ -342,21 +554,85 @@ std::optional<int> closed_form_degree(const ApproximationSpace& space, const std
   return p;
 }
 
+Index q1_pum_dependency_count(Index nx_nodes, Index ny_nodes, int degree) {
+  return (nx_nodes + ny_nodes) * degree * (degree + 1) / 2 - static_cast<Index>(degree) * (degree - 1) / 2;
+}
+
+std::optional<int> q1_closed_form_degree(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells) {
+  const FiniteElementHats* hats = q1_hats(space.pu());
+  if (!hats || space.node_count() == 0) return std::nullopt;
+  int p = 0;
+  for (Index i = 0; i < space.node_count(); ++i) {
+    const std::optional<int> d = polynomial_degree(*space.node_basis(i));
+    if (!d) return std::nullopt;
+    p = std::max(p, *d);
+  }
+  if (p < 1 || cells.size() != static_cast<std::size_t>(hats->element_count())) return std::nullopt;
+  // Σ N_I q_I is on each element in P_{p+1} ⊕ span{x^a y^b : a + b = p + 2, a, b ≥ 1}.
+  const Index local = dimension(p + 1) + p + 1;
+  for (const QuadratureCell& cell : cells)
+    if (std::count_if(cell.points.begin(), cell.points.end(), [](const QuadraturePoint& q) { return q.weight > 0.0; }) < local)
+      return std::nullopt;
+  return p;
+}
+
+namespace {
+
+/// The kernel (dof_count × m) of whichever closed form applies, the points where its cancellation
+/// is checked, and whether it is the Q1 one (`q1`); nullopt when none applies.
+std::optional<Eigen::MatrixXd> kernel_and_points(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
+                                                 std::vector<Vec2>& points, bool& q1) {
+  q1 = false;
+  std::optional<Eigen::MatrixXd> kt;
+  if (const std::optional<int> p = closed_form_degree(space, cells)) {
+    kt = dependency_coefficients(space, *p);
+    for (const auto& t : p1_triangles(space.pu()))
+      points.push_back((space.pu().node(t[0]) + space.pu().node(t[1]) + space.pu().node(t[2])) / 3.0);
+  } else if (const std::optional<int> q = q1_closed_form_degree(space, cells)) {
+    const FiniteElementHats& hats = *q1_hats(space.pu());
+    kt = q1_dependency_coefficients(space, hats, *q);
+    q1 = true;
+    // The centre of each element and a point off its symmetry lines.
+    for (Index e = 0; e < hats.element_count(); ++e) {
+      const Box box = hats.element_box(e);
+      points.push_back(0.5 * (box.lo + box.hi));
+      points.push_back(box.lo + Vec2(0.31 * box.width(), 0.73 * box.height()));
+    }
+  }
+  return kt;
+}
+
+}  // namespace
+
+std::optional<Eigen::MatrixXd> closed_form_kernel(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells) {
+  std::vector<Vec2> points;
+  bool q1 = false;
+  return kernel_and_points(space, cells, points, q1);
+}
+
 std::optional<DependencyReport> closed_form_dependencies(const ApproximationSpace& space,
                                                          const std::vector<QuadratureCell>& cells, double tolerance,
                                                          ClosedFormChoice choice) {
-  const std::optional<int> p = closed_form_degree(space, cells);
-  if (!p) return std::nullopt;
-  const Eigen::MatrixXd kt = dependency_coefficients(space, *p);
-  const std::vector<Removed> removed = choice == ClosedFormChoice::greedy
-                                           ? greedy_from_kernel(space, kt, *p)
-                                           : pivoted_from_kernel(space, kt, function_norms(space, cells));
-  if (static_cast<Index>(removed.size()) != kt.cols()) return std::nullopt;
-  const std::vector<double> residuals = centroid_residuals(space, kt, removed, p1_triangles(space.pu()));
+  std::vector<Vec2> points;  // where the cancellation is checked
+  bool q1 = false;  // else the P1 closed form
+  const std::optional<Eigen::MatrixXd> kt = kernel_and_points(space, cells, points, q1);
+  if (!kt) return std::nullopt;
   DependencyReport report;
   report.functions = space.dof_count();
   report.tolerance = tolerance;
   report.closed_form = true;
+  if (kt->cols() == 0) return report;  // the theorem: nothing is dependent
+  const std::vector<Removed> removed = choice == ClosedFormChoice::greedy
+                                           ? greedy_from_kernel(space, *kt)
+                                           : pivoted_from_kernel(space, *kt, function_norms(space, cells));
+  if (static_cast<Index>(removed.size()) != kt->cols()) return std::nullopt;
+  Eigen::MatrixXd alpha;  // P1: the removed functions' dependencies; Q1: K's columns (empty)
+  if (!q1) {
+    alpha.resize(kt->cols(), static_cast<Index>(removed.size()));
+    for (std::size_t c = 0; c < removed.size(); ++c) alpha.col(static_cast<Index>(c)) = removed[c].alpha;
+  }
+  std::vector<double> residuals = sample_residuals(space, *kt, alpha, points);
+  if (q1) residuals.assign(removed.size(), *std::max_element(residuals.begin(), residuals.end()));
   for (std::size_t c = 0; c < removed.size(); ++c) {
     if (!(residuals[c] < tolerance)) return std::nullopt;
     const Removed& r = removed[c];

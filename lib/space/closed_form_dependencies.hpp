@@ -34,9 +34,9 @@
 // What the code checks before it relies on the theorem (otherwise the exact check runs): the PU is
 // P1 hats with one quadrature cell per triangle, each with ≥ dim P_{p+1} points of positive weight
 // (necessary for the rule above); every node's basis is a PolynomialBasis with the constant and the
-// same degree p ≥ 1; every node lies in a triangle, and the triangles are edge-connected. Q1 hats,
-// MLS, Shepard, Sibson, enrichment on a subset of nodes, mixed or orthonormalised bases and the
-// hp-cloud form (no constant) keep the exact check. What it does not look for: near-dependencies
+// same degree p ≥ 1; every node lies in a triangle, and the triangles are edge-connected. Q1 hats
+// have their own closed form (below); MLS, Shepard, Sibson, and on P1 enrichment on a subset of
+// nodes, mixed or orthonormalised bases and the hp-cloud form keep the exact check. What it does not look for: near-dependencies
 // that are not exact (residual below the exact check's tolerance without being 0): none on the
 // measured spaces (kept residuals ≥ 1e-5 at Legendre degree 8, DependencyOptions::tolerance), and
 // the exact check (dependencies.method "exact") is there for them.
@@ -76,6 +76,58 @@
 // at every quadrature point (the norms) and at every centroid (the residuals): no evaluation matrix
 // B, no Gram matrix, no sparse QR. Measured 0.01–0.3 s against 2–28 s for the exact check
 // (docs/benchmarks.md, "Closed form").
+//
+// Q1 hats on a tensor grid (FiniteElementHats q1_quadrilateral, nodes x_i × y_j, Nx × Ny ≥ 2 × 2;
+// N_ij(x) = N_i(x1) M_j(x2), 1D hats N_i, M_j) × polynomial bases: node (i, j) carries a basis of
+// a subspace W_ij ⊂ P_p (ξ-polynomials: PolynomialBasis with or without the constant, the hp-cloud
+// form's {1} + degrees 2..p, ConstantBasis on a node without enrichment, any CompositeBasis of
+// these; p the largest degree). Dependencies: tuples (q_ij ∈ W_ij) with Σ N_ij q_ij = 0.
+// Theorem (PUM form, every W_ij = P_p). Every dependency is
+//     q_ij(x) = (x2 − y_j) δ_i(x) + (x1 − x_i) ε_j(x),    δ_i, ε_j ∈ P_{p−1},
+// one δ per vertical grid line and one ε per horizontal one; (δ_i, ε_j) and
+// (δ_i + (x1 − x_i)φ, ε_j − (x2 − y_j)φ), φ ∈ P_{p−2}, give the same q and nothing else does, so
+// the nullity is (Nx + Ny)·dim P_{p−1} − dim P_{p−2} = (Nx + Ny)·p(p + 1)/2 − p(p − 1)/2 (P1:
+// Nx + Ny, one per grid line, e.g. Σ_i N_i(x1)M_j(x2)(x1 − x_i) = 0 for each j; P2: 3(Nx + Ny) − 1;
+// P4: 10(Nx + Ny) − 6): it grows with the grid, unlike P1's p(p + 2).
+// Proof.
+//  - Sufficiency: Σ_j M_j(x2)(x2 − y_j) = 0 (1D hats reproduce affine functions), so
+//    Σ_ij N_i M_j (x2 − y_j) δ_i = Σ_i N_i δ_i · 0 = 0; the same for ε in x1.
+//  - Completeness: write Q(x; s, t) = Σ_ij q_ij(x) N_i(s) M_j(t), an element of P_p ⊗ (S_x ⊗ S_y)
+//    (S_x, S_y the 1D piecewise linears; (q_ij) ↦ Q is one-to-one), so Σ N_ij(x) q_ij(x) = Q(x; x1, x2).
+//    Expand Q in the bases {1, s, (s − x_i)_+ : 0 < i < Nx − 1} ⊗ {1, t, (t − y_j)_+}. Across the
+//    interior line x1 = x_i, inside one row of elements, the piecewise polynomial Q(x; x1, x2)
+//    jumps by (x1 − x_i)·Σ_β c_{iβ}(x) b_β(x2) (c_{iβ} the coefficients of (s − x_i)_+ b_β(t)); a
+//    dependency vanishes on both elements, so Σ_β c_{iβ}(x) b_β(x2) = 0 on every row, and the
+//    same jump argument across the lines x2 = y_j gives c_{i,(t−y_j)+} = 0 and c_{i,1} + x2 c_{i,t} = 0:
+//    the (s − x_i)_+ part is (s − x_i)_+ (t − x2) δ_i(x), δ_i ∈ P_{p−1}. Likewise the (t − y_j)_+
+//    part is (t − y_j)_+ (s − x1) ε_j(x), and the rest A + sB + tC + stD (A..D ∈ P_p) must satisfy
+//    A + x1 B + x2 C + x1 x2 D = 0: the kernel of P_p⁴ → P_{p+1} ⊕ span{x1^a x2^b : a + b = p + 2,
+//    a, b ≥ 1}, which is onto, of dimension 4 dim P_p − dim P_{p+1} − (p + 1) = p(3p + 5)/2. Total
+//    (Nx − 2 + Ny − 2)·dim P_{p−1} + p(3p + 5)/2 = the count above, which the (δ, ε) family
+//    attains (its only redundancy being φ): so it is all of them.
+//  - Any W_ij ⊂ P_p (hp-cloud, partial enrichment, mixed degrees): a dependency of the smaller
+//    space is one of the PUM space with q_ij ∈ W_ij, so the kernel is {(δ, ε) : q_ij ∈ W_ij ∀ ij}:
+//    2 linear conditions per node for the hp-cloud form (W = P_p minus the two degree-1 functions:
+//    ∇q(x_ij) = 0 with monomials; the Legendre coefficients of ξ, η zero with Legendre), dim P_p − 1
+//    for a node with {1}. No count in closed form is claimed for these: the kernel is the null space
+//    of these conditions (column-pivoted QR of the equilibrated constraint matrix, at most
+//    2·Nx·Ny × (Nx + Ny)·dim P_{p−1} for hp-cloud). Measured: monomial hp-cloud P_p,
+//    Nx, Ny ≥ p: (Nx + Ny − 1)·p(p − 1)/2 (q_ij = (x1 − x_i)(x2 − y_j)(φ_i + ψ_j), φ, ψ ∈ P_{p−2});
+//    Legendre hp-cloud P4: 4(Nx + Ny) + 2 from 6 × 6 nodes on (130 on 16 × 16, the k60_p4 case),
+//    P3: 2(Nx + Ny) − 3 from 5 × 5 on; P2 as monomial (Nx + Ny − 1).
+//  - Discrete check: Σ N_ij q_ij is on each element in P_{p+1} ⊕ span{x1^a x2^b : a + b = p + 2,
+//    a, b ≥ 1} (degree ≤ p + 1 in each variable), so a rule of positive weights exact for degree
+//    2p + 2 per variable (the assembly's tensor Gauss rule) sees exactly this kernel.
+// What the code checks (otherwise the exact check runs): Q1 FiniteElementHats, one cell per element
+// with ≥ dim P_{p+1} + p + 1 points of positive weight, every node's basis one of the polynomial
+// kinds above with independent functions, the dense work within limits (the constraints' QR
+// ≤ 4e9 flops, K ≤ 3e7 entries: up to ~10⁵ DOFs at P2). The removed functions: the pivoted choice
+// below (the PU functions, k = 0, stay). Residual: every kernel column's relative cancellation at
+// two points per element (centre and (0.31, 0.73) of it), measured ≤ 5e-14 up to p = 3, ≤ 1.2e-12
+// at p = 4, 4e-10 at hp-cloud p = 6; ≥ tolerance falls back to the exact check. Cost: K dense
+// (dof_count × m), the pivoted QR O(n m²): 0.12 s on k60_p4 (m = 130), 1.2 s on Q1 × P2 at
+// 10,086 DOFs (m = 245), against 2 s and 12 s for the exact check (docs/benchmarks.md).
+#include <Eigen/Core>
 #include <optional>
 #include <vector>
 
@@ -97,6 +149,21 @@ Index closed_form_dependency_count(int degree);
 /// with ≥ dim P_{p+1} points of positive weight, P_p with the constant on every node, p ≥ 1, every
 /// node in a triangle, edge-connected), else nullopt.
 std::optional<int> closed_form_degree(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells);
+
+/// The PUM nullity of Q1 hats on an nx_nodes × ny_nodes tensor grid × the full P_p on every node
+/// (the Q1 theorem above): (Nx + Ny)·dim P_{p−1} − dim P_{p−2} = (Nx + Ny)·p(p + 1)/2 − p(p − 1)/2.
+Index q1_pum_dependency_count(Index nx_nodes, Index ny_nodes, int degree);
+
+/// The degree p when `space` and `cells` meet the Q1 hypotheses (structured Q1 hats, one cell per
+/// element with ≥ dim P_{p+1} + p + 1 points of positive weight, every node's basis polynomial in
+/// ξ — ConstantBasis, PolynomialBasis or a CompositeBasis of these — of degree ≤ p, p ≥ 1 the
+/// largest), else nullopt.
+std::optional<int> q1_closed_form_degree(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells);
+
+/// The closed form's kernel (dof_count × m, column r: dependency r's coefficient of every function)
+/// when the P1 or the Q1 hypotheses hold, else nullopt: for the tests that compare its span with B's
+/// null space.
+std::optional<Eigen::MatrixXd> closed_form_kernel(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells);
 
 /// The dependent functions of `space` from the closed form (report.closed_form = true, functions,
 /// dependent, tolerance = `tolerance`; seconds left 0), or nullopt when the hypotheses do not hold

@@ -83,8 +83,10 @@
 // functions (Legendre degree 8, ~1e-7) may round differently, the count below the tolerance does
 // not change. Old variant: screen = false, dense_limit = 0, compress_rows = false.
 // Closed form (DependencyOptions::method automatic, the default): FE P1 hats × the full P_p on
-// every node skip all of the above; the dependencies are known there (p(p + 2) of them on any
-// edge-connected mesh, space/closed_form_dependencies.hpp has the theorem and which functions go).
+// every node, and Q1 hats on their tensor grid × polynomial bases (PUM, hp-cloud, partial or mixed
+// degrees), skip all of the above; the dependencies are known there (P1: p(p + 2) of them on any
+// edge-connected mesh; Q1: one family per grid line; space/closed_form_dependencies.hpp has the
+// theorems and which functions go).
 // method exact keeps the checks above for those spaces too.
 // Measured in docs/benchmarks.md, "Dependency detection".
 #include <Eigen/Core>
@@ -174,9 +176,10 @@ struct DependencyOptions {
   /// on B itself. screen = false, dense_limit = 0, compress_rows = false is the check as it was
   /// before issue 15 (SPQR on B), kept for the tests that compare the two.
   bool compress_rows = true;
-  /// automatic (the default): FE P1 hats × the full P_p on every node take the closed form
-  /// (space/closed_form_dependencies.hpp: the theorem, no B, no QR; the same dependent set as the
-  /// greedy order of the exact check) when `global` is on; every other space the exact check.
+  /// automatic (the default): FE P1 hats × the full P_p on every node and Q1 hats × polynomial
+  /// bases take the closed form (space/closed_form_dependencies.hpp: the theorems, no B, no QR of
+  /// B; the same count, a better-conditioned removed set) when `global` is on; every other space
+  /// the exact check.
   DependencyMethod method = DependencyMethod::automatic;
 };
 

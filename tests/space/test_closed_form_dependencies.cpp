@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "enrichment/composite_basis.hpp"
+#include "enrichment/plane_wave_basis.hpp"
 #include "enrichment/polynomial_basis.hpp"
 #include "geometry/domain.hpp"
 #include "geometry/mesh_generation.hpp"
@@ -181,10 +182,19 @@ TEST_CASE("closed form: spaces outside the hypotheses take the exact check", "[s
   const auto q1 = std::make_shared<const FiniteElementHats>(unit, 3, 3, FeElement::q1_quadrilateral);
   const auto p2 = std::make_shared<const PolynomialBasis>(2, PolynomialFamily::legendre);
   const auto cells = p1->element_quadrature(8);
-  SECTION("Q1 hats") {
+  SECTION("Q1 hats: the Q1 closed form, not the P1 one; a non-polynomial part or too few points: exact") {
     const ApproximationSpace space = uniform(q1, p2);
     CHECK_FALSE(closed_form_degree(space, q1->element_quadrature(8)));
-    CHECK_FALSE(detect_linear_dependencies(space, q1->element_quadrature(8)).closed_form);
+    CHECK(q1_closed_form_degree(space, q1->element_quadrature(8)) == 2);
+    CHECK(detect_linear_dependencies(space, q1->element_quadrature(8)).closed_form);
+    // P2 needs dim P_3 + 3 = 13 points per element: the 2 × 2 Gauss rule (degree 3) has 4.
+    REQUIRE(q1->element_quadrature(3).front().points.size() < 13);
+    CHECK_FALSE(q1_closed_form_degree(space, q1->element_quadrature(3)));
+    const auto waves = std::make_shared<const CompositeBasis>(
+        std::vector<std::shared_ptr<const LocalBasis>>{p2, std::make_shared<const PlaneWaveBasis>(4, 3.0, 0.1)});
+    const ApproximationSpace mixed = uniform(q1, waves);
+    CHECK_FALSE(q1_closed_form_degree(mixed, q1->element_quadrature(8)));
+    CHECK_FALSE(detect_linear_dependencies(mixed, q1->element_quadrature(8)).closed_form);
   }
   SECTION("enrichment on a subset of nodes, mixed degrees, the hp-cloud form") {
     std::vector<std::shared_ptr<const LocalBasis>> subset(static_cast<std::size_t>(p1->node_count()), p2);
@@ -209,4 +219,170 @@ TEST_CASE("closed form: spaces outside the hypotheses take the exact check", "[s
     CHECK_FALSE(r.closed_form);
     CHECK(static_cast<Index>(r.dependent.size()) > closed_form_dependency_count(2));  // 2 × 8 − ... : each triangle its own Q
   }
+}
+
+namespace {
+
+/// The hp-cloud basis of a Q1 node (build_node_bases for consistency order 1): {1} + degrees 2..p.
+std::shared_ptr<const LocalBasis> hp_cloud(int p, PolynomialFamily family) {
+  return std::make_shared<const CompositeBasis>(std::vector<std::shared_ptr<const LocalBasis>>{
+      std::make_shared<const ConstantBasis>(),
+      std::make_shared<const PolynomialBasis>(PolynomialBasis::with_degrees(2, p, family))});
+}
+
+/// The closed-form kernel against B = scaled_evaluation_matrix: its columns in B's scaling are
+/// annihilated by B (the largest ‖B k‖ over the orthonormalised columns k, relative to ‖B‖), it has
+/// full column rank, and its dimension is B's nullity: then its span is B's null space.
+struct SpanCheck {
+  Index nullity = 0;   ///< of B, σ < 1e-10 σ_max
+  Index kernel = 0;    ///< columns of the closed-form kernel
+  Index rank = 0;      ///< of that kernel
+  double annihilated = 1.0;
+};
+
+SpanCheck span_check(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells) {
+  SpanCheck out;
+  const std::optional<Eigen::MatrixXd> k = closed_form_kernel(space, cells);
+  REQUIRE(k);
+  Eigen::VectorXd norms;
+  const Eigen::MatrixXd bw(weighted_evaluation_matrix(space, cells, norms));
+  Eigen::MatrixXd b = bw;
+  for (Index j = 0; j < b.cols(); ++j) b.col(j) /= norms[j];
+  const Eigen::VectorXd s = Eigen::BDCSVD<Eigen::MatrixXd>(b).singularValues();
+  Index rank_b = 0;
+  while (rank_b < s.size() && s[rank_b] > 1e-10 * s[0]) ++rank_b;
+  out.nullity = b.cols() - rank_b;
+  out.kernel = k->cols();
+  if (out.kernel == 0) {
+    out.annihilated = 0.0;
+    return out;
+  }
+  const Eigen::MatrixXd scaled = norms.asDiagonal() * *k;  // the kernel in B's coordinates
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(scaled);
+  out.rank = qr.rank();
+  const Eigen::MatrixXd q = Eigen::MatrixXd(qr.householderQ()).leftCols(out.rank);
+  out.annihilated = (b * q).colwise().norm().maxCoeff() / s[0];
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("closed form, Q1 × P_p (PUM): (Nx + Ny) dim P_{p-1} − dim P_{p-2} dependencies, B's null space",
+          "[space][dependency]") {
+  struct Grid {
+    Box box;
+    Index nx, ny;     // cells
+    double round_off;  // of the cancellation: the hats at 1e6 carry ε·1e6/h ≈ 4e-10 (measured 2e-10)
+  };
+  const Grid g = GENERATE(Grid{Box{Vec2(0, 0), Vec2(1, 1)}, 1, 1, 1e-12}, Grid{Box{Vec2(0, 0), Vec2(1, 1)}, 2, 3, 1e-12},
+                          Grid{Box{Vec2(-2e-6, 1e-6), Vec2(3e-6, 3e-6)}, 4, 2, 1e-12},
+                          Grid{Box{Vec2(1e6, 1e6), Vec2(1e6 + 3, 1e6 + 2)}, 5, 4, 1e-9});
+  const PolynomialFamily family = GENERATE(PolynomialFamily::legendre, PolynomialFamily::monomial);
+  const auto pu = std::make_shared<const FiniteElementHats>(g.box, g.nx, g.ny, FeElement::q1_quadrilateral);
+  for (int p = 1; p <= 4; ++p) {
+    const ApproximationSpace space = uniform(pu, std::make_shared<const PolynomialBasis>(p, family));
+    const auto cells = pu->element_quadrature(2 * p + 4);
+    INFO(g.nx << "x" << g.ny << " cells, " << family_name(family) << " degree " << p << ", " << space.dof_count() << " functions");
+    REQUIRE(q1_closed_form_degree(space, cells) == p);
+    const Index m = q1_pum_dependency_count(g.nx + 1, g.ny + 1, p);
+    const SpanCheck span = span_check(space, cells);
+    CHECK(span.kernel == m);
+    CHECK(span.rank == m);
+    CHECK(span.nullity == m);
+    CHECK(span.annihilated < g.round_off);
+    const DependencyReport closed = detect_linear_dependencies(space, cells);
+    REQUIRE(closed.closed_form);
+    CHECK(static_cast<Index>(closed.dependent.size()) == m);
+    double worst = 0.0;
+    for (const auto& d : closed.dependent) {
+      CHECK(d.basis_index > 0);
+      worst = std::max(worst, d.residual);
+    }
+    CHECK(worst < g.round_off);
+    const DependencyReport reference = detect_linear_dependencies(space, cells, exact());
+    CHECK_FALSE(reference.closed_form);
+    CHECK(static_cast<Index>(reference.dependent.size()) == m);
+  }
+}
+
+TEST_CASE("closed form, Q1 × hp-cloud P_p and partial enrichment: the exact check's count, B's null space",
+          "[space][dependency]") {
+  struct Grid {
+    Index nx, ny;
+  };
+  const Grid g = GENERATE(Grid{1, 1}, Grid{2, 3}, Grid{4, 4}, Grid{6, 5});
+  const PolynomialFamily family = GENERATE(PolynomialFamily::legendre, PolynomialFamily::monomial);
+  const auto pu = std::make_shared<const FiniteElementHats>(Box{Vec2(0, 0), Vec2(2, 1)}, g.nx, g.ny, FeElement::q1_quadrilateral);
+  for (int p = 2; p <= 4; ++p) {
+    const auto cells = pu->element_quadrature(2 * p + 4);
+    INFO(g.nx << "x" << g.ny << " cells, " << family_name(family) << " degree " << p);
+    std::vector<ApproximationSpace> spaces{uniform(pu, hp_cloud(p, family))};
+    // P_p on every third node, {1} elsewhere; P_p and P_{p−1} alternating.
+    std::vector<std::shared_ptr<const LocalBasis>> some(static_cast<std::size_t>(pu->node_count())), mixed = some;
+    for (std::size_t i = 0; i < some.size(); ++i) {
+      if (i % 3 == 0) some[i] = std::make_shared<const PolynomialBasis>(p, family);
+      mixed[i] = std::make_shared<const PolynomialBasis>(i % 2 == 0 ? p : p - 1, family);
+    }
+    spaces.emplace_back(pu, some);
+    spaces.emplace_back(pu, mixed);
+    for (std::size_t c = 0; c < spaces.size(); ++c) {
+      const ApproximationSpace& space = spaces[c];
+      INFO((c == 0 ? "hp-cloud" : c == 1 ? "every third node" : "degrees p, p - 1"));
+      REQUIRE(q1_closed_form_degree(space, cells) == p);
+      const SpanCheck span = span_check(space, cells);
+      CHECK(span.rank == span.kernel);
+      CHECK(span.nullity == span.kernel);
+      CHECK(span.annihilated < 1e-12);
+      if (c == 0 && family == PolynomialFamily::monomial && g.nx + 1 >= p && g.ny + 1 >= p)
+        CHECK(span.kernel == (g.nx + g.ny + 1) * p * (p - 1) / 2);  // q_ij = (x − x_i)(y − y_j)(φ_i + ψ_j)
+      const DependencyReport reference = detect_linear_dependencies(space, cells, exact());
+      if (span.kernel == 0) {
+        CHECK(reference.dependent.empty());
+        continue;
+      }
+      const DependencyReport closed = detect_linear_dependencies(space, cells);
+      REQUIRE(closed.closed_form);
+      CHECK(closed.dependent.size() == reference.dependent.size());
+      CHECK(static_cast<Index>(closed.dependent.size()) == span.kernel);
+      double worst = 0.0;
+      for (const auto& d : closed.dependent) worst = std::max(worst, d.residual);
+
+      CHECK(worst < (p <= 3 ? 1e-13 : 1e-11));  // measured ≤ 5e-14 (p ≤ 3), ≤ 1.2e-12 (p = 4, Legendre on 6 × 5)
+    }
+  }
+}
+
+TEST_CASE("closed form, Q1: what is kept is as well conditioned as the best m columns allow", "[space][dependency]") {
+  // σ_min of the kept columns of B against σ_{n−m}(B), the best any choice of m removed columns
+  // can keep, for the pivoted choice and for the exact check's own set.
+  const auto pu = std::make_shared<const FiniteElementHats>(Box{Vec2(0, 0), Vec2(1, 1)}, 5, 5, FeElement::q1_quadrilateral);
+  const auto sigma_min = [](const Eigen::MatrixXd& b, const std::vector<Index>& kept) {
+    Eigen::MatrixXd bk(b.rows(), static_cast<Index>(kept.size()));
+    for (std::size_t a = 0; a < kept.size(); ++a) bk.col(static_cast<Index>(a)) = b.col(kept[a]);
+    const Eigen::VectorXd t = Eigen::BDCSVD<Eigen::MatrixXd>(bk).singularValues();
+    return t[t.size() - 1] / t[0];
+  };
+  struct Case {
+    const char* name;
+    std::shared_ptr<const LocalBasis> basis;
+    int p;
+  };
+  const Case c = GENERATE_COPY(Case{"P2", std::make_shared<const PolynomialBasis>(2, PolynomialFamily::legendre), 2},
+                               Case{"P4", std::make_shared<const PolynomialBasis>(4, PolynomialFamily::legendre), 4},
+                               Case{"hp-cloud P4", hp_cloud(4, PolynomialFamily::legendre), 4});
+  const ApproximationSpace space = uniform(pu, c.basis);
+  const auto cells = pu->element_quadrature(2 * c.p + 4);
+  const DependencyReport r = detect_linear_dependencies(space, cells);
+  REQUIRE(r.closed_form);
+  const DependencyReport reference = detect_linear_dependencies(space, cells, exact());
+  REQUIRE(reference.dependent.size() == r.dependent.size());
+  const Eigen::MatrixXd b(scaled_evaluation_matrix(space, cells));
+  const Eigen::VectorXd s = Eigen::BDCSVD<Eigen::MatrixXd>(b).singularValues();
+  const Index n = b.cols(), m = static_cast<Index>(r.dependent.size());
+  CHECK(s[n - m] < 1e-13 * s[0]);
+  const double best = s[n - m - 1] / s[0];
+  const double pivoted = sigma_min(b, r.kept_dofs()), theirs = sigma_min(b, reference.kept_dofs());
+  INFO(c.name << ": best " << best << ", pivoted " << pivoted << ", exact check's set " << theirs);
+  CHECK(pivoted > 0.3 * best);  // measured 0.43..0.69 of it
+  CHECK(pivoted > theirs);      // the exact check's greedy set: 0.005..0.25 of it
 }

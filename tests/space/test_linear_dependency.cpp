@@ -639,18 +639,23 @@ TEST_CASE("issue 15: above greedy_limit the removal keeps a well-conditioned bas
   const double sigma_r = s[s.size() - zero - 1] / s[0];
   INFO("smallest non-zero singular value of B, relative: " << sigma_r);
   CHECK(sigma_r < 1e-6);  // genuine near-dependencies below the tolerance: they are kept
-  DependencyOptions sparse;
+  DependencyOptions dense, sparse;
+  dense.method = sparse.method = DependencyMethod::exact;
   sparse.greedy_limit = 0;
   sparse.dense_limit = 0;  // SPQR in COLAMD order on the compressed rows (the study's path at 4,864)
-  for (const DependencyOptions& o : {DependencyOptions{}, sparse}) {
+  // The default is the Q1 closed form (space/closed_form_dependencies.hpp): the same count, its
+  // own residual (the cancellation at two points per element, measured ≤ 4e-10 here).
+  for (const DependencyOptions& o : {DependencyOptions{}, dense, sparse}) {
     const DependencyReport report = detect_linear_dependencies(space, cells, o);
+    CHECK(report.closed_form == (o.method == DependencyMethod::automatic));
     CHECK(report.dependent.size() == 183);
-    for (const auto& d : report.dependent) CHECK(d.residual < 1e-12);  // against all kept functions
+    const double bound = report.closed_form ? 1e-9 : 1e-12;
+    for (const auto& d : report.dependent) CHECK(d.residual < bound);  // against all kept functions
     const auto kept = report.kept_dofs();
     Eigen::MatrixXd rk(r.rows(), static_cast<Index>(kept.size()));
     for (std::size_t j = 0; j < kept.size(); ++j) rk.col(static_cast<Index>(j)) = r.col(kept[j]);
     const Eigen::VectorXd sk = Eigen::BDCSVD<Eigen::MatrixXd>(rk).singularValues();
-    INFO("dense_limit " << o.dense_limit << ": kept σ_min/σ_max " << sk[sk.size() - 1] / sk[0]);
+    INFO((report.closed_form ? "closed form" : "exact") << ", dense_limit " << o.dense_limit << ": kept σ_min/σ_max " << sk[sk.size() - 1] / sk[0]);
     CHECK(sk[sk.size() - 1] / sk[0] > 0.1 * sigma_r);
   }
 }
