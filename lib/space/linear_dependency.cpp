@@ -794,7 +794,9 @@ bool gram_screen_applies(const ApproximationSpace& space, const std::vector<Quad
                          const DependencyOptions& options) {
   if (space.is_plain_pu() || !(options.local || options.global)) return false;
   if (!options.global) return true;
-  if (options.method == DependencyMethod::automatic && closed_form_degree(space, cells)) return false;
+  if (options.method == DependencyMethod::automatic &&
+      (closed_form_degree(space, cells) || q1_closed_form_degree(space, cells)))
+    return false;
   if (options.screen) return *options.screen;
   // High polynomial degrees on a PU that is not (a): near-dependencies, the screen fails (Shepard
   // × P_p from p = 6 on, docs/benchmarks.md), and the sum would cost ~15 % of the assembly for
