@@ -1,6 +1,8 @@
 #include "assembly/assembler.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
@@ -127,7 +129,119 @@ Workspace<Scalar>& workspace() {
   return w;
 }
 
+/// One column block of a matrix being built: entries per column, then rows and values column by
+/// column (rows ascending).
+template <class Scalar>
+struct CompressedBlock {
+  std::vector<int> counts;
+  std::vector<int> inner;
+  std::vector<Scalar> values;
+};
+
+/// Columns [lo, hi) from `slices` (each sorted by column, then row, no repeated entry within one
+/// slice): duplicates across slices are summed in slice order, left to right.
+template <class Scalar, class Iterator>
+void build_columns(Index rows, int lo, int hi, const std::vector<std::pair<Iterator, Iterator>>& slices,
+                   CompressedBlock<Scalar>& out) {
+  // A thread's scratch: the entries bucketed by column (slice order kept within a column), and a
+  // dense accumulator whose `seen` holds the stamp of the column that last touched a row (stamps
+  // never repeat, so it is never cleared).
+  thread_local std::vector<std::pair<int, Scalar>> bucketed;
+  thread_local std::vector<int> start;
+  thread_local std::vector<Scalar> sum;
+  thread_local std::vector<std::uint64_t> seen;
+  thread_local std::uint64_t stamp = 0;
+  thread_local std::vector<int> touched;
+  if (sum.size() != static_cast<std::size_t>(rows)) {
+    sum.assign(static_cast<std::size_t>(rows), Scalar(0));
+    seen.assign(static_cast<std::size_t>(rows), 0);
+  }
+  const auto width = static_cast<std::size_t>(hi - lo);
+  start.assign(width + 1, 0);
+  for (const auto& [first, last] : slices)
+    for (auto it = first; it != last; ++it) ++start[static_cast<std::size_t>(it->col() - lo) + 1];
+  for (std::size_t c = 0; c < width; ++c) start[c + 1] += start[c];
+  bucketed.resize(static_cast<std::size_t>(start[width]));
+  for (const auto& [first, last] : slices)
+    for (auto it = first; it != last; ++it)
+      bucketed[static_cast<std::size_t>(start[static_cast<std::size_t>(it->col() - lo)]++)] = {it->row(), it->value()};
+  // start[c] is now the end of column c's bucket (the start of column c + 1's).
+  out.counts.assign(width, 0);
+  out.inner.reserve(bucketed.size());
+  out.values.reserve(bucketed.size());
+  std::size_t k = 0;
+  for (std::size_t c = 0; c < width; ++c) {
+    ++stamp;
+    touched.clear();
+    for (; k < static_cast<std::size_t>(start[c]); ++k) {
+      const auto [row, value] = bucketed[k];
+      const auto r = static_cast<std::size_t>(row);
+      if (seen[r] != stamp) {
+        seen[r] = stamp;
+        sum[r] = value;
+        touched.push_back(row);
+      } else {
+        sum[r] += value;
+      }
+    }
+    std::sort(touched.begin(), touched.end());
+    for (const int r : touched) {
+      out.inner.push_back(r);
+      out.values.push_back(sum[static_cast<std::size_t>(r)]);
+    }
+    out.counts[c] = static_cast<int>(touched.size());
+  }
+}
+
 }  // namespace
+
+template <class Scalar>
+void add_sparse(SystemMatrix<Scalar>& a, const SystemMatrix<Scalar>& b) {
+  // In place when b's pattern lies in a's (the boundary terms on the domain's pattern), else one
+  // merge of the two column by column. Entries in both are a + b, as Eigen's a += b forms them.
+  a.makeCompressed();
+  std::vector<Index> position(static_cast<std::size_t>(b.nonZeros()));
+  bool inside = true;
+  for (Index c = 0; c < b.outerSize() && inside; ++c) {
+    const int* first = a.innerIndexPtr() + a.outerIndexPtr()[c];
+    const int* last = a.innerIndexPtr() + a.outerIndexPtr()[c + 1];
+    for (Index k = b.outerIndexPtr()[c]; k < b.outerIndexPtr()[c + 1]; ++k) {
+      const int* at = std::lower_bound(first, last, b.innerIndexPtr()[k]);
+      if (at == last || *at != b.innerIndexPtr()[k]) {
+        inside = false;
+        break;
+      }
+      position[static_cast<std::size_t>(k)] = at - a.innerIndexPtr();
+    }
+  }
+  if (inside) {
+    for (Index k = 0; k < b.nonZeros(); ++k) a.valuePtr()[position[static_cast<std::size_t>(k)]] += b.valuePtr()[k];
+    return;
+  }
+  SystemMatrix<Scalar> sum(a.rows(), a.cols());
+  sum.resizeNonZeros(a.nonZeros() + b.nonZeros());
+  Index at = 0;
+  for (Index c = 0; c < a.outerSize(); ++c) {
+    sum.outerIndexPtr()[c] = static_cast<int>(at);
+    Index i = a.outerIndexPtr()[c], j = b.outerIndexPtr()[c];
+    const Index i_end = a.outerIndexPtr()[c + 1], j_end = b.outerIndexPtr()[c + 1];
+    while (i < i_end || j < j_end) {
+      const int ri = i < i_end ? a.innerIndexPtr()[i] : std::numeric_limits<int>::max();
+      const int rj = j < j_end ? b.innerIndexPtr()[j] : std::numeric_limits<int>::max();
+      sum.innerIndexPtr()[at] = std::min(ri, rj);
+      if (ri == rj) sum.valuePtr()[at] = a.valuePtr()[i++] + b.valuePtr()[j++];
+      else if (ri < rj) sum.valuePtr()[at] = a.valuePtr()[i++];
+      else sum.valuePtr()[at] = b.valuePtr()[j++];
+      ++at;
+    }
+  }
+  sum.outerIndexPtr()[a.outerSize()] = static_cast<int>(at);
+  sum.resizeNonZeros(at);
+  a = std::move(sum);
+}
+
+template void add_sparse(SystemMatrix<double>&, const SystemMatrix<double>&);
+template void add_sparse(SystemMatrix<std::complex<double>>&, const SystemMatrix<std::complex<double>>&);
 
 template <class Scalar>
 struct Assembler<Scalar>::ChunkOutput {
@@ -317,6 +431,18 @@ void Assembler<Scalar>::integrate(const std::vector<QuadratureCell>& cells,
 }
 
 template <class Scalar>
+void Assembler<Scalar>::integrate(const std::vector<QuadratureCell>& cells, std::span<const Index> which,
+                                  std::span<const Integrand<Scalar>* const> terms) {
+  integrate_groups(
+      static_cast<Index>(which.size()),
+      [&](Index k, std::vector<IntegrationPoint>& group) {
+        const QuadratureCell& cell = cells[static_cast<std::size_t>(which[static_cast<std::size_t>(k)])];
+        for (const QuadraturePoint& q : cell.points) group.push_back({q.x, q.weight, Vec2::Zero(), -1, cell.region});
+      },
+      terms);
+}
+
+template <class Scalar>
 void Assembler<Scalar>::integrate(const std::vector<BoundaryQuadraturePoint>& points,
                                   std::span<const Integrand<Scalar>* const> terms) {
   integrate_groups(
@@ -390,6 +516,15 @@ void Assembler<Scalar>::add(Index row, Index col, Scalar value) {
 }
 
 template <class Scalar>
+void Assembler<Scalar>::add_sorted(std::vector<Eigen::Triplet<Scalar, int>> triplets, Index points) {
+  points_ += points;
+  if (triplets.empty()) return;
+  pending_count_ += triplets.size();
+  pending_.push_back(std::move(triplets));
+  if (pending_count_ > flush_threshold) flush();
+}
+
+template <class Scalar>
 void Assembler<Scalar>::flush() {
   // The single entries (multipliers) go last, as one more sorted list.
   if (!single_.empty()) {
@@ -399,53 +534,63 @@ void Assembler<Scalar>::flush() {
     single_.clear();
   }
   if (pending_.empty()) return;
-  // Every pending list is sorted by column: column block b of the matrix is built from the
-  // block's slice of each list, taken in list (chunk) order, so duplicates are summed in the same
-  // order as one setFromTriplets over all lists would. The blocks are independent: built in
-  // parallel, then laid side by side (the matrix is column-major).
+  // Every pending list is sorted by column, then row: column block b of the matrix is built from
+  // the block's slice of each list, column by column, each column's duplicates summed into a
+  // dense row accumulator in list (chunk) order, so every sum is formed in the order one
+  // setFromTriplets over all lists would use (and the matrix is the same to the bit), without
+  // its transposed copy. The blocks are independent: built in parallel, then laid side by side
+  // (the matrix is column-major).
   const Index cols = rows_;
   const Index block_width = std::max<Index>(1, (cols + column_blocks - 1) / column_blocks);
   const Index blocks = chunk_count(cols, block_width);
-  std::vector<SystemMatrix<Scalar>> parts(static_cast<std::size_t>(blocks));
+  std::vector<CompressedBlock<Scalar>> parts(static_cast<std::size_t>(blocks));
   for_each_chunk(blocks, 1, [&](Index b, ChunkRange) {
     const int lo = static_cast<int>(b * block_width), hi = static_cast<int>(std::min(cols, (b + 1) * block_width));
-    std::vector<Eigen::Triplet<Scalar, int>> slice;
+    using Iterator = typename std::vector<Eigen::Triplet<Scalar, int>>::const_iterator;
+    std::vector<std::pair<Iterator, Iterator>> slices;  // the lists' entries in columns [lo, hi)
     for (const auto& list : pending_) {
       const auto by_col = [](const Eigen::Triplet<Scalar, int>& t, int c) { return t.col() < c; };
       const auto first = std::lower_bound(list.begin(), list.end(), lo, by_col);
       const auto last = std::lower_bound(first, list.end(), hi, by_col);
-      for (auto t = first; t != last; ++t) slice.emplace_back(t->row(), t->col() - lo, t->value());
+      if (first != last) slices.emplace_back(first, last);
     }
-    SystemMatrix<Scalar>& part = parts[static_cast<std::size_t>(b)];
-    part.resize(rows_, hi - lo);
-    part.setFromTriplets(slice.begin(), slice.end());
-    part.makeCompressed();
+    build_columns(rows_, lo, hi, slices, parts[static_cast<std::size_t>(b)]);
   });
   pending_.clear();
   pending_count_ = 0;
-  std::vector<int> outer(static_cast<std::size_t>(cols) + 1, 0);
+  SystemMatrix<Scalar> built(rows_, cols);
   Index nnz = 0;
-  for (const auto& part : parts) nnz += part.nonZeros();
-  std::vector<int> inner(static_cast<std::size_t>(nnz));
-  std::vector<Scalar> values(static_cast<std::size_t>(nnz));
+  for (const auto& part : parts) nnz += static_cast<Index>(part.inner.size());
+  built.resizeNonZeros(nnz);
   Index col = 0, at = 0;
   for (const auto& part : parts) {
-    for (Index c = 0; c < part.cols(); ++c, ++col) outer[static_cast<std::size_t>(col)] = static_cast<int>(at + part.outerIndexPtr()[c]);
-    std::copy(part.innerIndexPtr(), part.innerIndexPtr() + part.nonZeros(), inner.begin() + at);
-    std::copy(part.valuePtr(), part.valuePtr() + part.nonZeros(), values.begin() + at);
-    at += part.nonZeros();
+    for (const int count : part.counts) {
+      built.outerIndexPtr()[col++] = static_cast<int>(at);
+      at += count;
+    }
+    const Index first = built.outerIndexPtr()[col - static_cast<Index>(part.counts.size())];
+    std::copy(part.inner.begin(), part.inner.end(), built.innerIndexPtr() + first);
+    std::copy(part.values.begin(), part.values.end(), built.valuePtr() + first);
   }
-  outer[static_cast<std::size_t>(cols)] = static_cast<int>(nnz);
-  const Eigen::Map<const SystemMatrix<Scalar>> built(rows_, cols, nnz, outer.data(), inner.data(), values.data());
-  if (accumulated_.nonZeros() == 0) accumulated_ = built;
-  else accumulated_ += built;
+  built.outerIndexPtr()[cols] = static_cast<int>(nnz);
+  if (accumulated_.nonZeros() == 0) accumulated_ = std::move(built);
+  else add_sparse(accumulated_, built);
 }
 
 template <class Scalar>
-SystemMatrix<Scalar> Assembler<Scalar>::matrix() {
+const SystemMatrix<Scalar>& Assembler<Scalar>::matrix() {
   flush();
   accumulated_.makeCompressed();
   return accumulated_;
+}
+
+template <class Scalar>
+SystemMatrix<Scalar> Assembler<Scalar>::take_matrix() {
+  flush();
+  accumulated_.makeCompressed();
+  SystemMatrix<Scalar> m = std::move(accumulated_);
+  accumulated_ = SystemMatrix<Scalar>(rows_, rows_);
+  return m;
 }
 
 template class Assembler<double>;

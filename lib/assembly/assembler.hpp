@@ -26,6 +26,11 @@ using SystemMatrix = Eigen::SparseMatrix<Scalar, Eigen::ColMajor, int>;
 template <class Scalar>
 using SystemVector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
 
+/// a += b for compressed matrices of one size: in place when b's pattern lies in a's, else by one
+/// merge; entries in both become a + b (the order Eigen's a += b sums them in).
+template <class Scalar>
+void add_sparse(SystemMatrix<Scalar>& a, const SystemMatrix<Scalar>& b);
+
 /// Accumulates a sparse system of components·dofs + extra_rows unknowns (extra rows hold
 /// multipliers). Triplets are flushed into the matrix when more than 2^24 are pending.
 template <class Scalar>
@@ -36,6 +41,9 @@ class Assembler {
   /// Domain integrals over cells (points of one cell share one local matrix and one candidate
   /// query of the PU, PartitionOfUnity::candidates).
   void integrate(const std::vector<QuadratureCell>& cells, std::span<const Integrand<Scalar>* const> terms);
+  /// The same over the cells cells[which[k]] only (in that order).
+  void integrate(const std::vector<QuadratureCell>& cells, std::span<const Index> which,
+                 std::span<const Integrand<Scalar>* const> terms);
   /// Boundary integrals; consecutive points are grouped like cells.
   void integrate(const std::vector<BoundaryQuadraturePoint>& points, std::span<const Integrand<Scalar>* const> terms);
   /// Smoothed (SCNI) domain integrals, one point per smoothing cell (assembly/smoothed_integration.hpp):
@@ -49,9 +57,15 @@ class Assembler {
   /// A single entry (blocks that are not products of shapes, e.g. multipliers); not thread-safe.
   void add(Index row, Index col, Scalar value);
   void add_rhs(Index row, Scalar value) { rhs_[row] += value; }
+  /// Adds a part assembled elsewhere (assembly/kept_cells.hpp): triplets sorted by column, then
+  /// row, none repeated, summed with the chunks' lists in the order given; `points` counted in
+  /// points(). Not thread-safe.
+  void add_sorted(std::vector<Eigen::Triplet<Scalar, int>> triplets, Index points);
 
-  /// The assembled matrix (duplicates summed) and right-hand side.
-  SystemMatrix<Scalar> matrix();
+  /// The matrix assembled so far (duplicates summed), valid until the next call that adds to it.
+  const SystemMatrix<Scalar>& matrix();
+  /// The assembled matrix, moved out (the assembler's matrix is empty afterwards).
+  SystemMatrix<Scalar> take_matrix();
   const SystemVector<Scalar>& rhs() const { return rhs_; }
   Index rows() const { return rows_; }
   int components() const { return components_; }

@@ -485,6 +485,7 @@ BuiltProblem build_problem(const ProblemSpec& spec, ReusableParts* reuse) {
       make_rules(integration, *pu, d, {});
       reuse->cells = d.cells;
       reuse->error_cells = d.error_cells;
+      reuse->kept = KeptCells{};
     }
   }
   if (!reusing) {
@@ -529,6 +530,11 @@ BuiltProblem build_problem(const ProblemSpec& spec, ReusableParts* reuse) {
       make_rules(integration, *pu, d, pu_cracks);
     }
     cut_rules_by_cracks(integration, built, {}, !pu_cracks.empty());
+    if (reuse && d.smoothing_cells.empty()) {
+      reuse->kept.uncut = &reuse->cells;
+      reuse->kept.origin = uncut_origin(d.cells, reuse->cells);
+      d.kept_cells = &reuse->kept;
+    }
   }
   if (const auto& o = spec.enrichment.dependencies.orthonormalise; o && !d.space->is_plain_pu()) {
     OrthonormalisationReport report;

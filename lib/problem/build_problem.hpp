@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "assembly/kept_cells.hpp"
 #include "geometry/crack.hpp"
 #include "post/stress_intensity.hpp"
 #include "problem/pipeline.hpp"
@@ -60,6 +61,9 @@ struct ReusableParts {
   /// cells graded towards the singular points (the tips) are made again when those move.
   bool element_rules = false;
   double setup_seconds = 0.0;                  ///< what building them cost the first time
+  /// The plain cells' domain contribution over the steps (assembly/kept_cells.hpp), reset when
+  /// the uncut cells are made again.
+  KeptCells kept{};
 };
 
 /// Nodes, PU, space and integration rules for a spec. Integration cells left 0 (csv nodes) are

@@ -5,6 +5,7 @@
 
 #include "assembly/assembler.hpp"
 #include "assembly/essential_conditions.hpp"
+#include "assembly/kept_cells.hpp"
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
 #include "physics/nitsche_parameter.hpp"
@@ -109,8 +110,8 @@ Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const 
   const bool value_matrix = std::any_of(value.begin(), value.end(), [](const auto& t) { return t->has_matrix(); });
   // (The snapshot's conversion of the triplets is the assembly's own work, done earlier: it stays
   // in "assembly"; "nitsche_beta" times the estimate.)
-  Matrix<Scalar> stiffness;
-  const auto snapshot = [&] { stiffness = assembler.matrix(); };
+  const Matrix<Scalar>* stiffness = nullptr;  // the assembler's, until the boundary terms are flushed into it
+  const auto snapshot = [&] { stiffness = &assembler.matrix(); };
   if (d.smoothing_cells.empty()) {
     std::vector<const Integrand<Scalar>*> all = pointers(gradient);
     if (estimate && value_matrix) {
@@ -119,7 +120,12 @@ Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const 
       assembler.integrate(d.cells, pointers(value));
     } else {
       for (const auto& t : value) all.push_back(t.get());
-      assembler.integrate(d.cells, all);
+      if constexpr (std::is_same_v<Scalar, double>) {
+        if (d.kept_cells) integrate_with_kept_cells(assembler, *d.kept_cells, d.cells, all);
+        else assembler.integrate(d.cells, all);
+      } else {
+        assembler.integrate(d.cells, all);
+      }
       if (estimate) snapshot();
     }
   } else {
@@ -143,9 +149,9 @@ Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const 
     }
     if (estimate) {
       Stopwatch w;
-      out.nitsche_estimate = estimate_nitsche_parameter(space, C, stiffness, parts, form.essential_scale());
+      out.nitsche_estimate = estimate_nitsche_parameter(space, C, *stiffness, parts, form.essential_scale());
       nitsche.node_gamma = out.nitsche_estimate->node_gamma;
-      stiffness = Matrix<Scalar>();
+      stiffness = nullptr;
       estimate_seconds = w.seconds();
     }
   }
@@ -178,11 +184,14 @@ Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const 
     };
     add_lagrange_multipliers<Scalar>(assembler, d.domain, a.multipliers, g, lagrange_points);
   }
-  k = assembler.matrix();
+  k = assembler.take_matrix();
   f = assembler.rhs();
   out.quadrature_points = assembler.points();
-  out.timings.add("pu_eval", assembler.evaluation_seconds());
-  out.timings.add("assembly", watch.seconds() - assembler.evaluation_seconds() - estimate_seconds);
+  double evaluation = assembler.evaluation_seconds();
+  if constexpr (std::is_same_v<Scalar, double>)
+    if (d.kept_cells) evaluation += d.kept_cells->evaluation_seconds;
+  out.timings.add("pu_eval", evaluation);
+  out.timings.add("assembly", watch.seconds() - evaluation - estimate_seconds);
   if (estimate) out.timings.add("nitsche_beta", estimate_seconds);
   return a;
 }

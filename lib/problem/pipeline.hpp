@@ -24,6 +24,8 @@
 
 namespace pum {
 
+struct KeptCells;
+
 /// Everything built before the assembly: the domain, the space and the integration rules.
 struct Discretisation {
   Domain domain = Domain::rectangle(Box{});
@@ -38,6 +40,9 @@ struct Discretisation {
   /// Boundary rules: segments cut at the lines of the cells_x × cells_y background grid, then
   /// into boundary_subdivisions pieces, Gauss rules of boundary_degree.
   IntegrationOptions boundary_integration;
+  /// Crack growth with reuse (assembly/kept_cells.hpp): the plain cells' contribution kept from
+  /// the previous configuration, owned by ReusableParts; nullptr: every cell is integrated.
+  KeptCells* kept_cells = nullptr;
 
   /// The domain rule the dependency detection and the error norms fall back to: `cells`, or the
   /// smoothing cells' interior rules.
