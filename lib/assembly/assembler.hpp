@@ -62,6 +62,14 @@ class Assembler {
   /// points(). Not thread-safe.
   void add_sorted(std::vector<Eigen::Triplet<Scalar, int>> triplets, Index points);
 
+  /// While on, integrate(cells, …) also sums the Gram matrix M_ij = Σ_q w_q ψ_i(x_q) ψ_j(x_q) of
+  /// the space's functions (dof_count², real, both triangles) over the points of positive weight,
+  /// from the evaluations the terms use: what the dependency check's screen needs
+  /// (space/linear_dependency.hpp, the `gram` argument), without evaluating the space again.
+  void collect_gram(bool on) { collect_gram_ = on; }
+  /// The Gram matrix summed so far (empty, 0 × 0, if collect_gram was never on).
+  SparseMatrix gram();
+
   /// The matrix assembled so far (duplicates summed), valid until the next call that adds to it.
   const SystemMatrix<Scalar>& matrix();
   /// The assembled matrix, moved out (the assembler's matrix is empty afterwards).
@@ -83,8 +91,10 @@ class Assembler {
   template <class Work>
   void run_chunks(Index items, Index chunk_size, Work&& work);
   /// The loop over groups of points sharing one local matrix: fill(g, points) lists group g's.
+  /// `gram`: also sum the Gram block (collect_gram; domain cells only).
   template <class FillGroup>
-  void integrate_groups(Index groups, FillGroup&& fill, std::span<const Integrand<Scalar>* const> terms);
+  void integrate_groups(Index groups, FillGroup&& fill, std::span<const Integrand<Scalar>* const> terms,
+                        bool gram = false);
   void merge(ChunkOutput& out);
   void flush();
 
@@ -99,6 +109,9 @@ class Assembler {
   Index points_ = 0;
   double evaluation_seconds_ = 0.0;
   double loop_seconds_ = 0.0;
+  bool collect_gram_ = false;
+  std::vector<Eigen::Triplet<double, int>> gram_pending_;  // chunk outputs in chunk order
+  SparseMatrix gram_;
 };
 
 extern template class Assembler<double>;

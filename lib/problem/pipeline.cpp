@@ -68,6 +68,9 @@ std::vector<const Integrand<Scalar>*> pointers(const Terms<Scalar>& terms) {
 
 struct Assembled {
   MultiplierSpace multipliers;
+  /// The Gram matrix of the space over the domain cells, when the dependency check can use it
+  /// (gram_screen_applies); else empty.
+  SparseMatrix gram;
 };
 
 /// Stage 1: the domain, Neumann and weak Dirichlet terms, and the multiplier blocks.
@@ -112,20 +115,27 @@ Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const 
   // in "assembly"; "nitsche_beta" times the estimate.)
   const Matrix<Scalar>* stiffness = nullptr;  // the assembler's, until the boundary terms are flushed into it
   const auto snapshot = [&] { stiffness = &assembler.matrix(); };
+  // The dependency check's Gram matrix from the first pass over the cells' evaluations.
+  const bool gram = d.smoothing_cells.empty() && gram_screen_applies(space, d.cells, o.dependencies.options);
+  assembler.collect_gram(gram);
   if (d.smoothing_cells.empty()) {
     std::vector<const Integrand<Scalar>*> all = pointers(gradient);
     if (estimate && value_matrix) {
       assembler.integrate(d.cells, all);
+      assembler.collect_gram(false);
       snapshot();
       assembler.integrate(d.cells, pointers(value));
     } else {
       for (const auto& t : value) all.push_back(t.get());
+      // The kept cells are not evaluated again, so their part of the Gram matrix would be
+      // missing: kept cells only when the dependency check does not take the assembly's Gram.
       if constexpr (std::is_same_v<Scalar, double>) {
-        if (d.kept_cells) integrate_with_kept_cells(assembler, *d.kept_cells, d.cells, all);
+        if (d.kept_cells && !gram) integrate_with_kept_cells(assembler, *d.kept_cells, d.cells, all);
         else assembler.integrate(d.cells, all);
       } else {
         assembler.integrate(d.cells, all);
       }
+      assembler.collect_gram(false);
       if (estimate) snapshot();
     }
   } else {
@@ -186,6 +196,7 @@ Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const 
   }
   k = assembler.take_matrix();
   f = assembler.rhs();
+  a.gram = assembler.gram();
   out.quadrature_points = assembler.points();
   double evaluation = assembler.evaluation_seconds();
   if constexpr (std::is_same_v<Scalar, double>)
@@ -362,7 +373,8 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
   const bool enriched = !space.is_plain_pu();
   if (enriched && (dep.options.local || dep.options.global)) {
     Stopwatch watch;
-    out.dependencies = detect_linear_dependencies(space, d.domain_rule(), dep.options);
+    out.dependencies = detect_linear_dependencies(space, d.domain_rule(), dep.options,
+                                                  assembled.gram.rows() > 0 ? &assembled.gram : nullptr);
     out.timings.add("dependencies", watch.seconds());
   }
 

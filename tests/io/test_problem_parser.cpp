@@ -43,6 +43,10 @@ const std::map<std::string, Malformed> malformed_files = {
     {"growth_da_zero", {"growth.da", "expected a number > 0, got 0"}},
     {"growth_paris_c_negative", {"growth.paris.C", "expected a number > 0, got -0.001"}},
     {"growth_unknown_criterion", {"growth.criterion", "expected \"max_hoop_stress\", \"max_energy_release_rate\" or \"local_symmetry\""}},
+    {"growth_unknown_step_rule", {"growth.step_rule", "expected \"explicit\" or \"predictor_corrector\", got \"heun\""}},
+    {"growth_corrector_iterations_explicit", {"growth.corrector_iterations", "only with step_rule \"predictor_corrector\""}},
+    {"growth_corrector_iterations_zero", {"growth.corrector_iterations", "expected an integer 1..10, got 0"}},
+    {"growth_predictor_corrector_local_symmetry", {"growth.step_rule", "only with criterion \"max_hoop_stress\" or"}},
     {"elastic_nu_half", {"pde.nu", "expected a Poisson ratio in (-1, 0.5), got 0.5"}},
     {"elastic_nu_minus_one", {"pde.nu", "expected a Poisson ratio in (-1, 0.5), got -1"}},
     {"elastic_nu_half_plane_stress", {"pde.nu", "expected a Poisson ratio in (-1, 0.5), got 0.5"}},
@@ -183,6 +187,9 @@ const std::map<std::string, Malformed> malformed_files = {
     {"vtu_too_large", {"output.resolution", "[10000, 10000] is 100000000 samples, more than 4000000"}},
     {"integration_crack_tip_rule_unknown", {"integration.crack_tip_rule", "expected \"polar\" or \"graded\", got \"duffy\""}},
     {"integration_crack_min_fraction_range", {"integration.crack_min_fraction", "expected a number in [0, 1e-3]"}},
+    {"integration_crack_tip_points_range",
+     {"integration.crack_tip_points", "expected [radial, angular], each an integer 1..64, got [8,0]"}},
+    {"integration_crack_near_tip_distance_range", {"integration.crack_near_tip_distance", "expected a number in [0, 100], got -1"}},
     {"mesh_hole_touches_outer", {"domain", "hole 0 touches the outer ring at (-0.600000, 0.200000)"}},
     {"exact_interior_crack_no_centre", {"exact.centre", "required for kind \"crack_antiplane_interior\""}},
     {"syntax_error", {"", "JSON syntax error at line 4, column 9: syntax error while parsing object - unexpected string literal"}},
@@ -613,6 +620,24 @@ TEST_CASE("integration.crack_tip_rule and crack_min_fraction: defaults, values, 
   CHECK(again.integration.crack_min_fraction == 1e-10);
 }
 
+TEST_CASE("integration.crack_tip_points and crack_near_tip_distance: defaults, values, echo", "[io][cracks]") {
+  const ProblemSpec plain = parse_problem(nlohmann::json::object());
+  CHECK(plain.integration.crack_tip_radial_points == 0);  // derived from the degree
+  CHECK(plain.integration.crack_tip_angular_points == 0);
+  CHECK(plain.integration.crack_near_tip_distance == 1.0);
+  CHECK_FALSE(to_json(plain)["integration"].contains("crack_tip_points"));
+  CHECK_FALSE(to_json(plain)["integration"].contains("crack_near_tip_distance"));
+  const ProblemSpec given =
+      parse_problem({{"integration", {{"crack_tip_points", {12, 16}}, {"crack_near_tip_distance", 0.5}}}});
+  CHECK(given.integration.crack_tip_radial_points == 12);
+  CHECK(given.integration.crack_tip_angular_points == 16);
+  CHECK(given.integration.crack_near_tip_distance == 0.5);
+  const ProblemSpec again = parse_problem(to_json(given));
+  CHECK(again.integration.crack_tip_radial_points == 12);
+  CHECK(again.integration.crack_tip_angular_points == 16);
+  CHECK(again.integration.crack_near_tip_distance == 0.5);
+}
+
 TEST_CASE("--print-problem echoes the growth section with its defaults, and the echo echoes to the same",
           "[io][parser][growth]") {
   for (const char* name : {"growth_smoke", "growth_edge_crack", "growth_inclined", "growth_hole"}) {
@@ -621,7 +646,7 @@ TEST_CASE("--print-problem echoes the growth section with its defaults, and the 
     const json once = resolved_problem_json(file);
     REQUIRE(once.contains("growth"));
     // Every key, defaults included, and the values of the file.
-    for (const char* key : {"criterion", "da", "steps", "k_threshold", "straight_angle", "reuse"})
+    for (const char* key : {"criterion", "da", "steps", "k_threshold", "straight_angle", "reuse", "step_rule"})
       CHECK(once["growth"].contains(key));
     CHECK(once["growth"]["da"] == file["growth"]["da"]);
     CHECK(once["growth"]["steps"] == file["growth"]["steps"]);
@@ -646,6 +671,14 @@ TEST_CASE("--print-problem echoes the growth section with its defaults, and the 
   file["growth"]["symmetry_iterations"] = 2;
   CHECK_THROWS_WITH(resolved_problem_json(file), Catch::Contains("growth.symmetry_iterations") &&
                                                     Catch::Contains("only with criterion \"local_symmetry\""));
+  // The predictor–corrector echoes its trial solves per step.
+  file.erase("growth");
+  file["growth"] = {{"da", 0.05}, {"step_rule", "predictor_corrector"}, {"corrector_iterations", 3}};
+  const json heun = resolved_problem_json(file);
+  CHECK(heun["growth"]["step_rule"] == "predictor_corrector");
+  CHECK(heun["growth"]["corrector_iterations"] == 3);
+  CHECK(parse_growth_problem(heun).growth.step_rule == StepRule::predictor_corrector);
+  CHECK(resolved_problem_json(heun) == heun);
   // A problem without growth echoes none.
   CHECK_FALSE(resolved_problem_json(load_json_file(source_dir + "/tests/io/valid/base_problem.json")).contains("growth"));
 }
