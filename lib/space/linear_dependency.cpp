@@ -43,6 +43,13 @@ std::vector<Index> DependencyReport::kept_dofs() const {
   return kept;
 }
 
+std::vector<Index> DependencyReport::dependent_dofs() const {
+  std::vector<Index> d;
+  d.reserve(dependent.size());
+  for (const DependentFunction& f : dependent) d.push_back(f.dof);
+  return d;
+}
+
 SparseMatrix weighted_evaluation_matrix(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
                                         Eigen::VectorXd& norms) {
   // Rows are numbered cell by cell; the cells are evaluated in chunks on thread_count() threads

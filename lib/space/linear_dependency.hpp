@@ -203,6 +203,8 @@ struct DependencyReport {
   bool closed_form = false;
   /// The DOFs that are kept, ascending (functions − dependent.size() entries).
   std::vector<Index> kept_dofs() const;
+  /// The dependent DOFs, ascending.
+  std::vector<Index> dependent_dofs() const;
 };
 
 /// Detects linearly dependent shape functions of `space` in L2 over the quadrature `cells` (points

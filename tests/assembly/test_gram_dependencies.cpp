@@ -46,12 +46,6 @@ SparseMatrix assembled_gram(const ApproximationSpace& space, const std::vector<Q
   return assembler.gram();
 }
 
-std::vector<Index> dofs_of(const DependencyReport& r) {
-  std::vector<Index> d;
-  for (const auto& f : r.dependent) d.push_back(f.dof);
-  return d;
-}
-
 }  // namespace
 
 TEST_CASE("the assembly's Gram matrix is BᵀB of the dependency check's B", "[assembly][dependency]") {
@@ -96,7 +90,7 @@ TEST_CASE("with the Gram matrix the check decides as on B, and skips B where it 
     const DependencyReport on_b = detect_linear_dependencies(space, cells, exact);
     const DependencyReport on_gram = detect_linear_dependencies(space, cells, exact, &m);
     REQUIRE(on_gram.dependent.size() == static_cast<std::size_t>(space.node_count()));
-    CHECK(dofs_of(on_gram) == dofs_of(on_b));
+    CHECK(on_gram.dependent_dofs() == on_b.dependent_dofs());
     CHECK(on_gram.screen == on_b.screen);
     for (const DependentFunction& d : on_gram.dependent) {
       CHECK(d.found_by == DependencyCheck::local);
@@ -105,7 +99,7 @@ TEST_CASE("with the Gram matrix the check decides as on B, and skips B where it 
     }
     DependencyOptions local_only = exact;
     local_only.global = false;
-    CHECK(dofs_of(detect_linear_dependencies(space, cells, local_only, &m)) == dofs_of(on_b));
+    CHECK(detect_linear_dependencies(space, cells, local_only, &m).dependent_dofs() == on_b.dependent_dofs());
   }
   SECTION("Shepard × degree 6: the screen fails on the Gram matrix and the QR on B decides") {
     const ApproximationSpace space =
@@ -118,7 +112,7 @@ TEST_CASE("with the Gram matrix the check decides as on B, and skips B where it 
     REQUIRE(on_b.screen == ScreenOutcome::failed);
     CHECK(on_gram.screen == ScreenOutcome::failed);
     CHECK(!on_gram.dependent.empty());
-    CHECK(dofs_of(on_gram) == dofs_of(on_b));
+    CHECK(on_gram.dependent_dofs() == on_b.dependent_dofs());
   }
   SECTION("where the screen must fail or the closed form decides, no Gram matrix is asked for") {
     const auto p1 = std::make_shared<const FiniteElementHats>(unit, 4, 4, FeElement::p1_triangle);

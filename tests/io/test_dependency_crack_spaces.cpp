@@ -23,12 +23,6 @@ json edge_crack(json pu, Index n, json functions) {
           {"output", {{"vtu", false}}}};
 }
 
-std::vector<Index> dofs_of(const DependencyReport& r) {
-  std::vector<Index> d;
-  for (const auto& f : r.dependent) d.push_back(f.dof);
-  return d;
-}
-
 }  // namespace
 
 TEST_CASE("issue 15: crack spaces, the fast global check against SPQR on B", "[io][dependency][crack]") {
@@ -57,7 +51,7 @@ TEST_CASE("issue 15: crack spaces, the fast global check against SPQR on B", "[i
   old.compress_rows = false;
   const DependencyReport fast = detect_linear_dependencies(space, cells);
   const DependencyReport spqr = detect_linear_dependencies(space, cells, old);
-  CHECK(dofs_of(fast) == dofs_of(spqr));
+  CHECK(fast.dependent_dofs() == spqr.dependent_dofs());
   CHECK(fast.dependent.size() >= c.dependent);
   if (c.dependent == 0) CHECK(fast.dependent.empty());
   for (std::size_t i = 0; i < fast.dependent.size() && i < spqr.dependent.size(); ++i) {

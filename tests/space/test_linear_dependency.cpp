@@ -105,12 +105,6 @@ std::vector<Index> dense_greedy(const ApproximationSpace& space, const SparseMat
   return dead;
 }
 
-std::vector<Index> dofs_of(const DependencyReport& r) {
-  std::vector<Index> d;
-  for (const auto& f : r.dependent) d.push_back(f.dof);
-  return d;
-}
-
 /// The checks every case shares: the count equals the dense SVD's, the sparse greedy equals the
 /// dense greedy, the report is consistent, and the kept functions have full rank = rank(B).
 /// Returns the spectrum of B for the gap assertions.
@@ -144,7 +138,7 @@ Spectrum check_against_dense(const ApproximationSpace& space, const std::vector<
   global_only.local = false;
   global_only.method = DependencyMethod::exact;  // the QR itself (P1 × P_p would take the closed form)
   const DependencyReport g = detect_linear_dependencies(space, cells, global_only);
-  CHECK(dofs_of(g) == dense_greedy(space, b, tol));
+  CHECK(g.dependent_dofs() == dense_greedy(space, b, tol));
   CHECK(g.local_count() == 0);
   return all;
 }
@@ -308,7 +302,7 @@ TEST_CASE("with a loose tolerance SPQR's dead columns and residuals are the dens
   loose.local = false;
   const DependencyReport r = detect_linear_dependencies(space, cells, loose);
   std::vector<double> expected;
-  REQUIRE(dofs_of(r) == dense_greedy(space, scaled_evaluation_matrix(space, cells), 0.1, &expected));
+  REQUIRE(r.dependent_dofs() == dense_greedy(space, scaled_evaluation_matrix(space, cells), 0.1, &expected));
   REQUIRE(r.dependent.size() >= 5);
   for (std::size_t i = 0; i < expected.size(); ++i) {
     CHECK(r.dependent[i].residual == Approx(expected[i]).epsilon(1e-10));
@@ -449,7 +443,7 @@ DependencyReport check_against_spqr(const ApproximationSpace& space, const std::
                                     DependencyOptions o = {}) {
   const DependencyReport fast = detect_linear_dependencies(space, cells, o);
   const DependencyReport old = detect_linear_dependencies(space, cells, spqr_only(o));
-  REQUIRE(dofs_of(fast) == dofs_of(old));
+  REQUIRE(fast.dependent_dofs() == old.dependent_dofs());
   for (std::size_t i = 0; i < fast.dependent.size(); ++i) {
     const double a = fast.dependent[i].residual, b = old.dependent[i].residual;
     CHECK(fast.dependent[i].found_by == old.dependent[i].found_by);
@@ -507,7 +501,7 @@ TEST_CASE("issue 15: the fast global check finds what SPQR on B finds", "[space]
     const DependencyReport old = detect_linear_dependencies(space, cells, spqr_only());
     // Dependencies whose computed residuals are round-off amplified by the kept functions'
     // conditioning (up to ~1e-7): the two QRs round differently, so only the sets are compared.
-    CHECK(dofs_of(fast) == dofs_of(old));
+    CHECK(fast.dependent_dofs() == old.dependent_dofs());
     const SparseMatrix b = scaled_evaluation_matrix(space, cells);
     const Eigen::VectorXd sv = Eigen::BDCSVD<Eigen::MatrixXd>(Eigen::MatrixXd(b)).singularValues();
     CHECK(static_cast<Index>(fast.dependent.size()) == (sv.array() < 1e-12 * sv[0]).count());
@@ -521,7 +515,7 @@ TEST_CASE("issue 15: the fast global check finds what SPQR on B finds", "[space]
     DependencyOptions sparse;
     sparse.dense_limit = 0;
     const DependencyReport r = check_against_spqr(space, cells, sparse);
-    CHECK(dofs_of(r) == dofs_of(detect_linear_dependencies(space, cells)));
+    CHECK(r.dependent_dofs() == detect_linear_dependencies(space, cells).dependent_dofs());
     CHECK(r.dependent.size() > 3);
   }
 }
@@ -540,8 +534,8 @@ ScreenOutcome default_screen(const ApproximationSpace& space, const std::vector<
   o.screen = false;
   const DependencyReport unscreened = detect_linear_dependencies(space, cells, o);
   CHECK(unscreened.screen == ScreenOutcome::skipped);
-  CHECK(dofs_of(chosen) == dofs_of(screened));
-  CHECK(dofs_of(chosen) == dofs_of(unscreened));
+  CHECK(chosen.dependent_dofs() == screened.dependent_dofs());
+  CHECK(chosen.dependent_dofs() == unscreened.dependent_dofs());
   // Where the default skips the screen, the screen would have failed.
   if (chosen.screen == ScreenOutcome::skipped) CHECK(screened.screen == ScreenOutcome::failed);
   return chosen.screen;
