@@ -435,7 +435,7 @@ void Assembler<Scalar>::merge(ChunkOutput& out) {
   pending_count_ += out.triplets.size();
   pending_.push_back(std::move(out.triplets));
   gram_pending_.insert(gram_pending_.end(), out.gram.begin(), out.gram.end());
-  if (gram_pending_.size() > flush_threshold) gram();
+  if (gram_pending_.size() > flush_threshold) flush_gram();
   points_ += out.points;
   out = ChunkOutput{};
   if (pending_count_ > flush_threshold) flush();
@@ -624,15 +624,20 @@ void Assembler<Scalar>::flush() {
 }
 
 template <class Scalar>
-SparseMatrix Assembler<Scalar>::gram() {
-  if (gram_pending_.empty()) return gram_;
+void Assembler<Scalar>::flush_gram() {
+  if (gram_pending_.empty()) return;
   SparseMatrix part(space_.dof_count(), space_.dof_count());
   part.setFromTriplets(gram_pending_.begin(), gram_pending_.end());
   gram_pending_.clear();
   gram_pending_.shrink_to_fit();
   if (gram_.nonZeros() == 0) gram_ = std::move(part);
   else gram_ += part;
-  return gram_;
+}
+
+template <class Scalar>
+SparseMatrix Assembler<Scalar>::take_gram() {
+  flush_gram();
+  return std::move(gram_);
 }
 
 template <class Scalar>

@@ -67,8 +67,8 @@ class Assembler {
   /// from the evaluations the terms use: what the dependency check's screen needs
   /// (space/linear_dependency.hpp, the `gram` argument), without evaluating the space again.
   void collect_gram(bool on) { collect_gram_ = on; }
-  /// The Gram matrix summed so far (empty, 0 × 0, if collect_gram was never on).
-  SparseMatrix gram();
+  /// The Gram matrix summed so far, moved out (empty, 0 × 0, if collect_gram was never on).
+  SparseMatrix take_gram();
 
   /// The matrix assembled so far (duplicates summed), valid until the next call that adds to it.
   const SystemMatrix<Scalar>& matrix();
@@ -112,6 +112,7 @@ class Assembler {
   bool collect_gram_ = false;
   std::vector<Eigen::Triplet<double, int>> gram_pending_;  // chunk outputs in chunk order
   SparseMatrix gram_;
+  void flush_gram();  // gram_pending_ into gram_
 };
 
 extern template class Assembler<double>;

@@ -196,7 +196,7 @@ Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const 
   }
   k = assembler.take_matrix();
   f = assembler.rhs();
-  a.gram = assembler.gram();
+  a.gram = assembler.take_gram();
   out.quadrature_points = assembler.points();
   double evaluation = assembler.evaluation_seconds();
   if constexpr (std::is_same_v<Scalar, double>)

@@ -43,7 +43,7 @@ SparseMatrix assembled_gram(const ApproximationSpace& space, const std::vector<Q
   Assembler<double> assembler(space, 1);
   assembler.collect_gram(true);
   assembler.integrate(cells, std::span<const Integrand<double>* const>{});
-  return assembler.gram();
+  return assembler.take_gram();
 }
 
 }  // namespace
@@ -63,7 +63,7 @@ TEST_CASE("the assembly's Gram matrix is BᵀB of the dependency check's B", "[a
   // Without collection, nothing is summed.
   Assembler<double> plain(space, 1);
   plain.integrate(cells, std::span<const Integrand<double>* const>{});
-  CHECK(plain.gram().rows() == 0);
+  CHECK(plain.take_gram().rows() == 0);
 }
 
 TEST_CASE("with the Gram matrix the check decides as on B, and skips B where it can", "[assembly][dependency]") {
