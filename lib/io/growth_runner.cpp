@@ -77,6 +77,18 @@ json comparable(json doc) {
   return doc;
 }
 
+/// The problem.json of an earlier run parsed again, so that keys added since it was written compare
+/// as their defaults (a run written before `growth.step_rule` existed restarts as "explicit").
+json resolved_run_json(const json& stored, const std::string& path) {
+  try {
+    return {{"problem", to_json(parse_problem(stored.at("problem")))}, {"growth", growth_json(parse_growth(stored.at("growth")))}};
+  } catch (const InputError& e) {
+    throw InputError("--restart", "\"" + path + "\" is not the problem of a growth run: " + e.what());
+  } catch (const json::exception& e) {
+    throw InputError("--restart", "\"" + path + "\" is not the problem of a growth run: " + e.what());
+  }
+}
+
 /// Rows of a CSV file written by an earlier run whose first field (the step) is below `step`.
 std::vector<std::string> rows_before(const std::string& file, Index step) {
   std::vector<std::string> rows;
@@ -213,7 +225,7 @@ GrowthOutcome run_growth(const GrowthProblem& p, const std::string& out_dir, std
     const std::string stored = (dir / "problem.json").string();
     if (!fs::exists(stored))
       throw InputError("--restart", "\"" + out_dir + "\" holds no growth run (no problem.json)");
-    const json before = comparable(load_json_file(stored)), now = comparable(doc);
+    const json before = comparable(resolved_run_json(load_json_file(stored), stored)), now = comparable(doc);
     if (before != now) {
       const json patch = json::diff(before, now);
       throw InputError("--restart", "\"" + out_dir + "\" holds a run of another problem (problem.json differs at " +

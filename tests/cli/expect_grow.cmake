@@ -1,5 +1,6 @@
 # `pum grow` end to end on problems/growth_smoke.json (issue 14): a run writes path.csv, the plots,
-# the VTU series and the restart states; a restart from step 2 reproduces the rows of the run;
+# the VTU series and the restart states; a restart from step 2 reproduces the rows of the run (also
+# from a problem.json that lacks keys added later);
 # the predictor–corrector step rule counts its trial solves and restarts to the same rows;
 # a restart of another problem (Δa changed) in the same directory and a problem without a growth
 # section exit with 2 and a message naming the path. Called by CTest:
@@ -21,6 +22,12 @@ if(NOT out MATCHES "stopped: steps after step 3")
   message(FATAL_ERROR "expected a stop at the step count:\n${out}")
 endif()
 file(READ ${WORK}/run/path.csv first)
+# The restart reads problem.json as a run written before growth.step_rule existed (the keys
+# removed): they compare as their defaults.
+file(READ ${WORK}/run/problem.json stored)
+string(JSON stored REMOVE "${stored}" growth step_rule)
+string(JSON stored REMOVE "${stored}" growth corrector_iterations)
+file(WRITE ${WORK}/run/problem.json "${stored}")
 execute_process(COMMAND ${PUM} grow ${problem} --out ${WORK}/run --restart 2 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "pum grow --restart 2 failed (${rc}):\n${out}\n${err}")
