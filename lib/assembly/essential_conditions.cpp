@@ -51,6 +51,9 @@ MultiplierSpace multiplier_space(const ApproximationSpace& space, const Domain& 
   m.pieces.assign(m.segment_count, 0);
   m.row.resize(static_cast<std::size_t>(components) * m.segment_count);
   for (std::size_t k = 0; k < segments.size(); ++k) m.pieces[static_cast<std::size_t>(segments[k])] = pieces_per_segment[k];
+  // The space's values at the boundary points, evaluated once for all components (on first use).
+  std::vector<ShapeEvaluation> at(points.size());
+  std::vector<char> evaluated(points.size(), 0);
   for (int c = 0; c < components; ++c) {
     std::vector<Index> mine;  // the segments on which component c is prescribed
     for (Index s : segments)
@@ -92,12 +95,16 @@ MultiplierSpace multiplier_space(const ApproximationSpace& space, const Domain& 
     if (!repeats.empty()) {
       // B (dofs × hats) over the boundary rule, columns scaled to unit norm.
       std::vector<Eigen::Triplet<double>> entries;
-      ShapeEvaluation e;
-      for (const BoundaryQuadraturePoint& q : points) {
+      for (std::size_t p = 0; p < points.size(); ++p) {
+        const BoundaryQuadraturePoint& q = points[p];
         const auto& cols = column[static_cast<std::size_t>(q.segment)];
         if (cols.empty()) continue;
         const HatPair h = hats_at(all[static_cast<std::size_t>(q.segment)], m.pieces[static_cast<std::size_t>(q.segment)], q.x);
-        space.evaluate(q.x, Derivatives::values, e);
+        ShapeEvaluation& e = at[p];
+        if (!evaluated[p]) {
+          space.evaluate(q.x, Derivatives::values, e);
+          evaluated[p] = 1;
+        }
         for (int r = 0; r < 2; ++r)
           for (Index a = 0; a < e.size(); ++a)
             entries.emplace_back(static_cast<int>(e.dofs[static_cast<std::size_t>(a)]),
