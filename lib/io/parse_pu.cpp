@@ -143,14 +143,16 @@ json mesh_json(const FeMeshSpec& m) {
     j["size"] = m.generated.size;
     j["min_angle"] = m.generated.min_angle_degrees;
     json refine = json::array();
-    for (const LocalRefinement& r : m.generated.refine_near)
+    for (const LocalRefinement& r : m.generated.refine_near) {
+      json entry = {{"size", r.size}, {"radius", r.radius}, {"inner_radius", r.inner_radius}};
       if (r.polyline.empty()) {
-        refine.push_back({{"point", point_json(r.point)}, {"size", r.size}, {"radius", r.radius}, {"inner_radius", r.inner_radius}});
+        entry["point"] = point_json(r.point);
       } else {
-        json vertices = json::array();
+        json& vertices = entry["polyline"] = json::array();
         for (const Vec2& p : r.polyline) vertices.push_back(point_json(p));
-        refine.push_back({{"polyline", vertices}, {"size", r.size}, {"radius", r.radius}, {"inner_radius", r.inner_radius}});
       }
+      refine.push_back(std::move(entry));
+    }
     j["refine_near"] = refine;
   } else if (m.kind == FeMeshKind::gmsh) {
     j["file"] = m.file;
