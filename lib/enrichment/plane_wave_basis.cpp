@@ -4,20 +4,18 @@
 #include <numbers>
 #include <sstream>
 
-#include "core/errors.hpp"
+#include "enrichment/enrichment_functions.hpp"
 
 namespace pum {
 
 PlaneWaveBasis::PlaneWaveBasis(int directions, double k, double theta0, int band_degree)
     : directions_(directions), k_(k), theta0_(theta0) {
   if (directions < 4 || directions > 64 || directions % 2 != 0)
-    throw InputError("enrichment.directions", "expected an even integer 4..64, got " + std::to_string(directions));
-  if (!(k > 0.0) || !std::isfinite(k))
-    throw InputError("enrichment.k", "expected a positive finite wave number, got " + std::to_string(k));
-  if (!std::isfinite(theta0)) throw InputError("enrichment.theta0", "expected a finite angle");
+    throw EnrichmentError("directions", directions, "an even integer 4..64");
+  if (!(k > 0.0) || !std::isfinite(k)) throw EnrichmentError("k", k, "a positive finite wave number");
+  if (!std::isfinite(theta0)) throw EnrichmentError("theta0", theta0, "a finite angle (radians)");
   if (band_degree < 0 || band_degree > max_band_degree)
-    throw InputError("enrichment.band_degree", "expected an integer 0.." + std::to_string(max_band_degree) +
-                                                   ", got " + std::to_string(band_degree));
+    throw EnrichmentError("band_degree", band_degree, "an integer 0.." + std::to_string(max_band_degree));
   if (band_degree > 0) band_.emplace(band_degree, PolynomialFamily::legendre, true);
   for (int q = 0; q < directions / 2; ++q) {
     const double theta = theta0 + 2.0 * std::numbers::pi * q / directions;

@@ -26,8 +26,8 @@ class PlaneWaveBasis final : public LocalBasis {
   static constexpr int max_band_degree = 2;
 
   /// `directions` Q: even, 4..64; `k` > 0 finite (1/length); `theta0` finite (radians);
-  /// `band_degree` B in 0..2. InputError("enrichment.directions" | "enrichment.k" |
-  /// "enrichment.theta0" | "enrichment.band_degree") otherwise.
+  /// `band_degree` B in 0..2. EnrichmentError ("directions" | "k" | "theta0" |
+  /// "band_degree", an InputError) otherwise.
   PlaneWaveBasis(int directions, double k, double theta0, int band_degree = 0);
 
   /// Q·(B+1)(B+2)/2: row m·Q + 2q (+ 1) is the cos (sin) of direction q times Legendre product m

@@ -1,16 +1,9 @@
 #include "enrichment/plane_wave_enrichment.hpp"
 
-#include <cmath>
-
 namespace pum {
 
 PlaneWaveEnrichment::PlaneWaveEnrichment(int directions, double k, double theta0, int band_degree) {
-  if (directions < 4 || directions > 64 || directions % 2 != 0)
-    throw EnrichmentError("directions", directions, "an even integer 4..64");
-  if (!(k > 0.0) || !std::isfinite(k)) throw EnrichmentError("k", k, "a positive finite wave number");
-  if (!std::isfinite(theta0)) throw EnrichmentError("theta0", theta0, "a finite angle (radians)");
-  if (band_degree < 0 || band_degree > PlaneWaveBasis::max_band_degree)
-    throw EnrichmentError("band_degree", band_degree, "an integer 0.." + std::to_string(PlaneWaveBasis::max_band_degree));
+  // PlaneWaveBasis checks the parameters (EnrichmentError naming the one out of range).
   basis_ = std::make_shared<PlaneWaveBasis>(directions, k, theta0, band_degree);
 }
 
