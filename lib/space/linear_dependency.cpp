@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <string>
 
 #include "core/errors.hpp"
@@ -192,19 +193,22 @@ void triangularise(RowBlock& block, bool always = false) {
   block.r = std::move(r);
 }
 
+/// Copies `from` into the rows row0 .. row0 + from.r.rows() − 1 of `to` (to.r sized already), whose
+/// columns to.cols (ascending) hold all of from.cols (ascending).
+void place(const RowBlock& from, Index row0, RowBlock& to) {
+  std::size_t k = 0;
+  for (std::size_t c = 0; c < from.cols.size(); ++c) {
+    while (to.cols[k] != from.cols[c]) ++k;
+    to.r.col(static_cast<Index>(k)).segment(row0, from.r.rows()) = from.r.col(static_cast<Index>(c));
+  }
+}
+
 RowBlock merge(const RowBlock& a, const RowBlock& b) {
   RowBlock out;
   std::set_union(a.cols.begin(), a.cols.end(), b.cols.begin(), b.cols.end(), std::back_inserter(out.cols));
   out.r = Eigen::MatrixXd::Zero(a.r.rows() + b.r.rows(), static_cast<Index>(out.cols.size()));
-  const auto place = [&](const RowBlock& from, Index row0) {
-    std::size_t k = 0;
-    for (std::size_t c = 0; c < from.cols.size(); ++c) {
-      while (out.cols[k] != from.cols[c]) ++k;
-      out.r.col(static_cast<Index>(k)).segment(row0, from.r.rows()) = from.r.col(static_cast<Index>(c));
-    }
-  };
-  place(a, 0);
-  place(b, a.r.rows());
+  place(a, 0, out);
+  place(b, a.r.rows(), out);
   triangularise(out);
   return out;
 }
@@ -324,11 +328,12 @@ Eigen::MatrixXd triangular_factor(const SparseMatrix& g) {
     const std::vector<RowBlock> blocks = compress_rows(g, 96, 2 * n);
     Index total = 0;
     for (const RowBlock& block : blocks) total += block.r.rows();
+    all.cols.resize(static_cast<std::size_t>(n));
+    std::iota(all.cols.begin(), all.cols.end(), Index{0});
     all.r = Eigen::MatrixXd::Zero(total, n);
     Index row0 = 0;
     for (const RowBlock& block : blocks) {
-      for (std::size_t k = 0; k < block.cols.size(); ++k)
-        all.r.col(block.cols[k]).segment(row0, block.r.rows()) = block.r.col(static_cast<Index>(k));
+      place(block, row0, all);
       row0 += block.r.rows();
     }
   }
@@ -635,31 +640,47 @@ ScreenOutcome global_check(const SparseMatrix& b, const ApproximationSpace& spac
   return screen ? ScreenOutcome::failed : ScreenOutcome::skipped;
 }
 
+/// A polynomial or harmonic part of a local basis: it holds the monomials of total degree
+/// lowest .. highest in the node coordinates ξ (polynomial), or Re w^k, Im w^k for k in that range
+/// (harmonic, w = ξ_1 + iξ_2: Re w = ξ_1, Im w = ξ_2, Im w² = 2ξ_1ξ_2). `spanned`: the basis keeps the
+/// part's whole span (no transformation on the way that drops directions).
+struct DegreePart {
+  int lowest = 0, highest = 0;
+  bool spanned = true;
+};
+
+/// Calls visit(part) for each polynomial or harmonic part of `basis`, through composite and
+/// transformed bases; the other kinds hold none.
+template <class Visit>
+void for_each_degree_part(const LocalBasis& basis, const Visit& visit, bool spanned = true) {
+  if (const auto* p = dynamic_cast<const PolynomialBasis*>(&basis)) {
+    visit(DegreePart{p->lowest_degree(), p->degree(), spanned});
+  } else if (const auto* h = dynamic_cast<const HarmonicBasis*>(&basis)) {
+    visit(DegreePart{h->lowest_degree(), h->degree(), spanned});
+  } else if (const auto* c = dynamic_cast<const CompositeBasis*>(&basis)) {
+    for (const auto& part : c->parts()) for_each_degree_part(*part, visit, spanned);
+  } else if (const auto* t = dynamic_cast<const TransformedBasis*>(&basis)) {
+    for_each_degree_part(t->inner(), visit, spanned && t->transform().cols() == t->inner().size());
+  }
+}
+
 /// Whether `basis` has ξ^a η^b (a, b ∈ {0, 1}, a + b ≥ 1, node coordinates) in its span: a
 /// polynomial part holding total degree a + b (P_1(ξ) = ξ in the Legendre family too), a harmonic
 /// part holding Re w = ξ, Im w = η (a + b = 1) or Im w² = 2ξη (a + b = 2), or an orthonormalised
 /// basis that kept its inner basis' span.
 bool spans_monomial(const LocalBasis& basis, int a, int b) {
   const int d = a + b;
-  if (const auto* p = dynamic_cast<const PolynomialBasis*>(&basis)) return p->lowest_degree() <= d && d <= p->degree();
-  if (const auto* h = dynamic_cast<const HarmonicBasis*>(&basis))
-    return std::max(h->lowest_degree(), 1) <= d && d <= h->degree();
-  if (const auto* c = dynamic_cast<const CompositeBasis*>(&basis))
-    return std::any_of(c->parts().begin(), c->parts().end(),
-                       [&](const auto& part) { return spans_monomial(*part, a, b); });
-  if (const auto* t = dynamic_cast<const TransformedBasis*>(&basis))
-    return t->transform().cols() == t->inner().size() && spans_monomial(t->inner(), a, b);
-  return false;
+  bool spans = false;
+  for_each_degree_part(basis, [&](const DegreePart& part) {
+    spans = spans || (part.spanned && part.lowest <= d && d <= part.highest);
+  });
+  return spans;
 }
 
 /// The highest polynomial (or harmonic) degree in `basis`; 0 for bases without one.
 int polynomial_degree(const LocalBasis& basis) {
-  if (const auto* p = dynamic_cast<const PolynomialBasis*>(&basis)) return p->degree();
-  if (const auto* h = dynamic_cast<const HarmonicBasis*>(&basis)) return h->degree();
   int d = 0;
-  if (const auto* c = dynamic_cast<const CompositeBasis*>(&basis))
-    for (const auto& part : c->parts()) d = std::max(d, polynomial_degree(*part));
-  if (const auto* t = dynamic_cast<const TransformedBasis*>(&basis)) d = polynomial_degree(t->inner());
+  for_each_degree_part(basis, [&](const DegreePart& part) { d = std::max(d, part.highest); });
   return d;
 }
 
@@ -676,6 +697,86 @@ bool pu_reproduced_twice(const ApproximationSpace& space) {
   if (space.pu().consistency_order() >= 1 && every_node_spans(space, 1, 0) && every_node_spans(space, 0, 1)) return true;
   const auto* hats = dynamic_cast<const FiniteElementHats*>(&space.pu());
   return hats && hats->element() == FeElement::q1_quadrilateral && every_node_spans(space, 1, 1);
+}
+
+/// Whether the global check runs the Gram screen: DependencyOptions::screen, or where that is unset,
+/// unless the header's case (a) or (b) shows that the screen must fail (`smallest_local`: the local
+/// check's smallest kept residual, ∞ without one). Only the time depends on it.
+bool screen_planned(const ApproximationSpace& space, const DependencyOptions& options, double smallest_local) {
+  return options.screen.value_or(
+      !(pu_reproduced_twice(space) || smallest_local < std::sqrt(options.screen_margin) * options.tolerance));
+}
+
+/// `found` in DependencyReport::dependent's order, ascending DOF.
+std::vector<DependentFunction> by_dof(std::vector<DependentFunction> found) {
+  std::sort(found.begin(), found.end(),
+            [](const DependentFunction& l, const DependentFunction& r) { return l.dof < r.dof; });
+  return found;
+}
+
+/// The local check on every node: `check(node)` on a node with several functions (appends its
+/// dependent ones to `found`, returns its smallest kept residual); a node's only function is
+/// dependent when it vanishes at every point (`zero_norm(dof)`). Returns the smallest kept
+/// residual of all nodes (∞ when none).
+template <class Check, class ZeroNorm>
+double local_checks(const ApproximationSpace& space, const Check& check, const ZeroNorm& zero_norm,
+                    std::vector<DependentFunction>& found) {
+  double smallest_local = std::numeric_limits<double>::infinity();
+  for (Index i = 0; i < space.node_count(); ++i) {
+    if (space.node_dof_count(i) > 1) {
+      smallest_local = std::min(smallest_local, check(i));
+    } else if (space.node_dof_count(i) == 1 && zero_norm(space.first_dof(i))) {
+      found.push_back({i, 0, space.first_dof(i), DependencyCheck::local, 0.0});
+    }
+  }
+  return smallest_local;
+}
+
+/// 1 on the rows of x (columns: the space's functions) where an enriched node's function has an
+/// entry: the points it is non-zero at for B, the functions it meets for the Gram matrix M.
+std::vector<char> enriched_rows(const ApproximationSpace& space, const SparseMatrix& x) {
+  std::vector<char> enriched(static_cast<std::size_t>(x.rows()), 0);
+  for (Index i = 0; i < space.node_count(); ++i)
+    if (space.node_dof_count(i) > 1)
+      for (Index dof = space.first_dof(i); dof < space.first_dof(i) + space.node_dof_count(i); ++dof)
+        for (SparseMatrix::InnerIterator it(x, dof); it; ++it) enriched[static_cast<std::size_t>(it.index())] = 1;
+  return enriched;
+}
+
+/// The columns of the global check, in the (k, node) order: every node's first function before any
+/// enrichment function. Only the enriched region can hold a dependency: a relation Σ c_j ψ_j = 0
+/// with an enrichment function in it restricted to the points where no enrichment function lives
+/// is a relation of PU functions alone, whose coefficients vanish there when the PU is locally
+/// linearly independent (FE hats, natural neighbours; MLS/Shepard generically — a PU that is not
+/// has a singular plain system already, the PU's business). So the columns are the enriched nodes'
+/// functions and the PU functions that share a point with one of them (`meets(dof)`): every
+/// relation among these holds on all of Ω (each column vanishes outside the rows it has), and every
+/// relation of the space is among these. With a crack's few enriched nodes this is a small QR
+/// instead of one over the whole space (issue 15: 3.7 s against a 0.03 s solve at 7,000 DOFs).
+/// The functions in `found` (the local check's) are left out; a function that vanishes at every
+/// point (`zero_norm(dof)`) is dead without a factorisation and goes to `found` instead (in a QR
+/// it would change nothing).
+template <class Meets, class ZeroNorm>
+std::vector<Index> global_columns(const ApproximationSpace& space, const Meets& meets, const ZeroNorm& zero_norm,
+                                  std::vector<DependentFunction>& found) {
+  std::vector<char> removed(static_cast<std::size_t>(space.dof_count()), 0);
+  for (const DependentFunction& d : found) removed[static_cast<std::size_t>(d.dof)] = 1;
+  Index max_k = 0;
+  for (Index i = 0; i < space.node_count(); ++i) max_k = std::max(max_k, space.node_dof_count(i));
+  std::vector<Index> columns;
+  columns.reserve(static_cast<std::size_t>(space.dof_count()));
+  for (Index k = 0; k < max_k; ++k)
+    for (Index i = 0; i < space.node_count(); ++i) {
+      if (k >= space.node_dof_count(i)) continue;
+      const Index dof = space.first_dof(i) + k;
+      if ((space.node_dof_count(i) == 1 && !meets(dof)) || removed[static_cast<std::size_t>(dof)]) continue;
+      if (zero_norm(dof)) {
+        found.push_back({i, static_cast<int>(k), dof, DependencyCheck::global, 0.0});
+        continue;
+      }
+      columns.push_back(dof);
+    }
+  return columns;
 }
 
 /// local_check on the Gram matrix m (unscaled, M_ij = Σ_q w_q ψ_i ψ_j; `norm` = √diag m): node's
@@ -730,46 +831,23 @@ std::optional<DependencyReport> gram_check(const ApproximationSpace& space, cons
   screen_failed = false;
   const double tol = options.tolerance;
   const Eigen::VectorXd norm = m.diagonal().cwiseMax(0.0).cwiseSqrt();
+  const auto zero_norm = [&](Index dof) { return norm[dof] == 0.0; };
   std::vector<DependentFunction> found;
   double smallest_local = std::numeric_limits<double>::infinity();
   if (options.local)
-    for (Index i = 0; i < space.node_count(); ++i) {
-      if (space.node_dof_count(i) > 1) {
-        smallest_local = std::min(smallest_local, gram_local_check(m, norm, space, i, tol, found));
-      } else if (space.node_dof_count(i) == 1 && norm[space.first_dof(i)] == 0.0) {
-        found.push_back({i, 0, space.first_dof(i), DependencyCheck::local, 0.0});
-      }
-    }
+    smallest_local = local_checks(
+        space, [&](Index i) { return gram_local_check(m, norm, space, i, tol, found); }, zero_norm, found);
   DependencyReport report;
   if (options.global) {
-    if (!options.screen.value_or(!(pu_reproduced_twice(space) || smallest_local < std::sqrt(options.screen_margin) * tol)))
-      return std::nullopt;
-    // The columns of the B path (detect_linear_dependencies): the enriched nodes' functions and
-    // the PU functions that share a point with one of them, i.e. M_ij ≠ 0 (a sum of products
-    // that are non-zero at a shared point), in the (k, node) order.
-    std::vector<char> removed(static_cast<std::size_t>(space.dof_count()), 0), meets(removed.size(), 0);
-    for (const DependentFunction& d : found) removed[static_cast<std::size_t>(d.dof)] = 1;
-    Index max_k = 0;
-    for (Index i = 0; i < space.node_count(); ++i) {
-      max_k = std::max(max_k, space.node_dof_count(i));
-      if (space.node_dof_count(i) > 1)
-        for (Index dof = space.first_dof(i); dof < space.first_dof(i) + space.node_dof_count(i); ++dof)
-          for (SparseMatrix::InnerIterator it(m, dof); it; ++it) meets[static_cast<std::size_t>(it.index())] = 1;
-    }
-    std::vector<Index> columns, position(removed.size(), -1);
-    for (Index k = 0; k < max_k; ++k)
-      for (Index i = 0; i < space.node_count(); ++i) {
-        if (k >= space.node_dof_count(i)) continue;
-        const Index dof = space.first_dof(i) + k;
-        if ((space.node_dof_count(i) == 1 && !meets[static_cast<std::size_t>(dof)]) || removed[static_cast<std::size_t>(dof)])
-          continue;
-        if (norm[dof] == 0.0) {
-          found.push_back({i, static_cast<int>(k), dof, DependencyCheck::global, 0.0});
-          continue;
-        }
-        position[static_cast<std::size_t>(dof)] = static_cast<Index>(columns.size());
-        columns.push_back(dof);
-      }
+    if (!screen_planned(space, options, smallest_local)) return std::nullopt;
+    // The columns of the B path (detect_linear_dependencies). A PU function shares a point with an
+    // enriched one where M_ij ≠ 0 (a sum of products that are non-zero at a shared point).
+    const std::vector<char> meets = enriched_rows(space, m);
+    const std::vector<Index> columns = global_columns(
+        space, [&](Index dof) { return meets[static_cast<std::size_t>(dof)] != 0; }, zero_norm, found);
+    std::vector<Index> position(static_cast<std::size_t>(space.dof_count()), -1);
+    for (std::size_t j = 0; j < columns.size(); ++j)
+      position[static_cast<std::size_t>(columns[j])] = static_cast<Index>(j);
     const Index n = static_cast<Index>(columns.size());
     if (n > 0) {
       std::vector<Eigen::Triplet<double>> entries;
@@ -789,9 +867,7 @@ std::optional<DependencyReport> gram_check(const ApproximationSpace& space, cons
       report.screen = ScreenOutcome::passed;
     }
   }
-  std::sort(found.begin(), found.end(),
-            [](const DependentFunction& l, const DependentFunction& r) { return l.dof < r.dof; });
-  report.dependent = std::move(found);
+  report.dependent = by_dof(std::move(found));
   return report;
 }
 
@@ -850,68 +926,28 @@ DependencyReport detect_linear_dependencies(const ApproximationSpace& space, con
   for (Index i = 0; i < space.node_count(); ++i)
     std::fill_n(owner.begin() + space.first_dof(i), space.node_dof_count(i), i);
 
+  const auto zero_norm = [&](Index dof) { return b.col(dof).nonZeros() == 0; };
   std::vector<DependentFunction> found;
-  std::vector<char> removed(static_cast<std::size_t>(space.dof_count()), 0);
   double smallest_local = std::numeric_limits<double>::infinity();
   if (options.local) {
     std::vector<Index> row_slot(static_cast<std::size_t>(b.rows()), -1);
-    for (Index i = 0; i < space.node_count(); ++i) {
-      if (space.node_dof_count(i) > 1) {
-        smallest_local = std::min(smallest_local, local_check(b, space, i, options.tolerance, row_slot, found));
-      } else if (space.node_dof_count(i) == 1 && b.col(space.first_dof(i)).nonZeros() == 0) {
-        found.push_back({i, 0, space.first_dof(i), DependencyCheck::local, 0.0});
-      }
-    }
-    for (const DependentFunction& d : found) removed[static_cast<std::size_t>(d.dof)] = 1;
+    smallest_local = local_checks(
+        space, [&](Index i) { return local_check(b, space, i, options.tolerance, row_slot, found); }, zero_norm, found);
   }
   if (options.global) {
-    // (k, node) order: every node's first function before any enrichment function. Zero columns
-    // are dead without a factorisation (and are kept out of SPQR, where they change nothing).
-    Index max_k = 0;
-    for (Index i = 0; i < space.node_count(); ++i) max_k = std::max(max_k, space.node_dof_count(i));
-    // Only the enriched region can hold a dependency: a relation Σ c_j ψ_j = 0 with an enrichment
-    // function in it restricted to the points where no enrichment function lives is a relation of
-    // PU functions alone, whose coefficients vanish there when the PU is locally linearly
-    // independent (FE hats, natural neighbours; MLS/Shepard generically — a PU that is not has a
-    // singular plain system already, the PU's business). So the columns are the enriched nodes'
-    // functions and the PU functions that share a point with one of them: every relation among
-    // these holds on all of Ω (each column vanishes outside the rows it has), and every relation
-    // of the space is among these. With a crack's few enriched nodes this is a small QR instead
-    // of one over the whole space (issue 15: 3.7 s against a 0.03 s solve at 7,000 DOFs).
-    std::vector<char> enriched_row(static_cast<std::size_t>(b.rows()), 0);
-    for (Index i = 0; i < space.node_count(); ++i)
-      if (space.node_dof_count(i) > 1)
-        for (Index dof = space.first_dof(i); dof < space.first_dof(i) + space.node_dof_count(i); ++dof)
-          for (SparseMatrix::InnerIterator it(b, dof); it; ++it) enriched_row[static_cast<std::size_t>(it.index())] = 1;
+    const std::vector<char> enriched_row = enriched_rows(space, b);
     const auto meets_enrichment = [&](Index dof) {
       for (SparseMatrix::InnerIterator it(b, dof); it; ++it)
         if (enriched_row[static_cast<std::size_t>(it.index())]) return true;
       return false;
     };
-    std::vector<Index> columns;
-    columns.reserve(static_cast<std::size_t>(space.dof_count()));
-    for (Index k = 0; k < max_k; ++k)
-      for (Index i = 0; i < space.node_count(); ++i) {
-        if (k >= space.node_dof_count(i)) continue;
-        if (space.node_dof_count(i) == 1 && !meets_enrichment(space.first_dof(i))) continue;
-        const Index dof = space.first_dof(i) + k;
-        if (removed[static_cast<std::size_t>(dof)]) continue;
-        if (b.col(dof).nonZeros() == 0) {
-          found.push_back({i, static_cast<int>(k), dof, DependencyCheck::global, 0.0});
-          continue;
-        }
-        columns.push_back(dof);
-      }
-    // The screen unless it must fail (the header's cases (a) and (b)); only the time depends on it.
+    const std::vector<Index> columns = global_columns(space, meets_enrichment, zero_norm, found);
     // A screen that failed on the assembly's Gram matrix is not repeated on B.
-    const bool screen = !screen_failed && options.screen.value_or(!(pu_reproduced_twice(space) ||
-                                                                    smallest_local < std::sqrt(options.screen_margin) * options.tolerance));
+    const bool screen = !screen_failed && screen_planned(space, options, smallest_local);
     report.screen = global_check(b, space, owner, columns, options, screen, found);
     if (screen_failed && report.screen == ScreenOutcome::skipped) report.screen = ScreenOutcome::failed;
   }
-  std::sort(found.begin(), found.end(),
-            [](const DependentFunction& l, const DependentFunction& r) { return l.dof < r.dof; });
-  report.dependent = std::move(found);
+  report.dependent = by_dof(std::move(found));
   report.seconds = watch.seconds();
   return report;
 }
