@@ -203,6 +203,48 @@ void build_columns(Index rows, int lo, int hi, const std::vector<std::pair<Itera
   }
 }
 
+
+/// The rows × rows matrix of `lists` (each sorted by column, then row, no entry repeated within
+/// one list): column block b is built from the block's slice of each list, column by column,
+/// each column's duplicates summed into a dense row accumulator in list (chunk) order, so every
+/// sum is formed in the order one setFromTriplets over all lists would use (and the matrix is the
+/// same to the bit), without its transposed copy. The blocks are independent: built in parallel,
+/// then laid side by side (the matrix is column-major).
+template <class Scalar>
+SystemMatrix<Scalar> build_sorted(Index rows, const std::vector<std::vector<Eigen::Triplet<Scalar, int>>>& lists) {
+  const Index cols = rows;
+  const Index block_width = std::max<Index>(1, (cols + column_blocks - 1) / column_blocks);
+  const Index blocks = chunk_count(cols, block_width);
+  std::vector<CompressedBlock<Scalar>> parts(static_cast<std::size_t>(blocks));
+  for_each_chunk(blocks, 1, [&](Index b, ChunkRange) {
+    const int lo = static_cast<int>(b * block_width), hi = static_cast<int>(std::min(cols, (b + 1) * block_width));
+    using Iterator = typename std::vector<Eigen::Triplet<Scalar, int>>::const_iterator;
+    std::vector<std::pair<Iterator, Iterator>> slices;  // the lists' entries in columns [lo, hi)
+    for (const auto& list : lists) {
+      const auto by_col = [](const Eigen::Triplet<Scalar, int>& t, int c) { return t.col() < c; };
+      const auto first = std::lower_bound(list.begin(), list.end(), lo, by_col);
+      const auto last = std::lower_bound(first, list.end(), hi, by_col);
+      if (first != last) slices.emplace_back(first, last);
+    }
+    build_columns(rows, lo, hi, slices, parts[static_cast<std::size_t>(b)]);
+  });
+  SystemMatrix<Scalar> built(rows, cols);
+  Index nnz = 0;
+  for (const auto& part : parts) nnz += static_cast<Index>(part.inner.size());
+  built.resizeNonZeros(nnz);
+  Index col = 0, at = 0;
+  for (const auto& part : parts) {
+    for (const int count : part.counts) {
+      built.outerIndexPtr()[col++] = static_cast<int>(at);
+      at += count;
+    }
+    const Index first = built.outerIndexPtr()[col - static_cast<Index>(part.counts.size())];
+    std::copy(part.inner.begin(), part.inner.end(), built.innerIndexPtr() + first);
+    std::copy(part.values.begin(), part.values.end(), built.valuePtr() + first);
+  }
+  built.outerIndexPtr()[cols] = static_cast<int>(nnz);
+  return built;
+}
 }  // namespace
 
 template <class Scalar>
@@ -434,8 +476,11 @@ void Assembler<Scalar>::merge(ChunkOutput& out) {
   for (const auto& [row, value] : out.rhs) rhs_[row] += value;
   pending_count_ += out.triplets.size();
   pending_.push_back(std::move(out.triplets));
-  gram_pending_.insert(gram_pending_.end(), out.gram.begin(), out.gram.end());
-  if (gram_pending_.size() > flush_threshold) flush_gram();
+  if (!out.gram.empty()) {
+    gram_pending_count_ += out.gram.size();
+    gram_pending_.push_back(std::move(out.gram));
+    if (gram_pending_count_ > flush_threshold) flush_gram();
+  }
   points_ += out.points;
   out = ChunkOutput{};
   if (pending_count_ > flush_threshold) flush();
@@ -485,7 +530,7 @@ void Assembler<Scalar>::integrate(const std::vector<QuadratureCell>& cells, std:
         const QuadratureCell& cell = cells[static_cast<std::size_t>(which[static_cast<std::size_t>(k)])];
         for (const QuadraturePoint& q : cell.points) group.push_back({q.x, q.weight, Vec2::Zero(), -1, cell.region});
       },
-      terms);
+      terms, collect_gram_);
 }
 
 template <class Scalar>
@@ -562,8 +607,14 @@ void Assembler<Scalar>::add(Index row, Index col, Scalar value) {
 }
 
 template <class Scalar>
-void Assembler<Scalar>::add_sorted(std::vector<Eigen::Triplet<Scalar, int>> triplets, Index points) {
+void Assembler<Scalar>::add_sorted(std::vector<Eigen::Triplet<Scalar, int>> triplets, Index points,
+                                   std::vector<Eigen::Triplet<double, int>> gram) {
   points_ += points;
+  if (collect_gram_ && !gram.empty()) {
+    gram_pending_count_ += gram.size();
+    gram_pending_.push_back(std::move(gram));
+    if (gram_pending_count_ > flush_threshold) flush_gram();
+  }
   if (triplets.empty()) return;
   pending_count_ += triplets.size();
   pending_.push_back(std::move(triplets));
@@ -580,58 +631,22 @@ void Assembler<Scalar>::flush() {
     single_.clear();
   }
   if (pending_.empty()) return;
-  // Every pending list is sorted by column, then row: column block b of the matrix is built from
-  // the block's slice of each list, column by column, each column's duplicates summed into a
-  // dense row accumulator in list (chunk) order, so every sum is formed in the order one
-  // setFromTriplets over all lists would use (and the matrix is the same to the bit), without
-  // its transposed copy. The blocks are independent: built in parallel, then laid side by side
-  // (the matrix is column-major).
-  const Index cols = rows_;
-  const Index block_width = std::max<Index>(1, (cols + column_blocks - 1) / column_blocks);
-  const Index blocks = chunk_count(cols, block_width);
-  std::vector<CompressedBlock<Scalar>> parts(static_cast<std::size_t>(blocks));
-  for_each_chunk(blocks, 1, [&](Index b, ChunkRange) {
-    const int lo = static_cast<int>(b * block_width), hi = static_cast<int>(std::min(cols, (b + 1) * block_width));
-    using Iterator = typename std::vector<Eigen::Triplet<Scalar, int>>::const_iterator;
-    std::vector<std::pair<Iterator, Iterator>> slices;  // the lists' entries in columns [lo, hi)
-    for (const auto& list : pending_) {
-      const auto by_col = [](const Eigen::Triplet<Scalar, int>& t, int c) { return t.col() < c; };
-      const auto first = std::lower_bound(list.begin(), list.end(), lo, by_col);
-      const auto last = std::lower_bound(first, list.end(), hi, by_col);
-      if (first != last) slices.emplace_back(first, last);
-    }
-    build_columns(rows_, lo, hi, slices, parts[static_cast<std::size_t>(b)]);
-  });
+  SystemMatrix<Scalar> built = build_sorted(rows_, pending_);
   pending_.clear();
   pending_count_ = 0;
-  SystemMatrix<Scalar> built(rows_, cols);
-  Index nnz = 0;
-  for (const auto& part : parts) nnz += static_cast<Index>(part.inner.size());
-  built.resizeNonZeros(nnz);
-  Index col = 0, at = 0;
-  for (const auto& part : parts) {
-    for (const int count : part.counts) {
-      built.outerIndexPtr()[col++] = static_cast<int>(at);
-      at += count;
-    }
-    const Index first = built.outerIndexPtr()[col - static_cast<Index>(part.counts.size())];
-    std::copy(part.inner.begin(), part.inner.end(), built.innerIndexPtr() + first);
-    std::copy(part.values.begin(), part.values.end(), built.valuePtr() + first);
-  }
-  built.outerIndexPtr()[cols] = static_cast<int>(nnz);
   if (accumulated_.nonZeros() == 0) accumulated_ = std::move(built);
   else add_sparse(accumulated_, built);
 }
 
 template <class Scalar>
 void Assembler<Scalar>::flush_gram() {
+  // The chunks' Gram lists are sorted like the matrix's: the same build, the same order of sums.
   if (gram_pending_.empty()) return;
-  SparseMatrix part(space_.dof_count(), space_.dof_count());
-  part.setFromTriplets(gram_pending_.begin(), gram_pending_.end());
+  SparseMatrix part = build_sorted(space_.dof_count(), gram_pending_);
   gram_pending_.clear();
-  gram_pending_.shrink_to_fit();
+  gram_pending_count_ = 0;
   if (gram_.nonZeros() == 0) gram_ = std::move(part);
-  else gram_ += part;
+  else add_sparse(gram_, part);
 }
 
 template <class Scalar>

@@ -73,6 +73,29 @@ class EnrichedSupports {
 
 constexpr std::size_t cells_per_block = 32;
 
+/// m's entries, sorted by column, then row.
+std::vector<Eigen::Triplet<double, int>> sorted_triplets(const SystemMatrix<double>& m) {
+  std::vector<Eigen::Triplet<double, int>> t;
+  t.reserve(static_cast<std::size_t>(m.nonZeros()));
+  for (Index col = 0; col < m.outerSize(); ++col)
+    for (SystemMatrix<double>::InnerIterator it(m, col); it; ++it)
+      t.emplace_back(static_cast<int>(it.row()), static_cast<int>(col), it.value());
+  return t;
+}
+
+/// `list` in the configuration's numbering `to` (−1: not plain, an error).
+std::vector<Eigen::Triplet<double, int>> mapped(const std::vector<Eigen::Triplet<double, int>>& list,
+                                                const std::vector<int>& to) {
+  std::vector<Eigen::Triplet<double, int>> out;
+  out.reserve(list.size());
+  for (const auto& t : list) {
+    const int row = to[static_cast<std::size_t>(t.row())], col = to[static_cast<std::size_t>(t.col())];
+    if (row < 0 || col < 0) throw NumericalError("integrate_with_kept_cells: a kept cell has a function that is not plain");
+    out.emplace_back(row, col, t.value());
+  }
+  return out;
+}
+
 /// Blocks of neighbouring cells: Morton order of the centres on a 2^16 grid over their extent.
 std::vector<KeptCells::Block> make_blocks(const std::vector<QuadratureCell>& cells) {
   Box extent{cells.front().bounds.lo, cells.front().bounds.hi};
@@ -114,16 +137,15 @@ void rebuild(KeptCells::Block& b, const KeptCells& kept, const std::vector<char>
   }
   b.built = true;
   b.matrix.clear();
+  b.gram.clear();
   b.rhs.clear();
   b.points = 0;
   if (members.empty()) return;
   Assembler<double> part(*kept.plain, kept.components);
+  part.collect_gram(kept.gram);
   part.integrate(*kept.uncut, members, terms);
-  const SystemMatrix<double> m = part.take_matrix();
-  b.matrix.reserve(static_cast<std::size_t>(m.nonZeros()));
-  for (Index col = 0; col < m.outerSize(); ++col)
-    for (SystemMatrix<double>::InnerIterator it(m, col); it; ++it)
-      b.matrix.emplace_back(static_cast<int>(it.row()), static_cast<int>(col), it.value());
+  b.matrix = sorted_triplets(part.take_matrix());
+  if (kept.gram) b.gram = sorted_triplets(part.take_gram());
   for (Index u = 0; u < part.rhs().size(); ++u)
     if (part.rhs()[u] != 0.0) b.rhs.emplace_back(u, part.rhs()[u]);
   b.points = part.points();
@@ -163,9 +185,10 @@ void integrate_with_kept_cells(Assembler<double>& assembler, KeptCells& kept, co
   std::size_t in_blocks = 0;
   for (const KeptCells::Block& b : kept.blocks) in_blocks += b.cells.size();
   if (!kept.plain || kept.plain->pu_pointer() != space.pu_pointer() || kept.components != C ||
-      in_blocks != uncut.size()) {
+      in_blocks != uncut.size() || (assembler.collecting_gram() && !kept.gram)) {
     kept.plain = std::make_shared<const ApproximationSpace>(space.pu_pointer());
     kept.components = C;
+    kept.gram = assembler.collecting_gram();
     kept.blocks = make_blocks(uncut);
   }
   // The plain cells of this configuration; the others are integrated for it.
@@ -209,17 +232,12 @@ void integrate_with_kept_cells(Assembler<double>& assembler, KeptCells& kept, co
   for (int c = 0; c < C; ++c)
     for (Index i = 0; i < nodes; ++i)
       if (plain[static_cast<std::size_t>(i)]) to[static_cast<std::size_t>(c * nodes + i)] = static_cast<int>(c * n + space.first_dof(i));
+  // The Gram part: one function per plain node, node i's φ_i at DOF first_dof(i) (component 0's map).
+  const std::vector<int> to_gram(to.begin(), to.begin() + nodes);
   for (const KeptCells::Block& b : kept.blocks) {
-    std::vector<Eigen::Triplet<double, int>> mapped;
-    mapped.reserve(b.matrix.size());
-    for (const auto& t : b.matrix) {
-      const int row = to[static_cast<std::size_t>(t.row())], col = to[static_cast<std::size_t>(t.col())];
-      if (row < 0 || col < 0)
-        throw NumericalError("integrate_with_kept_cells: a kept cell has a function that is not plain");
-      mapped.emplace_back(row, col, t.value());
-    }
     for (const auto& [u, v] : b.rhs) assembler.add_rhs(to[static_cast<std::size_t>(u)], v);
-    assembler.add_sorted(std::move(mapped), b.points);
+    assembler.add_sorted(mapped(b.matrix, to), b.points,
+                         assembler.collecting_gram() ? mapped(b.gram, to_gram) : std::vector<Eigen::Triplet<double, int>>{});
   }
 }
 

@@ -14,6 +14,12 @@
 // (node i's first DOF, space/approximation_space.hpp: node-major, so the map is monotone and
 // keeps the triplets' order), as lists of the assembler's final sparse build.
 //
+// While the assembler sums the Gram matrix for the dependency check (Assembler::collect_gram),
+// the blocks keep their part of it too: the plain × plain entries Σ w φ_i φ_j of their cells, in
+// the PU's numbering, mapped and appended like the matrix's lists. A plain function's products
+// with an enriched one live on cells that meet the enriched node's support box, never kept, so
+// the Gram matrix the check receives is the full sum's up to the order of the sums.
+//
 // A block's sum depends only on which of its cells are plain in this configuration, never on
 // the steps before: a run restarted from a step assembles the same system to the bit. The
 // system equals a full assembly up to the order of the sums (1e-16 relative on
@@ -42,11 +48,13 @@ struct KeptCells {
     std::vector<char> in_sum;
     bool built = false;
     std::vector<Eigen::Triplet<double, int>> matrix;  ///< sorted by column, then row
+    std::vector<Eigen::Triplet<double, int>> gram;    ///< the same, node numbering (when KeptCells::gram)
     std::vector<std::pair<Index, double>> rhs;
     Index points = 0;
   };
   std::vector<Block> blocks;
   int components = 0;
+  bool gram = false;  ///< the blocks hold their Gram part
   std::shared_ptr<const ApproximationSpace> plain;  ///< the PU's own space the sums are assembled in
 
   // What the last assembly did (tests and costs): cells taken from the blocks' sums, blocks

@@ -127,10 +127,9 @@ Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const 
       assembler.integrate(d.cells, pointers(value));
     } else {
       for (const auto& t : value) all.push_back(t.get());
-      // The kept cells are not evaluated again, so their part of the Gram matrix would be
-      // missing: kept cells only when the dependency check does not take the assembly's Gram.
+      // The kept blocks hold their part of the Gram matrix too (assembly/kept_cells.hpp).
       if constexpr (std::is_same_v<Scalar, double>) {
-        if (d.kept_cells && !gram) integrate_with_kept_cells(assembler, *d.kept_cells, d.cells, all);
+        if (d.kept_cells) integrate_with_kept_cells(assembler, *d.kept_cells, d.cells, all);
         else assembler.integrate(d.cells, all);
       } else {
         assembler.integrate(d.cells, all);

@@ -2,7 +2,9 @@
 // on the smoke plate of problems/growth_smoke.json, three configurations (the initial crack, one
 // straight step, one kinked step) built with ReusableParts as `pum grow` does; each system
 // assembled with the kept part equals the full assembly of the same configuration, and the kept
-// part is used (the counters).
+// part is used (the counters). The same for the Gram matrix the assembly sums for the dependency
+// check (Assembler::collect_gram): the kept blocks' part of it gives the full sum's matrix and the
+// same dependent set.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -11,6 +13,7 @@
 #include "io/problem_parser.hpp"
 #include "physics/elasticity_form.hpp"
 #include "problem/build_problem.hpp"
+#include "space/linear_dependency.hpp"
 
 using namespace pum;
 using json = nlohmann::json;
@@ -28,9 +31,10 @@ double relative_difference(const SystemMatrix<double>& a, const SystemMatrix<dou
   return SystemMatrix<double>(a - b).norm() / b.norm();
 }
 
+
 }  // namespace
 
-TEST_CASE("kept cells: each configuration's system equals its full assembly to 1e-12", "[assembly][growth]") {
+TEST_CASE("kept cells: each configuration's system and Gram matrix equal the full assembly's", "[assembly][growth]") {
   ReusableParts reuse;
   const std::vector<std::vector<std::vector<double>>> cracks = {
       {{0.0, 0.0}, {0.3, 0.0}}, {{0.0, 0.0}, {0.35, 0.0}}, {{0.0, 0.0}, {0.35, 0.0}, {0.39, 0.012}}};
@@ -50,10 +54,35 @@ TEST_CASE("kept cells: each configuration's system equals its full assembly to 1
       for (const auto& t : *list) terms.push_back(t.get());
 
     Assembler<double> kept(*d.space, 2), full(*d.space, 2);
+    // The growth problems' local check takes the assembly's Gram matrix.
+    const DependencyOptions& options = spec.enrichment.dependencies.options;
+    REQUIRE(gram_screen_applies(*d.space, d.cells, options));
+    kept.collect_gram(true);
+    full.collect_gram(true);
     integrate_with_kept_cells(kept, *d.kept_cells, d.cells, terms);
     full.integrate(d.cells, terms);
     const SystemMatrix<double> k_full = full.take_matrix(), k_kept = kept.take_matrix();
     CHECK(relative_difference(k_kept, k_full) < 1e-12);
+    const SparseMatrix m_full = full.take_gram(), m_kept = kept.take_gram();
+    REQUIRE(m_full.rows() == d.space->dof_count());
+    CHECK(m_kept.nonZeros() == m_full.nonZeros());
+    CHECK(relative_difference(m_kept, m_full) < 1e-13);
+    // The check on either Gram matrix finds the dependent set of its evaluation-matrix path: the
+    // problem's local check; local + global, whose screen passes on the Gram block of the enriched
+    // functions and the plain ones they meet (those columns' norms include kept cells); the local
+    // check at a tolerance that finds dependent functions.
+    DependencyOptions global = options, coarse = options;
+    global.global = true;
+    coarse.tolerance = 1e-2;
+    for (const DependencyOptions* o : std::initializer_list<const DependencyOptions*>{&options, &global, &coarse}) {
+      const DependencyReport with_full = detect_linear_dependencies(*d.space, d.cells, *o, &m_full);
+      const DependencyReport with_kept = detect_linear_dependencies(*d.space, d.cells, *o, &m_kept);
+      CHECK(with_kept.dependent_dofs() == with_full.dependent_dofs());
+      CHECK(with_kept.screen == with_full.screen);
+      CHECK(detect_linear_dependencies(*d.space, d.cells, *o, nullptr).dependent_dofs() == with_full.dependent_dofs());
+      if (o == &global) CHECK(with_kept.screen == ScreenOutcome::passed);
+      if (o == &coarse) CHECK(with_kept.dependent.size() > 10);
+    }
     CHECK((kept.rhs() - full.rhs()).norm() < 1e-12 * full.rhs().norm());
     CHECK(kept.points() == full.points());
 
@@ -70,8 +99,10 @@ TEST_CASE("kept cells: each configuration's system equals its full assembly to 1
       ReusableParts fresh;
       const BuiltProblem again = build_problem(spec, &fresh);
       Assembler<double> restarted(*again.discretisation.space, 2);
+      restarted.collect_gram(true);
       integrate_with_kept_cells(restarted, fresh.kept, again.discretisation.cells, terms);
       CHECK(SystemMatrix<double>(restarted.take_matrix() - k_kept).norm() == 0.0);
+      CHECK(SparseMatrix(restarted.take_gram() - m_kept).norm() == 0.0);
       CHECK((restarted.rhs() - kept.rhs()).norm() == 0.0);
     }
   }
