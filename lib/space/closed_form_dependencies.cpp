@@ -1,12 +1,15 @@
 #include "space/closed_form_dependencies.hpp"
 
 #include <Eigen/Dense>
+#include <Eigen/SparseCore>
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <numeric>
+#include <variant>
 
 #include "core/parallel.hpp"
 #include "enrichment/composite_basis.hpp"
@@ -22,9 +25,22 @@ namespace {
 /// out at round-off; with 1e-8 the sets equal the exact check's up to degree 7 in the tests).
 constexpr double pivot_threshold = 1e-8;
 
+/// Sparse pivoted choice (pivoted_sparse): residuals within this relative distance of the largest
+/// tie. Rows equal by the grid's symmetry differ by round-off, measured up to 1e-11 of the largest
+/// residual on Q1 × P2, 41² nodes; there is no clean gap above it (of the 245 steps there, 6 have a
+/// residual within 1e-11..1e-10 of the largest, 1 within 1e-10..1e-9, 3 within 1e-9..1e-8), so the
+/// cut may tie rows that differ genuinely, by less than it: harmless for a choice by conditioning.
+constexpr double tie_tolerance = 1e-10;
+
 /// Q1 with some W_I ≠ P_p: the rank of the equilibrated constraints is the number of pivots of
 /// their column-pivoted QR above this times the first.
 constexpr double null_threshold = 1e-10;
+
+/// K transposed (dof_count × m) without its exact zeros: the PUM Q1 kernel, ≤ 2 dim P_{p−1} non-zeros
+/// per row (2.4 % of it at Q1 × P2 on 41² nodes, where the dense K, 20 MB, took 0.05–0.09 s only to
+/// be zeroed on the measuring machine). The P1 and the hp-cloud kernels are dense: Eigen::MatrixXd.
+using Kernel = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+using AnyKernel = std::variant<Eigen::MatrixXd, Kernel>;
 
 Index dimension(int degree) { return static_cast<Index>(degree + 1) * (degree + 2) / 2; }
 
@@ -258,7 +274,7 @@ constexpr double q1_kernel_limit = 3e7;
 /// P_p (the header's theorem): the PUM kernel's parameters z = (δ_i, ε_j) in x̂ monomials, restricted
 /// to q_I ∈ W_I by the null space of the constraints when some W_I ≠ P_p, then each q_I in node I's
 /// basis. nullopt when a basis is not a polynomial subspace or the dense work exceeds the limits.
-std::optional<Eigen::MatrixXd> q1_dependency_coefficients(const ApproximationSpace& space, const FiniteElementHats& fe,
+std::optional<AnyKernel> q1_dependency_coefficients(const ApproximationSpace& space, const FiniteElementHats& fe,
                                                           int p) {
   const Index nx = fe.cells_x() + 1, ny = fe.cells_y() + 1, np = dimension(p), d = dimension(p - 1);
   const auto [centre, length] = normalisation(space);
@@ -362,21 +378,34 @@ std::optional<Eigen::MatrixXd> q1_dependency_coefficients(const ApproximationSpa
   }
   const Index m = constrained ? z.cols() : parameters;
   if (static_cast<double>(space.dof_count()) * static_cast<double>(m) > q1_kernel_limit) return std::nullopt;
-  Eigen::MatrixXd kt = Eigen::MatrixXd::Zero(space.dof_count(), m);
-  for_each_chunk(space.node_count(), 64, [&](Index, ChunkRange range) {
-    for (Index n = range.begin; n < range.end; ++n) {
-      const Index i = n % nx, j = n / nx;
-      const Eigen::MatrixXd in_basis = subspace[static_cast<std::size_t>(n)]->to_basis * local[static_cast<std::size_t>(n)];
-      auto rows = kt.middleRows(space.first_dof(n), space.node_dof_count(n));
-      if (!constrained) {
-        rows.middleCols(delta_first(i), d) = in_basis.leftCols(d);
-        rows.middleCols(eps_first(j), eps_count(j)) = in_basis.rightCols(eps_count(j));
-      } else {
-        rows.noalias() = in_basis.leftCols(d) * z.middleRows(delta_first(i), d) +
-                         in_basis.rightCols(eps_count(j)) * z.middleRows(eps_first(j), eps_count(j));
+  if (constrained) {
+    Eigen::MatrixXd kt = Eigen::MatrixXd::Zero(space.dof_count(), m);
+    for_each_chunk(space.node_count(), 64, [&](Index, ChunkRange range) {
+      for (Index n = range.begin; n < range.end; ++n) {
+        const Index i = n % nx, j = n / nx;
+        const Eigen::MatrixXd in_basis = subspace[static_cast<std::size_t>(n)]->to_basis * local[static_cast<std::size_t>(n)];
+        kt.middleRows(space.first_dof(n), space.node_dof_count(n)).noalias() =
+            in_basis.leftCols(d) * z.middleRows(delta_first(i), d) +
+            in_basis.rightCols(eps_count(j)) * z.middleRows(eps_first(j), eps_count(j));
       }
-    }
-  });
+    });
+    return kt;
+  }
+  // Node (i, j)'s rows touch δ_i's and ε_j's columns only.
+  std::vector<Eigen::Triplet<double>> entries;
+  for (Index n = 0; n < space.node_count(); ++n) {
+    const Index i = n % nx, j = n / nx;
+    const Eigen::MatrixXd in_basis = subspace[static_cast<std::size_t>(n)]->to_basis * local[static_cast<std::size_t>(n)];
+    const auto add = [&](Index first_column, Index from, Index count) {
+      for (Index r = 0; r < in_basis.rows(); ++r)
+        for (Index c = 0; c < count; ++c)
+          if (const double v = in_basis(r, from + c); v != 0.0) entries.emplace_back(space.first_dof(n) + r, first_column + c, v);
+    };
+    add(delta_first(i), 0, d);
+    add(eps_first(j), d, eps_count(j));
+  }
+  Kernel kt(space.dof_count(), m);
+  kt.setFromTriplets(entries.begin(), entries.end());
   return kt;
 }
 
@@ -389,7 +418,8 @@ struct Removed {
 /// The greedy (k, node) dependent set from the kernel (the header): columns scanned from the last.
 /// Returns fewer than m entries only when the scan ends with S ≠ {0} (then the closed form is not
 /// trusted).
-std::vector<Removed> greedy_from_kernel(const ApproximationSpace& space, const Eigen::MatrixXd& kt) {
+template <class K>
+std::vector<Removed> greedy_from_kernel(const ApproximationSpace& space, const K& kt) {
   const Index m = kt.cols();
   Index np = 0;
   for (Index i = 0; i < space.node_count(); ++i) np = std::max(np, space.node_dof_count(i));
@@ -442,7 +472,8 @@ Eigen::VectorXd function_norms(const ApproximationSpace& space, const std::vecto
 
 /// The removed functions `removed` (m DOFs) with the dependency that removes each: K_Jᵀ β = e_c
 /// (coefficient 1 at J_c, 0 at the other removed functions).
-std::vector<Removed> removal_dependencies(const ApproximationSpace& space, const Eigen::MatrixXd& kt,
+template <class K>
+std::vector<Removed> removal_dependencies(const ApproximationSpace& space, const K& kt,
                                           const std::vector<Index>& removed) {
   const Index m = kt.cols();
   Eigen::MatrixXd block(m, m);  // kt's rows of the removed functions: K_Jᵀ (unscaled)
@@ -459,41 +490,145 @@ std::vector<Removed> removal_dependencies(const ApproximationSpace& space, const
   return out;
 }
 
-/// The m functions to remove chosen by a column-pivoted QR of the kernel in the exact check's
-/// scaled coordinates (column j times ‖ψ_j‖, rows orthonormalised), over the enrichment functions
-/// only (k ≥ 1: the PU functions stay): the removed columns' block of the orthonormal kernel is as
-/// well conditioned as the greedy volume choice makes it, and σ_min of what is kept is bounded
-/// below by σ_{n−m}(B) times that block's σ_min. Returns fewer than m entries when the kernel does
-/// not have full rank on the candidates.
-std::vector<Removed> pivoted_from_kernel(const ApproximationSpace& space, const Eigen::MatrixXd& kt,
-                                         const Eigen::VectorXd& norms) {
-  const Index m = kt.cols();
-  std::vector<Index> candidates;
-  for (Index i = 0; i < space.node_count(); ++i)
-    for (Index k = 1; k < space.node_dof_count(i); ++k) candidates.push_back(space.first_dof(i) + k);
-  Eigen::MatrixXd scaled(static_cast<Index>(candidates.size()), m);  // K̃ᵀ on the candidates
-  for (std::size_t a = 0; a < candidates.size(); ++a)
-    scaled.row(static_cast<Index>(a)) = norms[candidates[a]] * kt.row(candidates[a]);
-  // Orthonormal rows of the kernel over all columns: K̃ᵀ = Q R over every function (the PU ones too).
-  Eigen::MatrixXd all(kt.rows(), m);
-  for (Index j = 0; j < kt.rows(); ++j) all.row(j) = norms[j] * kt.row(j);
+/// The dense choice (P1's global Q and the hp-cloud null space: K dense, m ≤ 130 measured): the
+/// kernel's rows orthonormalised over every function (the PU ones too: K̃ = Q R), then Eigen's
+/// column-pivoted QR of Q's candidate rows transposed (`scaled`: K̃'s candidate rows). Positions in
+/// `scaled`, fewer than m when its rank is.
+std::vector<Index> pivoted_dense(const Eigen::MatrixXd& all, const Eigen::MatrixXd& scaled) {
+  const Index m = all.cols();
   const Eigen::HouseholderQR<Eigen::MatrixXd> qr_all(all);
   const Eigen::MatrixXd r = qr_all.matrixQR().topRows(m).triangularView<Eigen::Upper>();
   // Q's rows on the candidates: scaled · R⁻¹.
   const Eigen::MatrixXd q = r.transpose().triangularView<Eigen::Lower>().solve(scaled.transpose());  // m × candidates
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> pivoted(q);
   if (pivoted.rank() < m) return {};
+  std::vector<Index> out(static_cast<std::size_t>(m));
+  for (Index c = 0; c < m; ++c) out[static_cast<std::size_t>(c)] = pivoted.colsPermutation().indices()[c];
+  return out;
+}
+
+/// The same choice for a sparse K (PUM Q1), without forming Q: `rows` the candidate rows of K̃
+/// (count × m), `g` = K̃ᵀK̃ summed over every function (m × m). The pivoted QR of Q's candidate rows
+/// takes the row with the largest residual ‖Q_j − P_S Q_j‖ next (S the span of those taken), and
+/// Q_a · Q_b = k_a G⁻¹ k_bᵀ: so the greedy keeps G-orthonormal directions w_s (m-vectors; u_s =
+/// R w_s in Q's coordinates), u_s · Q_j = k_j w_s is one sparse product K̃ w_s per step, and row j's
+/// residual² is its leverage k_j G⁻¹ k_jᵀ minus Σ_s (k_j w_s)². The direction from row j is
+/// G⁻¹k_jᵀ − Σ_s (k_j w_s) w_s, orthogonalised twice in G's inner product (classical Gram–Schmidt
+/// twice); its G-norm is the pivot |R_ss|. K's columns are first scaled to unit norm (a change of
+/// the kernel's basis: the same choice in exact arithmetic, a better-conditioned G).
+/// Ties: residuals within tie_tolerance of the largest count as equal, and the first row wins.
+/// The uniform grids have whole classes of rows equal by symmetry, which the dense QR breaks by
+/// round-off; the sets then differ, the pivots |R_ss| do not: log |det Q_J| of the removed rows
+/// agrees to 3e-14 on the tests' grids, 9e-13 on Q1 × P2 at 41² nodes
+/// (tests/space/test_closed_form_dependencies.cpp). Cost O(m³ + m·nnz(K̃)) against O(n·m²) for the
+/// QR of K̃ and O(count·m²) for the dense pivoted QR (Q1 × P2 on 41² nodes, m = 245: 0.04 s against
+/// 1 s, docs/benchmarks.md). Positions in `rows`, fewer than m when a pivot is at round-off (≤ ε·m
+/// times the largest, Eigen's rank test) or G is not positive definite.
+std::vector<Index> pivoted_sparse(Kernel rows, Eigen::MatrixXd g) {
+  const Index m = g.rows(), count = rows.rows();
+  if (count < m || !(g.diagonal().minCoeff() > 0.0)) return {};
+  const Eigen::VectorXd e = g.diagonal().cwiseSqrt().cwiseInverse();
+  g = e.asDiagonal() * g * e.asDiagonal();
+  rows = rows * e.asDiagonal();
+  const Eigen::LLT<Eigen::MatrixXd> llt(g);
+  if (llt.info() != Eigen::Success) return {};
+  const Eigen::MatrixXd g_inverse = llt.solve(Eigen::MatrixXd::Identity(m, m));
+  Eigen::VectorXd residual = Eigen::VectorXd::Zero(count);  // the leverages k_j G⁻¹ k_jᵀ
+  for (Index j = 0; j < count; ++j)
+    for (Kernel::InnerIterator a(rows, j); a; ++a)
+      for (Kernel::InnerIterator b(rows, j); b; ++b) residual[j] += a.value() * b.value() * g_inverse(a.col(), b.col());
+  std::vector<char> taken(static_cast<std::size_t>(count), 0);
+  std::vector<Index> out;
+  Eigen::MatrixXd w(m, m);  // w.leftCols(s): the G-orthonormal directions so far
+  Eigen::VectorXd y(m), coefficients(m), t(count);
+  double largest_pivot = 0.0;
+  for (Index s = 0; s < m; ++s) {
+    double top = -1.0;
+    for (Index j = 0; j < count; ++j)
+      if (!taken[static_cast<std::size_t>(j)]) top = std::max(top, residual[j]);
+    Index j = 0;
+    while (j < count && (taken[static_cast<std::size_t>(j)] || residual[j] < (1.0 - tie_tolerance) * top)) ++j;
+    if (j == count) return {};  // NaN
+    taken[static_cast<std::size_t>(j)] = 1;
+    out.push_back(j);
+    y.noalias() = g_inverse * rows.row(j).transpose();
+    for (int pass = 0; pass < 2; ++pass) {
+      coefficients.head(s).noalias() = w.leftCols(s).transpose() * (g * y);
+      y.noalias() -= w.leftCols(s) * coefficients.head(s);
+    }
+    const double pivot = std::sqrt(std::max(0.0, y.dot(g * y)));
+    largest_pivot = std::max(largest_pivot, pivot);
+    if (!(pivot > std::numeric_limits<double>::epsilon() * static_cast<double>(m) * largest_pivot)) return {};
+    w.col(s) = y / pivot;
+    t.noalias() = rows * w.col(s);
+    residual -= t.cwiseAbs2();
+  }
+  return out;
+}
+
+/// The enrichment functions' DOFs (k ≥ 1, the candidates for removal), or with `pu_functions` each
+/// node's first function (k = 0), ascending.
+std::vector<Index> candidate_dofs(const ApproximationSpace& space, bool pu_functions) {
+  std::vector<Index> out;
+  for (Index i = 0; i < space.node_count(); ++i)
+    for (Index k = pu_functions ? 0 : 1; k < (pu_functions ? std::min<Index>(1, space.node_dof_count(i)) : space.node_dof_count(i)); ++k)
+      out.push_back(space.first_dof(i) + k);
+  return out;
+}
+
+/// The removed functions and their dependencies from the positions `chosen` in `candidates` (none
+/// when fewer than m were chosen).
+template <class K>
+std::vector<Removed> removed_from(const ApproximationSpace& space, const K& kt, const std::vector<Index>& candidates,
+                                  const std::vector<Index>& chosen) {
+  const Index m = kt.cols();
+  if (static_cast<Index>(chosen.size()) < m) return {};
   std::vector<Index> removed(static_cast<std::size_t>(m));
-  for (Index c = 0; c < m; ++c)
-    removed[static_cast<std::size_t>(c)] = candidates[static_cast<std::size_t>(pivoted.colsPermutation().indices()[c])];
+  for (Index c = 0; c < m; ++c) removed[static_cast<std::size_t>(c)] = candidates[static_cast<std::size_t>(chosen[static_cast<std::size_t>(c)])];
   return removal_dependencies(space, kt, removed);
+}
+
+/// The m functions to remove chosen by a column-pivoted QR of the kernel in the exact check's
+/// scaled coordinates (column j times ‖ψ_j‖, rows orthonormalised), over the enrichment functions
+/// only (k ≥ 1: the PU functions stay): the removed columns' block of the orthonormal kernel is as
+/// well conditioned as the greedy volume choice makes it, and σ_min of what is kept is bounded
+/// below by σ_{n−m}(B) times that block's σ_min. pivoted_dense for a dense K, pivoted_sparse for
+/// the sparse one (PUM Q1). Returns fewer than m entries when the kernel does not have full rank
+/// on the candidates.
+std::vector<Removed> pivoted_from_kernel(const ApproximationSpace& space, const Eigen::MatrixXd& kt,
+                                         const Eigen::VectorXd& norms) {
+  const Index m = kt.cols();
+  const std::vector<Index> candidates = candidate_dofs(space, false);
+  Eigen::MatrixXd scaled(static_cast<Index>(candidates.size()), m);  // K̃ᵀ on the candidates
+  for (std::size_t a = 0; a < candidates.size(); ++a)
+    scaled.row(static_cast<Index>(a)) = norms[candidates[a]] * kt.row(candidates[a]);
+  Eigen::MatrixXd all(kt.rows(), m);
+  for (Index j = 0; j < kt.rows(); ++j) all.row(j) = norms[j] * kt.row(j);
+  return removed_from(space, kt, candidates, pivoted_dense(all, scaled));
+}
+
+std::vector<Removed> pivoted_from_kernel(const ApproximationSpace& space, const Kernel& kt, const Eigen::VectorXd& norms) {
+  const std::vector<Index> candidates = candidate_dofs(space, false);
+  const auto scaled_rows = [&](const std::vector<Index>& dofs) {
+    Kernel out(static_cast<Index>(dofs.size()), kt.cols());
+    std::vector<Eigen::Triplet<double>> entries;
+    for (std::size_t a = 0; a < dofs.size(); ++a)
+      for (Kernel::InnerIterator it(kt, dofs[a]); it; ++it)
+        entries.emplace_back(static_cast<Index>(a), it.col(), norms[dofs[a]] * it.value());
+    out.setFromTriplets(entries.begin(), entries.end());
+    return out;
+  };
+  const Kernel rows = scaled_rows(candidates), rest = scaled_rows(candidate_dofs(space, true));
+  return removed_from(space, kt, candidates,
+                      pivoted_sparse(rows, Eigen::MatrixXd(rows.transpose() * rows) + Eigen::MatrixXd(rest.transpose() * rest)));
 }
 
 /// For each dependency, max |Σ_I N_I q_I| / max Σ_I N_I |q_I| over `points` (the triangles'
 /// centroids; two points inside each Q1 element): the combinations `alpha` (m × d) of K's columns,
 /// the removed functions' dependencies, or, with alpha empty, K's columns themselves (the Q1 check:
 /// every column is a dependency, so is every combination; and m² per point is avoided).
-std::vector<double> sample_residuals(const ApproximationSpace& space, const Eigen::MatrixXd& kt,
+template <class K>
+std::vector<double> sample_residuals(const ApproximationSpace& space, const K& kt,
                                      const Eigen::MatrixXd& alpha, const std::vector<Vec2>& points) {
   const Index m = kt.cols(), d = alpha.size() == 0 ? m : alpha.cols();
   constexpr Index per_chunk = 256;
@@ -580,10 +715,10 @@ namespace {
 
 /// The kernel (dof_count × m) of whichever closed form applies, the points where its cancellation
 /// is checked, and whether it is the Q1 one (`q1`); nullopt when none applies.
-std::optional<Eigen::MatrixXd> kernel_and_points(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
-                                                 std::vector<Vec2>& points, bool& q1) {
+std::optional<AnyKernel> kernel_and_points(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
+                                           std::vector<Vec2>& points, bool& q1) {
   q1 = false;
-  std::optional<Eigen::MatrixXd> kt;
+  std::optional<AnyKernel> kt;
   if (const std::optional<int> p = closed_form_degree(space, cells)) {
     kt = dependency_coefficients(space, *p);
     for (const auto& t : p1_triangles(space.pu()))
@@ -602,39 +737,24 @@ std::optional<Eigen::MatrixXd> kernel_and_points(const ApproximationSpace& space
   return kt;
 }
 
-}  // namespace
-
-std::optional<Eigen::MatrixXd> closed_form_kernel(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells) {
-  std::vector<Vec2> points;
-  bool q1 = false;
-  return kernel_and_points(space, cells, points, q1);
-}
-
-std::optional<DependencyReport> closed_form_dependencies(const ApproximationSpace& space,
-                                                         const std::vector<QuadratureCell>& cells, double tolerance,
-                                                         ClosedFormChoice choice) {
-  std::vector<Vec2> points;  // where the cancellation is checked
-  bool q1 = false;  // else the P1 closed form
-  const std::optional<Eigen::MatrixXd> kt = kernel_and_points(space, cells, points, q1);
-  if (!kt) return std::nullopt;
-  DependencyReport report;
-  report.functions = space.dof_count();
-  report.tolerance = tolerance;
-  report.closed_form = true;
-  if (kt->cols() == 0) return report;  // the theorem: nothing is dependent
+/// closed_form_dependencies once the kernel `kt` is known (not empty).
+template <class K>
+std::optional<DependencyReport> decide(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
+                                       const K& kt, const std::vector<Vec2>& points, bool q1, ClosedFormChoice choice,
+                                       DependencyReport report) {
   const std::vector<Removed> removed = choice == ClosedFormChoice::greedy
-                                           ? greedy_from_kernel(space, *kt)
-                                           : pivoted_from_kernel(space, *kt, function_norms(space, cells));
-  if (static_cast<Index>(removed.size()) != kt->cols()) return std::nullopt;
+                                           ? greedy_from_kernel(space, kt)
+                                           : pivoted_from_kernel(space, kt, function_norms(space, cells));
+  if (static_cast<Index>(removed.size()) != kt.cols()) return std::nullopt;
   Eigen::MatrixXd alpha;  // P1: the removed functions' dependencies; Q1: K's columns (empty)
   if (!q1) {
-    alpha.resize(kt->cols(), static_cast<Index>(removed.size()));
+    alpha.resize(kt.cols(), static_cast<Index>(removed.size()));
     for (std::size_t c = 0; c < removed.size(); ++c) alpha.col(static_cast<Index>(c)) = removed[c].alpha;
   }
-  std::vector<double> residuals = sample_residuals(space, *kt, alpha, points);
+  std::vector<double> residuals = sample_residuals(space, kt, alpha, points);
   if (q1) residuals.assign(removed.size(), *std::max_element(residuals.begin(), residuals.end()));
   for (std::size_t c = 0; c < removed.size(); ++c) {
-    if (!(residuals[c] < tolerance)) return std::nullopt;
+    if (!(residuals[c] < report.tolerance)) return std::nullopt;
     const Removed& r = removed[c];
     report.dependent.push_back(
         {r.node, r.basis_index, space.first_dof(r.node) + r.basis_index, DependencyCheck::global, residuals[c]});
@@ -642,6 +762,35 @@ std::optional<DependencyReport> closed_form_dependencies(const ApproximationSpac
   std::sort(report.dependent.begin(), report.dependent.end(),
             [](const DependentFunction& l, const DependentFunction& r) { return l.dof < r.dof; });
   return report;
+}
+
+}  // namespace
+
+std::optional<Eigen::MatrixXd> closed_form_kernel(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells) {
+  std::vector<Vec2> points;
+  bool q1 = false;
+  const std::optional<AnyKernel> kt = kernel_and_points(space, cells, points, q1);
+  if (!kt) return std::nullopt;
+  return std::visit([](const auto& k) { return Eigen::MatrixXd(k); }, *kt);
+}
+
+std::optional<DependencyReport> closed_form_dependencies(const ApproximationSpace& space,
+                                                         const std::vector<QuadratureCell>& cells, double tolerance,
+                                                         ClosedFormChoice choice) {
+  std::vector<Vec2> points;  // where the cancellation is checked
+  bool q1 = false;  // else the P1 closed form
+  const std::optional<AnyKernel> kt = kernel_and_points(space, cells, points, q1);
+  if (!kt) return std::nullopt;
+  DependencyReport report;
+  report.functions = space.dof_count();
+  report.tolerance = tolerance;
+  report.closed_form = true;
+  return std::visit(
+      [&](const auto& k) -> std::optional<DependencyReport> {
+        if (k.cols() == 0) return report;  // the theorem: nothing is dependent
+        return decide(space, cells, k, points, q1, choice, report);
+      },
+      *kt);
 }
 
 }  // namespace pum

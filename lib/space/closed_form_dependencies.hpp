@@ -122,11 +122,17 @@
 // with ≥ dim P_{p+1} + p + 1 points of positive weight, every node's basis one of the polynomial
 // kinds above with independent functions, the dense work within limits (the constraints' QR
 // ≤ 4e9 flops, K ≤ 3e7 entries: up to ~10⁵ DOFs at P2). The removed functions: the pivoted choice
-// below (the PU functions, k = 0, stay). Residual: every kernel column's relative cancellation at
+// above (the PU functions, k = 0, stay). Residual: every kernel column's relative cancellation at
 // two points per element (centre and (0.31, 0.73) of it), measured ≤ 5e-14 up to p = 3, ≤ 1.2e-12
-// at p = 4, 4e-10 at hp-cloud p = 6; ≥ tolerance falls back to the exact check. Cost: K dense
-// (dof_count × m), the pivoted QR O(n m²): 0.12 s on k60_p4 (m = 130), 1.2 s on Q1 × P2 at
-// 10,086 DOFs (m = 245), against 2 s and 12 s for the exact check (docs/benchmarks.md).
+// at p = 4, 4e-10 at hp-cloud p = 6; ≥ tolerance falls back to the exact check.
+// Cost. PUM form: K is sparse (node (i, j)'s functions are touched by δ_i and ε_j only: ≤ 2 dim P_{p−1}
+// non-zeros per row), stored sparse, and the pivoted QR runs as a greedy in K's own coordinates
+// (Q_a · Q_b = k_a G⁻¹ k_bᵀ with G = K̃ᵀK̃, m × m: O(m³ + m·nnz(K)), no Q): the same pivots as the
+// dense QR of Q, ties between rows equal by the grid's symmetry broken by a fixed rule instead of
+// by round-off (so the set can differ from the dense QR's, not its volume |det Q_J|). Q1 × P2 at
+// 10,086 DOFs (m = 245): 0.04–0.10 s against 1.0–1.3 s for the dense QR of Q and 12 s for the exact
+// check. With constraints (hp-cloud, partial, mixed) K = (per node) a dense null space: K dense,
+// the dense QR as for P1, 0.07–0.14 s on k60_p4 (m = 130) against 2 s (docs/benchmarks.md).
 #include <Eigen/Core>
 #include <optional>
 #include <vector>

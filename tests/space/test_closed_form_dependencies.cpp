@@ -386,3 +386,63 @@ TEST_CASE("closed form, Q1: what is kept is as well conditioned as the best m co
   CHECK(pivoted > 0.3 * best);  // measured 0.43..0.69 of it
   CHECK(pivoted > theirs);      // the exact check's greedy set: 0.005..0.25 of it
 }
+
+TEST_CASE("closed form: the pivoted choice in K's coordinates is the dense column-pivoted QR's", "[space][dependency]") {
+  // The reference: a QR of the scaled kernel K̃ = QR over all functions, then Eigen's
+  // column-pivoted QR of Q's candidate rows transposed (the dense path, which P1's and the
+  // hp-cloud's dense kernels take: there the sets must be the same). The PUM Q1 kernel is sparse
+  // and takes the greedy in K's coordinates; the uniform grid's symmetries give classes of rows
+  // with equal residuals, which round-off breaks differently in the two, so the sets may differ,
+  // but not the pivots |R_ss|: their product is the volume |det Q_J| of the removed rows.
+  struct Case {
+    const char* name;
+    std::shared_ptr<const PartitionOfUnity> pu;
+    std::shared_ptr<const LocalBasis> basis;
+    int p;
+    bool dense;  // K dense: the reference's own path
+  };
+  const auto q1 = std::make_shared<const FiniteElementHats>(Box{Vec2(0, 0), Vec2(2, 1)}, 6, 5, FeElement::q1_quadrilateral);
+  const Case c = GENERATE_COPY(
+      Case{"P1 mesh × Legendre P4 (dense K)", generated(0.3), std::make_shared<const PolynomialBasis>(4, PolynomialFamily::legendre), 4, true},
+      Case{"Q1 × Legendre P2 (sparse K)", q1, std::make_shared<const PolynomialBasis>(2, PolynomialFamily::legendre), 2, false},
+      Case{"Q1 × monomial P4 (sparse K)", q1, std::make_shared<const PolynomialBasis>(4, PolynomialFamily::monomial), 4, false},
+      Case{"Q1 × hp-cloud Legendre P4 (dense K)", q1, hp_cloud(4, PolynomialFamily::legendre), 4, true});
+  INFO(c.name);
+  const ApproximationSpace space = uniform(c.pu, c.basis);
+  const auto cells = c.pu->element_quadrature(2 * c.p + 4);
+  const std::optional<Eigen::MatrixXd> k = closed_form_kernel(space, cells);
+  REQUIRE(k);
+  const Index m = k->cols();
+  const DependencyReport r = detect_linear_dependencies(space, cells);
+  REQUIRE(r.closed_form);
+  REQUIRE(static_cast<Index>(r.dependent.size()) == m);
+  Eigen::VectorXd norms;
+  weighted_evaluation_matrix(space, cells, norms);
+  const Eigen::MatrixXd scaled = norms.asDiagonal() * *k;
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(scaled);
+  const Eigen::MatrixXd q = Eigen::MatrixXd(qr.householderQ()).leftCols(m);  // orthonormal, n × m
+  std::vector<Index> candidates;
+  for (Index i = 0; i < space.node_count(); ++i)
+    for (Index kk = 1; kk < space.node_dof_count(i); ++kk) candidates.push_back(space.first_dof(i) + kk);
+  Eigen::MatrixXd qc(m, static_cast<Index>(candidates.size()));
+  for (std::size_t a = 0; a < candidates.size(); ++a) qc.col(static_cast<Index>(a)) = q.row(candidates[a]).transpose();
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> pivoted(qc);
+  REQUIRE(pivoted.rank() == m);
+  double reference_volume = 0.0;  // log Π |R_ss|
+  std::vector<Index> reference;
+  for (Index s = 0; s < m; ++s) {
+    reference_volume += std::log(std::abs(pivoted.matrixQR()(s, s)));
+    reference.push_back(candidates[static_cast<std::size_t>(pivoted.colsPermutation().indices()[s])]);
+  }
+  std::sort(reference.begin(), reference.end());
+  Eigen::MatrixXd block(m, m);
+  const std::vector<Index> removed = dofs(r);
+  for (Index s = 0; s < m; ++s) block.row(s) = q.row(removed[static_cast<std::size_t>(s)]);
+  const double volume = block.partialPivLu().matrixLU().diagonal().cwiseAbs().array().log().sum();
+  INFO(m << " removed, log volume " << volume << ", minus the reference's " << volume - reference_volume);
+  std::printf("%s: %ld removed, log volume %.6f, difference %.3g, same set %d\n", c.name, static_cast<long>(m), volume,
+              volume - reference_volume, removed == reference ? 1 : 0);
+  CHECK(std::abs(volume - reference_volume) < 1e-10);  // measured ≤ 3e-14 here, 9e-13 at Q1 41² × P2 (q1p2_41)
+  if (c.dense) CHECK(removed == reference);
+  for (const auto& d : r.dependent) CHECK(d.basis_index > 0);
+}
