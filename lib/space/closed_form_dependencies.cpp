@@ -266,9 +266,11 @@ const FiniteElementHats* q1_hats(const PartitionOfUnity& pu) {
 }
 
 /// Dense work above which the Q1 closed form leaves the space to the exact check: the constraint
-/// matrix's QR (rows × parameters²) and K (dof_count × m doubles).
+/// matrix's QR (rows × parameters²), the dense K (dof_count × m doubles, with constraints) and the
+/// sparse K's m³ (pivoted_sparse and the removed block's LU: G⁻¹ and the directions are m × m).
 constexpr double q1_flop_limit = 4e9;
 constexpr double q1_kernel_limit = 3e7;
+constexpr double q1_sparse_flop_limit = 1e10;
 
 /// K transposed (dof_count × m) for Q1 hats on the (Nx × Ny)-node grid × polynomial subspaces W_I of
 /// P_p (the header's theorem): the PUM kernel's parameters z = (δ_i, ε_j) in x̂ monomials, restricted
@@ -377,7 +379,9 @@ std::optional<AnyKernel> q1_dependency_coefficients(const ApproximationSpace& sp
     for (Index c = 0; c < z.cols(); ++c) z.col(c).normalize();
   }
   const Index m = constrained ? z.cols() : parameters;
-  if (static_cast<double>(space.dof_count()) * static_cast<double>(m) > q1_kernel_limit) return std::nullopt;
+  if (constrained ? static_cast<double>(space.dof_count()) * static_cast<double>(m) > q1_kernel_limit
+                  : std::pow(static_cast<double>(m), 3) > q1_sparse_flop_limit)
+    return std::nullopt;
   if (constrained) {
     Eigen::MatrixXd kt = Eigen::MatrixXd::Zero(space.dof_count(), m);
     for_each_chunk(space.node_count(), 64, [&](Index, ChunkRange range) {

@@ -121,17 +121,19 @@
 // What the code checks (otherwise the exact check runs): Q1 FiniteElementHats, one cell per element
 // with ≥ dim P_{p+1} + p + 1 points of positive weight, every node's basis one of the polynomial
 // kinds above with independent functions, the dense work within limits (the constraints' QR
-// ≤ 4e9 flops, K ≤ 3e7 entries: up to ~10⁵ DOFs at P2). The removed functions: the pivoted choice
-// above (the PU functions, k = 0, stay). Residual: every kernel column's relative cancellation at
-// two points per element (centre and (0.31, 0.73) of it), measured ≤ 5e-14 up to p = 3, ≤ 1.2e-12
-// at p = 4, 4e-10 at hp-cloud p = 6; ≥ tolerance falls back to the exact check.
+// ≤ 4e9 flops, a dense K ≤ 3e7 entries, the sparse one's m³ ≤ 1e10: PUM Q1 × P2 up to ~7·10⁵
+// DOFs). The removed functions: the pivoted choice above (the PU functions, k = 0, stay).
+// Residual: every kernel column's relative cancellation at two points per element (centre and
+// (0.31, 0.73) of it), measured ≤ 5e-14 up to p = 3, ≤ 1.2e-12 at p = 4, 4e-10 at hp-cloud p = 6;
+// ≥ tolerance falls back to the exact check.
 // Cost. PUM form: K is sparse (node (i, j)'s functions are touched by δ_i and ε_j only: ≤ 2 dim P_{p−1}
 // non-zeros per row), stored sparse, and the pivoted QR runs as a greedy in K's own coordinates
 // (Q_a · Q_b = k_a G⁻¹ k_bᵀ with G = K̃ᵀK̃, m × m: O(m³ + m·nnz(K)), no Q): the same pivots as the
 // dense QR of Q, ties between rows equal by the grid's symmetry broken by a fixed rule instead of
 // by round-off (so the set can differ from the dense QR's, not its volume |det Q_J|). Q1 × P2 at
 // 10,086 DOFs (m = 245): 0.04–0.10 s against 1.0–1.3 s for the dense QR of Q and 12 s for the exact
-// check. With constraints (hp-cloud, partial, mixed) K = (per node) a dense null space: K dense,
+// check; 0.46 s at 39,366 DOFs (m = 485; the dense QR: 18.8 s), 2.0 s at 99,846 (m = 773; the solve
+// 5 s). With constraints (hp-cloud, partial, mixed) K = (per node) a dense null space: K dense,
 // the dense QR as for P1, 0.07–0.14 s on k60_p4 (m = 130) against 2 s (docs/benchmarks.md).
 #include <Eigen/Core>
 #include <optional>
