@@ -223,13 +223,13 @@ Eigen::MatrixXd dependency_coefficients(const ApproximationSpace& space, int p) 
 
 /// The polynomial degree of `basis` when its functions are polynomials in ξ = (x − x_I)/ρ_I
 /// (ConstantBasis, PolynomialBasis, a CompositeBasis of these), else nullopt.
-std::optional<int> polynomial_degree(const LocalBasis& basis) {
+std::optional<int> degree_if_polynomial(const LocalBasis& basis) {
   if (dynamic_cast<const ConstantBasis*>(&basis)) return 0;
   if (const auto* polynomial = dynamic_cast<const PolynomialBasis*>(&basis)) return polynomial->degree();
   if (const auto* composite = dynamic_cast<const CompositeBasis*>(&basis)) {
     int degree = 0;
     for (const auto& part : composite->parts()) {
-      const std::optional<int> d = polynomial_degree(*part);
+      const std::optional<int> d = degree_if_polynomial(*part);
       if (!d) return std::nullopt;
       degree = std::max(degree, *d);
     }
@@ -702,7 +702,7 @@ std::optional<int> q1_closed_form_degree(const ApproximationSpace& space, const 
   if (!hats || space.node_count() == 0) return std::nullopt;
   int p = 0;
   for (Index i = 0; i < space.node_count(); ++i) {
-    const std::optional<int> d = polynomial_degree(*space.node_basis(i));
+    const std::optional<int> d = degree_if_polynomial(*space.node_basis(i));
     if (!d) return std::nullopt;
     p = std::max(p, *d);
   }
