@@ -213,18 +213,28 @@ std::vector<Piece> split_region(const BgMultiPolygon& region, const std::vector<
 // with a straight crack to a tip p, or p on the boundary of a convex piece); empty otherwise.
 // Edges through p (crack faces ending at a tip, the boundary edge p lies on) give zero-area
 // triangles, left out. Every triangle then has p as a vertex and can take the almost-polar rule.
+// The side test is on the distance of p from each edge's line, c/|b − a|, against 1e-12 of the
+// piece's size plus the rounding of p's coordinates: a centre from a projection onto an edge
+// (near_fan) lies off it by ~1e-16·|p|, which a tolerance relative to |a − p|·|b − p| rejected
+// when p was within ~1e-7 of a vertex (the growth plate of docs/results-growth.md, "Conditioning
+// of the growth plate": a tip 1.4e-6 from a mesh node, whose near pieces lost their fans and got
+// the polynomial rule, moving K_I by up to 6e-5 with moves of the tip by 1e-14).
 std::vector<std::array<Vec2, 3>> fan_about(const Piece& piece, const Vec2& p) {
   std::vector<std::array<Vec2, 3>> fan;
-  double area = 0.0;
+  double size = 0.0;
+  for (const auto& [a, b] : piece.boundary) size = std::max({size, (a - p).norm(), (b - p).norm()});
+  const double off = 1e-12 * size + 8.0 * std::numeric_limits<double>::epsilon() * p.lpNorm<Eigen::Infinity>();
+  double area = 0.0, slack = 0.0;  // slack: what the side tolerances allow the areas to be off by
   for (const auto& [a, b] : piece.boundary) {
     const double c = cross(a - p, b - p);
-    const double scale = (a - p).norm() * (b - p).norm();
-    if (c < -1e-12 * scale) return {};
-    if (c <= 1e-12 * scale) continue;  // through p: no area (Σ areas below checks the cover)
+    const double tol = off * (b - a).norm();
+    slack += tol;
+    if (c < -tol) return {};
+    if (c <= tol) continue;  // through p: no area (Σ areas below checks the cover)
     fan.push_back({p, a, b});
     area += 0.5 * c;
   }
-  if (std::abs(area - piece.area) > 1e-12 * piece.area) return {};
+  if (std::abs(area - piece.area) > 1e-12 * piece.area + slack) return {};
   return fan;
 }
 

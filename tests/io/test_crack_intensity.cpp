@@ -47,11 +47,12 @@ TEST_CASE("K_III of the antiplane edge crack within 0.5 % (geometric tip enrichm
   CHECK(t.intensity.rings.back().outer_radius == Approx(0.75));  // 0.75 of the distance to ∂Ω
   CHECK(t.intensity.spread < 0.02);
   CHECK(s.result.timings.get("stress_intensity") > 0.0);
-  // The tip (0, 0) is a cell centre, on the P1 diagonal: the cut leaves one sliver of ~1e-18, dropped
-  // and reported.
-  CHECK(s.built.crack_quadrature.dropped_triangles == 1);
-  REQUIRE(s.built.warnings.size() == 1);
-  CHECK_THAT(s.built.warnings[0], Catch::Contains("the crack cut dropped 1 sub-triangle smaller than 1e-12"));
+  // The tip (0, 0) is a cell centre, on the P1 diagonal. Until fan_about's side test allowed for the
+  // rounding of a projected centre (docs/results-growth.md, "Conditioning of the growth plate"), one
+  // near-tip piece there lost its fan, and its triangulation left a sliver of ~1e-18, dropped and
+  // reported; now every near piece is fanned and nothing is dropped.
+  CHECK(s.built.crack_quadrature.dropped_triangles == 0);
+  CHECK(s.built.warnings.empty());
 }
 
 TEST_CASE("K_III converges with topological enrichment and for a crack rotated by 30 degrees",

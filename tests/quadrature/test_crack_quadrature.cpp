@@ -480,3 +480,42 @@ TEST_CASE("tip rule: almost-polar vs graded quadtree per point (docs/results-cra
     }
   }
 }
+
+TEST_CASE("tip rule: a cell whose point nearest the tip lies next to one of its vertices keeps its fan",
+          "[crack_quadrature]") {
+  // The growth plate of docs/results-growth.md ("Conditioning of the growth plate"): a tip 1.4e-6
+  // from a mesh node, so the near-tip cells around the node are fanned about a point projected onto
+  // an edge within ~1e-7 of the node. That point lies off the edge by rounding (~1e-17); the side
+  // test, relative to |a − p|·|b − p|, took it for outside, and the cell got the polynomial rule
+  // (K_I moved by up to 6e-5 for tip moves of 1e-14). Here: one triangle, not axis-aligned (so
+  // that the projection rounds), the tip outside it at 1.4e-6 from edge ab, its foot at distance
+  // `along` from vertex a; every case must give the fan: two triangles (the edges bc and ca seen
+  // from the foot; ab runs through it) of radial × angular points, weights summing to the area.
+  const Vec2 a(0.2, 0.1), b(0.31, 0.13), c(0.25, 0.2);
+  const Vec2 u = (b - a).normalized(), inward(-u.y(), u.x());
+  const double area = 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+  const Domain d = Domain::rectangle(Box{Vec2(0, 0), Vec2(1, 1)});
+  CrackQuadratureOptions o;
+  o.degree = 4;
+  o.tip_radial_points = 6;
+  o.tip_angular_points = 10;
+  int cases = 0;
+  for (const double along : {1e-9, 3e-9, 1e-8, 3e-8, 1e-7, 2e-7, 5e-7, 1e-6})
+    for (const double off : {1.4e-6, 1.1e-6, 7e-7}) {
+      const Vec2 tip = a + along * u - off * inward;
+      QuadratureCell cell;
+      cell.outline = {a, b, c};
+      cell.bounds = Box{a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c)};
+      cell.points = {{(a + b + c) / 3.0, area}};
+      CrackQuadratureReport r;
+      const auto out = cut_cells_by_cracks({cell}, d, {{tip - 0.1 * inward, tip}}, {tip}, o, &r);
+      double sum = 0.0;
+      for (const auto& q : out.at(0).points) sum += q.weight;
+      CAPTURE(along, off, r.near_tip_cells, r.near_tip_points, r.dropped_triangles);
+      CHECK(r.near_tip_cells == 1);
+      CHECK(r.near_tip_points == 2 * 6 * 10);
+      CHECK(sum == Approx(area).epsilon(1e-12));
+      ++cases;
+    }
+  CHECK(cases == 24);
+}
