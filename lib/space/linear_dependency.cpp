@@ -600,6 +600,9 @@ ScreenOutcome global_check(const SparseMatrix& b, const ApproximationSpace& spac
   std::vector<DeadColumn> dead;
   if (dense) {
     Eigen::MatrixXd r = triangular_factor(g);
+    // RᵀR = gᵀg, so the subset selection's residuals against the kept columns are those on g, from
+    // a QR of n rows instead of g's (every quadrature point): Sibson × P10 on 5×5 nodes, 3.5 → 0.24 s.
+    const SparseMatrix triangle = n > options.greedy_limit ? SparseMatrix(r.sparseView()) : SparseMatrix();
     dense_greedy(r, tol, dead);
     if (n > options.greedy_limit && !dead.empty()) {
       // Any basis complement may go (as in COLAMD's order): the subset selection's. The null space
@@ -617,7 +620,7 @@ ScreenOutcome global_check(const SparseMatrix& b, const ApproximationSpace& spac
       }
       const Eigen::MatrixXd z = r_ll.triangularView<Eigen::Upper>().solve(r_ld);
       std::vector<DeadColumn> chosen;
-      if (choose_by_conditioning(g, null_basis(n, live, dead_columns, z), tol, chosen)) dead = std::move(chosen);
+      if (choose_by_conditioning(triangle, null_basis(n, live, dead_columns, z), tol, chosen)) dead = std::move(chosen);
     }
   } else {
     // The compression pays where it removes non-zeros (rows of many entries, many points per
@@ -806,10 +809,13 @@ bool gram_screen_applies(const ApproximationSpace& space, const std::vector<Quad
     return false;
   if (options.screen) return *options.screen;
   // High polynomial degrees on a PU that is not (a): near-dependencies, the screen fails (Shepard
-  // × P_p from p = 6 on, docs/benchmarks.md), and the sum would cost ~15 % of the assembly for
-  // nothing. Only the time depends on this choice.
-  for (Index i = 0; i < space.node_count(); ++i)
-    if (polynomial_degree(*space.node_basis(i)) >= 6) return false;
+  // × P_p from p = 6 on, docs/benchmarks.md). Up to dense_limit functions it still fails cheaper
+  // on the summed M than on B, whose screen is then not repeated (Shepard × P8, 1,125 functions:
+  // B's screen 1.2 CPU-s against ~0.35 s for the sum and the screen on M, docs/benchmarks.md);
+  // above, the sum would cost ~15 % of the assembly for nothing. Only the time depends on this.
+  if (space.dof_count() > options.dense_limit)
+    for (Index i = 0; i < space.node_count(); ++i)
+      if (polynomial_degree(*space.node_basis(i)) >= 6) return false;
   return !pu_reproduced_twice(space);
 }
 

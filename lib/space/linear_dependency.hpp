@@ -229,8 +229,9 @@ DependencyReport detect_linear_dependencies(const ApproximationSpace& space,
 /// Whether a Gram matrix from the assembly can spare detect_linear_dependencies the evaluation
 /// matrix B: the space is enriched, a check is on, and either only the local check is, or the
 /// global check's screen runs (not the closed form, not the header's case (a), options.screen not
-/// false) and, with the screen unset, is not expected to fail (no node basis of polynomial degree
-/// ≥ 6). Case (b) shows only after the local check: there the Gram matrix was summed in vain.
+/// false) and, with the screen unset, is not expected to fail or fails cheaper on M than on B (no
+/// node basis of polynomial degree ≥ 6, or at most dense_limit functions). Case (b) shows only
+/// after the local check: there the Gram matrix was summed in vain.
 bool gram_screen_applies(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
                          const DependencyOptions& options);
 

@@ -15,6 +15,7 @@
 #include "geometry/domain.hpp"
 #include "pu/fe_hats.hpp"
 #include "pu/moving_least_squares.hpp"
+#include "pu/natural_neighbour.hpp"
 #include "pu/shepard.hpp"
 #include "quadrature/cell_quadrature.hpp"
 #include "pu/fe_quadrature.hpp"
@@ -651,5 +652,61 @@ TEST_CASE("issue 15: above greedy_limit the removal keeps a well-conditioned bas
     const Eigen::VectorXd sk = Eigen::BDCSVD<Eigen::MatrixXd>(rk).singularValues();
     INFO((report.closed_form ? "closed form" : "exact") << ", dense_limit " << o.dense_limit << ": kept σ_min/σ_max " << sk[sk.size() - 1] / sk[0]);
     CHECK(sk[sk.size() - 1] / sk[0] > 0.1 * sigma_r);
+  }
+}
+
+TEST_CASE("issue 15: the dense path's subset selection measures its residuals on the triangle R", "[space][dependency]") {
+  // Above greedy_limit the dense path replaces the greedy dead set by the subset selection on the
+  // null space and reports residuals against all kept columns; it takes them from the triangle R
+  // of the dense greedy (RᵀR = BᵀB, n rows) instead of a QR of B's columns over every quadrature
+  // point (3.5 of Sibson × P10's 6.5 CPU-s, docs/benchmarks.md). Checked against the residuals
+  // computed here on B itself: dense Householder QR of the kept columns, the tail of Qᵀ b_j.
+  const Box unit{Vec2(0, 0), Vec2(1, 1)};
+  SECTION("Shepard × {1, ξ, η} at tolerance 0.1: residuals with digits agree to 1e-10") {
+    const NodeCloud nodes = regular_grid(unit, 6, 6);
+    Supports supports{nodes, dilatation_from_spacing(nodes, 2.5, 0.2), SupportShape::circle};
+    const auto pu = std::make_shared<const Shepard>(supports, WeightParams{});
+    const ApproximationSpace space = uniform_space(pu, linear);
+    const auto cells = background_cell_quadrature(Domain::rectangle(unit), background(5, 10));
+    DependencyOptions o;
+    o.tolerance = 0.1;
+    o.local = false;
+    o.greedy_limit = 0;
+    o.screen = false;
+    const DependencyReport r = detect_linear_dependencies(space, cells, o);
+    REQUIRE(r.dependent.size() >= 5);
+    DependencyOptions in_order = o;
+    in_order.greedy_limit = 1200;
+    CHECK(detect_linear_dependencies(space, cells, in_order).dependent_dofs() != r.dependent_dofs());  // it chose
+    const SparseMatrix b = scaled_evaluation_matrix(space, cells);
+    const std::vector<Index> kept = r.kept_dofs();
+    Eigen::MatrixXd bk(b.rows(), static_cast<Index>(kept.size()));
+    for (std::size_t j = 0; j < kept.size(); ++j) bk.col(static_cast<Index>(j)) = Eigen::VectorXd(b.col(kept[j]));
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(bk);
+    for (const DependentFunction& d : r.dependent) {
+      const Eigen::VectorXd c = qr.householderQ().transpose() * Eigen::VectorXd(b.col(d.dof));
+      const double on_b = c.tail(c.size() - bk.cols()).norm();
+      INFO("dof " << d.dof << ": " << d.residual << " on R, " << on_b << " on B");
+      CHECK(d.residual == Approx(on_b).epsilon(1e-10));
+      CHECK(d.residual < o.tolerance);
+    }
+  }
+  SECTION("Sibson × Legendre P4 on 4 × 4 nodes: 74 exact dependencies, residuals at round-off") {
+    // 240 functions, rows touching ~25 % of them (dense), case (a): no screen.
+    const auto sibson = std::make_shared<const NaturalNeighbour>(regular_grid(unit, 4, 4), NaturalNeighbourKind::sibson);
+    const ApproximationSpace space =
+        uniform_space(sibson, std::make_shared<const PolynomialBasis>(4, PolynomialFamily::legendre, true));
+    const auto cells = background_cell_quadrature(Domain::rectangle(unit), background(5, 10));
+    DependencyOptions o;
+    o.method = DependencyMethod::exact;
+    o.greedy_limit = 0;
+    const DependencyReport selected = detect_linear_dependencies(space, cells, o);
+    o.greedy_limit = 1200;
+    const DependencyReport in_order = detect_linear_dependencies(space, cells, o);
+    REQUIRE(space.dof_count() == 240);
+    CHECK(in_order.dependent.size() == 74);
+    CHECK(selected.dependent.size() == 74);
+    CHECK(selected.dependent_dofs() != in_order.dependent_dofs());  // the selection did choose
+    for (const DependentFunction& d : selected.dependent) CHECK(d.residual < 1e-12);  // against all kept
   }
 }
