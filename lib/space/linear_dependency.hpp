@@ -76,7 +76,13 @@
 //  3. Otherwise: SPQR as before (COLAMD, then the fixed order up to greedy_limit), on the
 //     row-compressed B where that has fewer non-zeros (rows of ≥ 32 entries), else on B.
 // Above greedy_limit (stages 2 and 3) the dead set is then replaced by a subset selection on the
-// null space (DependencyOptions::greedy_limit): the same span, a well-conditioned kept basis.
+// null space (DependencyOptions::greedy_limit): the same span, a well-conditioned kept basis (on
+// the dense path its residuals against the kept columns come from R, RᵀR = BᵀB, not from B).
+// Not done: the greedy on G = BᵀB itself (a Cholesky with column deletion, 40× fewer flops than
+// B's QR). G rounded to double moves r² by ~ε(1 + ‖x‖)², x the coefficients on the kept
+// columns, and with the ill-conditioned kept bases of high degrees that is above tol²: measured,
+// it misses exact dependencies from Sibson × P4 on and removes genuine functions of Shepard × P8
+// (docs/benchmarks.md, "Spaces with dependencies where the QR must run").
 // The residuals the greedy tests agree with SPQR on B to 1e-8 relative where they exceed 1e-10,
 // and are both below 1e-10 where they do not (tests/space/test_linear_dependency.cpp, "issue 15");
 // the dead sets are the same on every space there; dependencies whose residuals are round-off amplified by ill-conditioned kept
