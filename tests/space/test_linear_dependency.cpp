@@ -33,6 +33,23 @@ ApproximationSpace uniform_space(std::shared_ptr<const PartitionOfUnity> pu, std
   return ApproximationSpace(pu, std::vector<std::shared_ptr<const LocalBasis>>(static_cast<std::size_t>(pu->node_count()), basis));
 }
 
+/// Shepard on the regular 6 × 6 grid of the unit square, supports of 2.5 spacings: with {1, ξ, η}
+/// no exact dependency, greedy residuals spread over 1e-2..1 (several tests below).
+std::shared_ptr<const Shepard> shepard_6x6() {
+  const NodeCloud nodes = regular_grid(Box{Vec2(0, 0), Vec2(1, 1)}, 6, 6);
+  const Supports supports{nodes, dilatation_from_spacing(nodes, 2.5, 0.2), SupportShape::circle};
+  return std::make_shared<const Shepard>(supports, WeightParams{});
+}
+
+/// The global check alone at a loose tolerance (0.1: genuinely independent columns declared dead,
+/// with residuals far above round-off to compare).
+DependencyOptions loose_global() {
+  DependencyOptions o;
+  o.tolerance = 0.1;
+  o.local = false;
+  return o;
+}
+
 struct Spectrum {
   Index below = 0;              ///< singular values < tol · σ_max
   double largest_below = 0.0;   ///< relative to σ_max
@@ -248,9 +265,7 @@ TEST_CASE("dependency counts agree with the dense SVD for FE, MLS and Shepard PU
     CHECK(s.smallest_above > 1e-4);  // measured 3.5e-4
   }
   SECTION("Shepard × {1, ξ, η}: none") {
-    const NodeCloud nodes = regular_grid(unit, 6, 6);
-    Supports supports{nodes, dilatation_from_spacing(nodes, 2.5, 0.2), SupportShape::circle};
-    const auto pu = std::make_shared<const Shepard>(supports, WeightParams{});
+    const auto pu = shepard_6x6();
     const ApproximationSpace space = uniform_space(pu, linear);
     const auto cells = background_cell_quadrature(Domain::rectangle(unit), background(5, 10));
     const DependencyReport r = detect_linear_dependencies(space, cells);
@@ -293,14 +308,10 @@ TEST_CASE("with a loose tolerance SPQR's dead columns and residuals are the dens
   // tolerance of 0.1 declares genuinely independent columns dead, with residuals far above
   // round-off that the sparse QR must reproduce.
   const Box unit{Vec2(0, 0), Vec2(1, 1)};
-  const NodeCloud nodes = regular_grid(unit, 6, 6);
-  Supports supports{nodes, dilatation_from_spacing(nodes, 2.5, 0.2), SupportShape::circle};
-  const auto pu = std::make_shared<const Shepard>(supports, WeightParams{});
+  const auto pu = shepard_6x6();
   const ApproximationSpace space = uniform_space(pu, linear);
   const auto cells = background_cell_quadrature(Domain::rectangle(unit), background(5, 10));
-  DependencyOptions loose;
-  loose.tolerance = 0.1;
-  loose.local = false;
+  DependencyOptions loose = loose_global();
   const DependencyReport r = detect_linear_dependencies(space, cells, loose);
   std::vector<double> expected;
   REQUIRE(r.dependent_dofs() == dense_greedy(space, scaled_evaluation_matrix(space, cells), 0.1, &expected));
@@ -483,13 +494,9 @@ TEST_CASE("issue 15: the fast global check finds what SPQR on B finds", "[space]
   }
   SECTION("a loose tolerance: residuals far above round-off agree to 1e-8") {
     // Shepard × {1, ξ, η} at tolerance 0.1 (residuals 1e-2..1, see above), global check alone.
-    const NodeCloud nodes = regular_grid(unit, 6, 6);
-    Supports supports{nodes, dilatation_from_spacing(nodes, 2.5, 0.2), SupportShape::circle};
-    const auto pu = std::make_shared<const Shepard>(supports, WeightParams{});
+    const auto pu = shepard_6x6();
     const auto cells = background_cell_quadrature(Domain::rectangle(unit), background(5, 10));
-    DependencyOptions loose;
-    loose.tolerance = 0.1;
-    loose.local = false;
+    DependencyOptions loose = loose_global();
     const DependencyReport r = check_against_spqr(uniform_space(pu, linear), cells, loose);
     CHECK(r.dependent.size() >= 5);
   }
@@ -663,14 +670,10 @@ TEST_CASE("issue 15: the dense path's subset selection measures its residuals on
   // computed here on B itself: dense Householder QR of the kept columns, the tail of Qᵀ b_j.
   const Box unit{Vec2(0, 0), Vec2(1, 1)};
   SECTION("Shepard × {1, ξ, η} at tolerance 0.1: residuals with digits agree to 1e-10") {
-    const NodeCloud nodes = regular_grid(unit, 6, 6);
-    Supports supports{nodes, dilatation_from_spacing(nodes, 2.5, 0.2), SupportShape::circle};
-    const auto pu = std::make_shared<const Shepard>(supports, WeightParams{});
+    const auto pu = shepard_6x6();
     const ApproximationSpace space = uniform_space(pu, linear);
     const auto cells = background_cell_quadrature(Domain::rectangle(unit), background(5, 10));
-    DependencyOptions o;
-    o.tolerance = 0.1;
-    o.local = false;
+    DependencyOptions o = loose_global();
     o.greedy_limit = 0;
     o.screen = false;
     const DependencyReport r = detect_linear_dependencies(space, cells, o);
