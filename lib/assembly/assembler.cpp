@@ -474,16 +474,26 @@ void Assembler<Scalar>::run_chunks(Index items, Index chunk_size, Work&& work) {
 template <class Scalar>
 void Assembler<Scalar>::merge(ChunkOutput& out) {
   for (const auto& [row, value] : out.rhs) rhs_[row] += value;
-  pending_count_ += out.triplets.size();
-  pending_.push_back(std::move(out.triplets));
-  if (!out.gram.empty()) {
-    gram_pending_count_ += out.gram.size();
-    gram_pending_.push_back(std::move(out.gram));
-    if (gram_pending_count_ > flush_threshold) flush_gram();
-  }
   points_ += out.points;
+  queue(std::move(out.triplets));
+  queue_gram(std::move(out.gram));
   out = ChunkOutput{};
+}
+
+template <class Scalar>
+void Assembler<Scalar>::queue(std::vector<Eigen::Triplet<Scalar, int>> list) {
+  if (list.empty()) return;
+  pending_count_ += list.size();
+  pending_.push_back(std::move(list));
   if (pending_count_ > flush_threshold) flush();
+}
+
+template <class Scalar>
+void Assembler<Scalar>::queue_gram(std::vector<Eigen::Triplet<double, int>> list) {
+  if (list.empty()) return;
+  gram_pending_count_ += list.size();
+  gram_pending_.push_back(std::move(list));
+  if (gram_pending_count_ > flush_threshold) flush_gram();
 }
 
 template <class Scalar>
@@ -610,15 +620,8 @@ template <class Scalar>
 void Assembler<Scalar>::add_sorted(std::vector<Eigen::Triplet<Scalar, int>> triplets, Index points,
                                    std::vector<Eigen::Triplet<double, int>> gram) {
   points_ += points;
-  if (collect_gram_ && !gram.empty()) {
-    gram_pending_count_ += gram.size();
-    gram_pending_.push_back(std::move(gram));
-    if (gram_pending_count_ > flush_threshold) flush_gram();
-  }
-  if (triplets.empty()) return;
-  pending_count_ += triplets.size();
-  pending_.push_back(std::move(triplets));
-  if (pending_count_ > flush_threshold) flush();
+  if (collect_gram_) queue_gram(std::move(gram));
+  queue(std::move(triplets));
 }
 
 template <class Scalar>

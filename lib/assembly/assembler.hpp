@@ -117,6 +117,9 @@ class Assembler {
   std::size_t gram_pending_count_ = 0;
   SparseMatrix gram_;
   void flush_gram();  // gram_pending_ into gram_
+  // A chunk's (or a kept part's) sorted list into pending_ / gram_pending_, flushed past the threshold.
+  void queue(std::vector<Eigen::Triplet<Scalar, int>> list);
+  void queue_gram(std::vector<Eigen::Triplet<double, int>> list);
 };
 
 extern template class Assembler<double>;
