@@ -96,13 +96,20 @@ std::vector<Eigen::Triplet<double, int>> mapped(const std::vector<Eigen::Triplet
   return out;
 }
 
-/// Blocks of neighbouring cells: Morton order of the centres on a 2^16 grid over their extent.
-std::vector<KeptCells::Block> make_blocks(const std::vector<QuadratureCell>& cells) {
+/// The box around the cells' bounds (a zero box at the origin for no cells).
+Box cells_extent(const std::vector<QuadratureCell>& cells) {
+  if (cells.empty()) return Box{Vec2::Zero(), Vec2::Zero()};
   Box extent{cells.front().bounds.lo, cells.front().bounds.hi};
   for (const QuadratureCell& cell : cells) {
     extent.lo = extent.lo.cwiseMin(cell.bounds.lo);
     extent.hi = extent.hi.cwiseMax(cell.bounds.hi);
   }
+  return extent;
+}
+
+/// Blocks of neighbouring cells: Morton order of the centres on a 2^16 grid over their extent.
+std::vector<KeptCells::Block> make_blocks(const std::vector<QuadratureCell>& cells) {
+  const Box extent = cells_extent(cells);
   const auto spread = [](std::uint64_t v) {  // bits b → 2b
     v &= 0xffff;
     v = (v | (v << 8)) & 0x00ff00ff;
@@ -193,12 +200,7 @@ void integrate_with_kept_cells(Assembler<double>& assembler, KeptCells& kept, co
   }
   // The plain cells of this configuration; the others are integrated for it.
   const std::vector<char> plain = plain_nodes(space);
-  Box extent{cells.empty() ? Vec2::Zero() : cells.front().bounds.lo, cells.empty() ? Vec2::Zero() : cells.front().bounds.hi};
-  for (const QuadratureCell& cell : cells) {
-    extent.lo = extent.lo.cwiseMin(cell.bounds.lo);
-    extent.hi = extent.hi.cwiseMax(cell.bounds.hi);
-  }
-  const EnrichedSupports enriched(space, plain, extent);
+  const EnrichedSupports enriched(space, plain, cells_extent(cells));
   std::vector<char> in_step(uncut.size(), 0);
   std::vector<Index> rest;
   for (std::size_t j = 0; j < cells.size(); ++j) {
