@@ -574,9 +574,13 @@ std::vector<Index> pivoted_sparse(Kernel rows, Eigen::MatrixXd g) {
 /// node's first function (k = 0), ascending.
 std::vector<Index> candidate_dofs(const ApproximationSpace& space, bool pu_functions) {
   std::vector<Index> out;
-  for (Index i = 0; i < space.node_count(); ++i)
-    for (Index k = pu_functions ? 0 : 1; k < (pu_functions ? std::min<Index>(1, space.node_dof_count(i)) : space.node_dof_count(i)); ++k)
-      out.push_back(space.first_dof(i) + k);
+  for (Index i = 0; i < space.node_count(); ++i) {
+    if (pu_functions) {
+      if (space.node_dof_count(i) > 0) out.push_back(space.first_dof(i));
+    } else {
+      for (Index k = 1; k < space.node_dof_count(i); ++k) out.push_back(space.first_dof(i) + k);
+    }
+  }
   return out;
 }
 
