@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/errors.hpp"
+#include "core/memory.hpp"
 #include "core/timer.hpp"
 
 namespace pum {
@@ -105,6 +106,9 @@ GrowthState initial_growth_state(const ProblemSpec& spec) {
 GrowthOutcome grow_cracks(const ConfigurationSpec& configuration, const GrowthSpec& growth, GrowthState state,
                           const std::function<void(const GrowthStepReport&)>& on_step,
                           const ConfigurationSolver& given) {
+  // Every step allocates and frees the same tens of MB (the assembly's sparse arrays, the solver's):
+  // keep them in the process instead of faulting fresh pages in each step (core/memory.hpp).
+  keep_freed_memory();
   ReusableParts reuse;
   const ConfigurationSolver solve =
       given ? given : [&](const ProblemSpec& s) { return solve_problem(s, growth.reuse ? &reuse : nullptr); };

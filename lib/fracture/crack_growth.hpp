@@ -151,7 +151,8 @@ using ConfigurationSpec = std::function<ProblemSpec(const std::vector<std::vecto
 /// Runs the loop from `state` (state.step the first step's number, state.cracks its polylines).
 /// `on_step` is called after every solved configuration (progress, files). Throws what solving
 /// throws; InputError("growth") when a tip has no stress intensity (the problem is not plane
-/// elasticity or output.stress_intensity is off).
+/// elasticity or output.stress_intensity is off). Keeps freed memory in the process from its first
+/// step on (keep_freed_memory, core/memory.hpp: process-wide), so that the steps reuse each other's pages.
 GrowthOutcome grow_cracks(const ConfigurationSpec& configuration, const GrowthSpec& growth, GrowthState state,
                           const std::function<void(const GrowthStepReport&)>& on_step,
                           const ConfigurationSolver& solve = {});
