@@ -1,6 +1,8 @@
 #include "assembly/kept_cells.hpp"
 
 #include <algorithm>
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -11,6 +13,9 @@
 namespace pum {
 
 namespace {
+
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
 
 bool same_points(const QuadratureCell& a, const QuadratureCell& b) {
   if (a.points.size() != b.points.size() || a.region != b.region) return false;
@@ -28,47 +33,26 @@ std::vector<char> plain_nodes(const ApproximationSpace& space) {
   return plain;
 }
 
-bool meet(const Box& a, const Box& b) {
-  return a.lo.x() <= b.hi.x() && b.lo.x() <= a.hi.x() && a.lo.y() <= b.hi.y() && b.lo.y() <= a.hi.y();
-}
-
-/// The support boxes of the nodes that are not plain, binned on a grid over `extent`: a box
-/// meets none of them when every function non-zero in it is a plain φ_i (the support boxes
-/// contain the supports, PartitionOfUnity::support_box), whether or not the PU has a cell-wise
-/// candidate search.
+/// The support boxes of the nodes that are not plain, in a Boost.Geometry rtree: a box meets
+/// none of them when every function non-zero in it is a plain φ_i (the support boxes contain the
+/// supports, PartitionOfUnity::support_box), whether or not the PU has a cell-wise candidate
+/// search. Boxes are closed: touching counts as meeting.
 class EnrichedSupports {
  public:
-  EnrichedSupports(const ApproximationSpace& space, const std::vector<char>& plain, const Box& extent)
-      : extent_(extent) {
+  EnrichedSupports(const ApproximationSpace& space, const std::vector<char>& plain) {
+    std::vector<BBox> boxes;
     for (Index i = 0; i < space.node_count(); ++i)
-      if (!plain[static_cast<std::size_t>(i)]) boxes_.push_back(space.pu().support_box(i));
-    bins_.resize(static_cast<std::size_t>(side * side));
-    for (std::size_t b = 0; b < boxes_.size(); ++b) each_bin(boxes_[b], [&](std::size_t bin) { bins_[bin].push_back(b); });
+      if (!plain[static_cast<std::size_t>(i)]) boxes.push_back(boost_box(space.pu().support_box(i)));
+    tree_ = Tree(boxes.begin(), boxes.end());
   }
-  bool meets(const Box& box) const {
-    bool hit = false;
-    each_bin(box, [&](std::size_t bin) {
-      for (std::size_t b : bins_[bin]) hit = hit || meet(boxes_[b], box);
-    });
-    return hit;
-  }
+  bool meets(const Box& box) const { return tree_.qbegin(bgi::intersects(boost_box(box))) != tree_.qend(); }
 
  private:
-  static constexpr int side = 64;
-  template <class Visit>
-  void each_bin(const Box& box, Visit&& visit) const {
-    const auto cell = [&](double v, double lo, double width) {
-      const double t = width > 0.0 ? (v - lo) / width : 0.0;
-      return std::clamp(static_cast<int>(std::floor(t * side)), 0, side - 1);
-    };
-    const int x0 = cell(box.lo.x(), extent_.lo.x(), extent_.width()), x1 = cell(box.hi.x(), extent_.lo.x(), extent_.width());
-    const int y0 = cell(box.lo.y(), extent_.lo.y(), extent_.height()), y1 = cell(box.hi.y(), extent_.lo.y(), extent_.height());
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) visit(static_cast<std::size_t>(y * side + x));
-  }
-  Box extent_;
-  std::vector<Box> boxes_;
-  std::vector<std::vector<std::size_t>> bins_;
+  using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
+  using BBox = bg::model::box<BPoint>;
+  using Tree = bgi::rtree<BBox, bgi::rstar<16>>;
+  static BBox boost_box(const Box& b) { return BBox(BPoint(b.lo.x(), b.lo.y()), BPoint(b.hi.x(), b.hi.y())); }
+  Tree tree_;
 };
 
 constexpr std::size_t cells_per_block = 32;
@@ -200,7 +184,7 @@ void integrate_with_kept_cells(Assembler<double>& assembler, KeptCells& kept, co
   }
   // The plain cells of this configuration; the others are integrated for it.
   const std::vector<char> plain = plain_nodes(space);
-  const EnrichedSupports enriched(space, plain, cells_extent(cells));
+  const EnrichedSupports enriched(space, plain);
   std::vector<char> in_step(uncut.size(), 0);
   std::vector<Index> rest;
   for (std::size_t j = 0; j < cells.size(); ++j) {
