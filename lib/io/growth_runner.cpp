@@ -1,5 +1,6 @@
 #include "io/growth_runner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -89,12 +90,29 @@ json resolved_run_json(const json& stored, const std::string& path) {
   }
 }
 
-/// Rows of a CSV file written by an earlier run whose first field (the step) is below `step`.
-std::vector<std::string> rows_before(const std::string& file, Index step) {
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> out(1);
+  for (char c : line) {
+    if (c == ',') out.emplace_back();
+    else out.back() += c;
+  }
+  return out;
+}
+
+/// Rows of a CSV file written by an earlier run whose first field (the step) is below `step`, in
+/// the columns of `header`: a column the earlier run did not write (a file of an older pum) is
+/// left empty, one this run does not write is dropped.
+std::vector<std::string> rows_before(const std::string& file, Index step, const std::string& header) {
   std::vector<std::string> rows;
   std::ifstream in(file);
   std::string line;
-  std::getline(in, line);  // header
+  std::getline(in, line);
+  const std::vector<std::string> stored = fields(line), wanted = fields(header);
+  std::vector<std::ptrdiff_t> from(wanted.size());
+  for (std::size_t c = 0; c < wanted.size(); ++c) {
+    const auto at = std::find(stored.begin(), stored.end(), wanted[c]);
+    from[c] = at == stored.end() ? -1 : at - stored.begin();
+  }
   while (std::getline(in, line)) {
     if (line.empty()) continue;
     long long at = 0;
@@ -104,7 +122,14 @@ std::vector<std::string> rows_before(const std::string& file, Index step) {
       throw InputError("--restart", "\"" + file + "\" is not a file of pum grow (a row starts with \"" +
                                         line.substr(0, 20) + "\", not a step)");
     }
-    if (at < step) rows.push_back(line);
+    if (at >= step) continue;
+    const std::vector<std::string> values = fields(line);
+    std::string row;
+    for (std::size_t c = 0; c < wanted.size(); ++c) {
+      if (c > 0) row += ',';
+      if (from[c] >= 0 && static_cast<std::size_t>(from[c]) < values.size()) row += values[static_cast<std::size_t>(from[c])];
+    }
+    rows.push_back(row);
   }
   return rows;
 }
@@ -116,8 +141,8 @@ std::string joined(const std::string& header, const std::vector<std::string>& ro
 }
 
 constexpr const char* path_header = "step,crack,end,x,y,a,K_I,K_II,theta_deg,K_eq,da,cycles,dofs,seconds";
-constexpr const char* cost_stages[] = {"setup", "pu_eval", "assembly", "dependencies", "solve", "condition",
-                                       "post", "stress_intensity"};
+constexpr const char* cost_stages[] = {"setup",     "pu_eval", "assembly", "nitsche_beta",    "dependencies",
+                                       "solve",     "condition", "post",     "stress_intensity"};
 
 std::string cost_header() {
   std::string h = "step,dofs,solves";
@@ -236,8 +261,8 @@ GrowthOutcome run_growth(const GrowthProblem& p, const std::string& out_dir, std
     if (!fs::exists(file))
       throw InputError("--restart", "\"" + out_dir + "\" holds no state of step " + std::to_string(*restart_step));
     state = parse_state(load_json_file(file), file);
-    path_rows = rows_before((dir / "path.csv").string(), *restart_step);
-    cost_rows = rows_before((dir / "costs.csv").string(), *restart_step);
+    path_rows = rows_before((dir / "path.csv").string(), *restart_step, path_header);
+    cost_rows = rows_before((dir / "costs.csv").string(), *restart_step, cost_header());
   }
   std::error_code ec;
   fs::create_directories(dir / "state", ec);

@@ -6,7 +6,8 @@
 //                  θ (degrees), K_eq, the next Δa, cycles N, DOFs, seconds of the step
 //   costs.csv      one row per step: DOFs, the solves of the step (1 + the local-symmetry inner
 //                  solves) and the seconds of every stage summed over them (setup = build, then
-//                  the pipeline's pu_eval, assembly, …, stress_intensity), total = the step's seconds
+//                  the pipeline's pu_eval, assembly, nitsche_beta, …, stress_intensity), total = the
+//                  step's seconds; a restart keeps the rows before its step in these columns
 //   step_NNNN.vtu  the solution of every configuration (with output.vtu), growth.pvd the series
 //   state/step_NNNN.json  what a restart from that step needs; problem.json the resolved problem
 //   growth.json    the outline, the reference path and the stop reason (for the plot script)

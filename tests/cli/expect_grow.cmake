@@ -28,9 +28,24 @@ file(READ ${WORK}/run/problem.json stored)
 string(JSON stored REMOVE "${stored}" growth step_rule)
 string(JSON stored REMOVE "${stored}" growth corrector_iterations)
 file(WRITE ${WORK}/run/problem.json "${stored}")
+# ... and costs.csv as one written before its nitsche_beta column (the 7th) existed: the rows kept
+# by the restart get the column, empty.
+file(STRINGS ${WORK}/run/costs.csv cost_lines)
+list(TRANSFORM cost_lines REPLACE "^([^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,)[^,]*," "\\1")
+list(JOIN cost_lines "\n" older_costs)
+file(WRITE ${WORK}/run/costs.csv "${older_costs}\n")
 execute_process(COMMAND ${PUM} grow ${problem} --out ${WORK}/run --restart 2 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "pum grow --restart 2 failed (${rc}):\n${out}\n${err}")
+endif()
+file(STRINGS ${WORK}/run/costs.csv cost_lines)
+list(GET cost_lines 0 cost_head)
+list(GET cost_lines 1 cost_step0)
+list(GET cost_lines 3 cost_step2)
+if(NOT cost_head MATCHES "^step,dofs,solves,setup,pu_eval,assembly,nitsche_beta,dependencies," OR
+   NOT cost_step0 MATCHES "^0,[^,]+,[^,]+,[^,]+,[^,]+,[^,]+,,[^,]+" OR
+   NOT cost_step2 MATCHES "^2,[^,]+,[^,]+,[^,]+,[^,]+,[^,]+,[^,]+,[^,]+")
+  message(FATAL_ERROR "the restart did not map the older costs.csv's rows to its columns:\n${cost_lines}")
 endif()
 # The seconds (last column) differ; everything else must be the same.
 file(STRINGS ${WORK}/run/path.csv again)
