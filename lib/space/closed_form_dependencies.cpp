@@ -9,6 +9,7 @@
 #include <map>
 #include <numbers>
 #include <numeric>
+#include <queue>
 #include <variant>
 
 #include "core/parallel.hpp"
@@ -474,22 +475,27 @@ Eigen::VectorXd function_norms(const ApproximationSpace& space, const std::vecto
   return total.cwiseSqrt();
 }
 
-/// The removed functions `removed` (m DOFs) with the dependency that removes each: K_Jᵀ β = e_c
-/// (coefficient 1 at J_c, 0 at the other removed functions).
+/// The removed functions `removed` (m DOFs), with `alphas` also the dependency that removes each:
+/// K_Jᵀ β = e_c (coefficient 1 at J_c, 0 at the other removed functions). Only P1's residual check
+/// needs β (Q1's checks K's columns): without, the m × m LU (1 s at m = 1,634) is skipped.
 template <class K>
 std::vector<Removed> removal_dependencies(const ApproximationSpace& space, const K& kt,
-                                          const std::vector<Index>& removed) {
+                                          const std::vector<Index>& removed, bool alphas) {
   const Index m = kt.cols();
-  Eigen::MatrixXd block(m, m);  // kt's rows of the removed functions: K_Jᵀ (unscaled)
-  for (Index c = 0; c < m; ++c) block.row(c) = kt.row(removed[static_cast<std::size_t>(c)]);
-  const Eigen::MatrixXd beta = block.partialPivLu().solve(Eigen::MatrixXd::Identity(m, m));
+  Eigen::MatrixXd beta;
+  if (alphas) {
+    Eigen::MatrixXd block(m, m);  // kt's rows of the removed functions: K_Jᵀ (unscaled)
+    for (Index c = 0; c < m; ++c) block.row(c) = kt.row(removed[static_cast<std::size_t>(c)]);
+    beta = block.partialPivLu().solve(Eigen::MatrixXd::Identity(m, m));
+  }
   std::vector<Index> owner(static_cast<std::size_t>(space.dof_count()));
   for (Index i = 0; i < space.node_count(); ++i)
     std::fill_n(owner.begin() + space.first_dof(i), space.node_dof_count(i), i);
   std::vector<Removed> out;
   for (Index c = 0; c < m; ++c) {
     const Index dof = removed[static_cast<std::size_t>(c)], node = owner[static_cast<std::size_t>(dof)];
-    out.push_back({node, static_cast<int>(dof - space.first_dof(node)), beta.col(c).normalized()});
+    out.push_back({node, static_cast<int>(dof - space.first_dof(node)),
+                   alphas ? Eigen::VectorXd(beta.col(c).normalized()) : Eigen::VectorXd()});
   }
   return out;
 }
@@ -515,19 +521,27 @@ std::vector<Index> pivoted_dense(const Eigen::MatrixXd& all, const Eigen::Matrix
 /// (count × m), `g` = K̃ᵀK̃ summed over every function (m × m). The pivoted QR of Q's candidate rows
 /// takes the row with the largest residual ‖Q_j − P_S Q_j‖ next (S the span of those taken), and
 /// Q_a · Q_b = k_a G⁻¹ k_bᵀ: so the greedy keeps G-orthonormal directions w_s (m-vectors; u_s =
-/// R w_s in Q's coordinates), u_s · Q_j = k_j w_s is one sparse product K̃ w_s per step, and row j's
-/// residual² is its leverage k_j G⁻¹ k_jᵀ minus Σ_s (k_j w_s)². The direction from row j is
-/// G⁻¹k_jᵀ − Σ_s (k_j w_s) w_s, orthogonalised twice in G's inner product (classical Gram–Schmidt
-/// twice); its G-norm is the pivot |R_ss|. K's columns are first scaled to unit norm (a change of
-/// the kernel's basis: the same choice in exact arithmetic, a better-conditioned G).
+/// R w_s in Q's coordinates), u_s · Q_j = k_j w_s, and row j's residual² is k_j M k_jᵀ with
+/// M = G⁻¹ − Σ_s w_s w_sᵀ (its leverage k_j G⁻¹ k_jᵀ minus Σ_s (k_j w_s)²). The direction from row j
+/// is M k_jᵀ (k_j has ≤ 2 dim P_{p−1} non-zeros: a combination of as many columns of M), its pivot
+/// |R_ss| = (k_j M k_jᵀ)^½; M is kept as G⁻¹ minus the directions before this panel of 64 (one
+/// rank-64 product per panel) minus those of the panel. The residuals of all rows are not updated
+/// at every step (a sparse product K̃ w_s): a heap holds each row's residual as of its last update,
+/// an upper bound (residuals only fall), and only the rows that reach its top are brought up to date.
+/// K's columns are first scaled to unit norm (a change of the kernel's basis: the same choice in
+/// exact arithmetic, a better-conditioned G).
 /// Ties: residuals within tie_tolerance of the largest count as equal, and the first row wins.
 /// The uniform grids have whole classes of rows equal by symmetry, which the dense QR breaks by
 /// round-off; the sets then differ, the pivots |R_ss| do not: log |det Q_J| of the removed rows
 /// agrees to 3e-14 on the tests' grids, 9e-13 on Q1 × P2 at 41² nodes
-/// (tests/space/test_closed_form_dependencies.cpp). Cost O(m³ + m·nnz(K̃)) against O(n·m²) for the
-/// QR of K̃ and O(count·m²) for the dense pivoted QR (Q1 × P2 on 41² nodes, m = 245: 0.04 s against
-/// 1 s, docs/benchmarks.md). Positions in `rows`, fewer than m when a pivot is at round-off (≤ ε·m
-/// times the largest, Eigen's rank test) or G is not positive definite.
+/// (tests/space/test_closed_form_dependencies.cpp). The residuals themselves carry the error of G⁻¹,
+/// ~ε κ(G) (measured 5e-10 relative on Q1 × P4 at 26² nodes, where the two-pass Gram–Schmidt this
+/// replaced and M differ by that much from the first step on), so ties near tie_tolerance are
+/// round-off's either way. Cost O(m³) for G⁻¹ and the panels' products, O(m·s) per step for the
+/// panel and the rows near the top, against O(n·m²) for the QR of K̃ and O(count·m²) for the dense
+/// pivoted QR (Q1 × P4 on 82² nodes, m = 1,634: ~1.4 s against ~10 s for the two-pass Gram–Schmidt
+/// updating every row, docs/benchmarks.md). Positions in `rows`, fewer than m when a pivot is at
+/// round-off (≤ ε·m times the largest, Eigen's rank test) or G is not positive definite.
 std::vector<Index> pivoted_sparse(Kernel rows, Eigen::MatrixXd g) {
   const Index m = g.rows(), count = rows.rows();
   if (count < m || !(g.diagonal().minCoeff() > 0.0)) return {};
@@ -536,38 +550,84 @@ std::vector<Index> pivoted_sparse(Kernel rows, Eigen::MatrixXd g) {
   rows = rows * e.asDiagonal();
   const Eigen::LLT<Eigen::MatrixXd> llt(g);
   if (llt.info() != Eigen::Success) return {};
-  const Eigen::MatrixXd g_inverse = llt.solve(Eigen::MatrixXd::Identity(m, m));
+  Eigen::MatrixXd inverse = llt.solve(Eigen::MatrixXd::Identity(m, m));
   Eigen::VectorXd residual = Eigen::VectorXd::Zero(count);  // the leverages k_j G⁻¹ k_jᵀ
   for (Index j = 0; j < count; ++j)
     for (Kernel::InnerIterator a(rows, j); a; ++a)
-      for (Kernel::InnerIterator b(rows, j); b; ++b) residual[j] += a.value() * b.value() * g_inverse(a.col(), b.col());
-  std::vector<char> taken(static_cast<std::size_t>(count), 0);
-  std::vector<Index> out;
-  Eigen::MatrixXd w(m, m);  // w.leftCols(s): the G-orthonormal directions so far
-  Eigen::VectorXd y(m), coefficients(m), t(count);
+      for (Kernel::InnerIterator b(rows, j); b; ++b) residual[j] += a.value() * b.value() * inverse(a.col(), b.col());
+  if (!residual.allFinite()) return {};
+  // residual[j] is row j's residual as of step fresh[j], an upper bound of the current one. Bringing
+  // it up to date subtracts (k_j w_r)² in the same order as updating every row at every step did
+  // (the same numbers, measured bitwise); that update was 3/4 of the greedy at m = 1,634.
+  std::vector<Index> fresh(static_cast<std::size_t>(count), 0);
+  std::priority_queue<std::pair<double, Index>> bounds;
+  for (Index j = 0; j < count; ++j) bounds.emplace(residual[j], j);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> directions(m, m);  // column s: w_s
+  Eigen::VectorXd products(m);
+  const auto bring_up_to_date = [&](Index j, Index s) {
+    const Index from = fresh[static_cast<std::size_t>(j)];
+    if (from == s) return;
+    products.head(s - from).setZero();
+    for (Kernel::InnerIterator a(rows, j); a; ++a)
+      products.head(s - from) += a.value() * directions.row(a.col()).segment(from, s - from).transpose();
+    for (Index r = 0; r < s - from; ++r) residual[j] -= products[r] * products[r];
+    fresh[static_cast<std::size_t>(j)] = s;
+  };
+  std::vector<Index> out, near_top;
+  constexpr Index panel = 64;  // M is updated by a rank-64 product every 64 steps
+  Eigen::MatrixXd w(m, panel);  // this panel's directions; `inverse` holds M without them
+  Eigen::VectorXd y(m), coefficients(panel);
   double largest_pivot = 0.0;
   for (Index s = 0; s < m; ++s) {
+    const Index b = s % panel;
+    if (b == 0 && s > 0) inverse.noalias() -= w * w.transpose();
+    // The largest current residual, then every row within tie_tolerance of it; the first such row wins.
     double top = -1.0;
-    for (Index j = 0; j < count; ++j)
-      if (!taken[static_cast<std::size_t>(j)]) top = std::max(top, residual[j]);
-    Index j = 0;
-    while (j < count && (taken[static_cast<std::size_t>(j)] || residual[j] < (1.0 - tie_tolerance) * top)) ++j;
-    if (j == count) return {};  // NaN
-    taken[static_cast<std::size_t>(j)] = 1;
-    out.push_back(j);
-    y.noalias() = g_inverse * rows.row(j).transpose();
-    for (int pass = 0; pass < 2; ++pass) {
-      coefficients.head(s).noalias() = w.leftCols(s).transpose() * (g * y);
-      y.noalias() -= w.leftCols(s) * coefficients.head(s);
+    near_top.clear();
+    while (!bounds.empty() && bounds.top().first >= (1.0 - tie_tolerance) * top) {
+      const Index j = bounds.top().second;
+      bounds.pop();
+      bring_up_to_date(j, s);
+      if (residual[j] < (1.0 - tie_tolerance) * top) {
+        bounds.emplace(residual[j], j);
+        continue;
+      }
+      top = std::max(top, residual[j]);
+      near_top.push_back(j);
     }
-    const double pivot = std::sqrt(std::max(0.0, y.dot(g * y)));
+    Index j = count;
+    for (Index c : near_top)
+      if (residual[c] >= (1.0 - tie_tolerance) * top) j = std::min(j, c);
+    for (Index c : near_top)
+      if (c != j) bounds.emplace(residual[c], c);
+    if (j == count) return {};
+    out.push_back(j);
+    y.setZero();
+    coefficients.head(b).setZero();
+    for (Kernel::InnerIterator a(rows, j); a; ++a) {
+      y += a.value() * inverse.col(a.col());
+      coefficients.head(b) += a.value() * w.row(a.col()).head(b).transpose();
+    }
+    y.noalias() -= w.leftCols(b) * coefficients.head(b);
+    double square = 0.0;
+    for (Kernel::InnerIterator a(rows, j); a; ++a) square += a.value() * y[a.col()];
+    const double pivot = std::sqrt(std::max(0.0, square));
     largest_pivot = std::max(largest_pivot, pivot);
     if (!(pivot > std::numeric_limits<double>::epsilon() * static_cast<double>(m) * largest_pivot)) return {};
-    w.col(s) = y / pivot;
-    t.noalias() = rows * w.col(s);
-    residual -= t.cwiseAbs2();
+    w.col(b) = y / pivot;
+    directions.col(s) = w.col(b);
   }
   return out;
+}
+
+/// KᵀK (m × m) of a sparse K, summed row by row (≤ 2 dim P_{p−1} non-zeros each for PUM Q1: one
+/// small outer product per row, instead of Eigen's sparse product and its conversion).
+Eigen::MatrixXd gram(const Kernel& rows) {
+  Eigen::MatrixXd g = Eigen::MatrixXd::Zero(rows.cols(), rows.cols());
+  for (Index j = 0; j < rows.rows(); ++j)
+    for (Kernel::InnerIterator a(rows, j); a; ++a)
+      for (Kernel::InnerIterator b(rows, j); b; ++b) g(b.col(), a.col()) += a.value() * b.value();
+  return g;
 }
 
 /// The enrichment functions' DOFs (k ≥ 1, the candidates for removal), or with `pu_functions` each
@@ -588,12 +648,12 @@ std::vector<Index> candidate_dofs(const ApproximationSpace& space, bool pu_funct
 /// when fewer than m were chosen).
 template <class K>
 std::vector<Removed> removed_from(const ApproximationSpace& space, const K& kt, const std::vector<Index>& candidates,
-                                  const std::vector<Index>& chosen) {
+                                  const std::vector<Index>& chosen, bool alphas) {
   const Index m = kt.cols();
   if (static_cast<Index>(chosen.size()) < m) return {};
   std::vector<Index> removed(static_cast<std::size_t>(m));
   for (Index c = 0; c < m; ++c) removed[static_cast<std::size_t>(c)] = candidates[static_cast<std::size_t>(chosen[static_cast<std::size_t>(c)])];
-  return removal_dependencies(space, kt, removed);
+  return removal_dependencies(space, kt, removed, alphas);
 }
 
 /// The m functions to remove chosen by a column-pivoted QR of the kernel in the exact check's
@@ -601,10 +661,10 @@ std::vector<Removed> removed_from(const ApproximationSpace& space, const K& kt, 
 /// only (k ≥ 1: the PU functions stay): the removed columns' block of the orthonormal kernel is as
 /// well conditioned as the greedy volume choice makes it, and σ_min of what is kept is bounded
 /// below by σ_{n−m}(B) times that block's σ_min. pivoted_dense for a dense K, pivoted_sparse for
-/// the sparse one (PUM Q1). Returns fewer than m entries when the kernel does not have full rank
-/// on the candidates.
+/// the sparse one (PUM Q1, whose residual check needs no `alphas`). Returns fewer than m entries
+/// when the kernel does not have full rank on the candidates.
 std::vector<Removed> pivoted_from_kernel(const ApproximationSpace& space, const Eigen::MatrixXd& kt,
-                                         const Eigen::VectorXd& norms) {
+                                         const Eigen::VectorXd& norms, bool alphas) {
   const Index m = kt.cols();
   const std::vector<Index> candidates = candidate_dofs(space, false);
   Eigen::MatrixXd scaled(static_cast<Index>(candidates.size()), m);  // K̃ᵀ on the candidates
@@ -612,10 +672,11 @@ std::vector<Removed> pivoted_from_kernel(const ApproximationSpace& space, const 
     scaled.row(static_cast<Index>(a)) = norms[candidates[a]] * kt.row(candidates[a]);
   Eigen::MatrixXd all(kt.rows(), m);
   for (Index j = 0; j < kt.rows(); ++j) all.row(j) = norms[j] * kt.row(j);
-  return removed_from(space, kt, candidates, pivoted_dense(all, scaled));
+  return removed_from(space, kt, candidates, pivoted_dense(all, scaled), alphas);
 }
 
-std::vector<Removed> pivoted_from_kernel(const ApproximationSpace& space, const Kernel& kt, const Eigen::VectorXd& norms) {
+std::vector<Removed> pivoted_from_kernel(const ApproximationSpace& space, const Kernel& kt, const Eigen::VectorXd& norms,
+                                         bool /*alphas: only Q1 has a sparse K*/) {
   const std::vector<Index> candidates = candidate_dofs(space, false);
   const auto scaled_rows = [&](const std::vector<Index>& dofs) {
     Kernel out(static_cast<Index>(dofs.size()), kt.cols());
@@ -627,8 +688,8 @@ std::vector<Removed> pivoted_from_kernel(const ApproximationSpace& space, const 
     return out;
   };
   const Kernel rows = scaled_rows(candidates), rest = scaled_rows(candidate_dofs(space, true));
-  return removed_from(space, kt, candidates,
-                      pivoted_sparse(rows, Eigen::MatrixXd(rows.transpose() * rows) + Eigen::MatrixXd(rest.transpose() * rest)));
+  Eigen::MatrixXd g = gram(rows) + gram(rest);
+  return removed_from(space, kt, candidates, pivoted_sparse(rows, std::move(g)), false);
 }
 
 /// For each dependency, max |Σ_I N_I q_I| / max Σ_I N_I |q_I| over `points` (the triangles'
@@ -752,7 +813,7 @@ std::optional<DependencyReport> decide(const ApproximationSpace& space, const st
                                        DependencyReport report) {
   const std::vector<Removed> removed = choice == ClosedFormChoice::greedy
                                            ? greedy_from_kernel(space, kt)
-                                           : pivoted_from_kernel(space, kt, function_norms(space, cells));
+                                           : pivoted_from_kernel(space, kt, function_norms(space, cells), !q1);
   if (static_cast<Index>(removed.size()) != kt.cols()) return std::nullopt;
   Eigen::MatrixXd alpha;  // P1: the removed functions' dependencies; Q1: K's columns (empty)
   if (!q1) {
