@@ -316,8 +316,40 @@ SparseMatrix stack_sparse(const std::vector<RowBlock>& blocks, Index n) {
   return c;
 }
 
+// LAPACK's blocked Householder QR (Fortran interface; the system LAPACK SuiteSparse links already,
+// OpenBLAS's on Debian 12: libopenblas0-serial).
+extern "C" void dgeqrf_(const int* m, const int* n, double* a, const int* lda, double* tau, double* work,
+                        const int* lwork, int* info);
+
+/// The R factor (min(rows, cols) × cols, upper triangular) of a dense `a`, replacing it: LAPACK's
+/// dgeqrf, the same Householder QR as Eigen's (backward stable, RᵀR = aᵀa to round-off ε‖a‖), with
+/// OpenBLAS's kernels for its block updates: 1.4–1.6 CPU-s less than Eigen's HouseholderQR (built
+/// without -march) on B of Sibson × P10, 10,816 × 1,650 (docs/benchmarks.md, "The dense QR by LAPACK").
+/// Eigen's QR for sizes beyond LAPACK's 32-bit integers.
+void lapack_triangularise(Eigen::MatrixXd& a) {
+  constexpr Index int_limit = std::numeric_limits<int>::max();
+  if (a.rows() > int_limit || a.cols() > int_limit || a.size() == 0) {
+    RowBlock block{{}, std::move(a)};
+    triangularise(block, true);
+    a = std::move(block.r);
+    return;
+  }
+  const int rows = static_cast<int>(a.rows()), cols = static_cast<int>(a.cols()), k = std::min(rows, cols);
+  Eigen::VectorXd tau(k);
+  int info = 0, query = -1;
+  double size = 0.0;
+  dgeqrf_(&rows, &cols, a.data(), &rows, tau.data(), &size, &query, &info);
+  int lwork = std::max(1, static_cast<int>(size));
+  Eigen::VectorXd work(lwork);
+  if (info == 0) dgeqrf_(&rows, &cols, a.data(), &rows, tau.data(), work.data(), &lwork, &info);
+  if (info != 0)
+    throw SolverError("LAPACK dgeqrf failed (info " + std::to_string(info) + ")", "dgeqrf", a.cols(), a.size(), -1);
+  Eigen::MatrixXd r = a.topRows(k).triangularView<Eigen::Upper>();
+  a = std::move(r);
+}
+
 /// An upper-triangular R (min(m, n) × n) with RᵀR = gᵀg: the row compression above, its blocks
-/// stacked densely and triangularised by Eigen's blocked Householder QR. A g with more than 10 %
+/// stacked densely and triangularised by LAPACK's blocked Householder QR. A g with more than 10 %
 /// non-zeros goes to the dense QR at once (the tree would merge dense blocks for nothing).
 Eigen::MatrixXd triangular_factor(const SparseMatrix& g) {
   const Index n = g.cols();
@@ -337,7 +369,7 @@ Eigen::MatrixXd triangular_factor(const SparseMatrix& g) {
       row0 += block.r.rows();
     }
   }
-  triangularise(all, true);
+  lapack_triangularise(all.r);
   return std::move(all.r);
 }
 

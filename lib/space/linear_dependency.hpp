@@ -67,7 +67,7 @@
 //     would be dense anyway): the greedy pass on an exact row compression of B. ‖Bx‖ is all the
 //     greedy test sees, so B may be replaced by any C with CᵀC = BᵀB: consecutive rows (points of
 //     neighbouring cells) are grouped and each group replaced by the R of its Householder QR,
-//     merged pairwise up a tree (TSQR), and the result triangularised by Eigen's blocked QR: an
+//     merged pairwise up a tree (TSQR), and the result triangularised by LAPACK's blocked QR (dgeqrf): an
 //     upper-triangular R (n × n) with RᵀR = BᵀB to round-off ε‖B‖ (Householder QR is backward
 //     stable, the same order as SPQR's own). The greedy Householder pass with Heath's dead-column
 //     test then runs on R in the (k, node) order, always (greedy_limit does not apply): since R is
