@@ -128,12 +128,14 @@
 // ≥ tolerance falls back to the exact check.
 // Cost. PUM form: K is sparse (node (i, j)'s functions are touched by δ_i and ε_j only: ≤ 2 dim P_{p−1}
 // non-zeros per row), stored sparse, and the pivoted QR runs as a greedy in K's own coordinates
-// (Q_a · Q_b = k_a G⁻¹ k_bᵀ with G = K̃ᵀK̃, m × m: O(m³ + m·nnz(K)), no Q): the same pivots as the
-// dense QR of Q, ties between rows equal by the grid's symmetry broken by a fixed rule instead of
-// by round-off (so the set can differ from the dense QR's, not its volume |det Q_J|). Q1 × P2 at
-// 10,086 DOFs (m = 245): 0.04–0.10 s against 1.0–1.3 s for the dense QR of Q and 12 s for the exact
-// check; 0.46 s at 39,366 DOFs (m = 485; the dense QR: 18.8 s), 2.0 s at 99,846 (m = 773; the solve
-// 5 s). With constraints (hp-cloud, partial, mixed) K = (per node) a dense null space: K dense,
+// (Q_a · Q_b = k_a G⁻¹ k_bᵀ with G = K̃ᵀK̃, m × m: O(m³) in matrix products, no Q; the rows' residuals
+// brought up to date lazily from a heap): the same pivots as the dense QR of Q, ties between rows
+// equal by the grid's symmetry broken by a fixed rule instead of by round-off (so the set can differ
+// from the dense QR's, not its volume |det Q_J|). Q1 × P2 at 10,086 DOFs (m = 245): 0.04–0.10 s
+// against 1.0–1.3 s for the dense QR of Q and 12 s for the exact check; 0.37–0.71 s at 39,366 DOFs
+// (m = 485; the dense QR: 18.8 s), 1.3 s at 99,846 (m = 773; the solve 5–7 s); Q1 × P4 at 100,860
+// DOFs (m = 1,634): 6 s under load 6 (12 s on an idle machine before the panels and the heap;
+// the solve 20–35 s, the system being numerically singular there). With constraints (hp-cloud, partial, mixed) K = (per node) a dense null space: K dense,
 // the dense QR as for P1, 0.07–0.14 s on k60_p4 (m = 130) against 2 s (docs/benchmarks.md).
 #include <Eigen/Core>
 #include <optional>
