@@ -311,10 +311,13 @@ void condition_stage(const Matrix<Scalar>& k, MatrixClass cls, const PipelineOpt
                              "(dense up to " + std::to_string(dense_memory_limit) + " unknowns)");
   }
   if (o.condition == ConditionMode::lanczos) options.dense_limit = 0;
-  // κ is a diagnostic: three digits are plenty. Lanczos to a Ritz bound of 1e-4 θ (not the 1e-9
-  // of ConditionOptions) stops the plain λ_max run early enough to skip the shift-invert
-  // factorisation on most systems (issue 15: κ at 10⁴–10⁵ DOFs cost 1.6–3× the solve).
-  options.lanczos_tolerance = 1e-4;
+  // κ is a diagnostic: three digits are plenty. Lanczos to a Ritz bound of 1e-3 θ (not the 1e-9
+  // of ConditionOptions; each of λ_max and λ_min within 0.1 %) stops the plain λ_max run early
+  // enough to skip the shift-invert factorisation on most systems (issue 15: κ at 10⁴–10⁵ DOFs
+  // cost 1.6–3× the solve). 1e-4 missed it on Q1 × P2 at 81² and Q1 × P4 at 82² nodes (bounds
+  // 2.1e-4 and 5.8e-4 after the 60 plain steps), where the shifted factorisation was 70 % and 37 %
+  // of the κ stage (docs/benchmarks.md, "The condition estimate's tolerance").
+  options.lanczos_tolerance = 1e-3;
   try {
     ConditionEstimate c;
     if constexpr (std::is_same_v<Scalar, double>)
