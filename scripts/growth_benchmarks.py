@@ -22,10 +22,11 @@ problems/growth_edge_crack.json and problems/growth_inclined.json and prints the
      and 0.0125 at Δa = 0.15, and Δa = 0.21 (MOOSE's test increment) against MOOSE's tip; the
      distances between the paths and the height y of each path at x = 4.8, 5.0, 5.2; 7s: Δa = 0.3,
      0.15, 0.075 with the local-symmetry criterion at h = 0.025, 2 and 4 inner solves per step.
-  8. path convergence by step rule (growth.step_rule explicit against predictor_corrector): 8h the
-     hole (Δa = 0.08, 0.04, 0.02 at h = 0.005, about 8 minutes), 8d the DCB (Δa = 0.3, 0.15, 0.075
-     at h = 0.0125, about 35 minutes), 8i the inclined crack β = 45° (Δa = 0.4, 0.2, 0.1 on the mesh
-     of benchmark 2, about 5 minutes): Hausdorff distances to Δa/2, ratios, solves per step.
+  8. path convergence by step rule (growth.step_rule explicit against predictor_corrector; --only=8
+     runs all three): 8h the hole (Δa = 0.08, 0.04, 0.02 at h = 0.005, about 8 minutes), 8d the
+     DCB (Δa = 0.3, 0.15, 0.075 at h = 0.0125, about 35 minutes), 8i the inclined crack β = 45°
+     (Δa = 0.4, 0.2, 0.1 on the mesh of benchmark 2, about 5 minutes): Hausdorff distances to
+     Δa/2, ratios, solves per step.
 
 Usage: /usr/bin/python3 scripts/growth_benchmarks.py build/drivers/pum [WORK_DIR] [--only 1,2,...]
 About 15 minutes on 2 cores. Copies path.png/k_history.png of the main runs to docs/results/growth/.
@@ -154,7 +155,8 @@ def path_distance(coarse, fine):
     def to_path(p):
         best = math.inf
         for a, b in zip(fine[:-1], fine[1:]):
-            t = np.clip(np.dot(p - a, b - a) / np.dot(b - a, b - a), 0.0, 1.0)
+            ab = np.dot(b - a, b - a)  # 0 for a repeated vertex (a restart's initial tip)
+            t = np.clip(np.dot(p - a, b - a) / ab, 0.0, 1.0) if ab > 0 else 0.0
             best = min(best, np.linalg.norm(p - (a + t * (b - a))))
         return best
     return max(to_path(p) for p in coarse)
@@ -508,7 +510,7 @@ def main():
              "8d": ("growth_dcb.json", (0.3, 0.15, 0.075, 0.0375), 1.8, 0.0125),
              "8i": (None, (0.4, 0.2, 0.1, 0.05), 0.8, None)}
     for key, (name, das, extension, h) in cases.items():
-        if not want(key):
+        if not (want(key) or want("8")):  # --only=8: all three
             continue
         print(f"\n## {key}. path convergence in Δa by step rule ({name or 'inclined β = 45°'}, " + (f"h = {h})\n" if h else "tip size 0.02)\n"))
         print("| step rule | Δa | steps | DOFs | solves per step | s (sum) | end tip | Hausdorff to Δa/2 | ratio | end tips |")
