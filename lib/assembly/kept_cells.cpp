@@ -1,7 +1,6 @@
 #include "assembly/kept_cells.hpp"
 
 #include <algorithm>
-#include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
 #include <cmath>
 #include <cstdint>
@@ -9,12 +8,12 @@
 
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
+#include "geometry/domain_geometry.hpp"
 
 namespace pum {
 
 namespace {
 
-namespace bg = boost::geometry;
 namespace bgi = boost::geometry::index;
 
 bool same_points(const QuadratureCell& a, const QuadratureCell& b) {
@@ -40,18 +39,15 @@ std::vector<char> plain_nodes(const ApproximationSpace& space) {
 class EnrichedSupports {
  public:
   EnrichedSupports(const ApproximationSpace& space, const std::vector<char>& plain) {
-    std::vector<BBox> boxes;
+    std::vector<BgBox> boxes;
     for (Index i = 0; i < space.node_count(); ++i)
-      if (!plain[static_cast<std::size_t>(i)]) boxes.push_back(boost_box(space.pu().support_box(i)));
+      if (!plain[static_cast<std::size_t>(i)]) boxes.push_back(to_bg(space.pu().support_box(i)));
     tree_ = Tree(boxes.begin(), boxes.end());
   }
-  bool meets(const Box& box) const { return tree_.qbegin(bgi::intersects(boost_box(box))) != tree_.qend(); }
+  bool meets(const Box& box) const { return tree_.qbegin(bgi::intersects(to_bg(box))) != tree_.qend(); }
 
  private:
-  using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
-  using BBox = bg::model::box<BPoint>;
-  using Tree = bgi::rtree<BBox, bgi::rstar<16>>;
-  static BBox boost_box(const Box& b) { return BBox(BPoint(b.lo.x(), b.lo.y()), BPoint(b.hi.x(), b.hi.y())); }
+  using Tree = bgi::rtree<BgBox, bgi::rstar<16>>;
   Tree tree_;
 };
 
