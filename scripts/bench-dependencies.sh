@@ -1,6 +1,6 @@
 #!/bin/bash
 # Two pum binaries alternated on bench/dependencies cases, two rounds each: the process's CPU
-# seconds and result.json's stage timings, screen and removed count per run (docs/benchmarks.md,
+# seconds and result.json's stage timings, screen, removed count and κ per run (docs/benchmarks.md,
 # "Dependency detection against the solve").
 #   scripts/bench-dependencies.sh BEFORE/pum AFTER/pum CASE...    (CASE: a bench/dependencies/*.json name)
 set -euo pipefail
@@ -23,7 +23,7 @@ t, d = r["timings"], r.get("dependencies", {})
 print(f"{case:14s} {tag:6s} dofs {r['dofs']:6d} cpu {float(cpu):7.2f} pu_eval {t.get('pu_eval', 0):6.3f} "
       f"assembly {t.get('assembly', 0):6.3f} dependencies {t.get('dependencies', 0):7.3f} solve {t.get('solve', 0):6.3f} "
       f"condition {t.get('condition', 0):6.3f} screen {d.get('screen')} removed {d.get('removed')} "
-      f"energy {r['errors'].get('energy')}")
+      f"energy {r['errors'].get('energy')} kappa {r.get('condition')}")
 PY
     done
   done

@@ -311,13 +311,13 @@ void condition_stage(const Matrix<Scalar>& k, MatrixClass cls, const PipelineOpt
                              "(dense up to " + std::to_string(dense_memory_limit) + " unknowns)");
   }
   if (o.condition == ConditionMode::lanczos) options.dense_limit = 0;
-  // κ is a diagnostic: three digits are plenty. Lanczos to a Ritz bound of 1e-3 θ (not the 1e-9
-  // of ConditionOptions; each of λ_max and λ_min within 0.1 %) stops the plain λ_max run early
-  // enough to skip the shift-invert factorisation on most systems (issue 15: κ at 10⁴–10⁵ DOFs
-  // cost 1.6–3× the solve). 1e-4 missed it on Q1 × P2 at 81² and Q1 × P4 at 82² nodes (bounds
-  // 2.1e-4 and 5.8e-4 after the 60 plain steps), where the shifted factorisation was 70 % and 37 %
-  // of the κ stage (docs/benchmarks.md, "The condition estimate's tolerance").
-  options.lanczos_tolerance = 1e-3;
+  // κ is a diagnostic: two digits are what is reported and compared. Lanczos to the Ritz bound
+  // of condition_report_tolerance (5e-3 θ, not the 1e-9 of ConditionOptions) puts κ within 1 %
+  // below the true value (condition_estimate.hpp) and stops the plain λ_max run early enough to
+  // skip the shift-invert factorisation on the systems measured (issue 15: κ at 10⁴–10⁵ DOFs
+  // cost 1.6–3× the solve; 1e-3 still missed it on the 160² crack cut-off case, bound 2.1e-3
+  // after the 60 plain steps: docs/benchmarks.md, "The condition estimate's cost").
+  options.lanczos_tolerance = condition_report_tolerance;
   try {
     ConditionEstimate c;
     if constexpr (std::is_same_v<Scalar, double>)
@@ -382,7 +382,7 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
 
   Stopwatch watch;
   Vector<Scalar> x;
-  CholeskyFactor factor;  // of the system solved, when CHOLMOD solved it
+  CholeskyFactor factor;  // of the system solved, when CHOLMOD factorised it (cholesky_factor.hpp)
   if (dep.treatment == DependencyTreatment::perturb && enriched) {
     if constexpr (!std::is_same_v<Scalar, double>) {
       throw InputError("enrichment.dependencies.treatment",

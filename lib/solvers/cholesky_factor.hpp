@@ -1,6 +1,7 @@
 #pragma once
-// The CHOLMOD factor of the SPD system a solve accepted, kept for later solves with the same
-// matrix: the condition estimate's λ_min by Lanczos on S⁻¹ = D^1/2 K⁻¹ D^1/2 (S = D^-1/2 K D^-1/2,
+// The CHOLMOD factor of the SPD system a solve computed (accepted, or rejected as numerically
+// singular before a fallback solved it), kept for later solves with the same matrix: the
+// condition estimate's λ_min by Lanczos on S⁻¹ = D^1/2 K⁻¹ D^1/2 (S = D^-1/2 K D^-1/2,
 // D = diag(K)) needs no second factorisation of S (issue 15, item 4). Opaque: the SuiteSparse
 // headers stay in lib/solvers/*.cpp. A separate header from linear_solver.hpp, which most of
 // lib/ includes.
@@ -17,8 +18,10 @@ class CholeskyFactor {
   ~CholeskyFactor();
   CholeskyFactor(CholeskyFactor&&) noexcept;
   CholeskyFactor& operator=(CholeskyFactor&&) noexcept;
-  /// No factor: the solve did not end with an accepted CHOLMOD factorisation (UMFPACK, SPQR, a
-  /// rejected one) or was not asked to keep it.
+  /// No factor: CHOLMOD did not complete a factorisation of A (not tried, as for the LU classes,
+  /// or not positive definite) or was not asked to keep it. A factor that CHOLMOD completed but
+  /// the solve rejected (numerically singular by its pivots, a residual above tolerance; UMFPACK,
+  /// SPQR or the caller's perturbed solve then produced x) is kept: it is still A's.
   bool empty() const { return impl_ == nullptr; }
   /// Order n of the factorised matrix; 0 when empty.
   Index size() const;
@@ -31,7 +34,8 @@ class CholeskyFactor {
 };
 
 /// solve(A, b, x, options) of linear_solver.hpp, unchanged, that also leaves in `factor` the
-/// CHOLMOD factor of A when CHOLMOD produced x (else `factor` is empty).
+/// CHOLMOD factor of A when CHOLMOD completed one (see empty(); else `factor` is empty). Throws
+/// as solve() does; the factor of a rejected attempt is kept then too.
 SolveReport solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                   const SolverOptions& options, CholeskyFactor& factor);
 /// solve_system(A, b, x, cls, options) likewise.

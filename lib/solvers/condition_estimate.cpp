@@ -1,11 +1,15 @@
 #include "solvers/condition_estimate.hpp"
 
 #include "solvers/cholesky_factor.hpp"
+#include "solvers/symmetry.hpp"
 
 #include <Eigen/CholmodSupport>
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <optional>
 #include <random>
 
 namespace pum {
@@ -22,9 +26,75 @@ struct RitzValue {
   Index steps = 0;
 };
 
+// |s_m|, the last component of the unit eigenvector of the m × m symmetric tridiagonal T
+// (diagonal alpha, off-diagonal beta[0..m−2]) for its eigenvalue theta: two steps of inverse
+// iteration with T − θI, Gaussian elimination with partial pivoting as in LAPACK's DGTSV (O(m)
+// each). θ is an eigenvalue to round-off, so the first solve already points along the eigenvector;
+// a zero pivot is replaced by round-off of T's size, as in inverse iteration generally.
+double last_eigenvector_component(const std::vector<double>& alpha, const std::vector<double>& beta,
+                                  double theta) {
+  const std::size_t m = alpha.size();
+  if (m == 1) return 1.0;
+  double scale = 0.0;
+  for (std::size_t i = 0; i < m; ++i) scale = std::max(scale, std::abs(alpha[i]) + (i + 1 < m ? std::abs(beta[i]) : 0.0));
+  const double tiny = std::numeric_limits<double>::epsilon() * std::max(scale, std::numeric_limits<double>::min());
+  std::vector<double> d(m), du(m), second(m), dl(m), y(m, 1.0);
+  for (int iteration = 0; iteration < 2; ++iteration) {
+    for (std::size_t i = 0; i < m; ++i) {
+      d[i] = alpha[i] - theta;
+      du[i] = dl[i] = i + 1 < m ? beta[i] : 0.0;
+      second[i] = 0.0;
+    }
+    for (std::size_t i = 0; i + 1 < m; ++i) {
+      if (std::abs(d[i]) >= std::abs(dl[i])) {
+        if (d[i] == 0.0) d[i] = tiny;
+        const double factor = dl[i] / d[i];
+        d[i + 1] -= factor * du[i];
+        y[i + 1] -= factor * y[i];
+      } else {  // interchange rows i and i + 1
+        const double factor = d[i] / dl[i];
+        d[i] = dl[i];
+        const double next = d[i + 1];
+        d[i + 1] = du[i] - factor * next;
+        if (i + 2 < m) {
+          second[i] = du[i + 1];
+          du[i + 1] = -factor * second[i];
+        }
+        du[i] = next;
+        std::swap(y[i], y[i + 1]);
+        y[i + 1] -= factor * y[i];
+      }
+    }
+    if (d[m - 1] == 0.0) d[m - 1] = tiny;
+    y[m - 1] /= d[m - 1];
+    y[m - 2] = (y[m - 2] - du[m - 2] * y[m - 1]) / d[m - 2];
+    for (std::size_t i = m - 2; i-- > 0;) y[i] = (y[i] - du[i] * y[i + 1] - second[i] * y[i + 2]) / d[i];
+    double norm = 0.0;
+    for (double v : y) norm = std::max(norm, std::abs(v));
+    for (double& v : y) v /= norm;  // the max-norm keeps the next solve from overflowing
+  }
+  double norm = 0.0;
+  for (double v : y) norm += v * v;
+  return std::abs(y[m - 1]) / std::sqrt(norm);
+}
+
 // Largest eigenvalue of a symmetric positive semi-definite operator by the Lanczos process
 // without reorthogonalisation: the extreme Ritz value converges first and loss of orthogonality
-// only produces copies of converged values (Paige 1980), so three vectors suffice.
+// only produces copies of converged values (Paige 1980), so three vectors suffice. The stopping
+// test runs after every step: the eigenvalues of T_k alone (O(k²)) and the last component of
+// the top eigenvector by inverse iteration (O(k)), not T_k's full eigendecomposition (O(k³)),
+// which the test used to compute every 10 steps only: a run stops at the first step whose bound
+// is met (the plain run on fe_cutoff160 at 34 steps instead of 60 and a shift-invert run).
+// The bound is on the distance from θ to the nearest eigenvalue, which need not be the largest
+// while the Krylov space has not found it: on the FE P1 topological-tip elasticity system at 20²
+// nodes (854 unknowns, elastic_mode_i_study.json) the run on S⁻¹ met 5e-3 θ from step 7 to 10
+// (bounds 2.6e-3–4.0e-3 θ, θ stagnant to 5e-5) 2.4 % below λ_max(S⁻¹); at step 11 the bound
+// jumped to 8.6e-2 as the top eigenvalue entered, and from step 13 on it was met for good. So a
+// run stops only once the bound has held for `persistence` consecutive steps, and not before
+// step `trusted_from_step` (the old rule's first test).
+constexpr Index trusted_from_step = 10;
+constexpr Index persistence = 5;
+
 RitzValue lanczos_largest(const std::function<void(const Eigen::VectorXd&, Eigen::VectorXd&)>& apply,
                           Index n, Index max_steps, double tolerance) {
   std::mt19937_64 generator(20001);  // fixed seed: reproducible estimates
@@ -38,6 +108,8 @@ RitzValue lanczos_largest(const std::function<void(const Eigen::VectorXd&, Eigen
   double beta_previous = 0.0;
   RitzValue result;
   const Index steps = std::min(max_steps, n);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> tridiagonal;
+  Index held = 0;  // consecutive steps whose bound met the tolerance
   for (Index k = 0; k < steps; ++k) {
     apply(v, w);
     const double a = v.dot(w);
@@ -45,21 +117,22 @@ RitzValue lanczos_largest(const std::function<void(const Eigen::VectorXd&, Eigen
     const double b = w.norm();
     alpha.push_back(a);
     beta.push_back(b);
-    const bool last = k + 1 == steps;
     const double scale = std::abs(a) + b + beta_previous;
     const bool breakdown = b <= 1e-14 * scale;
-    if (last || breakdown || (k + 1) % 10 == 0) {
-      const Index m = static_cast<Index>(alpha.size());
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> tridiagonal;
+    const Index m = static_cast<Index>(alpha.size());
+    if (m == 1) {
+      result.theta = a;
+    } else {
       Eigen::VectorXd diagonal = Eigen::Map<Eigen::VectorXd>(alpha.data(), m);
       Eigen::VectorXd off_diagonal = Eigen::Map<Eigen::VectorXd>(beta.data(), m - 1);
-      tridiagonal.computeFromTridiagonal(diagonal, off_diagonal, Eigen::ComputeEigenvectors);
+      tridiagonal.computeFromTridiagonal(diagonal, off_diagonal, Eigen::EigenvaluesOnly);
       result.theta = tridiagonal.eigenvalues()[m - 1];
-      // |λ − θ| ≤ β_k |s_k|: the residual of the Ritz pair (last component of T's eigenvector).
-      result.error_bound = breakdown ? 0.0 : b * std::abs(tridiagonal.eigenvectors()(m - 1, m - 1));
-      result.steps = m;
-      if (breakdown || result.error_bound <= tolerance * std::abs(result.theta)) break;
     }
+    // |λ − θ| ≤ β_k |s_k|: the residual of the Ritz pair (last component of T's eigenvector).
+    result.error_bound = breakdown ? 0.0 : b * last_eigenvector_component(alpha, beta, result.theta);
+    result.steps = m;
+    held = result.error_bound <= tolerance * std::abs(result.theta) ? held + 1 : 0;
+    if (breakdown || (m >= trusted_from_step && held >= persistence)) break;
     v_previous.swap(v);
     v = w / b;
     beta_previous = b;
@@ -94,6 +167,17 @@ SmallestEigenvalue smallest_eigenvalue(const std::function<void(const Eigen::Vec
   return out;
 }
 
+bool smallest_eigenvalue_exceeds(const SparseMatrix& S, double floor, bool dense) {
+  SparseMatrix identity(S.rows(), S.cols());
+  identity.setIdentity();
+  const SparseMatrix shifted = S - floor * identity;
+  if (dense) return Eigen::LLT<Eigen::MatrixXd>(Eigen::MatrixXd(shifted)).info() == Eigen::Success;
+  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> factor;
+  factor.cholmod().print = 0;  // a failure is an answer here, not an error
+  factor.compute(shifted);
+  return factor.info() == Eigen::Success;
+}
+
 ConditionEstimate estimate_condition(const SparseMatrix& K, const ConditionOptions& options) {
   return estimate_spd(K, options, nullptr);
 }
@@ -121,12 +205,7 @@ ConditionEstimate estimate_spd(const SparseMatrix& K, const ConditionOptions& op
       if (!std::isfinite(it.value())) throw condition_error("matrix holds NaN or Inf", K);
       max_entry = std::max(max_entry, std::abs(it.value()));
     }
-  const SparseMatrix transpose = K.transpose();
-  const SparseMatrix difference = K - transpose;
-  double asymmetry = 0.0;
-  for (Index j = 0; j < difference.outerSize(); ++j)
-    for (SparseMatrix::InnerIterator it(difference, j); it; ++it)
-      asymmetry = std::max(asymmetry, std::abs(it.value()));
+  const double asymmetry = max_asymmetry(K);
   if (asymmetry > options.symmetry_tolerance * max_entry) {
     throw condition_error("matrix is not symmetric (max|K − Kᵀ| = " + std::to_string(asymmetry) +
                               ")", K);
@@ -140,10 +219,16 @@ ConditionEstimate estimate_spd(const SparseMatrix& K, const ConditionOptions& op
                             K);
     }
   const Eigen::VectorXd inverse_root = diagonal.cwiseSqrt().cwiseInverse();
-  const SparseMatrix scaled = inverse_root.asDiagonal() * K * inverse_root.asDiagonal();
+  // S itself only where a factorisation or the dense path needs it: the Lanczos runs apply it as
+  // D^-1/2 K D^-1/2 v, which saves a copy of K (1.3·10⁷ non-zeros on q1p4_82).
+  std::optional<SparseMatrix> scaled_matrix;
+  auto scaled = [&]() -> const SparseMatrix& {
+    if (!scaled_matrix) scaled_matrix = SparseMatrix(inverse_root.asDiagonal() * K * inverse_root.asDiagonal());
+    return *scaled_matrix;
+  };
 
   if (n <= options.dense_limit) {
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(Eigen::MatrixXd(scaled),
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(Eigen::MatrixXd(scaled()),
                                                          Eigen::EigenvaluesOnly);
     if (eigen.info() != Eigen::Success) throw condition_error("dense eigensolver did not converge", K);
     const Eigen::VectorXd& lambda = eigen.eigenvalues();  // ascending
@@ -171,7 +256,12 @@ ConditionEstimate estimate_spd(const SparseMatrix& K, const ConditionOptions& op
   // values never exceed it); then Lanczos on (σI − S)⁻¹ with σ just above λ_max separates the
   // top eigenvalue. CHOLMOD succeeding on σI − S proves σ > λ_max (Sylvester's inertia).
   RitzValue largest = lanczos_largest(
-      [&](const Eigen::VectorXd& v, Eigen::VectorXd& w) { w.noalias() = scaled * v; }, n,
+      [&, u = Eigen::VectorXd(n)](const Eigen::VectorXd& v, Eigen::VectorXd& w) mutable {
+        u = inverse_root.cwiseProduct(v);
+        w.noalias() = K * u;
+        w.array() *= inverse_root.array();
+      },
+      n,
       std::min(options.max_lanczos_steps, options.lanczos_steps_before_shift),
       options.lanczos_tolerance);
   estimate.lanczos_steps = largest.steps;
@@ -179,9 +269,10 @@ ConditionEstimate estimate_spd(const SparseMatrix& K, const ConditionOptions& op
   estimate.lambda_max_error_bound = largest.error_bound;
   if (largest.error_bound > options.lanczos_tolerance * largest.theta) {
     double gershgorin = 0.0;  // upper bound on λ_max
-    for (Index j = 0; j < scaled.outerSize(); ++j) {
+    for (Index j = 0; j < K.outerSize(); ++j) {
       double column = 0.0;
-      for (SparseMatrix::InnerIterator it(scaled, j); it; ++it) column += std::abs(it.value());
+      for (SparseMatrix::InnerIterator it(K, j); it; ++it)
+        column += std::abs(it.value()) * inverse_root[it.row()] * inverse_root[j];
       gershgorin = std::max(gershgorin, column);
     }
     const SparseMatrix identity = [&] {
@@ -193,7 +284,7 @@ ConditionEstimate estimate_spd(const SparseMatrix& K, const ConditionOptions& op
     const double cap = gershgorin * (1.0 + 1e-12);
     for (int attempt = 0; attempt < 60; ++attempt, offset *= 4.0) {
       const double sigma = std::min(largest.theta + offset, cap);
-      const SparseMatrix shifted = sigma * identity - scaled;
+      const SparseMatrix shifted = sigma * identity - scaled();
       Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> shifted_factor;
       shifted_factor.cholmod().print = 0;  // an expected failure, not worth a message
       shifted_factor.compute(shifted);
@@ -228,7 +319,7 @@ ConditionEstimate estimate_spd(const SparseMatrix& K, const ConditionOptions& op
                     w.array() *= root.array();
                   },
                   n, options.max_lanczos_steps, options.lanczos_tolerance)
-            : smallest_eigenvalue(scaled, options.max_lanczos_steps, options.lanczos_tolerance);
+            : smallest_eigenvalue(scaled(), options.max_lanczos_steps, options.lanczos_tolerance);
   if (!smallest.positive_definite) {
     estimate.method = "lanczos (not positive definite)";
     estimate.lambda_min = 0.0;

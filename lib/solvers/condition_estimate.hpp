@@ -13,6 +13,13 @@
 
 namespace pum {
 
+/// The Lanczos tolerance for a reported κ (the pipeline's condition stage): each run stops at a
+/// Ritz residual bound ≤ 5e-3 θ. Both Ritz values are lower bounds, θ ≤ λ_max(S) and
+/// θ' ≤ λ_max(S⁻¹) = 1/λ_min(S), each within its bound of the eigenvalue, so the κ reported,
+/// θ θ', satisfies κ/(1 + 5e-3)² ≤ θ θ' ≤ κ: within 1 % below κ, two significant digits
+/// (tests/solvers/test_condition_estimate.cpp checks it against dense eigenvalues).
+inline constexpr double condition_report_tolerance = 5e-3;
+
 struct ConditionOptions {
   /// n ≤ dense_limit: all eigenvalues of S from a dense symmetric eigensolver (O(n³));
   /// above: Lanczos on S for λ_max and Lanczos on S⁻¹ (CHOLMOD-factorised) for λ_min.
@@ -79,6 +86,14 @@ SmallestEigenvalue smallest_eigenvalue(const SparseMatrix& S, Index max_steps, d
 /// The same with S⁻¹ given as `solve` (w = S⁻¹ v) on vectors of size n, e.g. from a dense Cholesky.
 SmallestEigenvalue smallest_eigenvalue(const std::function<void(const Eigen::VectorXd&, Eigen::VectorXd&)>& solve,
                                        Index n, Index max_steps, double tolerance);
+
+/// Whether λ_min(S) > floor, certified by a Cholesky factorisation of S − floor·I: it exists iff
+/// S − floor·I is positive definite (Sylvester's law of inertia), so no Lanczos run and no
+/// estimate of λ_min is needed to compare it with a threshold. The verdict carries the
+/// factorisation's round-off, a backward error of a few eps·‖S‖: choose floor well above it.
+/// S: n × n sparse symmetric (lower triangle used). `dense`: Eigen's dense LLT instead of
+/// CHOLMOD (a few thousand columns, nearly full).
+bool smallest_eigenvalue_exceeds(const SparseMatrix& S, double floor, bool dense = false);
 
 /// Extreme eigenvalues and condition number of S = D^-1/2 K D^-1/2.
 /// K: n × n sparse symmetric with positive diagonal (a stiffness or Gram matrix).

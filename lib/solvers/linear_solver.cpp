@@ -9,6 +9,7 @@
 #include "core/timer.hpp"
 #include "solvers/cholesky_factor.hpp"
 #include "solvers/suitesparse_factors.hpp"
+#include "solvers/symmetry.hpp"
 
 namespace pum {
 
@@ -64,9 +65,7 @@ double max_abs(const Matrix<Scalar>& A) {
 template <class Scalar>
 bool is_symmetric(const Matrix<Scalar>& A, double tolerance) {
   if (A.rows() != A.cols()) return false;
-  const Matrix<Scalar> adjoint = A.adjoint();
-  const Matrix<Scalar> difference = A - adjoint;
-  return max_abs(difference) <= tolerance * max_abs(A);
+  return max_asymmetry(A) <= tolerance * max_abs(A);
 }
 
 template <class Scalar>
@@ -170,7 +169,11 @@ std::optional<std::string> run_spqr(const Matrix<Scalar>& A, const Vector<Scalar
   return std::nullopt;
 }
 
-// A CHOLMOD attempt; a real factor that produced x is kept in `keep` when asked for.
+// A CHOLMOD attempt; a real factor is kept in `keep` when asked for, if CHOLMOD completed it,
+// also when the attempt then rejects it (numerically singular by its pivots, or a residual above
+// tolerance) and another solver produces x: it is still the Cholesky factor of A, which the
+// condition estimate would otherwise compute again (as S's, the same matrix up to the diagonal
+// scaling: 8.8 s of the κ stage on q1p4_82, whose solve is perturbed).
 template <class Scalar>
 std::optional<std::string> run_cholmod(const Matrix<Scalar>& A, const Vector<Scalar>& b, Vector<Scalar>& x,
                                        const SolverOptions& options, SolveReport& report, CholeskyFactor* keep) {
@@ -179,7 +182,7 @@ std::optional<std::string> run_cholmod(const Matrix<Scalar>& A, const Vector<Sca
       auto impl = std::make_unique<CholeskyFactor::Impl>();
       impl->n = A.cols();
       auto why = run_factorisation(A, b, x, options, report, impl->factor);
-      if (!why) keep->impl_ = std::move(impl);
+      if (!why || impl->factor.info() == Eigen::Success) keep->impl_ = std::move(impl);
       return why;
     }
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/timer.hpp"
+#include "solvers/symmetry.hpp"
 
 namespace pum {
 
@@ -30,11 +31,7 @@ PerturbedSolveReport solve_perturbed(const SparseMatrix& K, const Eigen::VectorX
       max_entry = std::max(max_entry, std::abs(it.value()));
     }
   if (!b.allFinite()) throw fail("right-hand side holds NaN or Inf");
-  const SparseMatrix transpose = K.transpose();
-  const SparseMatrix difference = K - transpose;
-  for (Index j = 0; j < difference.outerSize(); ++j)
-    for (SparseMatrix::InnerIterator it(difference, j); it; ++it)
-      if (std::abs(it.value()) > options.symmetry_tolerance * max_entry) throw fail("matrix is not symmetric");
+  if (max_asymmetry(K) > options.symmetry_tolerance * max_entry) throw fail("matrix is not symmetric");
   solve.symmetric = true;
   const Eigen::VectorXd diagonal = K.diagonal();
   for (Index i = 0; i < n; ++i)

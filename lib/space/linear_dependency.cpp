@@ -423,22 +423,17 @@ void dense_greedy(Eigen::MatrixXd& a, double tol, std::vector<DeadColumn>& dead)
   }
 }
 
-/// Whether the Gram matrix `gram` (unit diagonal) is certainly far from singular: CHOLMOD factorises it
-/// and Lanczos on its inverse puts λ_min ≥ `floor`. Every greedy residual r_j of column j against
-/// any set S of columns before it satisfies r_j² = 1/(G_SS⁻¹)_jj ≥ λ_min(G_SS) ≥ λ_min(G), so with
-/// floor ≥ tol² no column can be dependent, in any order.
+/// Whether the Gram matrix `gram` (unit diagonal) is certainly far from singular: λ_min(G) > `floor`.
+/// Every greedy residual r_j of column j against any set S of columns before it satisfies
+/// r_j² = 1/(G_SS⁻¹)_jj ≥ λ_min(G_SS) ≥ λ_min(G), so with floor ≥ tol² no column can be dependent,
+/// in any order. The certificate is the Cholesky factorisation of G − floor·I (solvers'
+/// smallest_eigenvalue_exceeds: it exists iff λ_min(G) > floor): one factorisation, as before, but
+/// no Lanczos run on G⁻¹ (7–10 solves) to estimate a λ_min that is only compared with floor. Its
+/// round-off, a backward error of a few eps·‖G‖ ≤ eps·(non-zeros per column), is the same the
+/// Lanczos run inherited from the factor of G, and far below the margin floor − tol² = 99·tol².
 /// `dense`: the Gram matrix as a dense matrix and Eigen's LLT (a few thousand columns at most).
 bool regular_gram(const SparseMatrix& gram, double floor, bool dense) {
-  SmallestEigenvalue smallest;
-  if (dense) {
-    const Eigen::LLT<Eigen::MatrixXd> factor{Eigen::MatrixXd(gram)};
-    if (factor.info() != Eigen::Success) return false;
-    smallest = smallest_eigenvalue([&](const Eigen::VectorXd& v, Eigen::VectorXd& w) { w = factor.solve(v); },
-                                   gram.cols(), 60, 1e-3);
-  } else {
-    smallest = smallest_eigenvalue(gram, 60, 1e-3);
-  }
-  return smallest.positive_definite && smallest.lambda_min - smallest.error_bound >= floor;
+  return smallest_eigenvalue_exceeds(gram, floor, dense);
 }
 
 /// regular_gram of gᵀg.

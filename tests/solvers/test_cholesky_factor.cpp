@@ -18,7 +18,7 @@ SparseMatrix badly_scaled(const SparseMatrix& K) {
 }
 }  // namespace
 
-TEST_CASE("A CHOLMOD solve keeps its factor; UMFPACK and SPQR solves leave it empty", "[solvers]") {
+TEST_CASE("A CHOLMOD solve keeps its factor; UMFPACK solves without a CHOLMOD factor leave it empty", "[solvers]") {
   const SparseMatrix K = badly_scaled(laplacian_2d(20));
   const Eigen::VectorXd b = manufactured(K.rows());
   Eigen::VectorXd x, y;
@@ -95,4 +95,38 @@ TEST_CASE("Condition with the solver's factor of K: closed form, dense and fresh
     const ConditionEstimate with_other = estimate_condition(K, {.dense_limit = 0}, other);
     CHECK(with_other.condition == estimate_condition(K, {.dense_limit = 0}).condition);
   }
+}
+
+TEST_CASE("A CHOLMOD factor rejected as numerically singular is kept for the condition estimate", "[solvers]") {
+  // singular_rcond raised above the pivot rcond of a regular K: CHOLMOD's attempt is rejected
+  // as numerically singular and SPQR solves (the automatic chain skips LU then); an explicit
+  // CHOLMOD request throws. Either way the completed factor of K stays, and κ with it is the
+  // fresh-factor and the dense κ.
+  const SparseMatrix K = badly_scaled(laplacian_2d(30));
+  const Eigen::VectorXd b = manufactured(K.rows());
+  Eigen::VectorXd x;
+  const SolverOptions strict{.singular_rcond = 0.5};
+  CholeskyFactor factor;
+  const SolveReport report = solve_system(K, b, x, MatrixClass::spd, strict, factor);
+  CHECK(report.solver == "spqr");
+  CHECK(report.fallback_reason.find("numerically singular") != std::string::npos);
+  REQUIRE(factor.size() == K.rows());
+  Eigen::VectorXd y;
+  factor.solve(b, y);
+  CHECK((K * y - b).norm() <= 1e-10 * b.norm());  // it is K's factor
+  const ConditionEstimate dense = estimate_condition(K, {.dense_limit = 5000});
+  const ConditionEstimate reused = estimate_condition(K, {.dense_limit = 0}, factor);
+  const ConditionEstimate fresh = estimate_condition(K, {.dense_limit = 0});
+  CHECK(std::abs(reused.condition - fresh.condition) <= 1e-6 * fresh.condition);
+  CHECK(std::abs(reused.condition - dense.condition) <= 1e-6 * dense.condition);
+
+  CholeskyFactor explicit_kind;
+  SolverOptions cholmod_only = strict;
+  cholmod_only.kind = SolverKind::cholmod;
+  CHECK_THROWS_AS(solve(K, b, x, cholmod_only, explicit_kind), SolverError);
+  CHECK(explicit_kind.size() == K.rows());
+  // Not positive definite: CHOLMOD stops part-way and nothing is kept.
+  CHECK_THROWS_AS(solve(helmholtz_1d(200, 20.0), manufactured(200), x, {.kind = SolverKind::cholmod}, explicit_kind),
+                  SolverError);
+  CHECK(explicit_kind.empty());
 }
