@@ -14,7 +14,7 @@ group, in the way a result at that extreme can be judged:
   * enrichment degree: the error never above the degree-1 error (until the rounding plateau);
   * steep field: the error falls under refinement.
 
-  extremes.py PUM [--jobs 2] [--timeout 60] [--markdown FILE]
+  extremes.py PUM [--jobs 2] [--timeout 60] [--markdown FILE]   (the time limit ×10 for a sanitized PUM)
 
 Exit status 1 if any cell fails (cells in KNOWN are reported, not counted); --markdown writes the table (docs/extremes.md's body).
 """
@@ -99,6 +99,12 @@ KNOWN = {
     # of one cell per node interval (default_cell_subdivision now splits by the degree), and
     # MLS 1 with exp(−1000 r²) on 11 × 11 the source's rule (parse_integration raises the degree).
 }
+
+
+# The ASan + UBSan Debug build of scripts/test.sh runs the heaviest cells (Shepard and Sibson × P8,
+# P10 on 5 × 5 nodes: 10–30 s in Release) 5–10× slower: a time limit sized for Release would
+# report them as hangs.
+SANITIZED_SLOWDOWN = 10.0
 
 
 def run_cell(pum, cell, timeout, memory_mb):
@@ -201,15 +207,17 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("pum")
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--timeout", type=float, default=60.0, help="seconds per cell")
+    ap.add_argument("--timeout", type=float, default=60.0,
+                    help="seconds per cell (×%g for a sanitized pum)" % SANITIZED_SLOWDOWN)
     ap.add_argument("--memory", type=int, default=4096, help="address-space limit per cell, MB")
     ap.add_argument("--markdown", help="write the table here")
     a = ap.parse_args()
     pum = os.path.abspath(a.pum)
+    timeout = a.timeout * (SANITIZED_SLOWDOWN if fuzz.is_sanitized(pum) else 1.0)
     start = time.time()
     matrix = cells()
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
-        rows = list(pool.map(lambda c: run_cell(pum, c, a.timeout, a.memory), matrix))
+        rows = list(pool.map(lambda c: run_cell(pum, c, timeout, a.memory), matrix))
     judge(rows)
     if a.markdown:
         with open(a.markdown, "w") as f:
