@@ -85,10 +85,12 @@ struct Workspace {
   std::vector<Index> order;
   LocalMatrix<Scalar> chunk_matrix;
   LocalVector<Scalar> chunk_vector;
-  // Assembler::collect_gram: the run's weighted values √w ψ (one column per point, `gram_points`
-  // used), its Gram block and the chunk's (over chunk indices, real).
+  // Assembler::collect_gram: the group's weighted values √w ψ (one row per function of the group,
+  // `gram_dofs`, one column per point; gram_slot: space DOF -> row, −1 if absent), their Gram
+  // block (lower triangle) and the chunk's (over chunk indices, real).
+  std::vector<Index> gram_slot;
+  std::vector<Index> gram_dofs;
   Eigen::MatrixXd gram_values;
-  Index gram_points = 0;
   Eigen::MatrixXd point_gram;
   Eigen::MatrixXd chunk_gram;
   // SCNI
@@ -101,6 +103,8 @@ struct Workspace {
       local_of.assign(static_cast<std::size_t>(space.dof_count()), -1);
     if (chunk_of.size() != static_cast<std::size_t>(space.dof_count()))
       chunk_of.assign(static_cast<std::size_t>(space.dof_count()), -1);
+    if (gram_slot.size() != static_cast<std::size_t>(space.dof_count()))
+      gram_slot.assign(static_cast<std::size_t>(space.dof_count()), -1);
   }
 
   /// The chunk index of space DOF d, adding it (and growing the block, zero-filled) if new.
@@ -334,10 +338,50 @@ void scatter_points(int C, Index m, const TermFlags& flags, Workspace<Scalar>& w
   if (flags.vector)
     for (int c = 0; c < C; ++c)
       for (Index a = 0; a < m; ++a) w.chunk_vector[w.local[static_cast<std::size_t>(a)] * C + c] += w.point_vector[c * m + a];
-  if (flags.gram) {
-    // One product per run (BLAS 3) instead of a rank-one update per point: with high-degree
-    // enrichment m reaches 10³, and m² per point was ~20 % of the assembly.
-    w.point_gram.noalias() = w.gram_values.leftCols(w.gram_points) * w.gram_values.leftCols(w.gram_points).transpose();
+}
+
+/// Assembler::collect_gram: adds the group's Gram block Σ_q w_q ψ_i ψ_j (points of weight > 0;
+/// the fallback fans' are left out, as in the dependency check's own B) into the chunk's. One
+/// symmetric product over the union of the group's functions (zero where a function is absent
+/// from a point) instead of one per run of points with the same DOFs: the runs of a meshfree cell
+/// are short (MLS 2 with crack functions: 2.4 points, ~67 functions), and the product and scatter
+/// of a run cost m² whatever its length (docs/benchmarks.md, "The Gram sum per cell"). Only the
+/// lower triangle (row DOF ≥ column DOF) is summed.
+template <class Scalar>
+void add_group_gram(std::span<const IntegrationPoint> group, std::span<const ShapeEvaluation> shapes, Workspace<Scalar>& w) {
+  w.gram_dofs.clear();
+  Index points = 0;
+  for (std::size_t p = 0; p < group.size(); ++p) {
+    if (!(group[p].weight > 0.0)) continue;
+    ++points;
+    for (const Index d : shapes[p].dofs) {
+      Index& slot = w.gram_slot[static_cast<std::size_t>(d)];
+      if (slot < 0) {
+        slot = static_cast<Index>(w.gram_dofs.size());
+        w.gram_dofs.push_back(d);
+      }
+    }
+  }
+  // Rows in DOF order: the block's lower triangle is then the chunk's (emit_chunk emits M's).
+  std::sort(w.gram_dofs.begin(), w.gram_dofs.end());
+  const Index u = static_cast<Index>(w.gram_dofs.size());
+  for (Index a = 0; a < u; ++a) w.gram_slot[static_cast<std::size_t>(w.gram_dofs[static_cast<std::size_t>(a)])] = a;
+  if (points > 0) {
+    if (w.gram_values.rows() < u || w.gram_values.cols() < points)
+      w.gram_values.resize(std::max(u, w.gram_values.rows()), std::max(points, w.gram_values.cols()));
+    auto values = w.gram_values.topLeftCorner(u, points);
+    values.setZero();
+    Index column = 0;
+    for (std::size_t p = 0; p < group.size(); ++p) {
+      if (!(group[p].weight > 0.0)) continue;
+      const ShapeEvaluation& s = shapes[p];
+      const double root = std::sqrt(group[p].weight);
+      for (Index a = 0; a < s.size(); ++a)
+        values(w.gram_slot[static_cast<std::size_t>(s.dofs[static_cast<std::size_t>(a)])], column) = root * s.values[a];
+      ++column;
+    }
+    w.point_gram.setZero(u, u);
+    w.point_gram.template selfadjointView<Eigen::Lower>().rankUpdate(values);
     const Index n = static_cast<Index>(w.chunk_dofs.size());
     if (n > w.chunk_gram.rows()) {
       const Index old = w.chunk_gram.rows(), grown = std::max<Index>(2 * old, std::max<Index>(n, 64));
@@ -345,11 +389,13 @@ void scatter_points(int C, Index m, const TermFlags& flags, Workspace<Scalar>& w
       w.chunk_gram.rightCols(grown - old).setZero();
       w.chunk_gram.bottomRows(grown - old).setZero();
     }
-    for (Index b = 0; b < m; ++b) {
-      const Index col = w.local[static_cast<std::size_t>(b)];
-      for (Index a = 0; a < m; ++a) w.chunk_gram(w.local[static_cast<std::size_t>(a)], col) += w.point_gram(a, b);
+    for (Index b = 0; b < u; ++b) {
+      const Index col = w.chunk_of[static_cast<std::size_t>(w.gram_dofs[static_cast<std::size_t>(b)])];
+      for (Index a = b; a < u; ++a)
+        w.chunk_gram(w.chunk_of[static_cast<std::size_t>(w.gram_dofs[static_cast<std::size_t>(a)])], col) += w.point_gram(a, b);
     }
   }
+  for (const Index d : w.gram_dofs) w.gram_slot[static_cast<std::size_t>(d)] = -1;
 }
 
 /// Adds one group's terms (the cell's points, or a smoothed cell's one point) into the chunk's
@@ -370,7 +416,6 @@ void add_group(int C, std::span<const IntegrationPoint> group, std::span<const S
       run_dofs = &s.dofs;
       if (flags.matrix) w.point_matrix.setZero(C * m, C * m);
       if (flags.vector) w.point_vector.setZero(C * m);
-      if (flags.gram) w.gram_points = 0;
       w.local.resize(static_cast<std::size_t>(m));
       for (Index a = 0; a < m; ++a) w.local[static_cast<std::size_t>(a)] = w.chunk_index(s.dofs[static_cast<std::size_t>(a)], C);
     }
@@ -378,14 +423,9 @@ void add_group(int C, std::span<const IntegrationPoint> group, std::span<const S
       if (t->has_matrix()) t->add_matrix(s, group[p], w.point_matrix);
       if (t->has_vector()) t->add_vector(s, group[p], w.point_vector);
     }
-    // Points of weight ≤ 0 (fallback fans) are left out, as in the dependency check's own B.
-    if (flags.gram && group[p].weight > 0.0) {
-      if (w.gram_values.rows() != m || w.gram_values.cols() <= w.gram_points)
-        w.gram_values.conservativeResize(m, std::max<Index>(2 * w.gram_points, 16));
-      w.gram_values.col(w.gram_points++) = std::sqrt(group[p].weight) * s.values;
-    }
   }
   if (run_dofs != nullptr) scatter_points(C, m, flags, w);
+  if (flags.gram) add_group_gram(group, shapes, w);
 }
 
 /// Emits the chunk's block as triplets sorted by column, then row (global unknown c·n + d), and
@@ -414,9 +454,11 @@ void emit_chunk(Index n_space, int C, bool gram, Workspace<Scalar>& w, Output& o
     for (Index ka : order)
       if (w.chunk_vector[ka * C + c] != Scalar(0))
         out.rhs.emplace_back(c * n_space + w.chunk_dofs[static_cast<std::size_t>(ka)], w.chunk_vector[ka * C + c]);
+  // The Gram matrix's lower triangle (add_group_gram sums only that).
   if (gram && n <= w.chunk_gram.rows())
-    for (Index kb : order)
-      for (Index ka : order) {
+    for (std::size_t jb = 0; jb < order.size(); ++jb)
+      for (std::size_t ja = jb; ja < order.size(); ++ja) {
+        const Index ka = order[ja], kb = order[jb];
         const double v = w.chunk_gram(ka, kb);
         if (v != 0.0)
           out.gram.emplace_back(static_cast<int>(w.chunk_dofs[static_cast<std::size_t>(ka)]),

@@ -59,18 +59,21 @@ class Assembler {
   void add_rhs(Index row, Scalar value) { rhs_[row] += value; }
   /// Adds a part assembled elsewhere (assembly/kept_cells.hpp): triplets sorted by column, then
   /// row, none repeated, summed with the chunks' lists in the order given; `points` counted in
-  /// points(). `gram`: the part's Gram entries (dof_count numbering, sorted likewise), summed
-  /// with the chunks' Gram lists while collect_gram is on, dropped otherwise. Not thread-safe.
+  /// points(). `gram`: the part's Gram entries (lower triangle, dof_count numbering, sorted
+  /// likewise), summed with the chunks' Gram lists while collect_gram is on, dropped otherwise.
+  /// Not thread-safe.
   void add_sorted(std::vector<Eigen::Triplet<Scalar, int>> triplets, Index points,
                   std::vector<Eigen::Triplet<double, int>> gram = {});
 
   /// While on, integrate(cells, …) also sums the Gram matrix M_ij = Σ_q w_q ψ_i(x_q) ψ_j(x_q) of
-  /// the space's functions (dof_count², real, both triangles) over the points of positive weight,
+  /// the space's functions (dof_count², real, its lower triangle i ≥ j only: M is symmetric, and
+  /// the entries cost as much as the stiffness matrix's) over the points of positive weight,
   /// from the evaluations the terms use: what the dependency check's screen needs
   /// (space/linear_dependency.hpp, the `gram` argument), without evaluating the space again.
   void collect_gram(bool on) { collect_gram_ = on; }
   bool collecting_gram() const { return collect_gram_; }
-  /// The Gram matrix summed so far, moved out (empty, 0 × 0, if collect_gram was never on).
+  /// The Gram matrix's lower triangle summed so far, moved out (empty, 0 × 0, if collect_gram was
+  /// never on).
   SparseMatrix take_gram();
 
   /// The matrix assembled so far (duplicates summed), valid until the next call that adds to it.

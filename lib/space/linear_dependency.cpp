@@ -768,7 +768,7 @@ double local_checks(const ApproximationSpace& space, const Check& check, const Z
 }
 
 /// 1 on the rows of x (columns: the space's functions) where an enriched node's function has an
-/// entry: the points it is non-zero at for B, the functions it meets for the Gram matrix M.
+/// entry: the points it is non-zero at, for B.
 std::vector<char> enriched_rows(const ApproximationSpace& space, const SparseMatrix& x) {
   std::vector<char> enriched(static_cast<std::size_t>(x.rows()), 0);
   for (Index i = 0; i < space.node_count(); ++i)
@@ -814,7 +814,8 @@ std::vector<Index> global_columns(const ApproximationSpace& space, const Meets& 
   return columns;
 }
 
-/// local_check on the Gram matrix m (unscaled, M_ij = Σ_q w_q ψ_i ψ_j; `norm` = √diag m): node's
+/// local_check on the Gram matrix m (unscaled, M_ij = Σ_q w_q ψ_i ψ_j, its lower triangle read;
+/// `norm` = √diag m): node's
 /// block of G = D⁻¹MD⁻¹ = BᵀB, and the greedy residual of column c against the kept columns K
 /// before it, r² = G_cc − g_cᵀ G_KK⁻¹ g_c, from a Cholesky factor of G_KK grown column by column.
 /// In exact arithmetic the same r as local_check's Gram–Schmidt on B; in floating point r² carries
@@ -827,8 +828,8 @@ double gram_local_check(const SparseMatrix& m, const Eigen::VectorXd& norm, cons
   for (Index c = 0; c < k; ++c)
     for (SparseMatrix::InnerIterator it(m, first + c); it; ++it) {
       const Index r = it.index() - first;
-      if (r >= 0 && r < k && norm[first + r] > 0.0 && norm[first + c] > 0.0)
-        g(r, c) = it.value() / (norm[first + r] * norm[first + c]);
+      if (r >= c && r < k && norm[first + r] > 0.0 && norm[first + c] > 0.0)
+        g(c, r) = g(r, c) = it.value() / (norm[first + r] * norm[first + c]);
     }
   Eigen::MatrixXd l = Eigen::MatrixXd::Zero(k, k);  // Cholesky factor of the kept block
   std::vector<Index> kept;
@@ -856,7 +857,7 @@ double gram_local_check(const SparseMatrix& m, const Eigen::VectorXd& norm, cons
 }
 
 /// The checks on the Gram matrix m the assembly summed over the same points as B (so that
-/// D⁻¹MD⁻¹ = BᵀB, D = √diag m), where they decide alone: the local check, and the global check
+/// D⁻¹MD⁻¹ = BᵀB, D = √diag m; only its lower triangle is read), where they decide alone: the local check, and the global check
 /// when its screen runs and passes. nullopt where the QR must run: the screen is skipped (the
 /// header's cases (a), (b), or options.screen false) or fails (`screen_failed` true); the caller
 /// then builds B and checks as without m, so that the dependent set and the residuals are those
@@ -877,7 +878,16 @@ std::optional<DependencyReport> gram_check(const ApproximationSpace& space, cons
     if (!screen_planned(space, options, smallest_local)) return std::nullopt;
     // The columns of the B path (detect_linear_dependencies). A PU function shares a point with an
     // enriched one where M_ij ≠ 0 (a sum of products that are non-zero at a shared point).
-    const std::vector<char> meets = enriched_rows(space, m);
+    std::vector<char> enriched(static_cast<std::size_t>(space.dof_count()), 0), meets(enriched.size(), 0);
+    for (Index i = 0; i < space.node_count(); ++i)
+      if (space.node_dof_count(i) > 1)
+        std::fill_n(enriched.begin() + space.first_dof(i), space.node_dof_count(i), 1);
+    for (Index j = 0; j < m.outerSize(); ++j)
+      for (SparseMatrix::InnerIterator it(m, j); it; ++it)
+        if (it.index() >= j) {
+          meets[static_cast<std::size_t>(j)] |= enriched[static_cast<std::size_t>(it.index())];
+          meets[static_cast<std::size_t>(it.index())] |= enriched[static_cast<std::size_t>(j)];
+        }
     const std::vector<Index> columns = global_columns(
         space, [&](Index dof) { return meets[static_cast<std::size_t>(dof)] != 0; }, zero_norm, found);
     std::vector<Index> position(static_cast<std::size_t>(space.dof_count()), -1);
@@ -885,15 +895,37 @@ std::optional<DependencyReport> gram_check(const ApproximationSpace& space, cons
       position[static_cast<std::size_t>(columns[j])] = static_cast<Index>(j);
     const Index n = static_cast<Index>(columns.size());
     if (n > 0) {
-      std::vector<Eigen::Triplet<double>> entries;
-      for (Index j = 0; j < n; ++j) {
-        const Index dof = columns[static_cast<std::size_t>(j)];
-        for (SparseMatrix::InnerIterator it(m, dof); it; ++it)
-          if (const Index i = position[static_cast<std::size_t>(it.index())]; i >= 0)
-            entries.emplace_back(static_cast<int>(i), static_cast<int>(j), it.value() / (norm[it.index()] * norm[dof]));
-      }
-      SparseMatrix g(n, n);
-      g.setFromTriplets(entries.begin(), entries.end());
+      // Both triangles of the block from m's lower one, without triplets: each entry is placed in
+      // its two columns (rows unsorted), and the transpose of that symmetric matrix, formed by a
+      // counting sort over the columns in order, is the block with its rows sorted.
+      const auto each_entry = [&](const auto& visit) {
+        for (Index j = 0; j < n; ++j) {
+          const Index dof = columns[static_cast<std::size_t>(j)];
+          for (SparseMatrix::InnerIterator it(m, dof); it; ++it)
+            if (const Index i = position[static_cast<std::size_t>(it.index())]; i >= 0 && it.index() >= dof)
+              visit(i, j, it.value() / (norm[it.index()] * norm[dof]));
+        }
+      };
+      SparseMatrix unsorted(n, n);
+      std::vector<int> fill(static_cast<std::size_t>(n) + 1, 0);
+      each_entry([&](Index i, Index j, double) {
+        ++fill[static_cast<std::size_t>(j) + 1];
+        if (i != j) ++fill[static_cast<std::size_t>(i) + 1];
+      });
+      std::partial_sum(fill.begin(), fill.end(), fill.begin());
+      unsorted.resizeNonZeros(fill.back());
+      std::copy(fill.begin(), fill.end(), unsorted.outerIndexPtr());
+      each_entry([&](Index i, Index j, double v) {
+        const int at = fill[static_cast<std::size_t>(j)]++;
+        unsorted.innerIndexPtr()[at] = static_cast<int>(i);
+        unsorted.valuePtr()[at] = v;
+        if (i != j) {
+          const int mirror = fill[static_cast<std::size_t>(i)]++;
+          unsorted.innerIndexPtr()[mirror] = static_cast<int>(j);
+          unsorted.valuePtr()[mirror] = v;
+        }
+      });
+      const SparseMatrix g = unsorted.transpose();
       const bool dense = n <= options.dense_limit && static_cast<double>(g.nonZeros()) >= 0.1 * double(n) * double(n);
       if (!regular_gram(g, options.screen_margin * tol * tol, dense)) {
         screen_failed = true;

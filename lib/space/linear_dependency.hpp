@@ -223,7 +223,8 @@ struct DependencyReport {
 /// (0, 1), what the PU throws at a point where it cannot be formed (PartitionOfUnityError), and
 /// SolverError if SPQR fails.
 /// `gram` (optional): the Gram matrix M_ij = Σ_q w_q ψ_i(x_q) ψ_j(x_q) over the points of `cells`
-/// with w_q > 0 (Assembler::collect_gram sums it from the assembly's own evaluations). With it,
+/// with w_q > 0 (Assembler::collect_gram sums it from the assembly's own evaluations; only the
+/// lower triangle i ≥ j is read, so the assembler's lower triangle or the full M will do). With it,
 /// the local check and a screen that passes need no B (the space is not evaluated again): the
 /// local greedy pass runs on each node's block of D⁻¹MD⁻¹ (a Cholesky factor grown column by
 /// column; residuals below ~1e-8 read as ~1e-8), the screen on the global columns' block. Where the

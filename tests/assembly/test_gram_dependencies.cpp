@@ -1,7 +1,7 @@
 // The dependency check on the Gram matrix the assembly sums (Assembler::collect_gram, issue 15
-// item 4): the matrix is BᵀB of the dependency check's own B, and the check decides exactly what
-// it decides on B — the dependent set, the screen's outcome — while skipping B wherever the
-// local check and a passing screen suffice.
+// item 4): the matrix is the lower triangle of BᵀB of the dependency check's own B, and the check
+// decides exactly what it decides on B — the dependent set, the screen's outcome — while skipping
+// B wherever the local check and a passing screen suffice.
 #include <catch2/catch.hpp>
 
 #include "assembly/assembler.hpp"
@@ -48,17 +48,17 @@ SparseMatrix assembled_gram(const ApproximationSpace& space, const std::vector<Q
 
 }  // namespace
 
-TEST_CASE("the assembly's Gram matrix is BᵀB of the dependency check's B", "[assembly][dependency]") {
+TEST_CASE("the assembly's Gram matrix is the lower triangle of the dependency check's BᵀB", "[assembly][dependency]") {
   const ApproximationSpace space =
       uniform_space(shepard_pu(), std::make_shared<const PolynomialBasis>(2, PolynomialFamily::legendre, true));
   const auto cells = background_cells();
   const SparseMatrix m = assembled_gram(space, cells);
   Eigen::VectorXd norms;
   const SparseMatrix b = weighted_evaluation_matrix(space, cells, norms);
-  const Eigen::MatrixXd reference = Eigen::MatrixXd(SparseMatrix(b.transpose() * b));
+  const Eigen::MatrixXd reference = Eigen::MatrixXd(SparseMatrix(b.transpose() * b)).triangularView<Eigen::Lower>();
   REQUIRE(m.rows() == space.dof_count());
   const double scale = reference.cwiseAbs().maxCoeff();
-  CHECK((Eigen::MatrixXd(m) - reference).cwiseAbs().maxCoeff() <= 1e-13 * scale);
+  CHECK((Eigen::MatrixXd(m) - reference).cwiseAbs().maxCoeff() <= 1e-13 * scale);  // the lower triangle only
   CHECK((Eigen::VectorXd(m.diagonal()).cwiseSqrt() - norms).cwiseAbs().maxCoeff() <= 1e-13 * norms.maxCoeff());
   // Without collection, nothing is summed.
   Assembler<double> plain(space, 1);
