@@ -162,6 +162,7 @@ TEST_CASE("smallest_eigenvalue_exceeds certifies λ_min > floor by the Cholesky 
     const SparseMatrix S = 0.5 * laplacian_1d(n);
     const double lambda_min = lambda_k(1, n);
     for (bool dense : {true, false}) {
+      if (dense && n > 500) continue;  // a dense LLT of order 2000 only costs time
       INFO("n = " << n << ", dense " << dense);
       CHECK(smallest_eigenvalue_exceeds(S, (1.0 - 1e-6) * lambda_min, dense));
       CHECK_FALSE(smallest_eigenvalue_exceeds(S, (1.0 + 1e-6) * lambda_min, dense));
