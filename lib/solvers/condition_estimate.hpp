@@ -16,8 +16,10 @@ namespace pum {
 /// The Lanczos tolerance for a reported κ (the pipeline's condition stage): each run stops at a
 /// Ritz residual bound ≤ 5e-3 θ. Both Ritz values are lower bounds, θ ≤ λ_max(S) and
 /// θ' ≤ λ_max(S⁻¹) = 1/λ_min(S), each within its bound of the eigenvalue, so the κ reported,
-/// θ θ', satisfies κ/(1 + 5e-3)² ≤ θ θ' ≤ κ: within 1 % below κ, two significant digits
-/// (tests/solvers/test_condition_estimate.cpp checks it against dense eigenvalues).
+/// θ θ', satisfies κ/(1 + 5e-3)² ≤ θ θ' ≤ κ: within 1 % below κ, two significant digits, once
+/// the runs have found the extreme eigenvalues (a bound is on the distance to the nearest one;
+/// the stopping rule in condition_estimate.cpp asks it to hold for 5 steps, from step 10).
+/// tests/solvers/test_condition_estimate.cpp checks the interval against dense eigenvalues.
 inline constexpr double condition_report_tolerance = 5e-3;
 
 struct ConditionOptions {
