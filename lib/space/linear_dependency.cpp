@@ -3,10 +3,15 @@
 #include <Eigen/Dense>
 #include <Eigen/SPQRSupport>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <new>
 #include <numeric>
 #include <string>
+
+#include <sys/mman.h>
 
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
@@ -79,10 +84,34 @@ SparseMatrix weighted_evaluation_matrix(const ApproximationSpace& space, const s
       }
     }
   });
-  std::vector<Eigen::Triplet<double>> entries;
-  for (const auto& c : chunks) entries.insert(entries.end(), c.begin(), c.end());
-  SparseMatrix b(row, space.dof_count());
-  b.setFromTriplets(entries.begin(), entries.end());
+  // Compressed columns filled directly (a count, then the entries in chunk order, so that each
+  // column's rows come out ascending): no triplet copy and no sort, which cost Sibson × P10's B
+  // 0.3 of its 0.5 CPU-s (docs/benchmarks.md, "Dependency detection: the dense path's copies").
+  // A point listing a DOF twice (not made by any space here) is summed by setFromTriplets instead.
+  const Index n = space.dof_count();
+  SparseMatrix b(row, n);
+  Index nnz = 0;
+  for (const auto& c : chunks) nnz += static_cast<Index>(c.size());
+  b.resizeNonZeros(nnz);
+  int* outer = b.outerIndexPtr();
+  std::fill_n(outer, n + 1, 0);
+  for (const auto& c : chunks)
+    for (const Eigen::Triplet<double>& e : c) ++outer[e.col() + 1];
+  for (Index j = 0; j < n; ++j) outer[j + 1] += outer[j];
+  std::vector<int> next(outer, outer + n);
+  bool repeated = false;
+  for (const auto& c : chunks)
+    for (const Eigen::Triplet<double>& e : c) {
+      const int k = next[static_cast<std::size_t>(e.col())]++;
+      repeated = repeated || (k > outer[e.col()] && b.innerIndexPtr()[k - 1] == e.row());
+      b.innerIndexPtr()[k] = e.row();
+      b.valuePtr()[k] = e.value();
+    }
+  if (repeated) {
+    std::vector<Eigen::Triplet<double>> entries;
+    for (const auto& c : chunks) entries.insert(entries.end(), c.begin(), c.end());
+    b.setFromTriplets(entries.begin(), entries.end());
+  }
   // By hand: Eigen's col(j).norm() asserts on a matrix without rows (an empty cell list).
   norms.setZero(b.cols());
   for (Index j = 0; j < b.outerSize(); ++j) {
@@ -184,10 +213,9 @@ struct RowBlock {
 
 /// Replaces the block by the R factor of its Householder QR when that has fewer rows: QᵀQ = I, so
 /// RᵀR = AᵀA exactly, and to round-off ε‖A‖ (Householder QR is backward stable).
-/// `always`: also when that does not save rows (the result is then upper trapezoidal).
-void triangularise(RowBlock& block, bool always = false) {
+void triangularise(RowBlock& block) {
   const Index rows = block.r.rows(), cols = block.r.cols();
-  if (rows <= cols && !always) return;
+  if (rows <= cols) return;
   Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(block.r);
   Eigen::MatrixXd r = block.r.topRows(std::min(rows, cols)).triangularView<Eigen::Upper>();
   block.r = std::move(r);
@@ -321,56 +349,86 @@ SparseMatrix stack_sparse(const std::vector<RowBlock>& blocks, Index n) {
 extern "C" void dgeqrf_(const int* m, const int* n, double* a, const int* lda, double* tau, double* work,
                         const int* lwork, int* info);
 
-/// The R factor (min(rows, cols) × cols, upper triangular) of a dense `a`, replacing it: LAPACK's
+/// The R factor (min(rows, cols) × cols, upper triangular) of a dense `a` (overwritten): LAPACK's
 /// dgeqrf, the same Householder QR as Eigen's (backward stable, RᵀR = aᵀa to round-off ε‖a‖), with
 /// OpenBLAS's kernels for its block updates: 1.4–1.6 CPU-s less than Eigen's HouseholderQR (built
 /// without -march) on B of Sibson × P10, 10,816 × 1,650 (docs/benchmarks.md, "The dense QR by LAPACK").
 /// Eigen's QR for sizes beyond LAPACK's 32-bit integers.
-void lapack_triangularise(Eigen::MatrixXd& a) {
+Eigen::MatrixXd lapack_r_factor(Eigen::Ref<Eigen::MatrixXd> a) {
   constexpr Index int_limit = std::numeric_limits<int>::max();
+  const Index k = std::min(a.rows(), a.cols());
   if (a.rows() > int_limit || a.cols() > int_limit || a.size() == 0) {
-    RowBlock block{{}, std::move(a)};
-    triangularise(block, true);
-    a = std::move(block.r);
-    return;
+    if (a.size() > 0) Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(a);
+    return a.topRows(k).triangularView<Eigen::Upper>();
   }
-  const int rows = static_cast<int>(a.rows()), cols = static_cast<int>(a.cols()), k = std::min(rows, cols);
+  const int rows = static_cast<int>(a.rows()), cols = static_cast<int>(a.cols()), lda = static_cast<int>(a.outerStride());
   Eigen::VectorXd tau(k);
   int info = 0, query = -1;
   double size = 0.0;
-  dgeqrf_(&rows, &cols, a.data(), &rows, tau.data(), &size, &query, &info);
+  dgeqrf_(&rows, &cols, a.data(), &lda, tau.data(), &size, &query, &info);
   int lwork = std::max(1, static_cast<int>(size));
   Eigen::VectorXd work(lwork);
-  if (info == 0) dgeqrf_(&rows, &cols, a.data(), &rows, tau.data(), work.data(), &lwork, &info);
+  if (info == 0) dgeqrf_(&rows, &cols, a.data(), &lda, tau.data(), work.data(), &lwork, &info);
   if (info != 0)
     throw SolverError("LAPACK dgeqrf failed (info " + std::to_string(info) + ")", "dgeqrf", a.cols(), a.size(), -1);
-  Eigen::MatrixXd r = a.topRows(k).triangularView<Eigen::Upper>();
-  a = std::move(r);
+  return a.topRows(k).triangularView<Eigen::Upper>();
 }
 
-/// An upper-triangular R (min(m, n) × n) with RᵀR = gᵀg: the row compression above, its blocks
-/// stacked densely and triangularised by LAPACK's blocked Householder QR. A g with more than 10 %
-/// non-zeros goes to the dense QR at once (the tree would merge dense blocks for nothing).
-Eigen::MatrixXd triangular_factor(const SparseMatrix& g) {
-  const Index n = g.cols();
-  RowBlock all;
-  if (static_cast<double>(g.nonZeros()) > 0.1 * static_cast<double>(g.rows()) * static_cast<double>(n)) {
-    all.r = Eigen::MatrixXd(g);
-  } else {
-    const std::vector<RowBlock> blocks = compress_rows(g, 96, 2 * n);
-    Index total = 0;
-    for (const RowBlock& block : blocks) total += block.r.rows();
-    all.cols.resize(static_cast<std::size_t>(n));
-    std::iota(all.cols.begin(), all.cols.end(), Index{0});
-    all.r = Eigen::MatrixXd::Zero(total, n);
-    Index row0 = 0;
-    for (const RowBlock& block : blocks) {
-      place(block, row0, all);
-      row0 += block.r.rows();
-    }
+/// A zeroed column-major rows × cols array for the dense QR's copy of B, its memory advised for
+/// transparent huge pages (Linux madvise; Debian's default THP mode is "madvise"): Sibson × P10's
+/// B takes 143 MB, whose first touch cost ~35,000 page faults in 4 KB pages (0.2–0.3 CPU-s on this
+/// virtual machine, docs/benchmarks.md, "the dense path's copies"). Where the advice is refused the
+/// array is the same, only slower to fill.
+class DenseArray {
+ public:
+  DenseArray(Index rows, Index cols) : rows_(rows), cols_(cols) {
+    constexpr std::size_t huge_page = std::size_t{2} << 20;
+    const std::size_t bytes = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols) * sizeof(double);
+    const std::size_t rounded = (bytes + huge_page - 1) / huge_page * huge_page;
+    data_ = static_cast<double*>(std::aligned_alloc(huge_page, std::max(rounded, huge_page)));
+    if (data_ == nullptr) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    madvise(data_, rounded, MADV_HUGEPAGE);
+#endif
+    std::fill_n(data_, static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols), 0.0);
   }
-  lapack_triangularise(all.r);
-  return std::move(all.r);
+  ~DenseArray() { std::free(data_); }
+  DenseArray(const DenseArray&) = delete;
+  DenseArray& operator=(const DenseArray&) = delete;
+  Eigen::Map<Eigen::MatrixXd> matrix() { return {data_, rows_, cols_}; }
+
+ private:
+  double* data_ = nullptr;
+  Index rows_ = 0, cols_ = 0;
+};
+
+/// An upper-triangular R (min(m, n) × n) with RᵀR = gᵀg, g = b's columns `columns` (in that order,
+/// `nnz` non-zeros): the row compression above, its blocks stacked densely and triangularised by
+/// LAPACK's blocked Householder QR. A g with more than 10 % non-zeros goes to the dense QR at once
+/// (its rows do not compress: grouped by identical column sets, Sibson × P10's 10,816 rows would
+/// become 9,328, docs/benchmarks.md), copied from b into the array straight away (no sparse g).
+Eigen::MatrixXd triangular_factor(const SparseMatrix& b, const std::vector<Index>& columns, Index nnz) {
+  const Index n = static_cast<Index>(columns.size()), m = b.rows();
+  if (static_cast<double>(nnz) > 0.1 * static_cast<double>(m) * static_cast<double>(n)) {
+    DenseArray array(m, n);
+    Eigen::Map<Eigen::MatrixXd> a = array.matrix();
+    for (Index j = 0; j < n; ++j)
+      for (SparseMatrix::InnerIterator it(b, columns[static_cast<std::size_t>(j)]); it; ++it) a(it.index(), j) = it.value();
+    return lapack_r_factor(a);
+  }
+  const std::vector<RowBlock> blocks = compress_rows(select_columns(b, columns), 96, 2 * n);
+  Index total = 0;
+  for (const RowBlock& block : blocks) total += block.r.rows();
+  RowBlock all;
+  all.cols.resize(static_cast<std::size_t>(n));
+  std::iota(all.cols.begin(), all.cols.end(), Index{0});
+  all.r = Eigen::MatrixXd::Zero(total, n);
+  Index row0 = 0;
+  for (const RowBlock& block : blocks) {
+    place(block, row0, all);
+    row0 += block.r.rows();
+  }
+  return lapack_r_factor(all.r);
 }
 
 /// The greedy left-to-right pass on a dense a (rows × n, unit columns, in the greedy order): column
@@ -382,21 +440,26 @@ Eigen::MatrixXd triangular_factor(const SparseMatrix& g) {
 /// below the live rows, exactly what the test compared.
 /// With `a` upper triangular (or trapezoidal), column j has no entries below row j and keeps none:
 /// a reflector spans the rows from the live count to its column only, so the pass costs about
-/// (dead columns) × n² instead of n³.
-void dense_greedy(Eigen::MatrixXd& a, double tol, std::vector<DeadColumn>& dead) {
+/// (dead columns) × n² instead of n³. `height` (non-decreasing; empty: j + 1, the triangle) says
+/// how many leading rows of column j may be non-zero, for a staircase. Columns from `forced` on
+/// are dead whatever their residual: the tail they report is their distance from the span of
+/// all live columns before `forced`.
+void dense_greedy(Eigen::MatrixXd& a, double tol, std::vector<DeadColumn>& dead, const std::vector<Index>& height = {},
+                  Index forced = std::numeric_limits<Index>::max()) {
   constexpr Index panel = 64;
   const Index n = a.cols();
   Index kept = 0;
   Eigen::VectorXd workspace(n);
   for (Index j0 = 0; j0 < n; j0 += panel) {
     const Index j1 = std::min(n, j0 + panel), kept0 = kept;
-    const Index m = std::min<Index>(a.rows(), j1);  // rows below hold nothing in these columns
+    // rows below hold nothing in these columns
+    const Index m = std::min<Index>(a.rows(), height.empty() ? j1 : height[static_cast<std::size_t>(j1 - 1)]);
     Eigen::MatrixXd v = Eigen::MatrixXd::Zero(m - kept0, j1 - j0);
     Eigen::VectorXd tau(j1 - j0);
     Index reflectors = 0;
     for (Index j = j0; j < j1; ++j) {
       const double residual = kept < m ? a.col(j).segment(kept, m - kept).norm() : 0.0;
-      if (residual < tol) {
+      if (residual < tol || j >= forced) {
         dead.push_back({j, residual});
         continue;
       }
@@ -464,6 +527,39 @@ std::vector<double> residuals_against(const SparseMatrix& g, const std::vector<I
   return out;
 }
 
+/// residuals_against on a triangle t (RᵀR = gᵀg, so the same distances): its columns `kept`
+/// (ascending) then `dead`, the greedy pass with the dead ones forced (never pivots), and
+/// Heath's test on the kept ones at SPQR's default threshold 20 (rows + kept) ε max‖t_j‖, as
+/// residuals_against's QR applies it. t's kept columns form a staircase (column kept[k] has
+/// kept[k] + 1 leading rows), so only the rows between k and kept[k] need reflecting: Sibson × P10
+/// 0.23 → 0.14 CPU-s, Shepard × P10 0.31 → 0.11 against SPQR on the triangle (docs/benchmarks.md).
+std::vector<double> triangle_residuals(const Eigen::MatrixXd& t, const std::vector<Index>& kept,
+                                       const std::vector<Index>& dead) {
+  const Index nk = static_cast<Index>(kept.size()), rows = t.rows();
+  Eigen::MatrixXd a(rows, nk + static_cast<Index>(dead.size()));
+  std::vector<Index> height;
+  double largest = 0.0;
+  for (Index k = 0; k < nk; ++k) {
+    const Index j = kept[static_cast<std::size_t>(k)];
+    a.col(k) = t.col(j);
+    largest = std::max(largest, t.col(j).norm());
+    height.push_back(std::min(rows, j + 1));
+  }
+  for (std::size_t d = 0; d < dead.size(); ++d) {
+    a.col(nk + static_cast<Index>(d)) = t.col(dead[d]);
+    height.push_back(rows);
+  }
+  const double threshold = 20.0 * static_cast<double>(rows + nk) * std::numeric_limits<double>::epsilon() * largest;
+  std::vector<DeadColumn> tails;
+  dense_greedy(a, threshold, tails, height, nk);
+  std::vector<double> out;
+  for (const DeadColumn& d : tails) {
+    if (d.column < nk) return {};  // the kept columns are numerically rank deficient
+    out.push_back(d.residual);
+  }
+  return out;
+}
+
 /// The columns 0 .. n − 1 that are not in `removed`, ascending.
 std::vector<Index> complement(Index n, const std::vector<Index>& removed) {
   std::vector<char> is_removed(static_cast<std::size_t>(n), 0);
@@ -512,13 +608,17 @@ void sparse_greedy(const SparseMatrix& g, double tol, Index greedy_limit, std::v
 /// them too, once. The residuals reported are those against the span of all kept functions; the
 /// choice is taken only when every one is below `tol` (else the order's dead set stands and false
 /// is returned).
-bool choose_by_conditioning(const SparseMatrix& g, Eigen::MatrixXd null, double tol, std::vector<DeadColumn>& dead_out) {
+/// `residuals(kept, dead)`: residuals_against on g (or on a triangle of it, triangle_residuals);
+/// `columns(kept)`: g's columns `kept` as a sparse matrix (for Heath's test on them).
+template <class Residuals, class Columns>
+bool choose_by_conditioning(Index n, Eigen::MatrixXd null, double tol, const Residuals& residuals_of,
+                            const Columns& columns_of, std::vector<DeadColumn>& dead_out) {
   if (null.cols() == 0 || !null.allFinite()) return false;
   const Index count = null.cols();
   std::vector<Index> chosen = subset_selection(std::move(null), count);
   for (int round = 0; round < 2; ++round) {
-    const std::vector<Index> kept = complement(g.cols(), chosen);
-    const std::vector<double> residuals = residuals_against(g, kept, chosen);
+    const std::vector<Index> kept = complement(n, chosen);
+    const std::vector<double> residuals = residuals_of(kept, chosen);
     if (!residuals.empty()) {
       if (!(*std::max_element(residuals.begin(), residuals.end()) < tol)) return false;
       for (std::size_t k = 0; k < chosen.size(); ++k) dead_out.push_back({chosen[k], residuals[k]});
@@ -526,7 +626,7 @@ bool choose_by_conditioning(const SparseMatrix& g, Eigen::MatrixXd null, double 
     }
     if (round > 0) break;
     std::vector<DeadColumn> extra;
-    sparse_greedy(select_columns(g, kept), tol, 0, extra, false);
+    sparse_greedy(columns_of(kept), tol, 0, extra, false);
     if (extra.empty()) break;
     for (const DeadColumn& d : extra) chosen.push_back(kept[static_cast<std::size_t>(d.column)]);
     std::sort(chosen.begin(), chosen.end());
@@ -607,7 +707,11 @@ void sparse_greedy(const SparseMatrix& g, double tol, Index greedy_limit, std::v
       for (Index& i : r_columns) i = identity ? i : static_cast<Index>(perm.indices()[i]);
       return r_columns;
     };
-    if (choose_by_conditioning(g, null_basis(n, columns(r_live), columns(r_dead), z), tol, dead_out)) return;
+    if (choose_by_conditioning(
+            n, null_basis(n, columns(r_live), columns(r_dead), z), tol,
+            [&](const std::vector<Index>& kept, const std::vector<Index>& d) { return residuals_against(g, kept, d); },
+            [&](const std::vector<Index>& kept) { return select_columns(g, kept); }, dead_out))
+      return;
   }
   // Residuals: Qᵀ g_j has its projection on the live columns before j in rows < live_before;
   // the later reflections act on the rows below only, so that part's norm is what SPQR tested.
@@ -626,20 +730,24 @@ ScreenOutcome global_check(const SparseMatrix& b, const ApproximationSpace& spac
                            std::vector<DependentFunction>& out) {
   const Index n = static_cast<Index>(columns.size());
   if (n == 0 || b.rows() == 0) return ScreenOutcome::none;
-  const SparseMatrix g = select_columns(b, columns);
   const double tol = options.tolerance;
+  Index nnz = 0;
+  for (Index c : columns) nnz += b.col(c).nonZeros();
   // Dense where SPQR's fronts would be nearly dense anyway: rows touching ≥ 5 % of the columns
   // (high degree on few nodes, MLS with large supports). Sparse rows (FE × low degree) stay with
   // SPQR at any n: FE P1 × P2 at 1,734 functions takes 0.11 s there and 3.8 s dense.
   const bool dense = n <= options.dense_limit &&
-                     static_cast<double>(g.nonZeros()) >= 0.05 * static_cast<double>(n) * static_cast<double>(g.rows());
+                     static_cast<double>(nnz) >= 0.05 * static_cast<double>(n) * static_cast<double>(b.rows());
+  // g = the checked columns as a sparse matrix, for the screen and the sparse path (the dense path
+  // copies them from b itself).
+  const SparseMatrix g = screen || !dense ? select_columns(b, columns) : SparseMatrix();
   if (screen && gram_certainly_regular(g, options.screen_margin * tol * tol, dense)) return ScreenOutcome::passed;
   std::vector<DeadColumn> dead;
   if (dense) {
-    Eigen::MatrixXd r = triangular_factor(g);
+    Eigen::MatrixXd r = triangular_factor(b, columns, nnz);
     // RᵀR = gᵀg, so the subset selection's residuals against the kept columns are those on g, from
     // a QR of n rows instead of g's (every quadrature point): Sibson × P10 on 5×5 nodes, 3.5 → 0.24 s.
-    const SparseMatrix triangle = n > options.greedy_limit ? SparseMatrix(r.sparseView()) : SparseMatrix();
+    const Eigen::MatrixXd triangle = n > options.greedy_limit ? r : Eigen::MatrixXd();
     dense_greedy(r, tol, dead);
     if (n > options.greedy_limit && !dead.empty()) {
       // Any basis complement may go (as in COLAMD's order): the subset selection's. The null space
@@ -657,7 +765,12 @@ ScreenOutcome global_check(const SparseMatrix& b, const ApproximationSpace& spac
       }
       const Eigen::MatrixXd z = r_ll.triangularView<Eigen::Upper>().solve(r_ld);
       std::vector<DeadColumn> chosen;
-      if (choose_by_conditioning(triangle, null_basis(n, live, dead_columns, z), tol, chosen)) dead = std::move(chosen);
+      if (choose_by_conditioning(
+              n, null_basis(n, live, dead_columns, z), tol,
+              [&](const std::vector<Index>& kept, const std::vector<Index>& d) { return triangle_residuals(triangle, kept, d); },
+              [&](const std::vector<Index>& kept) { return select_columns(SparseMatrix(triangle.sparseView()), kept); },
+              chosen))
+        dead = std::move(chosen);
     }
   } else {
     // The compression pays where it removes non-zeros (rows of many entries, many points per
@@ -682,6 +795,7 @@ ScreenOutcome global_check(const SparseMatrix& b, const ApproximationSpace& spac
 struct DegreePart {
   int lowest = 0, highest = 0;
   bool spanned = true;
+  bool harmonic = false;
 };
 
 /// Calls visit(part) for each polynomial or harmonic part of `basis`, through composite and
@@ -691,7 +805,7 @@ void for_each_degree_part(const LocalBasis& basis, const Visit& visit, bool span
   if (const auto* p = dynamic_cast<const PolynomialBasis*>(&basis)) {
     visit(DegreePart{p->lowest_degree(), p->degree(), spanned});
   } else if (const auto* h = dynamic_cast<const HarmonicBasis*>(&basis)) {
-    visit(DegreePart{h->lowest_degree(), h->degree(), spanned});
+    visit(DegreePart{h->lowest_degree(), h->degree(), spanned, true});
   } else if (const auto* c = dynamic_cast<const CompositeBasis*>(&basis)) {
     for (const auto& part : c->parts()) for_each_degree_part(*part, visit, spanned);
   } else if (const auto* t = dynamic_cast<const TransformedBasis*>(&basis)) {
@@ -719,6 +833,26 @@ int polynomial_degree(const LocalBasis& basis) {
   return d;
 }
 
+/// The highest degree of a polynomial part of `basis` that keeps its whole span; 0 for none.
+int spanned_polynomial_degree(const LocalBasis& basis) {
+  int d = 0;
+  for_each_degree_part(basis, [&](const DegreePart& part) {
+    if (part.spanned && !part.harmonic) d = std::max(d, part.highest);
+  });
+  return d;
+}
+
+/// Case (c)'s premise: an order-0 PU (Shepard) times the full polynomials of degree ≥
+/// `shepard_screen_degree` on every node (where the screen failed on the spaces of
+/// docs/benchmarks.md, though not on all: Shepard 6 × 6, circles of 2.5 spacings, × P6 passes).
+bool shepard_high_degree(const ApproximationSpace& space) {
+  constexpr int shepard_screen_degree = 6;
+  if (space.pu().consistency_order() != 0 || space.node_count() == 0) return false;
+  for (Index i = 0; i < space.node_count(); ++i)
+    if (spanned_polynomial_degree(*space.node_basis(i)) < shepard_screen_degree) return false;
+  return true;
+}
+
 bool every_node_spans(const ApproximationSpace& space, int a, int b) {
   for (Index i = 0; i < space.node_count(); ++i)
     if (!spans_monomial(*space.node_basis(i), a, b)) return false;
@@ -734,12 +868,81 @@ bool pu_reproduced_twice(const ApproximationSpace& space) {
   return hats && hats->element() == FeElement::q1_quadrilateral && every_node_spans(space, 1, 1);
 }
 
+/// Case (c)'s patch: the node with the smallest x + y (a corner of the cloud, where the supports
+/// are cut and neighbouring nodes' functions nearly coincide) and the node nearest to it.
+std::array<Index, 2> corner_patch(const ApproximationSpace& space) {
+  const PartitionOfUnity& pu = space.pu();
+  Index corner = 0, next = -1;
+  for (Index i = 1; i < pu.node_count(); ++i)
+    if (pu.node(i).sum() < pu.node(corner).sum()) corner = i;
+  for (Index i = 0; i < pu.node_count(); ++i)
+    if (i != corner && (next < 0 || (pu.node(i) - pu.node(corner)).squaredNorm() < (pu.node(next) - pu.node(corner)).squaredNorm()))
+      next = i;
+  return {corner, next};
+}
+
+/// Whether the Gram matrix m (symmetric, positive diagonal) scaled to unit diagonal has an
+/// eigenvalue below floor / 2 (far above the round-off of m and of the eigensolver, ~1e-14):
+/// then, m being a principal submatrix of G, λ_min(G) ≤ λ_min(m) < floor (interlacing).
+bool certainly_below(Eigen::MatrixXd m, double floor) {
+  const Eigen::VectorXd d = m.diagonal();
+  if (m.rows() == 0 || !(d.minCoeff() > 0.0)) return false;
+  const Eigen::VectorXd inv = d.cwiseSqrt().cwiseInverse();
+  m = inv.asDiagonal() * m * inv.asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(m, Eigen::EigenvaluesOnly);
+  return eigen.info() == Eigen::Success && eigen.eigenvalues()[0] < 0.5 * floor;
+}
+
+/// Case (c) before B exists: the Gram matrix of the corner patch's functions, summed over the
+/// quadrature points in their support boxes (outside them both functions vanish), is below the
+/// screen's floor.
+bool patch_fails_on_points(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells, double floor) {
+  if (space.node_count() < 2) return false;
+  const std::array<Index, 2> patch = corner_patch(space);
+  const Box boxes[2] = {space.pu().support_box(patch[0]), space.pu().support_box(patch[1])};
+  std::vector<Index> slot(static_cast<std::size_t>(space.dof_count()), -1);
+  Index size = 0;
+  for (Index i : patch)
+    for (Index k = 0; k < space.node_dof_count(i); ++k) slot[static_cast<std::size_t>(space.first_dof(i) + k)] = size++;
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(size, size);
+  Eigen::VectorXd v(size);
+  ShapeEvaluation s;
+  for (const QuadratureCell& cell : cells)
+    for (const QuadraturePoint& q : cell.points) {
+      if (!(q.weight > 0.0) || !(boxes[0].contains(q.x) || boxes[1].contains(q.x))) continue;
+      space.evaluate(q.x, Derivatives::values, s);
+      v.setZero();
+      for (Index a = 0; a < s.size(); ++a)
+        if (const Index k = slot[static_cast<std::size_t>(s.dofs[static_cast<std::size_t>(a)])]; k >= 0) v[k] = s.values[a];
+      m.selfadjointView<Eigen::Lower>().rankUpdate(v, q.weight);
+    }
+  m.triangularView<Eigen::StrictlyUpper>() = m.transpose();
+  return certainly_below(std::move(m), floor);
+}
+
+/// Case (c) on B (unit columns): the Gram matrix of the corner patch's functions that the global
+/// check takes (not `removed` by the local check, not zero) is below the screen's floor.
+bool patch_fails_on_b(const ApproximationSpace& space, const SparseMatrix& b, const std::vector<DependentFunction>& removed,
+                      double floor) {
+  if (space.node_count() < 2) return false;
+  std::vector<Index> cols;
+  for (Index i : corner_patch(space))
+    for (Index dof = space.first_dof(i); dof < space.first_dof(i) + space.node_dof_count(i); ++dof)
+      if (b.col(dof).nonZeros() > 0 &&
+          std::none_of(removed.begin(), removed.end(), [&](const DependentFunction& d) { return d.dof == dof; }))
+        cols.push_back(dof);
+  const SparseMatrix g = select_columns(b, cols);
+  return certainly_below(Eigen::MatrixXd(g.transpose() * g), floor);
+}
+
 /// Whether the global check runs the Gram screen: DependencyOptions::screen, or where that is unset,
-/// unless the header's case (a) or (b) shows that the screen must fail (`smallest_local`: the local
-/// check's smallest kept residual, ∞ without one). Only the time depends on it.
-bool screen_planned(const ApproximationSpace& space, const DependencyOptions& options, double smallest_local) {
-  return options.screen.value_or(
-      !(pu_reproduced_twice(space) || smallest_local < std::sqrt(options.screen_margin) * options.tolerance));
+/// unless the header's case (a), (b) or (c) shows that the screen fails (`smallest_local`: the local
+/// check's smallest kept residual, ∞ without one; `patch_fails`: case (c) found). Only the time
+/// depends on it.
+bool screen_planned(const ApproximationSpace& space, const DependencyOptions& options, double smallest_local,
+                    bool patch_fails) {
+  return options.screen.value_or(!(pu_reproduced_twice(space) || patch_fails ||
+                                   smallest_local < std::sqrt(options.screen_margin) * options.tolerance));
 }
 
 /// `found` in DependencyReport::dependent's order, ascending DOF.
@@ -874,7 +1077,7 @@ std::optional<DependencyReport> gram_check(const ApproximationSpace& space, cons
         space, [&](Index i) { return gram_local_check(m, norm, space, i, tol, found); }, zero_norm, found);
   DependencyReport report;
   if (options.global) {
-    if (!screen_planned(space, options, smallest_local)) return std::nullopt;
+    if (!screen_planned(space, options, smallest_local, false)) return std::nullopt;  // (c): not summed
     // The columns of the B path (detect_linear_dependencies). A PU function shares a point with an
     // enriched one where M_ij ≠ 0 (a sum of products that are non-zero at a shared point).
     const std::vector<char> meets = enriched_rows(space, m);
@@ -917,14 +1120,19 @@ bool gram_screen_applies(const ApproximationSpace& space, const std::vector<Quad
     return false;
   if (options.screen) return *options.screen;
   // High polynomial degrees on a PU that is not (a): near-dependencies, the screen fails (Shepard
-  // × P_p from p = 6 on, docs/benchmarks.md). Up to dense_limit functions it still fails cheaper
-  // on the summed M than on B, whose screen is then not repeated (Shepard × P8, 1,125 functions:
-  // B's screen 1.2 CPU-s against ~0.35 s for the sum and the screen on M, docs/benchmarks.md);
-  // above, the sum would cost ~15 % of the assembly for nothing. Only the time depends on this.
+  // × P_p from p = 6 on, docs/benchmarks.md). Where case (c) shows it (degree ≥ 6 on every node of
+  // an order-0 PU, and the corner patch's Gram matrix below the floor) the screen is skipped and
+  // M is not summed; elsewhere, up to
+  // dense_limit functions a failing screen still fails cheaper on the summed M than on B, whose
+  // screen is then not repeated (Shepard × P8, 1,125 functions: B's screen 1.2 CPU-s against ~0.35 s
+  // for the sum and the screen on M, docs/benchmarks.md); above, the sum would cost ~15 % of the
+  // assembly for nothing. Only the time depends on this.
   if (space.dof_count() > options.dense_limit)
     for (Index i = 0; i < space.node_count(); ++i)
       if (polynomial_degree(*space.node_basis(i)) >= 6) return false;
-  return !pu_reproduced_twice(space);
+  return !(pu_reproduced_twice(space) ||
+           (shepard_high_degree(space) &&
+            patch_fails_on_points(space, cells, options.screen_margin * options.tolerance * options.tolerance)));
 }
 
 SparseMatrix scaled_evaluation_matrix(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells) {
@@ -981,7 +1189,10 @@ DependencyReport detect_linear_dependencies(const ApproximationSpace& space, con
     };
     const std::vector<Index> columns = global_columns(space, meets_enrichment, zero_norm, found);
     // A screen that failed on the assembly's Gram matrix is not repeated on B.
-    const bool screen = !screen_failed && screen_planned(space, options, smallest_local);
+    const double floor = options.screen_margin * options.tolerance * options.tolerance;
+    const bool patch_fails = !options.screen && !screen_failed && !pu_reproduced_twice(space) &&
+                             shepard_high_degree(space) && patch_fails_on_b(space, b, found, floor);
+    const bool screen = !screen_failed && screen_planned(space, options, smallest_local, patch_fails);
     report.screen = global_check(b, space, owner, columns, options, screen, found);
     if (screen_failed && report.screen == ScreenOutcome::skipped) report.screen = ScreenOutcome::failed;
   }

@@ -713,3 +713,133 @@ TEST_CASE("issue 15: the dense path's subset selection measures its residuals on
     for (const DependentFunction& d : selected.dependent) CHECK(d.residual < 1e-12);  // against all kept
   }
 }
+
+TEST_CASE("issue 15: Shepard × degree 6 skips the screen (c); B filled by columns", "[space][dependency][slow]") {
+  // Shepard on 6 × 6 nodes (circles) × Legendre P6: 1,008 functions, near-dependencies only (the
+  // screen fails), rows touching ~25 % of the columns (the dense path, B copied straight into the
+  // QR's array).
+  const Box unit{Vec2(0, 0), Vec2(1, 1)};
+  const auto shepard = shepard_6x6();
+  const ApproximationSpace space =
+      uniform_space(shepard, std::make_shared<const PolynomialBasis>(6, PolynomialFamily::legendre, true));
+  const auto cells = background_cell_quadrature(Domain::rectangle(unit), background(8, 16));
+  const SparseMatrix b = scaled_evaluation_matrix(space, cells);
+  REQUIRE(b.cols() == 1008);
+  SECTION("(c) on Shepard 6 × 6 × P6: the corner patch proves λ_min(G) < 100·tol², so no screen") {
+    // The corner patch (nodes 0 and 1, 56 functions) has λ_min ≈ 1.5e-12, so λ_min(G) ≤ 1.5e-12 by
+    // interlacing; G's own is ≈ 7e-16. No function is dependent at 1e-6 all the same (greedy
+    // residuals are only bounded below by √λ_min). A forced screen reports "passed" here: Lanczos
+    // on the inverse of a G that ill-conditioned overestimates λ_min (its certificate is wrong,
+    // its conclusion, nothing dependent, agrees with the QR's).
+    const Eigen::MatrixXd g = Eigen::MatrixXd(b.transpose() * b);
+    const double lambda_min = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(g, Eigen::EigenvaluesOnly).eigenvalues()[0];
+    INFO("λ_min(G) " << lambda_min);
+    CHECK(lambda_min < 1e-12);
+    DependencyOptions automatic, screened;
+    automatic.method = screened.method = DependencyMethod::exact;
+    screened.screen = true;
+    CHECK_FALSE(gram_screen_applies(space, cells, automatic));
+    const DependencyReport r = detect_linear_dependencies(space, cells, automatic);
+    CHECK(r.screen == ScreenOutcome::skipped);
+    CHECK(r.dependent_dofs() == detect_linear_dependencies(space, cells, screened).dependent_dofs());
+    // Degree 5 on the same PU is not (c)'s premise: screened.
+    const ApproximationSpace p5 =
+        uniform_space(shepard, std::make_shared<const PolynomialBasis>(5, PolynomialFamily::legendre, true));
+    CHECK(detect_linear_dependencies(p5, cells, automatic).screen != ScreenOutcome::skipped);
+  }
+}
+
+TEST_CASE("issue 15: Shepard × P8 on 5 × 5 nodes, (c) and the staircase residuals against SPQR and a QR of B",
+          "[space][dependency][slow]") {
+  // p_enrichment's Shepard row at p = 8: rectangles of 1.5 spacings, the quartic spline, 1,125
+  // functions; on these 8 × 8 cells (rule degree 18) 3 near-dependencies. The corner patch (two
+  // nodes' 90 functions) has λ_min ≈ 6e-16 against the floor 100·tol² = 1e-10: (c), no screen.
+  const Box unit{Vec2(0, 0), Vec2(1, 1)};
+  const NodeCloud nodes = regular_grid(unit, 5, 5);
+  WeightParams quartic;
+  quartic.kind = WeightKind::quartic_spline;
+  const auto pu = std::make_shared<const Shepard>(
+      Supports{nodes, dilatation_from_spacing(nodes, 1.5, 0.25), SupportShape::rectangle}, quartic);
+  const ApproximationSpace space = uniform_space(pu, std::make_shared<const PolynomialBasis>(8, PolynomialFamily::monomial, true));
+  const auto cells = background_cell_quadrature(Domain::rectangle(unit), background(8, 18));
+  const SparseMatrix b = scaled_evaluation_matrix(space, cells);
+  REQUIRE(b.cols() == 1125);
+  SECTION("(c): skipped; the set and residuals of screen false, and SPQR on B's set and residuals") {
+    DependencyOptions automatic, unscreened, old;
+    automatic.method = unscreened.method = old.method = DependencyMethod::exact;
+    unscreened.screen = false;
+    old.screen = false;
+    old.dense_limit = 0;
+    old.compress_rows = false;
+    CHECK_FALSE(gram_screen_applies(space, cells, automatic));  // the assembly does not sum M for it
+    const DependencyReport r = detect_linear_dependencies(space, cells, automatic);
+    const DependencyReport f = detect_linear_dependencies(space, cells, unscreened);
+    const DependencyReport o = detect_linear_dependencies(space, cells, old);
+    CHECK(r.screen == ScreenOutcome::skipped);
+    CHECK(f.screen == ScreenOutcome::skipped);
+    INFO("dependent: " << r.dependent.size() << " (SPQR on B: " << o.dependent.size() << ")");
+    REQUIRE(r.dependent.size() >= 3);
+    REQUIRE(r.dependent_dofs() == f.dependent_dofs());
+    CHECK(r.dependent_dofs() == o.dependent_dofs());
+    for (std::size_t i = 0; i < r.dependent.size() && i < o.dependent.size(); ++i) {
+      CHECK(r.dependent[i].residual == f.dependent[i].residual);  // the same QR
+      INFO("dof " << r.dependent[i].dof << ": " << r.dependent[i].residual << " dense, " << o.dependent[i].residual << " SPQR on B");
+      CHECK(r.dependent[i].residual == Approx(o.dependent[i].residual).epsilon(1e-6));
+    }
+  }
+  SECTION("above greedy_limit: the residuals from the staircase of R are those of a QR of B's kept columns") {
+    DependencyOptions o;
+    o.method = DependencyMethod::exact;
+    const DependencyReport in_order = detect_linear_dependencies(space, cells, o);
+    o.greedy_limit = 0;
+    const DependencyReport r = detect_linear_dependencies(space, cells, o);
+    CHECK(r.dependent.size() == in_order.dependent.size());
+    CHECK(r.dependent_dofs() != in_order.dependent_dofs());  // the selection chose
+    const std::vector<Index> kept = r.kept_dofs();
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(columns_of(b, kept));
+    double worst = 0.0;
+    for (const DependentFunction& d : r.dependent) {
+      const Eigen::VectorXd c = qr.householderQ().transpose() * Eigen::VectorXd(b.col(d.dof));
+      const double on_b = c.tail(c.size() - static_cast<Index>(kept.size())).norm();
+      worst = std::max(worst, std::abs(d.residual - on_b) / on_b);
+      CHECK(d.residual < o.tolerance);
+    }
+    INFO("largest relative difference " << worst);
+    CHECK(worst < 1e-6);
+  }
+}
+
+TEST_CASE("issue 15: B filled column by column is the triplet sum", "[space][dependency]") {
+  // Sibson × Legendre P4 on 4 × 4 nodes (240 functions), the dense path's case: the compressed
+  // columns written directly (no triplet copy, no sort) hold B's entries in the same places.
+  const Box unit{Vec2(0, 0), Vec2(1, 1)};
+  const auto sibson = std::make_shared<const NaturalNeighbour>(regular_grid(unit, 4, 4), NaturalNeighbourKind::sibson);
+  const ApproximationSpace space =
+      uniform_space(sibson, std::make_shared<const PolynomialBasis>(4, PolynomialFamily::legendre, true));
+  const auto cells = background_cell_quadrature(Domain::rectangle(unit), background(5, 10));
+  const SparseMatrix b = scaled_evaluation_matrix(space, cells);
+  {
+    std::vector<Eigen::Triplet<double>> entries;
+    Index row = 0;
+    ShapeEvaluation s;
+    for (const QuadratureCell& cell : cells)
+      for (const QuadraturePoint& q : cell.points) {
+        if (q.weight > 0.0) {
+          space.evaluate(q.x, Derivatives::values, s);
+          for (Index a = 0; a < s.size(); ++a)
+            if (s.values[a] != 0.0)
+              entries.emplace_back(static_cast<int>(row), static_cast<int>(s.dofs[static_cast<std::size_t>(a)]),
+                                   std::sqrt(q.weight) * s.values[a]);
+        }
+        ++row;
+      }
+    SparseMatrix reference(row, space.dof_count());
+    reference.setFromTriplets(entries.begin(), entries.end());
+    for (Index j = 0; j < reference.cols(); ++j) reference.col(j) /= reference.col(j).norm();
+    REQUIRE(b.rows() == reference.rows());
+    REQUIRE(b.nonZeros() == reference.nonZeros());
+    const SparseMatrix difference = b - reference;
+    CHECK(difference.nonZeros() == b.nonZeros());  // the same pattern (entries differing by round-off)
+    CHECK(difference.coeffs().cwiseAbs().maxCoeff() < 1e-15);  // unit columns: the scaling's round-off
+  }
+}
