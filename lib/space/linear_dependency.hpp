@@ -57,12 +57,25 @@
 //          below √screen_margin · tolerance: that residual r is ‖Bx‖ for an x with x_j = 1, so
 //          λ_min(G) ≤ ‖Bx‖²/‖x‖² ≤ r² < screen_margin · tolerance² (G_SS is a principal
 //          submatrix of G: the node's kept functions are all among the global columns).
+//      (c) an order-0 PU (Shepard) with the full polynomials of degree ≥ 6 on every node, and
+//          the Gram matrix of a two-node patch (the node with the smallest x + y, a corner of
+//          the cloud, and its nearest node: their functions, over the points in their support
+//          boxes) has an eigenvalue below screen_margin · tolerance² / 2: it is a principal
+//          submatrix of G, so λ_min(G) is below the floor too (interlacing). Shepard × P_p has
+//          near-dependencies from p ≈ 6 on, worst at the corners, where the supports are cut
+//          (p_enrichment's 5 × 5 rectangles × P8: the patch's λ_min 6e-16; Shepard 6 × 6 circles
+//          × P6: 1.5e-12, G's own 7e-16). Decided before the assembly, so that M is not summed
+//          for a screen that fails, and again on B (without the local check's removals).
 //     Either way the QR runs, as it would after the failed screen; and where a screen would pass,
 //     the QR finds nothing (every residual ≥ √λ_min(G) > tolerance). So the choice moves the
 //     time, never the dependent set. (a) also covers Q1 hats (which reproduce xy on their
 //     rectangles) with ξη on every node, e.g. the hp-cloud form adding degrees 2..p:
-//     Σ_i φ_i (x − x_i)(y − y_i) = xy − 2xy + xy = 0. Not recognised, so screened unless (b)
-//     fires: Shepard × high degree (near-dependencies only, the screen fails from p ≈ 6 on).
+//     Σ_i φ_i (x − x_i)(y − y_i) = xy − 2xy + xy = 0.
+//     Caveat, measured: the screen's Lanczos estimate is not always a certificate on a G this
+//     ill-conditioned: forced on Shepard 6 × 6 circles × P6 it reports "passed" (λ_min − bound ≥
+//     1e-10) where λ_min(G) ≈ 7e-16 (the QR finds no residual below 1e-6 there either, so the
+//     set agrees; tests/space/test_linear_dependency.cpp, "(c)"). (c) keeps the default off that
+//     path for such spaces.
 //  2. Up to dense_limit columns, when the rows of B touch ≥ 5 % of them on average (SPQR's fronts
 //     would be dense anyway): the greedy pass on an exact row compression of B. ‖Bx‖ is all the
 //     greedy test sees, so B may be replaced by any C with CᵀC = BᵀB: consecutive rows (points of
@@ -73,11 +86,15 @@
 //     test then runs on R in the (k, node) order, always (greedy_limit does not apply): since R is
 //     triangular, a reflector spans only the rows between the live count and its column, so the
 //     pass costs about (dead columns) × n² instead of n³. The residuals are the tails it tested.
+//     Where B's rows touch > 10 % of the columns the compression does not pay (grouped by
+//     identical column sets, Sibson × P10's 10,816 rows would only become 9,328) and B's columns
+//     go straight into dgeqrf's array (no sparse copy of them, memory advised for huge pages).
 //  3. Otherwise: SPQR as before (COLAMD, then the fixed order up to greedy_limit), on the
 //     row-compressed B where that has fewer non-zeros (rows of ≥ 32 entries), else on B.
 // Above greedy_limit (stages 2 and 3) the dead set is then replaced by a subset selection on the
 // null space (DependencyOptions::greedy_limit): the same span, a well-conditioned kept basis (on
-// the dense path its residuals against the kept columns come from R, RᵀR = BᵀB, not from B).
+// the dense path its residuals against the kept columns come from R, RᵀR = BᵀB, not from B: the
+// greedy pass on R's kept columns, a staircase, with the removed ones forced dead).
 // Not done: the greedy on G = BᵀB itself (a Cholesky with column deletion, 40× fewer flops than
 // B's QR). G rounded to double moves r² by ~ε(1 + ‖x‖)², x the coefficients on the kept
 // columns, and with the ill-conditioned kept bases of high degrees that is above tol²: measured,
@@ -169,9 +186,10 @@ struct DependencyOptions {
   /// regular (CHOLMOD factorises it and Lanczos puts λ_min(G) ≥ screen_margin · tolerance²), no
   /// function can be dependent and the QR is skipped. false: always the QR; true: always the
   /// screen first; unset (the default): the screen unless the space shows that it must fail
-  /// (stage 1 of the header, cases (a), (b): a PU reproducing linears times ξ, η on every
-  /// node, or a local residual below √screen_margin · tolerance). The choice decides only the
-  /// time, never the dependent set: a screen that passes certifies that the QR finds nothing.
+  /// (stage 1 of the header, cases (a), (b), (c): a PU reproducing linears times ξ, η on every
+  /// node, a local residual below √screen_margin · tolerance, or Shepard × degree ≥ 6 with a
+  /// corner patch's Gram matrix below the floor). The choice decides only the time, never the
+  /// dependent set: a screen that passes certifies that the QR finds nothing.
   std::optional<bool> screen;
   double screen_margin = 100.0;
   /// Up to this many checked columns, and when B's rows touch on average ≥ 5 % of them, the greedy
