@@ -1062,7 +1062,7 @@ double gram_local_check(const SparseMatrix& m, const Eigen::VectorXd& norm, cons
 /// The checks on the Gram matrix m the assembly summed over the same points as B (so that
 /// D⁻¹MD⁻¹ = BᵀB, D = √diag m; only its lower triangle is read), where they decide alone: the local check, and the global check
 /// when its screen runs and passes. nullopt where the QR must run: the screen is skipped (the
-/// header's cases (a), (b), or options.screen false) or fails (`screen_failed` true); the caller
+/// header's cases (a), (b), (c), or options.screen false) or fails (`screen_failed` true); the caller
 /// then builds B and checks as without m, so that the dependent set and the residuals are those
 /// of the QR path.
 std::optional<DependencyReport> gram_check(const ApproximationSpace& space, const SparseMatrix& m,
