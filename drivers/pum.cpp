@@ -23,11 +23,8 @@
 #include <string>
 #include <vector>
 
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
-
 #include "core/errors.hpp"
+#include "core/memory.hpp"
 #include "core/parallel.hpp"
 #include "io/growth_runner.hpp"
 #include "io/problem_parser.hpp"
@@ -202,16 +199,13 @@ int grow(const Arguments& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-#if defined(__GLIBC__)
-  // A fixed heap policy: blocks up to 32 MB from the heap, freed memory kept up to 256 MB, so
-  // that a stage's allocations reuse the pages of the stages before it instead of mapping (and
-  // faulting in) fresh ones. glibc's default (a 128 kB threshold that rises only as mmapped
-  // blocks are freed) made the solve's speed depend on what ran before it: Shepard × P8's
-  // perturbed solve took 0.105 CPU-s after a dependency check without the assembly's Gram sum
-  // and 0.045 with it (docs/benchmarks.md, "the dense path's copies").
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 256 << 20);
-#endif
+  // A fixed heap policy for every command (core/memory.hpp): a stage's allocations reuse the
+  // pages of the stages before it instead of mapping (and faulting in) fresh ones. glibc's
+  // default (a 128 kB threshold that rises only as mmapped blocks are freed) made the solve's
+  // speed depend on what ran before it: Shepard × P8's perturbed solve took 0.105 CPU-s after a
+  // dependency check without the assembly's Gram sum and 0.045 with it (docs/benchmarks.md,
+  // "the dense path's copies").
+  pum::keep_freed_memory();
   try {
     const Arguments a = parse_arguments(argc, argv);
     if (a.command.empty() || a.command == "help") {

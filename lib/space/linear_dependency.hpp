@@ -36,17 +36,18 @@
 // nodes, MLS 2 with the cut-off crack functions, Q1 × degree 4 at k = 60). The global check now
 // runs in three stages, each exact in what it decides:
 //  1. Gram screen. G = BᵀB of the checked columns has unit diagonal. If CHOLMOD (dense: Eigen's
-//     LLT) factorises it and Lanczos on G⁻¹ puts λ_min(G) ≥ screen_margin · tolerance², nothing is
-//     dependent: the greedy residual r_j of column j against any set S of columns before it has
-//     r_j² = 1/(G_{S∪j}⁻¹)_jj ≥ λ_min(G_{S∪j}) ≥ λ_min(G) (interlacing), in any order. The test
-//     squares the tolerance (1e-12) only to *skip* the QR: a G nearer to singular than 100·tol²
-//     goes on to stage 2, so the screen can skip a QR that would find nothing, never hide a
-//     dependency — short of Lanczos overestimating λ_min by more than the margin 100 (it stops at
-//     a Ritz residual bound of 1e-3 and subtracts the bound; the 1/θ it reports is an upper bound
-//     on λ_min by construction, so the margin is what covers an unconverged run). Most enriched
+//     LLT) factorises G − screen_margin · tolerance² · I, then λ_min(G) > screen_margin · tolerance²
+//     (Sylvester's law of inertia) and nothing is dependent: the greedy residual r_j of column j
+//     against any set S of columns before it has r_j² = 1/(G_{S∪j}⁻¹)_jj ≥ λ_min(G_{S∪j}) ≥
+//     λ_min(G) (interlacing), in any order. The test squares the tolerance (1e-12) only to *skip*
+//     the QR: a G nearer to singular than 100·tol² goes on to stage 2, so the screen can skip a QR
+//     that would find nothing, never hide a dependency; the margin 100 covers the factorisation's
+//     round-off (a backward error of a few ε‖G‖, solvers' smallest_eigenvalue_exceeds). (Until
+//     session 13 a Lanczos run on G⁻¹ estimated λ_min instead; on a G as ill-conditioned as
+//     Shepard 6 × 6 × P6's, λ_min ≈ 7e-16, it overestimated by ~10⁵ and passed.) Most enriched
 //     spaces have no dependency at all (cracks, plane waves): their check costs one Cholesky.
 //     Which spaces are screened (DependencyOptions::screen unset, the default): all, except those
-//     where the screen must fail, because there its Cholesky and Lanczos run are pure overhead
+//     where the screen must fail, because there its Cholesky is pure overhead
 //     (1.3× the check with OpenBLAS on the high-degree spaces, docs/benchmarks.md):
 //      (a) the PU reproduces linear polynomials (consistency_order() ≥ 1: FE hats, MLS n ≥ 1,
 //          Sibson/Laplace) and every node's basis spans ξ and η (a polynomial or harmonic basis
@@ -71,11 +72,6 @@
 //     time, never the dependent set. (a) also covers Q1 hats (which reproduce xy on their
 //     rectangles) with ξη on every node, e.g. the hp-cloud form adding degrees 2..p:
 //     Σ_i φ_i (x − x_i)(y − y_i) = xy − 2xy + xy = 0.
-//     Caveat, measured: the screen's Lanczos estimate is not always a certificate on a G this
-//     ill-conditioned: forced on Shepard 6 × 6 circles × P6 it reports "passed" (λ_min − bound ≥
-//     1e-10) where λ_min(G) ≈ 7e-16 (the QR finds no residual below 1e-6 there either, so the
-//     set agrees; tests/space/test_linear_dependency.cpp, "(c)"). (c) keeps the default off that
-//     path for such spaces.
 //  2. Up to dense_limit columns, when the rows of B touch ≥ 5 % of them on average (SPQR's fronts
 //     would be dense anyway): the greedy pass on an exact row compression of B. ‖Bx‖ is all the
 //     greedy test sees, so B may be replaced by any C with CᵀC = BᵀB: consecutive rows (points of
@@ -183,7 +179,7 @@ struct DependencyOptions {
   /// Legendre 6 on 15 × 15 cells: 377 instead of 373).
   Index greedy_limit = 1200;
   /// Global check, first stage: when the Gram matrix G = BᵀB of the checked columns is certainly
-  /// regular (CHOLMOD factorises it and Lanczos puts λ_min(G) ≥ screen_margin · tolerance²), no
+  /// regular (CHOLMOD factorises G − screen_margin · tolerance² · I: λ_min(G) above that), no
   /// function can be dependent and the QR is skipped. false: always the QR; true: always the
   /// screen first; unset (the default): the screen unless the space shows that it must fail
   /// (stage 1 of the header, cases (a), (b), (c): a PU reproducing linears times ξ, η on every

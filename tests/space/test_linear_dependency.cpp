@@ -728,9 +728,9 @@ TEST_CASE("issue 15: Shepard × degree 6 skips the screen (c); B filled by colum
   SECTION("(c) on Shepard 6 × 6 × P6: the corner patch proves λ_min(G) < 100·tol², so no screen") {
     // The corner patch (nodes 0 and 1, 56 functions) has λ_min ≈ 1.5e-12, so λ_min(G) ≤ 1.5e-12 by
     // interlacing; G's own is ≈ 7e-16. No function is dependent at 1e-6 all the same (greedy
-    // residuals are only bounded below by √λ_min). A forced screen reports "passed" here: Lanczos
-    // on the inverse of a G that ill-conditioned overestimates λ_min (its certificate is wrong,
-    // its conclusion, nothing dependent, agrees with the QR's).
+    // residuals are only bounded below by √λ_min). A forced screen fails here: its certificate is
+    // the Cholesky factorisation of G − 100·tol²·I, which does not exist. (The Lanczos estimate it
+    // replaced overestimated λ_min on this G by ~10⁵ and reported "passed".)
     const Eigen::MatrixXd g = Eigen::MatrixXd(b.transpose() * b);
     const double lambda_min = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(g, Eigen::EigenvaluesOnly).eigenvalues()[0];
     INFO("λ_min(G) " << lambda_min);
@@ -741,7 +741,9 @@ TEST_CASE("issue 15: Shepard × degree 6 skips the screen (c); B filled by colum
     CHECK_FALSE(gram_screen_applies(space, cells, automatic));
     const DependencyReport r = detect_linear_dependencies(space, cells, automatic);
     CHECK(r.screen == ScreenOutcome::skipped);
-    CHECK(r.dependent_dofs() == detect_linear_dependencies(space, cells, screened).dependent_dofs());
+    const DependencyReport forced = detect_linear_dependencies(space, cells, screened);
+    CHECK(forced.screen == ScreenOutcome::failed);
+    CHECK(r.dependent_dofs() == forced.dependent_dofs());
     // Degree 5 on the same PU is not (c)'s premise: screened.
     const ApproximationSpace p5 =
         uniform_space(shepard, std::make_shared<const PolynomialBasis>(5, PolynomialFamily::legendre, true));
