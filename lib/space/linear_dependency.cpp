@@ -1088,43 +1088,30 @@ std::optional<DependencyReport> gram_check(const ApproximationSpace& space, cons
         }
     const std::vector<Index> columns = global_columns(
         space, [&](Index dof) { return meets[static_cast<std::size_t>(dof)] != 0; }, zero_norm, found);
-    std::vector<Index> position(static_cast<std::size_t>(space.dof_count()), -1);
-    for (std::size_t j = 0; j < columns.size(); ++j)
-      position[static_cast<std::size_t>(columns[j])] = static_cast<Index>(j);
-    const Index n = static_cast<Index>(columns.size());
+    // The screen's certificate is invariant under a symmetric permutation of G and reads its
+    // lower triangle only (smallest_eigenvalue_exceeds), so the block is taken in ascending DOF
+    // order, where m's lower triangle is the block's: copied column by column, rows ascending.
+    std::vector<Index> sorted = columns;
+    std::sort(sorted.begin(), sorted.end());
+    std::vector<Index> rank(static_cast<std::size_t>(space.dof_count()), -1);
+    for (std::size_t j = 0; j < sorted.size(); ++j) rank[static_cast<std::size_t>(sorted[j])] = static_cast<Index>(j);
+    const Index n = static_cast<Index>(sorted.size());
     if (n > 0) {
-      // Both triangles of the block from m's lower one, without triplets: each entry is placed in
-      // its two columns (rows unsorted), and the transpose of that symmetric matrix, formed by a
-      // counting sort over the columns in order, is the block with its rows sorted.
-      const auto each_entry = [&](const auto& visit) {
-        for (Index j = 0; j < n; ++j) {
-          const Index dof = columns[static_cast<std::size_t>(j)];
-          for (SparseMatrix::InnerIterator it(m, dof); it; ++it)
-            if (const Index i = position[static_cast<std::size_t>(it.index())]; i >= 0 && it.index() >= dof)
-              visit(i, j, it.value() / (norm[it.index()] * norm[dof]));
-        }
-      };
-      SparseMatrix unsorted(n, n);
-      std::vector<int> fill(static_cast<std::size_t>(n) + 1, 0);
-      each_entry([&](Index i, Index j, double) {
-        ++fill[static_cast<std::size_t>(j) + 1];
-        if (i != j) ++fill[static_cast<std::size_t>(i) + 1];
-      });
-      std::partial_sum(fill.begin(), fill.end(), fill.begin());
-      unsorted.resizeNonZeros(fill.back());
-      std::copy(fill.begin(), fill.end(), unsorted.outerIndexPtr());
-      each_entry([&](Index i, Index j, double v) {
-        const int at = fill[static_cast<std::size_t>(j)]++;
-        unsorted.innerIndexPtr()[at] = static_cast<int>(i);
-        unsorted.valuePtr()[at] = v;
-        if (i != j) {
-          const int mirror = fill[static_cast<std::size_t>(i)]++;
-          unsorted.innerIndexPtr()[mirror] = static_cast<int>(j);
-          unsorted.valuePtr()[mirror] = v;
-        }
-      });
-      const SparseMatrix g = unsorted.transpose();
-      const bool dense = n <= options.dense_limit && static_cast<double>(g.nonZeros()) >= 0.1 * double(n) * double(n);
+      SparseMatrix g(n, n);
+      Index off_diagonal = 0;
+      for (Index j = 0; j < n; ++j) {
+        const Index dof = sorted[static_cast<std::size_t>(j)];
+        g.startVec(j);
+        for (SparseMatrix::InnerIterator it(m, dof); it; ++it)
+          if (const Index i = rank[static_cast<std::size_t>(it.index())]; i >= 0 && it.index() >= dof) {
+            g.insertBack(i, j) = it.value() / (norm[it.index()] * norm[dof]);
+            off_diagonal += i != j;
+          }
+      }
+      g.finalize();
+      // Both triangles' non-zeros, as the dense/sparse choice has always counted them.
+      const double block_nonzeros = static_cast<double>(g.nonZeros() + off_diagonal);
+      const bool dense = n <= options.dense_limit && block_nonzeros >= 0.1 * double(n) * double(n);
       if (!regular_gram(g, options.screen_margin * tol * tol, dense)) {
         screen_failed = true;
         return std::nullopt;
