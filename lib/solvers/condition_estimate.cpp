@@ -26,11 +26,17 @@ struct RitzValue {
   Index steps = 0;
 };
 
+// LAPACK's tridiagonal solve by Gaussian elimination with partial pivoting (Fortran interface;
+// the system LAPACK SuiteSparse links already, as space/linear_dependency.cpp's dgeqrf).
+extern "C" void dgtsv_(const int* n, const int* nrhs, double* dl, double* d, double* du, double* b, const int* ldb,
+                       int* info);
+
 // |s_m|, the last component of the unit eigenvector of the m × m symmetric tridiagonal T
 // (diagonal alpha, off-diagonal beta[0..m−2]) for its eigenvalue theta: two steps of inverse
-// iteration with T − θI, Gaussian elimination with partial pivoting as in LAPACK's DGTSV (O(m)
-// each). θ is an eigenvalue to round-off, so the first solve already points along the eigenvector;
-// a zero pivot is replaced by round-off of T's size, as in inverse iteration generally.
+// iteration with T − θI (dgtsv, O(m) each). θ is an eigenvalue to round-off, so the first solve
+// already points along the eigenvector; an exactly singular T − θI (dgtsv's info > 0) is solved
+// with θ moved by round-off of T's size, as in inverse iteration generally (the elimination this
+// replaced put that round-off in place of a zero pivot instead).
 double last_eigenvector_component(const std::vector<double>& alpha, const std::vector<double>& beta,
                                   double theta) {
   const std::size_t m = alpha.size();
@@ -38,37 +44,20 @@ double last_eigenvector_component(const std::vector<double>& alpha, const std::v
   double scale = 0.0;
   for (std::size_t i = 0; i < m; ++i) scale = std::max(scale, std::abs(alpha[i]) + (i + 1 < m ? std::abs(beta[i]) : 0.0));
   const double tiny = std::numeric_limits<double>::epsilon() * std::max(scale, std::numeric_limits<double>::min());
-  std::vector<double> d(m), du(m), second(m), dl(m), y(m, 1.0);
+  const int order = static_cast<int>(m), one = 1;
+  std::vector<double> d(m), du(m - 1), dl(m - 1), y(m, 1.0);
   for (int iteration = 0; iteration < 2; ++iteration) {
-    for (std::size_t i = 0; i < m; ++i) {
-      d[i] = alpha[i] - theta;
-      du[i] = dl[i] = i + 1 < m ? beta[i] : 0.0;
-      second[i] = 0.0;
+    const std::vector<double> rhs = y;
+    int info = 1;
+    for (int attempt = 0; attempt < 4 && info != 0; ++attempt) {
+      const double shift = theta + attempt * std::max(tiny, 4.0 * std::numeric_limits<double>::epsilon() * std::abs(theta));
+      for (std::size_t i = 0; i < m; ++i) d[i] = alpha[i] - shift;
+      std::copy_n(beta.begin(), m - 1, du.begin());
+      std::copy_n(beta.begin(), m - 1, dl.begin());
+      y = rhs;
+      dgtsv_(&order, &one, dl.data(), d.data(), du.data(), y.data(), &order, &info);
     }
-    for (std::size_t i = 0; i + 1 < m; ++i) {
-      if (std::abs(d[i]) >= std::abs(dl[i])) {
-        if (d[i] == 0.0) d[i] = tiny;
-        const double factor = dl[i] / d[i];
-        d[i + 1] -= factor * du[i];
-        y[i + 1] -= factor * y[i];
-      } else {  // interchange rows i and i + 1
-        const double factor = d[i] / dl[i];
-        d[i] = dl[i];
-        const double next = d[i + 1];
-        d[i + 1] = du[i] - factor * next;
-        if (i + 2 < m) {
-          second[i] = du[i + 1];
-          du[i + 1] = -factor * second[i];
-        }
-        du[i] = next;
-        std::swap(y[i], y[i + 1]);
-        y[i + 1] -= factor * y[i];
-      }
-    }
-    if (d[m - 1] == 0.0) d[m - 1] = tiny;
-    y[m - 1] /= d[m - 1];
-    y[m - 2] = (y[m - 2] - du[m - 2] * y[m - 1]) / d[m - 2];
-    for (std::size_t i = m - 2; i-- > 0;) y[i] = (y[i] - du[i] * y[i + 1] - second[i] * y[i + 2]) / d[i];
+    if (info != 0) return 1.0;  // never met: |s_m| ≤ 1, so the bound β_k stays conservative
     double norm = 0.0;
     for (double v : y) norm = std::max(norm, std::abs(v));
     for (double& v : y) v /= norm;  // the max-norm keeps the next solve from overflowing
