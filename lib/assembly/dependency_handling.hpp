@@ -26,6 +26,14 @@ struct DependencyHandling {
   /// the assembly (space/local_orthonormalisation.hpp), truncating relative singular values at or
   /// below the threshold; the detection above then runs on the new space.
   std::optional<OrthonormalisationOptions> orthonormalise;
+  /// The default (enrichment.dependencies.screen "stiffness", issue 15 item 4: diagnostics below
+  /// the solve's cost): where the global check would begin with a screen that may pass
+  /// (screen_may_pass) and the system is real SPD, the solve's own Cholesky factor of K decides
+  /// first: when CHOLMOD accepts K with every relative pivot L_jj² / K_pp ≥ screen_margin ·
+  /// tolerance², nothing is checked (no Gram matrix, no QR); otherwise the exact check runs and
+  /// the solve is repeated without what it removes (problem/pipeline.cpp). With "perturb" no
+  /// dependent set is looked for. false (screen true, false or "auto"): the exact check always.
+  bool stiffness_screen = true;
 };
 
 }  // namespace pum

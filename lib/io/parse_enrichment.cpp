@@ -349,9 +349,10 @@ DependencyHandling parse_dependencies(const json& value, const std::string& path
     d.options.tolerance = read_number(*v, s.path("tolerance"), "in (0, 1)", [](double t) { return t > 0.0 && t < 1.0; });
   if (const json* v = s.get("greedy_limit")) d.options.greedy_limit = read_index(*v, s.path("greedy_limit"), 0, max_nodes);
   if (const json* v = s.get("screen")) {
+    d.stiffness_screen = v->is_string() && v->get<std::string>() == "stiffness";
     if (v->is_boolean()) d.options.screen = v->get<bool>();
-    else if (!(v->is_string() && v->get<std::string>() == "auto"))
-      throw InputError(s.path("screen"), "expected true, false or \"auto\"" + got(*v));
+    else if (!(v->is_string() && (v->get<std::string>() == "auto" || d.stiffness_screen)))
+      throw InputError(s.path("screen"), "expected \"stiffness\", \"auto\", true or false" + got(*v));
   }
   if (const json* v = s.get("method")) {
     if (v->is_string() && v->get<std::string>() == "auto") d.options.method = DependencyMethod::automatic;
@@ -421,7 +422,7 @@ json enrichment_json(const EnrichmentSectionSpec& spec) {
                                                                                                : DependencyDetection::none);
   dependencies["tolerance"] = d.options.tolerance;
   dependencies["greedy_limit"] = d.options.greedy_limit;
-  dependencies["screen"] = d.options.screen ? json(*d.options.screen) : json("auto");
+  dependencies["screen"] = d.options.screen ? json(*d.options.screen) : json(d.stiffness_screen ? "stiffness" : "auto");
   dependencies["dense_limit"] = d.options.dense_limit;
   dependencies["method"] = d.options.method == DependencyMethod::exact ? "exact" : "auto";
   dependencies["treatment"] = name_in(dependency_treatments, d.treatment);

@@ -89,14 +89,35 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir, 
                            {"dof", d.dof},
                            {"found_by", d.found_by == DependencyCheck::local ? "local" : "global"},
                            {"residual", d.residual}});
-    r["dependencies"] = {{"dependent", s.dependencies.dependent.size()},
-                         {"local", s.dependencies.local_count()},
-                         {"global", s.dependencies.global_count()},
+    // Not looked for ("perturb" with the stiffness screen): no count rather than a 0.
+    const bool looked = s.dependencies.screen != ScreenOutcome::perturbed;
+    const auto count = [looked](auto n) { return looked ? nlohmann::json(n) : nlohmann::json(nullptr); };
+    r["dependencies"] = {{"dependent", count(s.dependencies.dependent.size())},
+                         {"local", count(s.dependencies.local_count())},
+                         {"global", count(s.dependencies.global_count())},
                          {"removed", s.removed_dofs},
                          {"tolerance", s.dependencies.tolerance},
                          {"screen", screen_outcome_name(s.dependencies.screen)},
-                         {"method", s.dependencies.closed_form ? "closed_form" : "exact"},
+                         {"method", s.dependencies.closed_form                         ? "closed_form"
+                                    : s.dependencies.screen == ScreenOutcome::stiffness ? "stiffness"
+                                                                                        : "exact"},
                          {"functions", functions}};
+    if (const auto& t = s.dependencies.stiffness) {
+      nlohmann::json& j = r["dependencies"]["stiffness_screen"];
+      j = {{"passed", t->passed},
+           {"floor", t->floor},
+           {"smallest_relative_pivot", std::isfinite(t->smallest_pivot) ? nlohmann::json(t->smallest_pivot)
+                                                                        : nlohmann::json(nullptr)}};
+      if (t->dof >= 0) {
+        Index node = 0;  // the last node whose first DOF is at most t->dof
+        while (node + 1 < space.node_count() && space.first_dof(node + 1) <= t->dof) ++node;
+        j.update({{"dof", t->dof},
+                  {"node", node},
+                  {"basis_index", t->dof - space.first_dof(node)},
+                  {"component", t->component}});
+      }
+      if (!t->reason.empty()) j["reason"] = t->reason;
+    }
   }
   if (const auto& o = built.orthonormalisation)
     r["orthonormalisation"] = {{"threshold", o->threshold},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <complex>
+#include <tuple>
 
 #include "assembly/assembler.hpp"
 #include "assembly/essential_conditions.hpp"
@@ -76,7 +77,8 @@ struct Assembled {
 /// Stage 1: the domain, Neumann and weak Dirichlet terms, and the multiplier blocks.
 template <class Scalar>
 Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const SystemData<Scalar>& data,
-                   const PipelineOptions& o, PipelineResult& out, Matrix<Scalar>& k, Vector<Scalar>& f) {
+                   const PipelineOptions& o, bool stiffness_screen, PipelineResult& out, Matrix<Scalar>& k,
+                   Vector<Scalar>& f) {
   const ApproximationSpace& space = *d.space;
   const int C = form.components();
   const EssentialMethod method = o.essential.method;
@@ -115,8 +117,10 @@ Assembled assemble(const Discretisation& d, const WeakForm<Scalar>& form, const 
   // in "assembly"; "nitsche_beta" times the estimate.)
   const Matrix<Scalar>* stiffness = nullptr;  // the assembler's, until the boundary terms are flushed into it
   const auto snapshot = [&] { stiffness = &assembler.matrix(); };
-  // The dependency check's Gram matrix from the first pass over the cells' evaluations.
-  const bool gram = d.smoothing_cells.empty() && gram_screen_applies(space, d.cells, o.dependencies.options);
+  // The dependency check's Gram matrix from the first pass over the cells' evaluations (not for
+  // the stiffness screen, which reads the solve's factor instead).
+  const bool gram = !stiffness_screen && d.smoothing_cells.empty() &&
+                    gram_screen_applies(space, d.cells, o.dependencies.options);
   assembler.collect_gram(gram);
   if (d.smoothing_cells.empty()) {
     std::vector<const Integrand<Scalar>*> all = pointers(gradient);
@@ -286,6 +290,70 @@ void solve_stage(const Matrix<Scalar>& a, const Vector<Scalar>& b, Vector<Scalar
     out.solve = solve_system(a, b, x, cls, o.solver);
 }
 
+/// Whether the dependency check is left to the solve's Cholesky factor (DependencyHandling::
+/// stiffness_screen): a real SPD system solved by the automatic chain without multipliers, the
+/// treatment "remove", and a space whose global check would begin with a screen that may pass
+/// (screen_may_pass: not the closed form, not a space that shows its dependencies).
+template <class Scalar>
+bool stiffness_screen_applies(const Discretisation& d, const PipelineOptions& o, MatrixClass cls) {
+  const DependencyHandling& dep = o.dependencies;
+  if (!std::is_same_v<Scalar, double> || !dep.stiffness_screen || d.space->is_plain_pu()) return false;
+  return cls == MatrixClass::spd && o.essential.method != EssentialMethod::lagrange &&
+         o.solver.kind == SolverKind::automatic && dep.treatment == DependencyTreatment::remove &&
+         screen_may_pass(*d.space, d.domain_rule(), dep.options);
+}
+
+/// Stage 3 by the stiffness screen, with the first solve: CHOLMOD on K. When it accepts K and every
+/// relative pivot L_jj² / K_pp (the squared relative residual of the function eliminated j-th
+/// against those before it, in the energy inner product: CholeskyFactor::smallest_relative_pivot)
+/// is at least screen_margin · tolerance², x solves K x = f and no check runs (screen
+/// "stiffness"). Otherwise the exact check follows (without the Gram matrix, which was not
+/// summed); true when it finds nothing and CHOLMOD's solve was accepted (x stands), false when
+/// the caller must solve (the dependent functions removed). The criterion reads K, not the
+/// L2 Gram matrix, and one elimination order: a heuristic for the L2 check of
+/// linear_dependency.hpp, not its certificate (the exact check is DependencyOptions::screen set).
+bool stiffness_screen(const Discretisation& d, const SparseMatrix& k, const Eigen::VectorXd& f, Eigen::VectorXd& x,
+                      const PipelineOptions& o, PipelineResult& out, CholeskyFactor& factor) {
+  const DependencyOptions& options = o.dependencies.options;
+  DependencyReport::StiffnessScreen screen;
+  screen.floor = options.screen_margin * options.tolerance * options.tolerance;
+  SolverOptions cholmod = o.solver;
+  cholmod.kind = SolverKind::cholmod;
+  bool solved = false;
+  try {
+    out.solve = solve(k, f, x, cholmod, factor);
+    solved = true;
+  } catch (const SolverError& e) {
+    screen.reason = "CHOLMOD: " + e.reason;
+  }
+  Stopwatch scan;
+  Index column = -1;
+  std::tie(screen.smallest_pivot, column) = factor.smallest_relative_pivot(k);
+  out.timings.add("dependencies", scan.seconds());
+  if (column >= 0) {
+    screen.component = static_cast<int>(column / out.dofs);
+    screen.dof = column % out.dofs;
+  }
+  screen.passed = solved && screen.smallest_pivot >= screen.floor;
+  if (solved && !screen.passed) screen.reason = "relative pivot below the floor";
+  if (screen.passed) {
+    out.dependencies = DependencyReport{};
+    out.dependencies.functions = out.dofs;
+    out.dependencies.tolerance = options.tolerance;
+    out.dependencies.screen = ScreenOutcome::stiffness;
+    out.dependencies.stiffness = screen;
+    return true;
+  }
+  Stopwatch watch;
+  out.dependencies = detect_linear_dependencies(*d.space, d.domain_rule(), options);
+  out.dependencies.stiffness = screen;
+  out.timings.add("dependencies", watch.seconds());
+  if (solved && out.dependencies.dependent.empty()) return true;
+  factor = CholeskyFactor();
+  out.solve = SolveReport{};
+  return false;
+}
+
 /// Stage 5: κ of the system actually solved, by its class.
 /// `factor`: the solver's CHOLMOD factor of k, or empty; reused for λ_min (cholesky_factor.hpp).
 template <class Scalar>
@@ -363,7 +431,8 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
 
   Matrix<Scalar> k;
   Vector<Scalar> f;
-  const Assembled assembled = assemble(d, form, data, o, out, k, f);
+  const bool by_stiffness = stiffness_screen_applies<Scalar>(d, o, out.matrix_class);
+  const Assembled assembled = assemble(d, form, data, o, by_stiffness, out, k, f);
   out.multipliers = assembled.multipliers.count;
   out.multipliers_dropped = assembled.multipliers.dropped;
   out.unknowns = C * out.dofs + out.multipliers;
@@ -373,17 +442,32 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
   // Stage 3: dependencies of an enriched space (the same functions in every component).
   const DependencyHandling& dep = o.dependencies;
   const bool enriched = !space.is_plain_pu();
-  if (enriched && (dep.options.local || dep.options.global)) {
-    Stopwatch watch;
-    out.dependencies = detect_linear_dependencies(space, d.domain_rule(), dep.options,
-                                                  assembled.gram.rows() > 0 ? &assembled.gram : nullptr);
-    out.timings.add("dependencies", watch.seconds());
+  // The stiffness screen decides with the solve below. "perturb" needs no dependent set: with the
+  // stiffness screen on (the default) it is looked for only where the closed form gives it (for
+  // the condition estimate of the independent functions), not by the Gram screen or a QR.
+  if (enriched && (dep.options.local || dep.options.global) && !by_stiffness) {
+    if (dep.stiffness_screen && dep.treatment == DependencyTreatment::perturb &&
+        !closed_form_applies(space, d.domain_rule(), dep.options)) {
+      out.dependencies.functions = out.dofs;
+      out.dependencies.tolerance = dep.options.tolerance;
+      out.dependencies.screen = ScreenOutcome::perturbed;
+    } else {
+      Stopwatch watch;
+      out.dependencies = detect_linear_dependencies(space, d.domain_rule(), dep.options,
+                                                    assembled.gram.rows() > 0 ? &assembled.gram : nullptr);
+      out.timings.add("dependencies", watch.seconds());
+    }
   }
 
   Stopwatch watch;
   Vector<Scalar> x;
   CholeskyFactor factor;  // of the system solved, when CHOLMOD factorised it (cholesky_factor.hpp)
-  if (dep.treatment == DependencyTreatment::perturb && enriched) {
+  bool solved = false;
+  if constexpr (std::is_same_v<Scalar, double>)
+    if (by_stiffness) solved = stiffness_screen(d, k, f, x, o, out, factor);
+  if (solved) {
+    // the stiffness screen's CHOLMOD solve stands
+  } else if (dep.treatment == DependencyTreatment::perturb && enriched) {
     if constexpr (!std::is_same_v<Scalar, double>) {
       throw InputError("enrichment.dependencies.treatment",
                        "\"perturb\" needs a real positive semi-definite system; " + form.name() +
@@ -417,7 +501,8 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
   } else {
     solve_stage(k, f, x, out.matrix_class, enriched, o, out, factor);
   }
-  out.timings.add("solve", watch.seconds());
+  // An exact check after a failed stiffness screen is timed as "dependencies".
+  out.timings.add("solve", watch.seconds() - (by_stiffness ? out.timings.get("dependencies") : 0.0));
   // With the estimated β the form is coercive patch by patch: a factorisation that then fails as
   // numerically singular (rcond at round-off) has nearly dependent functions (nodes closer than
   // the supports resolve), which a larger β would not cure.

@@ -6,6 +6,7 @@
 // headers stay in lib/solvers/*.cpp. A separate header from linear_solver.hpp, which most of
 // lib/ includes.
 #include <memory>
+#include <utility>
 
 #include "solvers/condition_estimate.hpp"
 #include "solvers/linear_solver.hpp"
@@ -28,6 +29,12 @@ class CholeskyFactor {
   /// x = A⁻¹ b with the kept factor of A; b: length size(). Throws SolverError when empty or the
   /// CHOLMOD solve fails.
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+
+  /// The smallest relative pivot L_jj² / A_pp of P A Pᵀ = L Lᵀ (p the column CHOLMOD eliminated
+  /// j-th) and p: the squared relative residual, in A's inner product, of column p against the
+  /// columns eliminated before it. A must be the factorised matrix (its order is checked).
+  /// {NaN, −1} when empty or of another order.
+  std::pair<double, Index> smallest_relative_pivot(const SparseMatrix& A) const;
 
   struct Impl;  // the CHOLMOD factor (linear_solver.cpp)
   std::unique_ptr<Impl> impl_;

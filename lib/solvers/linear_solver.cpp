@@ -87,7 +87,7 @@ std::optional<std::string> run_factorisation(const Matrix<Scalar>& A, const Vect
   Stopwatch watch;
   factor.compute(A);
   report.factor_seconds = watch.seconds();
-  report.rcond = factor.rcond();
+  report.rcond = factor.rcond(A);
   if (factor.info() != Eigen::Success) return factor.failure_reason();
   report.factor_nonzeros = factor.factor_nonzeros();
   if (!(report.rcond >= options.singular_rcond)) {
@@ -322,6 +322,11 @@ void CholeskyFactor::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
   if (!impl_) throw SolverError("no factor kept", "cholmod", 0, 0, -1);
   x = impl_->factor.solve(b);
   if (impl_->factor.info() != Eigen::Success) throw SolverError("solve phase failed", "cholmod", impl_->n, 0, -1);
+}
+
+std::pair<double, Index> CholeskyFactor::smallest_relative_pivot(const SparseMatrix& A) const {
+  if (!impl_ || A.rows() != impl_->n) return {std::numeric_limits<double>::quiet_NaN(), -1};
+  return impl_->factor.smallest_relative_pivot(A);
 }
 
 SolveReport solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,

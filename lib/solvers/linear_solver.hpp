@@ -25,8 +25,9 @@ struct SolverOptions {
   double spqr_tolerance = -1.0;
   /// A is taken as symmetric (Hermitian) when max|A − Aᴴ| ≤ symmetry_tolerance · max|A|.
   double symmetry_tolerance = 1e-12;
-  /// A factorisation whose pivot-based reciprocal condition estimate (CHOLMOD:
-  /// (min L_jj / max L_jj)², UMFPACK: min|U_jj| / max|U_jj|) is below this counts as singular.
+  /// A factorisation whose pivot-based reciprocal condition estimate (CHOLMOD: that of the
+  /// diagonally scaled D^-1/2 A D^-1/2, min L_jj² / A_pp over the eliminated columns p; UMFPACK:
+  /// min|U_jj| / max|U_jj|) is below this counts as singular.
   double singular_rcond = 1e-14;
   /// CHOLMOD and UMFPACK results with ‖Ax − b‖/‖b‖ above this count as failed.
   double residual_tolerance = 1e-8;

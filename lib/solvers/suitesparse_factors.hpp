@@ -8,6 +8,7 @@
 #include <Eigen/UmfPackSupport>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "solvers/linear_solver.hpp"
 
@@ -25,10 +26,40 @@ class CholmodFactor : public Eigen::CholmodSupernodalLLT<SparseColMatrix<Scalar>
   static constexpr const char* name = "cholmod";
   CholmodFactor() { this->cholmod().print = 0; }  // failures are reported, not printed
   Index factor_nonzeros() { return static_cast<Index>(this->cholmod().lnz); }
-  /// (min L_jj / max L_jj)²; NaN after a failed factorisation (there is no complete L).
-  double rcond() {
-    if (this->info() != Eigen::Success) return std::numeric_limits<double>::quiet_NaN();
-    return cholmod_rcond(this->m_cholmodFactor, &this->cholmod());
+  /// The pivot-based reciprocal condition of the diagonally scaled S = D^-1/2 A D^-1/2 (D =
+  /// diag(A)): S's factor is D^-1/2 L, its largest pivot the first, S_pp = 1, so (min / max of its
+  /// diagonal)² is the smallest relative pivot below. CHOLMOD's own (min L_jj / max L_jj)² of A
+  /// also measures A's scaling: an enriched crack space (FE P1, 160² cells) with relative pivots
+  /// ≥ 1.3e-7 read 4e-15 and was rejected as singular. Cholesky's accuracy is that of S (van der
+  /// Sluis), κ is reported for S (solvers/condition_estimate.hpp). NaN after a failed factorisation.
+  double rcond(const SparseColMatrix<Scalar>& a) const { return smallest_relative_pivot(a).first; }
+  /// The smallest relative pivot L_jj² / A_pp of a completed factorisation P A Pᵀ = L Lᴴ (p the
+  /// column of A that CHOLMOD eliminated j-th) and that column: L_jj² is the squared residual of
+  /// column p against the columns eliminated before it, in A's inner product, so the ratio is the
+  /// squared relative residual of that function in the system's own norm (the energy norm of a
+  /// Galerkin matrix). {NaN, −1} without a completed factor. O(n) over the supernodes' diagonals.
+  std::pair<double, Index> smallest_relative_pivot(const SparseColMatrix<Scalar>& a) const {
+    const cholmod_factor* l = this->m_cholmodFactor;
+    if (this->info() != Eigen::Success || l == nullptr || !l->is_super || l->minor < l->n)
+      return {std::numeric_limits<double>::quiet_NaN(), -1};
+    const auto* super = static_cast<const int*>(l->super);
+    const auto* pi = static_cast<const int*>(l->pi);
+    const auto* px = static_cast<const int*>(l->px);
+    const auto* x = static_cast<const Scalar*>(l->x);
+    const auto* perm = static_cast<const int*>(l->Perm);
+    const auto diagonal = a.diagonal();
+    std::pair<double, Index> smallest{std::numeric_limits<double>::infinity(), -1};
+    for (std::size_t s = 0; s < l->nsuper; ++s) {
+      const int rows = pi[s + 1] - pi[s];
+      for (int j = super[s]; j < super[s + 1]; ++j) {
+        const int local = j - super[s];
+        const double pivot = std::norm(x[px[s] + static_cast<std::ptrdiff_t>(local) * rows + local]);
+        const Index column = perm != nullptr ? perm[j] : j;
+        const double relative = pivot / std::abs(diagonal[column]);
+        if (!(relative >= smallest.first)) smallest = {relative, column};
+      }
+    }
+    return smallest;
   }
   std::string failure_reason() const {
     return "not positive definite (factorisation stopped at column " +
@@ -47,6 +78,7 @@ class UmfpackFactor : public Eigen::UmfPackLU<SparseColMatrix<Scalar>> {
   }
   /// min|U_jj| / max|U_jj|; also set (0 for an exactly zero pivot) when UMFPACK reports A singular.
   double rcond() const { return this->m_umfpackInfo[UMFPACK_RCOND]; }
+  double rcond(const SparseColMatrix<Scalar>&) const { return rcond(); }
   int status() const { return this->m_fact_errorCode; }
   bool singular() const { return status() == UMFPACK_WARNING_singular_matrix; }
   std::string failure_reason() const {

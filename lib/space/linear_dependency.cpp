@@ -1125,14 +1125,25 @@ std::optional<DependencyReport> gram_check(const ApproximationSpace& space, cons
 
 }  // namespace
 
+bool closed_form_applies(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
+                         const DependencyOptions& options) {
+  return !space.is_plain_pu() && options.global && options.method == DependencyMethod::automatic &&
+         (closed_form_degree(space, cells) || q1_closed_form_degree(space, cells));
+}
+
+bool screen_may_pass(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
+                     const DependencyOptions& options) {
+  if (space.is_plain_pu() || !options.global || closed_form_applies(space, cells, options)) return false;
+  if (options.screen) return *options.screen;
+  return !(pu_reproduced_twice(space) ||
+           (shepard_high_degree(space) &&
+            patch_fails_on_points(space, cells, options.screen_margin * options.tolerance * options.tolerance)));
+}
+
 bool gram_screen_applies(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
                          const DependencyOptions& options) {
   if (space.is_plain_pu() || !(options.local || options.global)) return false;
   if (!options.global) return true;
-  if (options.method == DependencyMethod::automatic &&
-      (closed_form_degree(space, cells) || q1_closed_form_degree(space, cells)))
-    return false;
-  if (options.screen) return *options.screen;
   // High polynomial degrees on a PU that is not (a): near-dependencies, the screen fails (Shepard
   // × P_p from p = 6 on, docs/benchmarks.md). Where case (c) shows it (degree ≥ 6 on every node of
   // an order-0 PU, and the corner patch's Gram matrix below the floor) the screen is skipped and
@@ -1141,12 +1152,10 @@ bool gram_screen_applies(const ApproximationSpace& space, const std::vector<Quad
   // screen is then not repeated (Shepard × P8, 1,125 functions: B's screen 1.2 CPU-s against ~0.35 s
   // for the sum and the screen on M, docs/benchmarks.md); above, the sum would cost ~15 % of the
   // assembly for nothing. Only the time depends on this.
-  if (space.dof_count() > options.dense_limit)
+  if (!options.screen && space.dof_count() > options.dense_limit)
     for (Index i = 0; i < space.node_count(); ++i)
       if (polynomial_degree(*space.node_basis(i)) >= 6) return false;
-  return !(pu_reproduced_twice(space) ||
-           (shepard_high_degree(space) &&
-            patch_fails_on_points(space, cells, options.screen_margin * options.tolerance * options.tolerance)));
+  return screen_may_pass(space, cells, options);
 }
 
 SparseMatrix scaled_evaluation_matrix(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells) {

@@ -110,6 +110,7 @@
 // Measured in docs/benchmarks.md, "Dependency detection".
 #include <Eigen/Core>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "quadrature/quadrature_point.hpp"
@@ -127,14 +128,23 @@ enum class ScreenOutcome {
   skipped,  ///< not run: DependencyOptions::screen false, or unset and the space shows it must fail
   passed,   ///< G certainly regular: no QR, nothing dependent
   failed,   ///< G not certified: the QR ran
+  /// Not run, and no QR: the solve's Cholesky factor of the system matrix K had every relative
+  /// pivot above the floor (DependencyHandling::stiffness_screen, problem/pipeline.cpp)
+  stiffness,
+  /// Not run: treatment "perturb" solves the semi-definite system without knowing the dependent
+  /// set, and the stiffness screen (the default) does not look for it
+  perturbed,
 };
 
-/// "none", "skipped", "passed", "failed" (result.json's dependencies.screen).
+/// "none", "skipped", "passed", "failed", "stiffness", "perturbed" (result.json's
+/// dependencies.screen).
 constexpr const char* screen_outcome_name(ScreenOutcome o) {
   switch (o) {
     case ScreenOutcome::skipped: return "skipped";
     case ScreenOutcome::passed: return "passed";
     case ScreenOutcome::failed: return "failed";
+    case ScreenOutcome::stiffness: return "stiffness";
+    case ScreenOutcome::perturbed: return "perturbed";
     case ScreenOutcome::none: break;
   }
   return "none";
@@ -221,6 +231,19 @@ struct DependencyReport {
   ScreenOutcome screen = ScreenOutcome::none;
   /// The closed form decided (space/closed_form_dependencies.hpp; screen is then none).
   bool closed_form = false;
+  /// The stiffness screen ran (problem/pipeline.cpp): the solve's Cholesky factor of K, its
+  /// smallest relative pivot L_jj² / K_pp (NaN when CHOLMOD did not complete a factor), the DOF
+  /// and component of column p, and whether it passed (then screen is `stiffness` and nothing
+  /// else ran; else the exact check above followed, and screen is its outcome).
+  struct StiffnessScreen {
+    double smallest_pivot = 0.0;
+    double floor = 0.0;  ///< screen_margin · tolerance²
+    Index dof = -1;
+    int component = 0;
+    bool passed = false;
+    std::string reason;  ///< why it did not pass: CHOLMOD's reason, or the pivot below the floor
+  };
+  std::optional<StiffnessScreen> stiffness;
   /// The DOFs that are kept, ascending (functions − dependent.size() entries).
   std::vector<Index> kept_dofs() const;
   /// The dependent DOFs, ascending.
@@ -255,6 +278,21 @@ DependencyReport detect_linear_dependencies(const ApproximationSpace& space,
 /// after the local check: there the Gram matrix was summed in vain.
 bool gram_screen_applies(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
                          const DependencyOptions& options);
+
+/// Whether detect_linear_dependencies takes the closed form (space/closed_form_dependencies.hpp):
+/// an enriched space, options.global on, method automatic, and FE P1 hats × the full P_p on every
+/// node or Q1 hats on their grid × polynomial bases.
+bool closed_form_applies(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
+                         const DependencyOptions& options);
+
+/// Whether the global check of detect_linear_dependencies would begin with a screen that may
+/// pass: the space is enriched, options.global is on, the closed form does not apply, and
+/// options.screen is true, or unset and the space does not show that the screen must fail (the
+/// header's cases (a) and (c); case (b) shows only after the local check). Where it holds, most
+/// spaces have no dependency at all, and the pipeline's stiffness screen lets the solve's own
+/// Cholesky factor decide first (problem/pipeline.cpp).
+bool screen_may_pass(const ApproximationSpace& space, const std::vector<QuadratureCell>& cells,
+                     const DependencyOptions& options);
 
 /// The column-scaled evaluation matrix B (total_points(cells) × dof_count): one row per quadrature
 /// point q (cells in order, points in order), B_qj = sqrt(w_q) ψ_j(x_q) / ‖ψ_j‖_L2 with

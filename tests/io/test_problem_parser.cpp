@@ -102,7 +102,7 @@ const std::map<std::string, Malformed> malformed_files = {
     {"dilatation_negative", {"pu.dilatation.factor", "expected a number in (0, 1000], got -1.0"}},
     {"dependencies_method_word", {"enrichment.dependencies.method", "expected \"auto\" or \"exact\", got \"fast\""}},
     {"dependencies_method_bool", {"enrichment.dependencies.method", "expected \"auto\" or \"exact\", got true"}},
-    {"dependencies_screen_word", {"enrichment.dependencies.screen", "expected true, false or \"auto\", got \"sometimes\""}},
+    {"dependencies_screen_word", {"enrichment.dependencies.screen", "expected \"stiffness\", \"auto\", true or false, got \"sometimes\""}},
     {"dilatation_huge", {"pu.dilatation.factor", "expected a number in (0, 1000], got 1e+308"}},
     {"element_for_mls", {"pu.element", "only meaningful for kind fe_hats"}},
     {"fe_hats_halton", {"pu.kind", "nodes.kind \"halton\""}},

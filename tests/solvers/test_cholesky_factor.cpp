@@ -9,8 +9,7 @@ using namespace pum::test;
 
 namespace {
 // T K T with T = diag(10^((i mod 5)/2 − 1)): D = diag(T K T) spans four decades, so the reused
-// path's D^1/2 K⁻¹ D^1/2 differs from K⁻¹; the scaled matrix S is that of K. (Wider spans make
-// CHOLMOD's pivot rcond of the 1D Laplacian at n = 3000 fall below singular_rcond.)
+// path's D^1/2 K⁻¹ D^1/2 differs from K⁻¹; the scaled matrix S is that of K.
 SparseMatrix badly_scaled(const SparseMatrix& K) {
   Eigen::VectorXd t(K.rows());
   for (Index i = 0; i < t.size(); ++i) t[i] = std::pow(10.0, 0.5 * static_cast<double>(i % 5) - 1.0);
@@ -129,4 +128,50 @@ TEST_CASE("A CHOLMOD factor rejected as numerically singular is kept for the con
   CHECK_THROWS_AS(solve(helmholtz_1d(200, 20.0), manufactured(200), x, {.kind = SolverKind::cholmod}, explicit_kind),
                   SolverError);
   CHECK(explicit_kind.empty());
+}
+
+TEST_CASE("CHOLMOD's relative pivots L_jj² / A_pp: the residuals of the scaled matrix, its rcond", "[solvers]") {
+  // Two unit functions at angle arccos ρ, scaled by a and b: whichever CHOLMOD eliminates second
+  // keeps 1 − ρ² of its diagonal, whatever a and b. CHOLMOD's own (min L_jj / max L_jj)² would
+  // be (b/a)²·(1 − ρ²) = 7.5e-19 here, below singular_rcond: the regular matrix was rejected.
+  const double a = 1.0, b = 1e-9, rho = 0.5;
+  const SparseMatrix pair = from_triplets(2, 2, {{0, 0, a * a}, {0, 1, rho * a * b}, {1, 0, rho * a * b}, {1, 1, b * b}});
+  const Eigen::VectorXd exact = Eigen::Vector2d(1.0, -2.0);
+  const Eigen::VectorXd rhs = pair * exact;
+  Eigen::VectorXd x;
+  CholeskyFactor factor;
+  const SolveReport report = solve(pair, rhs, x, {.kind = SolverKind::cholmod}, factor);
+  CHECK(report.rcond == Approx(1.0 - rho * rho).epsilon(1e-12));
+  // Accurate in the scaled unknowns D^1/2 x (van der Sluis); x₂ itself only to ~ε·a/b.
+  const Eigen::Vector2d root(a, b);
+  CHECK((root.cwiseProduct(x - exact)).norm() <= 1e-12 * root.cwiseProduct(exact).norm());
+  const auto [pivot, column] = factor.smallest_relative_pivot(pair);
+  CHECK(pivot == Approx(1.0 - rho * rho).epsilon(1e-12));
+  CHECK((column == 0 || column == 1));
+  CHECK(std::isnan(factor.smallest_relative_pivot(laplacian_1d(3)).first));  // another order
+
+  // Nearly parallel (ρ = 1 − δ): 1 − ρ² = 2δ − δ², the squared residual in A's inner product.
+  const double delta = 1e-7, near = 1.0 - delta;
+  const SparseMatrix close = from_triplets(2, 2, {{0, 0, 4.0}, {0, 1, 2.0 * near * 3.0}, {1, 0, 2.0 * near * 3.0}, {1, 1, 9.0}});
+  CholeskyFactor close_factor;
+  solve(close, Eigen::Vector2d(1.0, 1.0), x, {.kind = SolverKind::cholmod}, close_factor);
+  CHECK(close_factor.smallest_relative_pivot(close).first == Approx(2.0 * delta - delta * delta).epsilon(1e-8));
+
+  // Invariant under any diagonal scaling (the ordering depends on the pattern only), so a
+  // regular matrix scaled over 24 decades is solved by CHOLMOD with the rcond of the unscaled one.
+  const SparseMatrix K = laplacian_2d(20);
+  Eigen::VectorXd t(K.rows());
+  for (Index i = 0; i < t.size(); ++i) t[i] = std::pow(10.0, 12.0 * std::sin(0.7 * static_cast<double>(i)));
+  const SparseMatrix scaled = t.asDiagonal() * K * t.asDiagonal();
+  CholeskyFactor plain, wide;
+  const Eigen::VectorXd plain_rhs = manufactured(K.rows());
+  const Eigen::VectorXd wide_rhs = t.asDiagonal() * plain_rhs;
+  Eigen::VectorXd y;
+  const SolveReport r_plain = solve_system(K, plain_rhs, x, MatrixClass::spd, {}, plain);
+  const SolveReport r_wide = solve_system(scaled, wide_rhs, y, MatrixClass::spd, {}, wide);
+  CHECK(r_wide.solver == "cholmod");
+  CHECK(r_wide.rcond == Approx(r_plain.rcond).epsilon(1e-12));
+  CHECK(wide.smallest_relative_pivot(scaled).second == plain.smallest_relative_pivot(K).second);
+  const Eigen::VectorXd unscaled = t.asDiagonal() * y;  // scaled·y = T K T y = T b, so K (T y) = b
+  CHECK((unscaled - x).norm() <= 1e-10 * x.norm());
 }
