@@ -14,13 +14,17 @@ namespace pum {
 enum class DependencyTreatment {
   remove,   ///< drop the dependent functions from the system (their coefficients are 0)
   perturb,  ///< keep them: K + ε diag(K) with iterative refinement (needs a positive semi-definite K)
+  /// perturb where the space shows dependencies that only a QR would find and the system is real
+  /// SPD (then with the stiffness screen on), remove elsewhere (problem/pipeline.cpp,
+  /// resolved_treatment)
+  automatic,
 };
 
 /// Detection runs only for enriched spaces (ApproximationSpace::is_plain_pu() false). With
 /// options.local and options.global both false nothing is detected, and "remove" removes nothing.
 struct DependencyHandling {
   DependencyOptions options;
-  DependencyTreatment treatment = DependencyTreatment::remove;
+  DependencyTreatment treatment = DependencyTreatment::automatic;
   PerturbedSolveOptions perturbation;
   /// Set: each enriched node's basis is orthonormalised by the SVD of its local Gram matrix before
   /// the assembly (space/local_orthonormalisation.hpp), truncating relative singular values at or
@@ -32,7 +36,8 @@ struct DependencyHandling {
   /// first: when CHOLMOD accepts K with every relative pivot L_jj² / K_pp ≥ screen_margin ·
   /// tolerance², nothing is checked (no Gram matrix, no QR); otherwise the exact check runs and
   /// the solve is repeated without what it removes (problem/pipeline.cpp). With "perturb" no
-  /// dependent set is looked for. false (screen true, false or "auto"): the exact check always.
+  /// dependent set is looked for. false (screen true, false or "auto"; also whenever
+  /// DependencyOptions::screen is set): the exact check always.
   bool stiffness_screen = true;
 };
 

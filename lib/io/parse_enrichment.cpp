@@ -26,7 +26,8 @@ constexpr Named<NodeRegionKind> region_kinds[] = {{"all", NodeRegionKind::all},
                                                   {"circle", NodeRegionKind::circle},
                                                   {"box", NodeRegionKind::box},
                                                   {"near", NodeRegionKind::near}};
-constexpr Named<DependencyTreatment> dependency_treatments[] = {{"remove", DependencyTreatment::remove},
+constexpr Named<DependencyTreatment> dependency_treatments[] = {{"auto", DependencyTreatment::automatic},
+                                                                {"remove", DependencyTreatment::remove},
                                                                 {"perturb", DependencyTreatment::perturb}};
 enum class DependencyDetection { all, local, global, none };
 constexpr Named<DependencyDetection> dependency_detections[] = {{"all", DependencyDetection::all},
@@ -328,8 +329,8 @@ DependencyHandling parse_dependencies(const json& value, const std::string& path
   const Section s(value, path);
   DependencyHandling d;
   d.treatment = s.kind("treatment", dependency_treatments, d.treatment);
-  s.check_keys({{"detect", {}}, {"tolerance", {}}, {"greedy_limit", {}}, {"treatment", {}}, {"epsilon", {"perturb"}},
-                {"max_iterations", {"perturb"}}, {"orthonormalise", {}}, {"svd_threshold", {}}, {"screen", {}},
+  s.check_keys({{"detect", {}}, {"tolerance", {}}, {"greedy_limit", {}}, {"treatment", {}}, {"epsilon", {"perturb", "auto"}},
+                {"max_iterations", {"perturb", "auto"}}, {"orthonormalise", {}}, {"svd_threshold", {}}, {"screen", {}},
                 {"dense_limit", {}}, {"method", {}}},
                name_in(dependency_treatments, d.treatment), "treatment");
   if (const json* v = s.get("orthonormalise")) {

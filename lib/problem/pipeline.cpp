@@ -291,16 +291,46 @@ void solve_stage(const Matrix<Scalar>& a, const Vector<Scalar>& b, Vector<Scalar
 }
 
 /// Whether the dependency check is left to the solve's Cholesky factor (DependencyHandling::
-/// stiffness_screen): a real SPD system solved by the automatic chain without multipliers, the
+/// stiffness_screen, and no Gram screen asked for by DependencyOptions::screen): a real SPD
+/// system solved by the automatic chain without multipliers, the
 /// treatment "remove", and a space whose global check would begin with a screen that may pass
 /// (screen_may_pass: not the closed form, not a space that shows its dependencies).
+/// The exact check asked for: screen "auto", true or false (DependencyHandling::stiffness_screen
+/// off, or DependencyOptions::screen set), or method "exact".
+bool exact_check_requested(const DependencyHandling& dep) {
+  return !dep.stiffness_screen || dep.options.screen || dep.options.method == DependencyMethod::exact;
+}
+
 template <class Scalar>
-bool stiffness_screen_applies(const Discretisation& d, const PipelineOptions& o, MatrixClass cls) {
+bool stiffness_screen_applies(const Discretisation& d, const std::vector<QuadratureCell>& rule,
+                              const PipelineOptions& o, MatrixClass cls, DependencyTreatment treatment) {
   const DependencyHandling& dep = o.dependencies;
-  if (!std::is_same_v<Scalar, double> || !dep.stiffness_screen || d.space->is_plain_pu()) return false;
+  if (!std::is_same_v<Scalar, double> || exact_check_requested(dep) || d.space->is_plain_pu()) return false;
   return cls == MatrixClass::spd && o.essential.method != EssentialMethod::lagrange &&
-         o.solver.kind == SolverKind::automatic && dep.treatment == DependencyTreatment::remove &&
-         screen_may_pass(*d.space, d.domain_rule(), dep.options);
+         o.solver.kind == SolverKind::automatic && treatment == DependencyTreatment::remove &&
+         screen_may_pass(*d.space, rule, dep.options);
+}
+
+/// The treatment "auto" (the default) stands for: "perturb" where the space shows dependencies
+/// that only the exact check's QR would find (no closed form, and no screen may pass:
+/// linear_dependency.hpp, cases (a) and (c)), no exact check is asked for and the system allows it
+/// (real SPD, automatic solver, no multipliers); "remove" elsewhere. There, the removal costs a
+/// dense QR of the evaluation matrix (Sibson × P10 on 5 × 5 nodes: 2.3 s against a 0.03 s
+/// solve, docs/benchmarks.md), while Babuška's perturbation solves the semi-definite system
+/// without knowing the dependent set, as accurately (p_enrichment.json, docs/results-enrichment.md).
+template <class Scalar>
+DependencyTreatment resolved_treatment(const Discretisation& d, const std::vector<QuadratureCell>& rule,
+                                       const PipelineOptions& o, MatrixClass cls) {
+  const DependencyHandling& dep = o.dependencies;
+  if (dep.treatment != DependencyTreatment::automatic) return dep.treatment;
+  const ApproximationSpace& space = *d.space;
+  const bool perturbable = std::is_same_v<Scalar, double> && cls == MatrixClass::spd &&
+                           o.essential.method != EssentialMethod::lagrange && o.solver.kind == SolverKind::automatic;
+  if (!perturbable || exact_check_requested(dep) || space.is_plain_pu() || !dep.options.global)
+    return DependencyTreatment::remove;
+  return closed_form_applies(space, rule, dep.options) || screen_may_pass(space, rule, dep.options)
+             ? DependencyTreatment::remove
+             : DependencyTreatment::perturb;
 }
 
 /// Stage 3 by the stiffness screen, with the first solve: CHOLMOD on K. When it accepts K and every
@@ -312,8 +342,9 @@ bool stiffness_screen_applies(const Discretisation& d, const PipelineOptions& o,
 /// the caller must solve (the dependent functions removed). The criterion reads K, not the
 /// L2 Gram matrix, and one elimination order: a heuristic for the L2 check of
 /// linear_dependency.hpp, not its certificate (the exact check is DependencyOptions::screen set).
-bool stiffness_screen(const Discretisation& d, const SparseMatrix& k, const Eigen::VectorXd& f, Eigen::VectorXd& x,
-                      const PipelineOptions& o, PipelineResult& out, CholeskyFactor& factor) {
+bool stiffness_screen(const Discretisation& d, const std::vector<QuadratureCell>& rule, const SparseMatrix& k,
+                      const Eigen::VectorXd& f, Eigen::VectorXd& x, const PipelineOptions& o, PipelineResult& out,
+                      CholeskyFactor& factor) {
   const DependencyOptions& options = o.dependencies.options;
   DependencyReport::StiffnessScreen screen;
   screen.floor = options.screen_margin * options.tolerance * options.tolerance;
@@ -345,7 +376,7 @@ bool stiffness_screen(const Discretisation& d, const SparseMatrix& k, const Eige
     return true;
   }
   Stopwatch watch;
-  out.dependencies = detect_linear_dependencies(*d.space, d.domain_rule(), options);
+  out.dependencies = detect_linear_dependencies(*d.space, rule, options);
   out.dependencies.stiffness = screen;
   out.timings.add("dependencies", watch.seconds());
   if (solved && out.dependencies.dependent.empty()) return true;
@@ -431,7 +462,11 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
 
   Matrix<Scalar> k;
   Vector<Scalar> f;
-  const bool by_stiffness = stiffness_screen_applies<Scalar>(d, o, out.matrix_class);
+  const bool enriched = !space.is_plain_pu();
+  const std::vector<QuadratureCell> check_rule = enriched ? d.domain_rule() : std::vector<QuadratureCell>{};
+  DependencyTreatment treatment =
+      enriched ? resolved_treatment<Scalar>(d, check_rule, o, out.matrix_class) : DependencyTreatment::remove;
+  const bool by_stiffness = enriched && stiffness_screen_applies<Scalar>(d, check_rule, o, out.matrix_class, treatment);
   const Assembled assembled = assemble(d, form, data, o, by_stiffness, out, k, f);
   out.multipliers = assembled.multipliers.count;
   out.multipliers_dropped = assembled.multipliers.dropped;
@@ -441,21 +476,23 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
 
   // Stage 3: dependencies of an enriched space (the same functions in every component).
   const DependencyHandling& dep = o.dependencies;
-  const bool enriched = !space.is_plain_pu();
+  const auto detect = [&] {
+    Stopwatch watch;
+    out.dependencies = detect_linear_dependencies(space, check_rule, dep.options,
+                                                  assembled.gram.rows() > 0 ? &assembled.gram : nullptr);
+    out.timings.add("dependencies", watch.seconds());
+  };
   // The stiffness screen decides with the solve below. "perturb" needs no dependent set: with the
   // stiffness screen on (the default) it is looked for only where the closed form gives it (for
   // the condition estimate of the independent functions), not by the Gram screen or a QR.
   if (enriched && (dep.options.local || dep.options.global) && !by_stiffness) {
-    if (dep.stiffness_screen && dep.treatment == DependencyTreatment::perturb &&
-        !closed_form_applies(space, d.domain_rule(), dep.options)) {
+    if (!exact_check_requested(dep) && treatment == DependencyTreatment::perturb &&
+        !closed_form_applies(space, check_rule, dep.options)) {
       out.dependencies.functions = out.dofs;
       out.dependencies.tolerance = dep.options.tolerance;
       out.dependencies.screen = ScreenOutcome::perturbed;
     } else {
-      Stopwatch watch;
-      out.dependencies = detect_linear_dependencies(space, d.domain_rule(), dep.options,
-                                                    assembled.gram.rows() > 0 ? &assembled.gram : nullptr);
-      out.timings.add("dependencies", watch.seconds());
+      detect();
     }
   }
 
@@ -464,10 +501,8 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
   CholeskyFactor factor;  // of the system solved, when CHOLMOD factorised it (cholesky_factor.hpp)
   bool solved = false;
   if constexpr (std::is_same_v<Scalar, double>)
-    if (by_stiffness) solved = stiffness_screen(d, k, f, x, o, out, factor);
-  if (solved) {
-    // the stiffness screen's CHOLMOD solve stands
-  } else if (dep.treatment == DependencyTreatment::perturb && enriched) {
+    if (by_stiffness) solved = stiffness_screen(d, check_rule, k, f, x, o, out, factor);
+  if (!solved && treatment == DependencyTreatment::perturb && enriched) {
     if constexpr (!std::is_same_v<Scalar, double>) {
       throw InputError("enrichment.dependencies.treatment",
                        "\"perturb\" needs a real positive semi-definite system; " + form.name() +
@@ -477,9 +512,18 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
         throw InputError("enrichment.dependencies.treatment",
                          "\"perturb\" needs a positive semi-definite system, and Lagrange multipliers make it "
                          "indefinite: use essential.method nitsche or penalty, or treatment \"remove\"");
-      out.perturbed = solve_perturbed(k, f, x, dep.perturbation);
-      out.solve = out.perturbed->solve;
-      if (!out.dependencies.dependent.empty()) {
+      try {
+        out.perturbed = solve_perturbed(k, f, x, dep.perturbation);
+        out.solve = out.perturbed->solve;
+      } catch (const SolverError& e) {
+        if (dep.treatment != DependencyTreatment::automatic) throw;
+        // "auto" chose the perturbation: its failure leaves the removal.
+        out.warnings.push_back("treatment \"auto\": the perturbed solve failed (" + e.reason +
+                               "): the dependent functions were looked for and removed instead");
+        treatment = DependencyTreatment::remove;
+        detect();
+      }
+      if (treatment == DependencyTreatment::perturb && !out.dependencies.dependent.empty()) {
         // The condition estimate of K itself would be ∞; that of the independent functions is the
         // number that tells how hard the near-dependencies make the solve.
         Matrix<Scalar> k_kept;
@@ -488,6 +532,9 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
         k = std::move(k_kept);
       }
     }
+  }
+  if (solved || (treatment == DependencyTreatment::perturb && enriched)) {
+    // the stiffness screen's CHOLMOD solve, or the perturbed one, stands
   } else if (!out.dependencies.dependent.empty()) {
     const std::vector<Index> keep = kept_unknowns(out.dependencies, out.dofs, C, out.unknowns);
     Matrix<Scalar> k_kept;

@@ -575,7 +575,8 @@ TEST_CASE("enrichment: named corners, graded integration and degree-dependent de
   const auto* p = dynamic_cast<const PolynomialEnrichment*>(p3.enrichment.functions[0].functions.functions.get());
   REQUIRE(p);
   CHECK(p->family() == PolynomialFamily::legendre);
-  CHECK(p3.enrichment.dependencies.treatment == DependencyTreatment::remove);
+  CHECK(p3.enrichment.dependencies.treatment == DependencyTreatment::automatic);
+  CHECK(p3.enrichment.dependencies.stiffness_screen);
   CHECK(p3.enrichment.dependencies.options.local);
   CHECK(p3.enrichment.dependencies.options.global);
   // SCNI is exact for linears only: an enriched natural-neighbour space integrates on cells.
