@@ -100,7 +100,9 @@ nlohmann::json run_problem(const ProblemSpec& spec, const std::string& out_dir, 
                          {"screen", screen_outcome_name(s.dependencies.screen)},
                          {"method", s.dependencies.closed_form                         ? "closed_form"
                                     : s.dependencies.screen == ScreenOutcome::stiffness ? "stiffness"
-                                                                                        : "exact"},
+                                    : looked                                            ? "exact"
+                                                                                        : "none"},
+                         {"treatment", s.perturbed ? "perturb" : "remove"},
                          {"functions", functions}};
     if (const auto& t = s.dependencies.stiffness) {
       nlohmann::json& j = r["dependencies"]["stiffness_screen"];
