@@ -257,7 +257,8 @@ std::vector<Index> kept_unknowns(const DependencyReport& report, Index dofs, int
 /// A real system solved by CHOLMOD leaves its factor in `factor` (for the condition stage).
 template <class Scalar>
 void solve_stage(const Matrix<Scalar>& a, const Vector<Scalar>& b, Vector<Scalar>& x, MatrixClass cls,
-                 bool enriched, const PipelineOptions& o, PipelineResult& out, CholeskyFactor& factor) {
+                 bool enriched, const PipelineOptions& o, PipelineResult& out, CholeskyFactor& factor,
+                 LuFactor& lu) {
   if constexpr (std::is_same_v<Scalar, double>) {
     // An enriched space keeps near-dependencies below the detector's tolerance (at high p the
     // smallest genuine residuals and the round-off of exact ones overlap), so a symmetric system
@@ -285,9 +286,9 @@ void solve_stage(const Matrix<Scalar>& a, const Vector<Scalar>& b, Vector<Scalar
     }
   }
   if constexpr (std::is_same_v<Scalar, double>)
-    out.solve = solve_system(a, b, x, cls, o.solver, factor);
+    out.solve = solve_system(a, b, x, cls, o.solver, factor, lu);
   else
-    out.solve = solve_system(a, b, x, cls, o.solver);
+    out.solve = solve_system(a, b, x, cls, o.solver, lu);
 }
 
 /// Whether the dependency check is left to the solve's Cholesky factor (DependencyHandling::
@@ -389,7 +390,7 @@ bool stiffness_screen(const Discretisation& d, const std::vector<QuadratureCell>
 /// `factor`: the solver's CHOLMOD factor of k, or empty; reused for λ_min (cholesky_factor.hpp).
 template <class Scalar>
 void condition_stage(const Matrix<Scalar>& k, MatrixClass cls, const PipelineOptions& o, PipelineResult& out,
-                     const CholeskyFactor& factor) {
+                     const CholeskyFactor& factor, const LuFactor& lu) {
   if (o.condition == ConditionMode::none || out.multipliers > 0) return;
   Stopwatch watch;
   ConditionOptions options;
@@ -420,9 +421,9 @@ void condition_stage(const Matrix<Scalar>& k, MatrixClass cls, const PipelineOpt
   try {
     ConditionEstimate c;
     if constexpr (std::is_same_v<Scalar, double>)
-      c = estimate_condition(k, cls, options, factor);
+      c = estimate_condition(k, cls, options, factor, lu);
     else
-      c = estimate_condition(k, cls, options);
+      c = estimate_condition(k, cls, options, lu);
     out.condition = c.condition;
     out.condition_method = c.method;
   } catch (const NumericalError& e) {
@@ -499,6 +500,7 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
   Stopwatch watch;
   Vector<Scalar> x;
   CholeskyFactor factor;  // of the system solved, when CHOLMOD factorised it (cholesky_factor.hpp)
+  LuFactor lu;            // of the system solved, when UMFPACK factorised an LU-class one
   bool solved = false;
   if constexpr (std::is_same_v<Scalar, double>)
     if (by_stiffness) solved = stiffness_screen(d, check_rule, k, f, x, o, out, factor);
@@ -541,12 +543,12 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
     Vector<Scalar> f_kept, x_kept;
     restrict_system(k, f, keep, k_kept, f_kept);
     out.removed_dofs = out.unknowns - static_cast<Index>(keep.size());
-    solve_stage(k_kept, f_kept, x_kept, out.matrix_class, enriched, o, out, factor);
+    solve_stage(k_kept, f_kept, x_kept, out.matrix_class, enriched, o, out, factor, lu);
     x = Vector<Scalar>::Zero(out.unknowns);
     for (std::size_t a = 0; a < keep.size(); ++a) x[keep[a]] = x_kept[static_cast<Index>(a)];
     k = std::move(k_kept);  // the condition estimate is of the system actually solved
   } else {
-    solve_stage(k, f, x, out.matrix_class, enriched, o, out, factor);
+    solve_stage(k, f, x, out.matrix_class, enriched, o, out, factor, lu);
   }
   // An exact check after a failed stiffness screen is timed as "dependencies".
   out.timings.add("solve", watch.seconds() - (by_stiffness ? out.timings.get("dependencies") : 0.0));
@@ -578,8 +580,9 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
     }
   }
 
-  condition_stage(k, out.matrix_class, o, out, factor);
-  factor = CholeskyFactor();  // free L before the post stage
+  condition_stage(k, out.matrix_class, o, out, factor, lu);
+  factor = CholeskyFactor();  // free L (and the LU factors) before the post stage
+  lu = LuFactor();
 
   // Stage 6: post.
   watch.restart();

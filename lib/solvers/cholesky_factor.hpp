@@ -40,6 +40,48 @@ class CholeskyFactor {
   std::unique_ptr<Impl> impl_;
 };
 
+/// The UMFPACK factor of an LU-class system (symmetric indefinite, complex symmetric, general;
+/// real or complex) that a solve accepted, with its own copy of A (UMFPACK's solves refine
+/// against A): the condition estimate's 1-norm estimator needs S⁻¹ and S⁻ᴴ of S = D^-1/2 A D^-1/2,
+/// D^1/2 A⁻¹ D^1/2 and D^1/2 A⁻ᴴ D^1/2, so it need not factorise S again (issue 15, item 4: on the
+/// k = 60 Helmholtz system κ's own LU cost 1.3× the solve). Opaque like CholeskyFactor.
+class LuFactor {
+ public:
+  LuFactor();
+  ~LuFactor();
+  LuFactor(LuFactor&&) noexcept;
+  LuFactor& operator=(LuFactor&&) noexcept;
+  /// No factor: no LU-class solve accepted one (not tried, rejected, or SPQR solved).
+  bool empty() const { return impl_ == nullptr; }
+  /// Order of the factorised matrix; 0 when empty.
+  Index size() const;
+  /// Whether the factor is of a complex matrix.
+  bool is_complex() const;
+  /// x = A⁻¹ b (adjoint: x = A⁻ᴴ b) with the kept factor; b: length size(). Throws SolverError
+  /// when empty, of the other scalar type, or the UMFPACK solve fails.
+  void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, bool adjoint = false) const;
+  void solve(const Eigen::VectorXcd& b, Eigen::VectorXcd& x, bool adjoint = false) const;
+
+  struct Impl;  // the UMFPACK factor and its matrix (linear_solver.cpp)
+  std::unique_ptr<Impl> impl_;
+};
+
+/// solve_system(A, b, x, cls, options) that also keeps, for the LU classes, the UMFPACK factor
+/// the solve accepted in `lu` (else `lu` is empty); `cholesky` as below.
+SolveReport solve_system(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                         MatrixClass cls, const SolverOptions& options, CholeskyFactor& cholesky, LuFactor& lu);
+SolveReport solve_system(const ComplexSparseMatrix& A, const Eigen::VectorXcd& b, Eigen::VectorXcd& x,
+                         MatrixClass cls, const SolverOptions& options, LuFactor& lu);
+
+/// estimate_condition(A, cls, options) with the solve's factors: for cls == spd λ_min from
+/// `cholesky` (as below), for the LU classes above the dense limit the 1-norm estimate from `lu`
+/// (D^1/2 A⁻¹ D^1/2 applied with A's factor; an empty factor or one of another order: a fresh LU
+/// of S, as without it).
+ConditionEstimate estimate_condition(const SparseMatrix& A, MatrixClass cls, const ConditionOptions& options,
+                                     const CholeskyFactor& cholesky, const LuFactor& lu);
+ConditionEstimate estimate_condition(const ComplexSparseMatrix& A, MatrixClass cls, const ConditionOptions& options,
+                                     const LuFactor& lu);
+
 /// solve(A, b, x, options) of linear_solver.hpp, unchanged, that also leaves in `factor` the
 /// CHOLMOD factor of A when CHOLMOD completed one (see empty(); else `factor` is empty). Throws
 /// as solve() does; the factor of a rejected attempt is kept then too.

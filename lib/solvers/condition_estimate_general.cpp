@@ -27,6 +27,9 @@ SolverError condition_error(const std::string& reason, const Matrix<Scalar>& A) 
   return SolverError(reason, "condition_estimate", A.cols(), A.nonZeros(), -1);
 }
 
+template <class Scalar>
+constexpr bool is_complex_scalar = !std::is_same_v<Scalar, double>;
+
 bool is_finite(double v) { return std::isfinite(v); }
 bool is_finite(const std::complex<double>& v) {
   return std::isfinite(v.real()) && std::isfinite(v.imag());
@@ -97,7 +100,8 @@ double one_norm_estimate(Index n, const Apply& apply, const ApplyAdjoint& apply_
 }
 
 template <class Scalar>
-ConditionEstimate estimate_lu_class(const Matrix<Scalar>& A, const ConditionOptions& options) {
+ConditionEstimate estimate_lu_class(const Matrix<Scalar>& A, const ConditionOptions& options,
+                                    const LuFactor* factor_of_A = nullptr) {
   if (A.rows() != A.cols()) {
     throw InputError("A", "condition estimate needs a square matrix, got " +
                               std::to_string(A.rows()) + " × " + std::to_string(A.cols()));
@@ -155,6 +159,28 @@ ConditionEstimate estimate_lu_class(const Matrix<Scalar>& A, const ConditionOpti
     for (typename Matrix<Scalar>::InnerIterator it(S, j); it; ++it) column += std::abs(it.value());
     estimate.norm_1 = std::max(estimate.norm_1, column);
   }
+  // With the solve's factor of A: S⁻¹ = D^1/2 A⁻¹ D^1/2 and S⁻ᴴ = D^1/2 A⁻ᴴ D^1/2 (D real).
+  if (factor_of_A != nullptr && factor_of_A->size() == n && factor_of_A->is_complex() == is_complex_scalar<Scalar>) {
+    const Vector<Scalar> root = inverse_root.cwiseInverse().cast<Scalar>();
+    Vector<Scalar> scaled;
+    auto apply = [&](const Vector<Scalar>& v, Vector<Scalar>& w) {
+      factor_of_A->solve(Vector<Scalar>(root.cwiseProduct(v)), scaled);
+      w = root.cwiseProduct(scaled);
+    };
+    auto apply_adjoint = [&](const Vector<Scalar>& v, Vector<Scalar>& w) {
+      factor_of_A->solve(Vector<Scalar>(root.cwiseProduct(v)), scaled, true);
+      w = root.cwiseProduct(scaled);
+    };
+    try {
+      estimate.inverse_norm_1 = one_norm_estimate<Scalar>(n, apply, apply_adjoint, estimate.lu_solves);
+    } catch (const SolverError&) {
+      throw condition_error("UMFPACK solve with the solve's factor failed", A);
+    }
+    const double condition = estimate.norm_1 * estimate.inverse_norm_1;
+    estimate.condition =
+        std::isfinite(condition) && condition * options.zero_threshold < 1.0 ? condition : infinity;
+    return estimate;
+  }
   detail::UmfpackFactor<Scalar> lu;
   lu.compute(S);
   if (lu.info() != Eigen::Success) {
@@ -199,6 +225,17 @@ ConditionEstimate estimate_condition(const SparseMatrix& A, MatrixClass cls, con
 ConditionEstimate estimate_condition(const ComplexSparseMatrix& A, MatrixClass,
                                      const ConditionOptions& options) {
   return estimate_lu_class<std::complex<double>>(A, options);
+}
+
+ConditionEstimate estimate_condition(const SparseMatrix& A, MatrixClass cls, const ConditionOptions& options,
+                                     const CholeskyFactor& cholesky, const LuFactor& lu) {
+  if (cls == MatrixClass::spd) return estimate_condition(A, options, cholesky);
+  return estimate_lu_class<double>(A, options, &lu);
+}
+
+ConditionEstimate estimate_condition(const ComplexSparseMatrix& A, MatrixClass, const ConditionOptions& options,
+                                     const LuFactor& lu) {
+  return estimate_lu_class<std::complex<double>>(A, options, &lu);
 }
 
 }  // namespace pum

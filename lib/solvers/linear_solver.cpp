@@ -18,6 +18,25 @@ struct CholeskyFactor::Impl {
   Index n = 0;
 };
 
+struct LuFactor::Impl {
+  // Exactly one of the two, with the matrix it factorised (UMFPACK's solves refine against it).
+  std::optional<detail::SparseColMatrix<double>> real_matrix;
+  std::optional<detail::SparseColMatrix<std::complex<double>>> complex_matrix;
+  std::unique_ptr<detail::UmfpackFactor<double>> real;
+  std::unique_ptr<detail::UmfpackFactor<std::complex<double>>> complex;
+  Index n = 0;
+  template <class Scalar>
+  auto& matrix() {
+    if constexpr (std::is_same_v<Scalar, double>) return real_matrix;
+    else return complex_matrix;
+  }
+  template <class Scalar>
+  auto& factor() {
+    if constexpr (std::is_same_v<Scalar, double>) return real;
+    else return complex;
+  }
+};
+
 namespace {
 
 std::string describe(const std::string& reason, const std::string& solver, Index unknowns,
@@ -189,10 +208,27 @@ std::optional<std::string> run_cholmod(const Matrix<Scalar>& A, const Vector<Sca
   return run_factorisation<CholmodFactor<Scalar>>(A, b, x, options, report);
 }
 
+// The LU attempt of the LU classes; with `keep`, on a copy of A whose accepted factor is kept.
+template <class Scalar>
+std::optional<std::string> run_lu(const Matrix<Scalar>& A, const Vector<Scalar>& b, Vector<Scalar>& x,
+                                  const SolverOptions& options, SolveReport& report, LuFactor* keep) {
+  if (keep == nullptr) return run_factorisation<UmfpackFactor<Scalar>>(A, b, x, options, report);
+  auto impl = std::make_unique<LuFactor::Impl>();
+  impl->n = A.cols();
+  const Matrix<Scalar>& copy = impl->template matrix<Scalar>().emplace(A);
+  auto& factor = impl->template factor<Scalar>();
+  factor = std::make_unique<UmfpackFactor<Scalar>>();
+  auto why = run_factorisation(copy, b, x, options, report, *factor);
+  if (!why) keep->impl_ = std::move(impl);
+  return why;
+}
+
 template <class Scalar>
 SolveReport solve_impl(const Matrix<Scalar>& A, const Vector<Scalar>& b, Vector<Scalar>& x,
-                       MatrixClass cls, const SolverOptions& options, CholeskyFactor* keep = nullptr) {
+                       MatrixClass cls, const SolverOptions& options, CholeskyFactor* keep = nullptr,
+                       LuFactor* keep_lu = nullptr) {
   if (keep != nullptr) keep->impl_.reset();
+  if (keep_lu != nullptr) keep_lu->impl_.reset();
   SolveReport report;
   report.unknowns = A.cols();
   report.matrix_nonzeros = A.nonZeros();
@@ -256,7 +292,7 @@ SolveReport solve_impl(const Matrix<Scalar>& A, const Vector<Scalar>& b, Vector<
     // pivot, which for Helmholtz can be most of the matrix.
     Stopwatch rejected;
     SolveReport lu = report;
-    const auto lu_why = run_factorisation<UmfpackFactor<Scalar>>(A, b, x, options, lu);
+    const auto lu_why = run_lu(A, b, x, options, lu, keep_lu);
     if (!lu_why) return finish(lu);
     const std::string reasons = to_string(cls) + " system: umfpack: " + *lu_why;
     const double fallback_seconds = rejected.seconds();
@@ -327,6 +363,50 @@ void CholeskyFactor::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
 std::pair<double, Index> CholeskyFactor::smallest_relative_pivot(const SparseMatrix& A) const {
   if (!impl_ || A.rows() != impl_->n) return {std::numeric_limits<double>::quiet_NaN(), -1};
   return impl_->factor.smallest_relative_pivot(A);
+}
+
+LuFactor::LuFactor() = default;
+LuFactor::~LuFactor() = default;
+LuFactor::LuFactor(LuFactor&&) noexcept = default;
+LuFactor& LuFactor::operator=(LuFactor&&) noexcept = default;
+
+Index LuFactor::size() const { return impl_ ? impl_->n : 0; }
+bool LuFactor::is_complex() const { return impl_ && impl_->complex != nullptr; }
+
+namespace {
+template <class Factor, class Scalar>
+void lu_solve(const std::unique_ptr<Factor>& factor, Index n, const Vector<Scalar>& b, Vector<Scalar>& x,
+              bool adjoint) {
+  if (!factor) throw SolverError("no LU factor of this scalar type kept", "umfpack", n, 0, -1);
+  bool ok = true;
+  if (adjoint) {
+    ok = factor->solve_adjoint(b, x);
+  } else {
+    x = factor->solve(b);
+    ok = factor->info() == Eigen::Success;
+  }
+  if (!ok) throw SolverError("solve phase failed", "umfpack", n, 0, -1);
+}
+}  // namespace
+
+void LuFactor::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, bool adjoint) const {
+  if (!impl_) throw SolverError("no factor kept", "umfpack", 0, 0, -1);
+  lu_solve(impl_->real, impl_->n, b, x, adjoint);
+}
+
+void LuFactor::solve(const Eigen::VectorXcd& b, Eigen::VectorXcd& x, bool adjoint) const {
+  if (!impl_) throw SolverError("no factor kept", "umfpack", 0, 0, -1);
+  lu_solve(impl_->complex, impl_->n, b, x, adjoint);
+}
+
+SolveReport solve_system(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x, MatrixClass cls,
+                         const SolverOptions& options, CholeskyFactor& cholesky, LuFactor& lu) {
+  return solve_impl<double>(A, b, x, cls, options, &cholesky, &lu);
+}
+
+SolveReport solve_system(const ComplexSparseMatrix& A, const Eigen::VectorXcd& b, Eigen::VectorXcd& x,
+                         MatrixClass cls, const SolverOptions& options, LuFactor& lu) {
+  return solve_impl<std::complex<double>>(A, b, x, cls, options, nullptr, &lu);
 }
 
 SolveReport solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,

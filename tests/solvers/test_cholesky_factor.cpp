@@ -175,3 +175,48 @@ TEST_CASE("CHOLMOD's relative pivots L_jj² / A_pp: the residuals of the scaled 
   const Eigen::VectorXd unscaled = t.asDiagonal() * y;  // scaled·y = T K T y = T b, so K (T y) = b
   CHECK((unscaled - x).norm() <= 1e-10 * x.norm());
 }
+
+TEST_CASE("The LU-class solve keeps its UMFPACK factor; κ's 1-norm estimate with it is the fresh-LU one", "[solvers]") {
+  // Above the dense limit the estimator applies S⁻¹ and S⁻ᴴ; with the solve's factor of A they are
+  // D^1/2 A⁻¹ D^1/2 and D^1/2 A⁻ᴴ D^1/2: the same operator, so the same estimate to round-off.
+  const ConditionOptions sparse{.dense_limit = 0};
+  {
+    const SparseMatrix H = helmholtz_1d(400, 20.0);
+    const Eigen::VectorXd b = manufactured(H.rows());
+    Eigen::VectorXd x, y;
+    CholeskyFactor cholesky;
+    LuFactor lu;
+    CHECK(solve_system(H, b, x, MatrixClass::symmetric_indefinite, {}, cholesky, lu).solver == "umfpack");
+    REQUIRE(lu.size() == H.rows());
+    CHECK_FALSE(lu.is_complex());
+    CHECK(cholesky.empty());
+    lu.solve(b, y);
+    CHECK((y - x).norm() <= 1e-12 * x.norm());
+    const ConditionEstimate fresh = estimate_condition(H, MatrixClass::symmetric_indefinite, sparse);
+    const ConditionEstimate reused = estimate_condition(H, MatrixClass::symmetric_indefinite, sparse, cholesky, lu);
+    CHECK(reused.method == "lu_1norm");
+    CHECK(reused.condition == Approx(fresh.condition).epsilon(1e-8));
+    Eigen::VectorXcd z;
+    CHECK_THROWS_AS(lu.solve(Eigen::VectorXcd(b.cast<std::complex<double>>()), z), SolverError);
+  }
+  {
+    const ComplexSparseMatrix A = helmholtz_2d_impedance(30, 8.0);
+    const Eigen::VectorXcd b = manufactured_complex(A.rows());
+    Eigen::VectorXcd x, y;
+    LuFactor lu;
+    CHECK(solve_system(A, b, x, MatrixClass::complex_symmetric, {}, lu).solver == "umfpack");
+    REQUIRE(lu.is_complex());
+    lu.solve(b, y, true);  // Aᴴ y = b
+    CHECK((ComplexSparseMatrix(A.adjoint()) * y - b).norm() <= 1e-10 * b.norm());
+    const ConditionEstimate fresh = estimate_condition(A, MatrixClass::complex_symmetric, sparse);
+    const ConditionEstimate reused = estimate_condition(A, MatrixClass::complex_symmetric, sparse, lu);
+    CHECK(reused.condition == Approx(fresh.condition).epsilon(1e-8));
+    // An SPD solve keeps no LU factor.
+    Eigen::VectorXd r;
+    CholeskyFactor cholesky;
+    LuFactor none;
+    solve_system(laplacian_2d(10), manufactured(100), r, MatrixClass::spd, {}, cholesky, none);
+    CHECK(none.empty());
+    CHECK_FALSE(cholesky.empty());
+  }
+}
