@@ -32,6 +32,10 @@
 //    only the enriched nodes' functions and the PU functions that overlap them (at a quadrature
 //    point): for a locally linearly independent PU every dependency lies among these (the
 //    argument is at the code), so enriching a few nodes costs a QR of their neighbourhood.
+// The pipeline's defaults call this only where it is needed (problem/pipeline.cpp): the stiffness
+// screen lets the solve's Cholesky factor of K decide first where a screen may pass
+// (screen_may_pass), and treatment "auto" perturbs instead of removing where the space shows its
+// dependencies and no closed form gives them; docs/benchmarks.md, "The defaults decided".
 // Cost (issue 15): SPQR on B itself cost up to 30× the solve (reference BLAS: Sibson × P10 on 5×5
 // nodes, MLS 2 with the cut-off crack functions, Q1 × degree 4 at k = 60). The global check now
 // runs in three stages, each exact in what it decides:
