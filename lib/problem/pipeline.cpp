@@ -312,13 +312,18 @@ bool stiffness_screen_applies(const Discretisation& d, const std::vector<Quadrat
          screen_may_pass(*d.space, rule, dep.options);
 }
 
-/// The treatment "auto" (the default) stands for: "perturb" where the space shows dependencies
-/// that only the exact check's QR would find (no closed form, and no screen may pass:
-/// linear_dependency.hpp, cases (a) and (c)), no exact check is asked for and the system allows it
-/// (real SPD, automatic solver, no multipliers); "remove" elsewhere. There, the removal costs a
-/// dense QR of the evaluation matrix (Sibson × P10 on 5 × 5 nodes: 2.3 s against a 0.03 s
-/// solve, docs/benchmarks.md), while Babuška's perturbation solves the semi-definite system
-/// without knowing the dependent set, as accurately (p_enrichment.json, docs/results-enrichment.md).
+/// The treatment "auto" (the default) stands for: "perturb" where the space has at least
+/// auto_perturb_functions functions and shows dependencies that only the exact check's QR would
+/// find (no closed form, and no screen may pass: linear_dependency.hpp, cases (a) and (c)), no
+/// exact check is asked for and the system allows it (real SPD, automatic solver, no
+/// multipliers); "remove" elsewhere. There, the removal costs a dense QR of the evaluation matrix
+/// (Sibson × P10 on 5 × 5 nodes: 2.4 s against a 0.03 s solve, docs/benchmarks.md), while
+/// Babuška's perturbation solves the semi-definite system without knowing the dependent set, as
+/// accurately (p_enrichment.json, docs/results-enrichment.md). Below 1,000 functions (issue 15's
+/// target starts at 10³ DOFs) the removal is kept: it costs well under a second there (Sibson ×
+/// P6, 700 functions: 0.4 s) and gives the condition estimate of the independent functions, which
+/// a perturbed solve of the singular K cannot (κ null).
+constexpr Index auto_perturb_functions = 1000;
 template <class Scalar>
 DependencyTreatment resolved_treatment(const Discretisation& d, const std::vector<QuadratureCell>& rule,
                                        const PipelineOptions& o, MatrixClass cls) {
@@ -327,7 +332,8 @@ DependencyTreatment resolved_treatment(const Discretisation& d, const std::vecto
   const ApproximationSpace& space = *d.space;
   const bool perturbable = std::is_same_v<Scalar, double> && cls == MatrixClass::spd &&
                            o.essential.method != EssentialMethod::lagrange && o.solver.kind == SolverKind::automatic;
-  if (!perturbable || exact_check_requested(dep) || space.is_plain_pu() || !dep.options.global)
+  if (!perturbable || exact_check_requested(dep) || space.is_plain_pu() || !dep.options.global ||
+      space.dof_count() < auto_perturb_functions)
     return DependencyTreatment::remove;
   return closed_form_applies(space, rule, dep.options) || screen_may_pass(space, rule, dep.options)
              ? DependencyTreatment::remove

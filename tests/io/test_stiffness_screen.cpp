@@ -127,31 +127,40 @@ TEST_CASE("stiffness screen off: \"perturb\" looks for no dependent set unless t
 
 TEST_CASE("treatment \"auto\": a space that shows its dependencies is solved by the perturbation, not searched",
           "[io][dependency][stiffness]") {
-  // Sibson × P3 on 6 × 6 nodes: Sibson reproduces linears, so Σ φ_i (x − x_i) = 0 (case (a) of
-  // linear_dependency.hpp) and the exact check's QR finds 69 dependent functions. The default
-  // solves the semi-definite system by Babuška's perturbation instead; the same u_h (measured
-  // 1.5e-9 relative in the energy error).
-  const json sibson = {{"nodes", {{"n", {6, 6}}}},
+  // Sibson × P4 on 9 × 9 nodes (1,215 functions): Sibson reproduces linears, so Σ φ_i (x − x_i) = 0
+  // (case (a) of linear_dependency.hpp) and the exact check's dense QR finds 174 dependent
+  // functions (measured 1.4 s against a 0.017 s solve). The default solves the semi-definite
+  // system by Babuška's perturbation instead: the same u_h (measured 2e-9 relative in the energy
+  // error). Below 1,000 functions (Sibson × P3 on 6 × 6 nodes, 360) "auto" removes.
+  const json sibson = {{"nodes", {{"n", {9, 9}}}},
                        {"pu", {{"kind", "sibson"}}},
-                       {"enrichment", {{"functions", {{{"kind", "polynomial"}, {"degree", 3}}}}}},
+                       {"enrichment", {{"functions", {{{"kind", "polynomial"}, {"degree", 4}}}}}},
                        {"output", {{"vtu", false}}}};
   const json fast = run_problem(parse_problem(sibson));
   json remove = sibson;
   remove["enrichment"]["dependencies"]["treatment"] = "remove";
   const json removed = run_problem(parse_problem(remove));
-  json exact = sibson;
-  exact["enrichment"]["dependencies"]["method"] = "exact";
-  const json checked = run_problem(parse_problem(exact));
+  CHECK(fast["dofs"] == 1215);
   CHECK(fast["dependencies"]["screen"] == "perturbed");
   CHECK(fast["dependencies"]["treatment"] == "perturb");
   CHECK(fast["dependencies"]["method"] == "none");
   CHECK(fast["dependencies"]["removed"] == 0);
   CHECK(fast.contains("perturbation"));
   CHECK(removed["dependencies"]["treatment"] == "remove");
-  CHECK(removed["dependencies"]["removed"] == 69);
-  // Asking for the exact check (method, or an explicit screen) keeps the removal.
-  CHECK(checked["dependencies"]["treatment"] == "remove");
-  CHECK(checked["dependencies"]["removed"] == 69);
+  CHECK(removed["dependencies"]["removed"] == 174);
   CHECK(relative_difference(fast, removed, "energy") <= 1e-6);
   CHECK(relative_difference(fast, removed, "l2") <= 1e-6);
+
+  json small = sibson;
+  small["nodes"]["n"] = {6, 6};
+  small["enrichment"]["functions"][0]["degree"] = 3;
+  const json below = run_problem(parse_problem(small));
+  CHECK(below["dependencies"]["treatment"] == "remove");
+  CHECK(below["dependencies"]["removed"] == 69);
+  // Asking for the exact check (an explicit screen, or method "exact") keeps the removal.
+  json exact = sibson;
+  exact["enrichment"]["dependencies"]["screen"] = "auto";
+  const json checked = run_problem(parse_problem(exact));
+  CHECK(checked["dependencies"]["treatment"] == "remove");
+  CHECK(checked["dependencies"]["removed"] == 174);
 }
