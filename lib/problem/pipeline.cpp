@@ -291,17 +291,17 @@ void solve_stage(const Matrix<Scalar>& a, const Vector<Scalar>& b, Vector<Scalar
     out.solve = solve_system(a, b, x, cls, o.solver, lu);
 }
 
-/// Whether the dependency check is left to the solve's Cholesky factor (DependencyHandling::
-/// stiffness_screen, and no Gram screen asked for by DependencyOptions::screen): a real SPD
-/// system solved by the automatic chain without multipliers, the
-/// treatment "remove", and a space whose global check would begin with a screen that may pass
-/// (screen_may_pass: not the closed form, not a space that shows its dependencies).
 /// The exact check asked for: screen "auto", true or false (DependencyHandling::stiffness_screen
 /// off, or DependencyOptions::screen set), or method "exact".
 bool exact_check_requested(const DependencyHandling& dep) {
   return !dep.stiffness_screen || dep.options.screen || dep.options.method == DependencyMethod::exact;
 }
 
+/// Whether the dependency check is left to the solve's Cholesky factor (DependencyHandling::
+/// stiffness_screen, no exact check asked for): a real SPD system solved by the automatic chain
+/// without multipliers, the treatment "remove", and a space whose global check would begin with
+/// a screen that may pass (screen_may_pass: not the closed form, not a space that shows its
+/// dependencies).
 template <class Scalar>
 bool stiffness_screen_applies(const Discretisation& d, const std::vector<QuadratureCell>& rule,
                               const PipelineOptions& o, MatrixClass cls, DependencyTreatment treatment) {
@@ -503,6 +503,7 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
     }
   }
 
+  const double checked_before = out.timings.get("dependencies");
   Stopwatch watch;
   Vector<Scalar> x;
   CholeskyFactor factor;  // of the system solved, when CHOLMOD factorised it (cholesky_factor.hpp)
@@ -556,8 +557,9 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
   } else {
     solve_stage(k, f, x, out.matrix_class, enriched, o, out, factor, lu);
   }
-  // An exact check after a failed stiffness screen is timed as "dependencies".
-  out.timings.add("solve", watch.seconds() - (by_stiffness ? out.timings.get("dependencies") : 0.0));
+  // A check run with the solve (the stiffness screen, and the exact check after it or after a
+  // failed perturbation under "auto") is timed as "dependencies".
+  out.timings.add("solve", watch.seconds() - (out.timings.get("dependencies") - checked_before));
   // With the estimated β the form is coercive patch by patch: a factorisation that then fails as
   // numerically singular (rcond at round-off) has nearly dependent functions (nodes closer than
   // the supports resolve), which a larger β would not cure.
