@@ -51,7 +51,7 @@ TEST_CASE("stiffness screen: crack spaces without dependencies are solved once, 
   CHECK(d["dependent"] == 0);
   const json& s = d["stiffness_screen"];
   CHECK(s["passed"] == true);
-  // Measured 4e-3 (FE P1, 10²) and 2e-5 (MLS 2, 6²): far above the floor 100·tolerance².
+  // Measured 1.0e-2 (FE P1, 10²) and 2.2e-2 (MLS 2, 6²): far above the floor 100·tolerance².
   CHECK(s["smallest_relative_pivot"].get<double>() >= s["floor"].get<double>());
   CHECK(s["floor"].get<double>() == Approx(100 * 1e-12).epsilon(1e-12));
   CHECK(s["dof"].get<Index>() >= 0);
