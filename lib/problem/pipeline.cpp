@@ -297,47 +297,34 @@ bool exact_check_requested(const DependencyHandling& dep) {
   return !dep.stiffness_screen || dep.options.screen || dep.options.method == DependencyMethod::exact;
 }
 
-/// Whether the dependency check is left to the solve's Cholesky factor (DependencyHandling::
-/// stiffness_screen, no exact check asked for): a real SPD system solved by the automatic chain
-/// without multipliers, the treatment "remove", and a space whose global check would begin with
-/// a screen that may pass (screen_may_pass: not the closed form, not a space that shows its
-/// dependencies).
+/// A real SPD system solved by the automatic chain without multipliers: where the stiffness
+/// screen can read CHOLMOD's factor and the perturbation can stand in for the removal.
 template <class Scalar>
-bool stiffness_screen_applies(const Discretisation& d, const std::vector<QuadratureCell>& rule,
-                              const PipelineOptions& o, MatrixClass cls, DependencyTreatment treatment) {
-  const DependencyHandling& dep = o.dependencies;
-  if (!std::is_same_v<Scalar, double> || exact_check_requested(dep) || d.space->is_plain_pu()) return false;
-  return cls == MatrixClass::spd && o.essential.method != EssentialMethod::lagrange &&
-         o.solver.kind == SolverKind::automatic && treatment == DependencyTreatment::remove &&
-         screen_may_pass(*d.space, rule, dep.options);
+bool automatic_spd(const PipelineOptions& o, MatrixClass cls) {
+  return std::is_same_v<Scalar, double> && cls == MatrixClass::spd && o.essential.method != EssentialMethod::lagrange &&
+         o.solver.kind == SolverKind::automatic;
 }
 
 /// The treatment "auto" (the default) stands for: "perturb" where the space has at least
 /// auto_perturb_functions functions and shows dependencies that only the exact check's QR would
 /// find (no closed form, and no screen may pass: linear_dependency.hpp, cases (a) and (c)), no
-/// exact check is asked for and the system allows it (real SPD, automatic solver, no
-/// multipliers); "remove" elsewhere. There, the removal costs a dense QR of the evaluation matrix
-/// (Sibson × P10 on 5 × 5 nodes: 2.4 s against a 0.03 s solve, docs/benchmarks.md), while
-/// Babuška's perturbation solves the semi-definite system without knowing the dependent set, as
-/// accurately (p_enrichment.json, docs/results-enrichment.md). Below 1,000 functions (issue 15's
-/// target starts at 10³ DOFs) the removal is kept: it costs well under a second there (Sibson ×
-/// P6, 700 functions: 0.4 s) and gives the condition estimate of the independent functions, which
-/// a perturbed solve of the singular K cannot (κ null).
+/// exact check is asked for and the system allows it (automatic_spd); "remove" elsewhere. There,
+/// the removal costs a dense QR of the evaluation matrix (Sibson × P10 on 5 × 5 nodes: 2.4 s
+/// against a 0.03 s solve, docs/benchmarks.md), while Babuška's perturbation solves the
+/// semi-definite system without knowing the dependent set, as accurately (p_enrichment.json,
+/// docs/results-enrichment.md). Below 1,000 functions (issue 15's target starts at 10³ DOFs) the
+/// removal is kept: it costs well under a second there (Sibson × P6, 700 functions: 0.4 s) and
+/// gives the condition estimate of the independent functions, which a perturbed solve of the
+/// singular K cannot (κ null).
+/// `defaults`: enriched, a global check on, no exact check asked for; `closed_form`, `may_pass`:
+/// closed_form_applies and screen_may_pass of the space.
 constexpr Index auto_perturb_functions = 1000;
-template <class Scalar>
-DependencyTreatment resolved_treatment(const Discretisation& d, const std::vector<QuadratureCell>& rule,
-                                       const PipelineOptions& o, MatrixClass cls) {
-  const DependencyHandling& dep = o.dependencies;
-  if (dep.treatment != DependencyTreatment::automatic) return dep.treatment;
-  const ApproximationSpace& space = *d.space;
-  const bool perturbable = std::is_same_v<Scalar, double> && cls == MatrixClass::spd &&
-                           o.essential.method != EssentialMethod::lagrange && o.solver.kind == SolverKind::automatic;
-  if (!perturbable || exact_check_requested(dep) || space.is_plain_pu() || !dep.options.global ||
-      space.dof_count() < auto_perturb_functions)
-    return DependencyTreatment::remove;
-  return closed_form_applies(space, rule, dep.options) || screen_may_pass(space, rule, dep.options)
-             ? DependencyTreatment::remove
-             : DependencyTreatment::perturb;
+DependencyTreatment resolved_treatment(DependencyTreatment asked, bool defaults, bool spd, Index functions,
+                                       bool closed_form, bool may_pass) {
+  if (asked != DependencyTreatment::automatic) return asked;
+  return defaults && spd && functions >= auto_perturb_functions && !closed_form && !may_pass
+             ? DependencyTreatment::perturb
+             : DependencyTreatment::remove;
 }
 
 /// Stage 3 by the stiffness screen, with the first solve: CHOLMOD on K. When it accepts K and every
@@ -471,9 +458,17 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
   Vector<Scalar> f;
   const bool enriched = !space.is_plain_pu();
   const std::vector<QuadratureCell> check_rule = enriched ? d.domain_rule() : std::vector<QuadratureCell>{};
-  DependencyTreatment treatment =
-      enriched ? resolved_treatment<Scalar>(d, check_rule, o, out.matrix_class) : DependencyTreatment::remove;
-  const bool by_stiffness = enriched && stiffness_screen_applies<Scalar>(d, check_rule, o, out.matrix_class, treatment);
+  const DependencyHandling& dep = o.dependencies;
+  // What the defaults need to know of the space, decided once (each test walks every node, case
+  // (c) evaluates a corner patch): whether the closed form applies, and whether a screen may pass.
+  const bool defaults = enriched && dep.options.global && !exact_check_requested(dep);
+  const bool closed_form = defaults && closed_form_applies(space, check_rule, dep.options);
+  const bool may_pass = defaults && !closed_form && screen_may_pass(space, check_rule, dep.options);
+  const bool spd = automatic_spd<Scalar>(o, out.matrix_class);
+  DependencyTreatment treatment = resolved_treatment(dep.treatment, defaults, spd, out.dofs, closed_form, may_pass);
+  // The dependency check is left to the solve's Cholesky factor (the stiffness screen) where a
+  // screen may pass and the system is removed from, not perturbed.
+  const bool by_stiffness = may_pass && spd && treatment == DependencyTreatment::remove;
   const Assembled assembled = assemble(d, form, data, o, by_stiffness, out, k, f);
   out.multipliers = assembled.multipliers.count;
   out.multipliers_dropped = assembled.multipliers.dropped;
@@ -482,7 +477,6 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
   out.nonzeros = k.nonZeros();
 
   // Stage 3: dependencies of an enriched space (the same functions in every component).
-  const DependencyHandling& dep = o.dependencies;
   const auto detect = [&] {
     Stopwatch watch;
     out.dependencies = detect_linear_dependencies(space, check_rule, dep.options,
@@ -493,8 +487,7 @@ PipelineResult run_pipeline(const Discretisation& d, const WeakForm<Scalar>& for
   // stiffness screen on (the default) it is looked for only where the closed form gives it (for
   // the condition estimate of the independent functions), not by the Gram screen or a QR.
   if (enriched && (dep.options.local || dep.options.global) && !by_stiffness) {
-    if (!exact_check_requested(dep) && treatment == DependencyTreatment::perturb &&
-        !closed_form_applies(space, check_rule, dep.options)) {
+    if (!exact_check_requested(dep) && treatment == DependencyTreatment::perturb && !closed_form) {
       out.dependencies.functions = out.dofs;
       out.dependencies.tolerance = dep.options.tolerance;
       out.dependencies.screen = ScreenOutcome::perturbed;
