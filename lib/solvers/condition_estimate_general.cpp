@@ -159,48 +159,46 @@ ConditionEstimate estimate_lu_class(const Matrix<Scalar>& A, const ConditionOpti
     for (typename Matrix<Scalar>::InnerIterator it(S, j); it; ++it) column += std::abs(it.value());
     estimate.norm_1 = std::max(estimate.norm_1, column);
   }
-  // With the solve's factor of A: S⁻¹ = D^1/2 A⁻¹ D^1/2 and S⁻ᴴ = D^1/2 A⁻ᴴ D^1/2 (D real).
-  if (factor_of_A != nullptr && factor_of_A->size() == n && factor_of_A->is_complex() == is_complex_scalar<Scalar>) {
-    const Vector<Scalar> root = inverse_root.cwiseInverse().cast<Scalar>();
-    Vector<Scalar> scaled;
-    auto apply = [&](const Vector<Scalar>& v, Vector<Scalar>& w) {
-      factor_of_A->solve(Vector<Scalar>(root.cwiseProduct(v)), scaled);
-      w = root.cwiseProduct(scaled);
-    };
-    auto apply_adjoint = [&](const Vector<Scalar>& v, Vector<Scalar>& w) {
-      factor_of_A->solve(Vector<Scalar>(root.cwiseProduct(v)), scaled, true);
-      w = root.cwiseProduct(scaled);
-    };
-    try {
-      estimate.inverse_norm_1 = one_norm_estimate<Scalar>(n, apply, apply_adjoint, estimate.lu_solves);
-    } catch (const SolverError&) {
-      throw condition_error("UMFPACK solve with the solve's factor failed", A);
-    }
-    const double condition = estimate.norm_1 * estimate.inverse_norm_1;
-    estimate.condition =
-        std::isfinite(condition) && condition * options.zero_threshold < 1.0 ? condition : infinity;
-    return estimate;
-  }
+  // With the solve's factor of A, S⁻¹ = D^1/2 A⁻¹ D^1/2 and S⁻ᴴ = D^1/2 A⁻ᴴ D^1/2 (D real), and
+  // no LU of S; else one LU of S, whose transposed solves reuse the factors through UMFPACK_At
+  // (one LU, not two): the estimator needs at most 5 of them, far cheaper than factoring Sᴴ.
+  const bool reuse =
+      factor_of_A != nullptr && factor_of_A->size() == n && factor_of_A->is_complex() == is_complex_scalar<Scalar>;
   detail::UmfpackFactor<Scalar> lu;
-  lu.compute(S);
-  if (lu.info() != Eigen::Success) {
-    if (!lu.singular()) throw condition_error("LU of the scaled matrix: " + lu.failure_reason(), A);
-    estimate.inverse_norm_1 = infinity;
-    estimate.condition = infinity;
-    return estimate;
+  if (!reuse) {
+    lu.compute(S);
+    if (lu.info() != Eigen::Success) {
+      if (!lu.singular()) throw condition_error("LU of the scaled matrix: " + lu.failure_reason(), A);
+      estimate.inverse_norm_1 = infinity;
+      estimate.condition = infinity;
+      return estimate;
+    }
   }
-  // The transposed solves reuse the factors through UMFPACK_At (one LU, not two): the estimator
-  // needs at most 5 of them, far cheaper than factoring Sᴴ.
+  const Vector<Scalar> root = reuse ? Vector<Scalar>(inverse_root.cwiseInverse().cast<Scalar>()) : Vector<Scalar>();
   bool solves_ok = true;
-  auto apply = [&](const Vector<Scalar>& v, Vector<Scalar>& w) {
-    w = lu.solve(v);
-    solves_ok = solves_ok && lu.info() == Eigen::Success;
+  auto solve = [&](const Vector<Scalar>& v, Vector<Scalar>& w, bool adjoint) {
+    if (reuse) {
+      try {
+        factor_of_A->solve(Vector<Scalar>(root.cwiseProduct(v)), w, adjoint);
+        w = root.cwiseProduct(w);
+      } catch (const SolverError&) {
+        solves_ok = false;
+        w.setZero(n);
+      }
+    } else if (adjoint) {
+      solves_ok = lu.solve_adjoint(v, w) && solves_ok;
+    } else {
+      w = lu.solve(v);
+      solves_ok = solves_ok && lu.info() == Eigen::Success;
+    }
   };
-  auto apply_adjoint = [&](const Vector<Scalar>& v, Vector<Scalar>& w) {
-    solves_ok = lu.solve_adjoint(v, w) && solves_ok;
-  };
+  auto apply = [&](const Vector<Scalar>& v, Vector<Scalar>& w) { solve(v, w, false); };
+  auto apply_adjoint = [&](const Vector<Scalar>& v, Vector<Scalar>& w) { solve(v, w, true); };
   estimate.inverse_norm_1 = one_norm_estimate<Scalar>(n, apply, apply_adjoint, estimate.lu_solves);
-  if (!solves_ok) throw condition_error("UMFPACK solve with the scaled matrix failed", A);
+  if (!solves_ok)
+    throw condition_error(reuse ? "UMFPACK solve with the solve's factor of A failed"
+                                : "UMFPACK solve with the scaled matrix failed",
+                          A);
   // Non-finite: the LU's tiny pivots overflowed the solves; S is singular to working precision.
   const double condition = estimate.norm_1 * estimate.inverse_norm_1;
   estimate.condition =

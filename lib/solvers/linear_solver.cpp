@@ -18,23 +18,20 @@ struct CholeskyFactor::Impl {
   Index n = 0;
 };
 
+namespace {
+/// An accepted UMFPACK factor with the matrix it factorised (UMFPACK's solves refine against it).
+template <class Scalar>
+struct KeptLu {
+  explicit KeptLu(const detail::SparseColMatrix<Scalar>& a) : matrix(a) {}
+  detail::SparseColMatrix<Scalar> matrix;
+  detail::UmfpackFactor<Scalar> factor;
+};
+}  // namespace
+
 struct LuFactor::Impl {
-  // Exactly one of the two, with the matrix it factorised (UMFPACK's solves refine against it).
-  std::optional<detail::SparseColMatrix<double>> real_matrix;
-  std::optional<detail::SparseColMatrix<std::complex<double>>> complex_matrix;
-  std::unique_ptr<detail::UmfpackFactor<double>> real;
-  std::unique_ptr<detail::UmfpackFactor<std::complex<double>>> complex;
+  std::unique_ptr<KeptLu<double>> real;  // exactly one of the two
+  std::unique_ptr<KeptLu<std::complex<double>>> complex;
   Index n = 0;
-  template <class Scalar>
-  auto& matrix() {
-    if constexpr (std::is_same_v<Scalar, double>) return real_matrix;
-    else return complex_matrix;
-  }
-  template <class Scalar>
-  auto& factor() {
-    if constexpr (std::is_same_v<Scalar, double>) return real;
-    else return complex;
-  }
 };
 
 namespace {
@@ -213,13 +210,14 @@ template <class Scalar>
 std::optional<std::string> run_lu(const Matrix<Scalar>& A, const Vector<Scalar>& b, Vector<Scalar>& x,
                                   const SolverOptions& options, SolveReport& report, LuFactor* keep) {
   if (keep == nullptr) return run_factorisation<UmfpackFactor<Scalar>>(A, b, x, options, report);
-  auto impl = std::make_unique<LuFactor::Impl>();
-  impl->n = A.cols();
-  const Matrix<Scalar>& copy = impl->template matrix<Scalar>().emplace(A);
-  auto& factor = impl->template factor<Scalar>();
-  factor = std::make_unique<UmfpackFactor<Scalar>>();
-  auto why = run_factorisation(copy, b, x, options, report, *factor);
-  if (!why) keep->impl_ = std::move(impl);
+  auto kept = std::make_unique<KeptLu<Scalar>>(A);
+  auto why = run_factorisation(kept->matrix, b, x, options, report, kept->factor);
+  if (!why) {
+    keep->impl_ = std::make_unique<LuFactor::Impl>();
+    keep->impl_->n = A.cols();
+    if constexpr (std::is_same_v<Scalar, double>) keep->impl_->real = std::move(kept);
+    else keep->impl_->complex = std::move(kept);
+  }
   return why;
 }
 
@@ -374,16 +372,16 @@ Index LuFactor::size() const { return impl_ ? impl_->n : 0; }
 bool LuFactor::is_complex() const { return impl_ && impl_->complex != nullptr; }
 
 namespace {
-template <class Factor, class Scalar>
-void lu_solve(const std::unique_ptr<Factor>& factor, Index n, const Vector<Scalar>& b, Vector<Scalar>& x,
+template <class Scalar>
+void lu_solve(const std::unique_ptr<KeptLu<Scalar>>& kept, Index n, const Vector<Scalar>& b, Vector<Scalar>& x,
               bool adjoint) {
-  if (!factor) throw SolverError("no LU factor of this scalar type kept", "umfpack", n, 0, -1);
+  if (!kept) throw SolverError("no LU factor of this scalar type kept", "umfpack", n, 0, -1);
   bool ok = true;
   if (adjoint) {
-    ok = factor->solve_adjoint(b, x);
+    ok = kept->factor.solve_adjoint(b, x);
   } else {
-    x = factor->solve(b);
-    ok = factor->info() == Eigen::Success;
+    x = kept->factor.solve(b);
+    ok = kept->factor.info() == Eigen::Success;
   }
   if (!ok) throw SolverError("solve phase failed", "umfpack", n, 0, -1);
 }

@@ -77,8 +77,8 @@ class UmfpackFactor : public Eigen::UmfPackLU<SparseColMatrix<Scalar>> {
     return static_cast<Index>(this->m_umfpackInfo[UMFPACK_LNZ] + this->m_umfpackInfo[UMFPACK_UNZ]);
   }
   /// min|U_jj| / max|U_jj|; also set (0 for an exactly zero pivot) when UMFPACK reports A singular.
-  double rcond() const { return this->m_umfpackInfo[UMFPACK_RCOND]; }
-  double rcond(const SparseColMatrix<Scalar>&) const { return rcond(); }
+  /// (The argument, unused, gives it CholmodFactor::rcond's form.)
+  double rcond(const SparseColMatrix<Scalar>&) const { return this->m_umfpackInfo[UMFPACK_RCOND]; }
   int status() const { return this->m_fact_errorCode; }
   bool singular() const { return status() == UMFPACK_WARNING_singular_matrix; }
   std::string failure_reason() const {
